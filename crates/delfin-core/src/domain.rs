@@ -1,0 +1,80 @@
+//! The computational box: bounds and periodicity per axis, minimum-image displacements.
+
+use crate::vector::Vector;
+
+/// An axis-aligned box, periodic or open along each axis.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Domain<const D: usize> {
+    /// Lower corner.
+    pub lower: Vector<D>,
+    /// Upper corner.
+    pub upper: Vector<D>,
+    /// Periodicity per axis.
+    pub periodic: [bool; D],
+}
+
+impl<const D: usize> Domain<D> {
+    /// A box periodic along every axis.
+    pub fn periodic(lower: Vector<D>, upper: Vector<D>) -> Self {
+        Domain { lower, upper, periodic: [true; D] }
+    }
+
+    /// Edge lengths.
+    pub fn length(&self) -> Vector<D> {
+        let mut l = [0.0; D];
+        for k in 0..D {
+            l[k] = self.upper[k] - self.lower[k];
+        }
+        l
+    }
+
+    /// `r_ij = r_i − r_j` with the minimum-image convention along periodic axes.
+    #[inline(always)]
+    pub fn displacement(&self, a: &Vector<D>, b: &Vector<D>) -> Vector<D> {
+        let mut d = [0.0; D];
+        for k in 0..D {
+            let mut v = a[k] - b[k];
+            if self.periodic[k] {
+                let l = self.upper[k] - self.lower[k];
+                v -= l * (v / l).round();
+            }
+            d[k] = v;
+        }
+        d
+    }
+
+    /// Wraps a position back into the box along periodic axes.
+    #[inline(always)]
+    pub fn wrap(&self, x: &mut Vector<D>) {
+        for k in 0..D {
+            if self.periodic[k] {
+                let l = self.upper[k] - self.lower[k];
+                let mut v = x[k] - self.lower[k];
+                v -= l * (v / l).floor();
+                // floor can leave v == l for tiny negative inputs
+                if v >= l {
+                    v -= l;
+                }
+                x[k] = self.lower[k] + v;
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn minimum_image_and_wrap() {
+        let d = Domain::periodic([0.0, 0.0], [1.0, 2.0]);
+        let r = d.displacement(&[0.05, 0.1], &[0.95, 1.9]);
+        assert!((r[0] - 0.1).abs() < 1e-15 && (r[1] - 0.2).abs() < 1e-15);
+        let mut x = [-0.25, 2.5];
+        d.wrap(&mut x);
+        assert!((x[0] - 0.75).abs() < 1e-15 && (x[1] - 0.5).abs() < 1e-15);
+        let mut y = [-1e-18, 0.0];
+        d.wrap(&mut y);
+        assert!(y[0] >= 0.0 && y[0] < 1.0);
+    }
+}

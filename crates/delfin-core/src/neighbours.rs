@@ -1,0 +1,350 @@
+//! Cell-linked-list neighbour search with periodic minimum-image distances.
+//!
+//! Particles are binned into cells at least one search radius wide by a stable counting sort
+//! (O(N)); each destination particle then walks its 3^D surrounding cells in a fixed order and
+//! records the neighbours within the radius into a fixed-stride list. The walk order depends only
+//! on positions, never on the thread count, so sums over the list are bitwise reproducible.
+//!
+//! A Verlet skin lets one list serve several evaluations: the list is built with radius
+//! `support + skin` and rebuilt only once some particle has moved more than `skin / 2` since the
+//! last build. Pairs between the support and the list radius contribute exact zeros.
+
+use crate::domain::Domain;
+use crate::vector::Vector;
+use rayon::prelude::*;
+
+/// Error raised when the box is too small for the search radius under periodicity.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BoxTooSmall {
+    /// Axis at fault.
+    pub axis: usize,
+    /// Box length along it.
+    pub length: f64,
+    /// Search radius.
+    pub radius: f64,
+}
+
+impl std::fmt::Display for BoxTooSmall {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "periodic axis {} has length {} but must be at least twice the neighbour radius {}",
+            self.axis, self.length, self.radius
+        )
+    }
+}
+
+impl std::error::Error for BoxTooSmall {}
+
+/// Uniform cell grid with the particles binned by a stable counting sort.
+#[derive(Debug, Clone)]
+pub struct CellGrid<const D: usize> {
+    origin: Vector<D>,
+    cell_size: Vector<D>,
+    cells: [usize; D],
+    periodic: [bool; D],
+    /// `cell_start[c]..cell_start[c+1]` indexes `sorted` for cell `c`.
+    cell_start: Vec<u32>,
+    /// Particle indices ordered by cell (row-major, axis 0 fastest), stable within a cell.
+    sorted: Vec<u32>,
+    cell_of: Vec<u32>,
+    fill: Vec<u32>,
+}
+
+impl<const D: usize> Default for CellGrid<D> {
+    fn default() -> Self {
+        CellGrid {
+            origin: [0.0; D],
+            cell_size: [1.0; D],
+            cells: [1; D],
+            periodic: [false; D],
+            cell_start: Vec::new(),
+            sorted: Vec::new(),
+            cell_of: Vec::new(),
+            fill: Vec::new(),
+        }
+    }
+}
+
+impl<const D: usize> CellGrid<D> {
+    /// Bins `positions` into cells at least `radius` wide.
+    pub fn build(&mut self, positions: &[Vector<D>], domain: &Domain<D>, radius: f64) -> Result<(), BoxTooSmall> {
+        let mut lo = [f64::INFINITY; D];
+        let mut hi = [f64::NEG_INFINITY; D];
+        for x in positions {
+            for k in 0..D {
+                lo[k] = lo[k].min(x[k]);
+                hi[k] = hi[k].max(x[k]);
+            }
+        }
+        let mut total = 1usize;
+        for k in 0..D {
+            self.periodic[k] = domain.periodic[k];
+            if domain.periodic[k] {
+                let l = domain.upper[k] - domain.lower[k];
+                if l < 2.0 * radius {
+                    return Err(BoxTooSmall { axis: k, length: l, radius });
+                }
+                let n = ((l / radius).floor() as usize).max(1);
+                self.origin[k] = domain.lower[k];
+                self.cells[k] = n;
+                self.cell_size[k] = l / n as f64;
+            } else {
+                if positions.is_empty() {
+                    lo[k] = 0.0;
+                    hi[k] = 0.0;
+                }
+                let n = ((hi[k] - lo[k]) / radius).floor() as usize + 1;
+                self.origin[k] = lo[k];
+                self.cells[k] = n;
+                self.cell_size[k] = radius;
+            }
+            total *= self.cells[k];
+        }
+        self.cell_start.clear();
+        self.cell_start.resize(total + 1, 0);
+        self.cell_of.resize(positions.len(), 0);
+        for (i, x) in positions.iter().enumerate() {
+            let c = self.cell_index(&self.cell_coords(x));
+            self.cell_of[i] = c as u32;
+            self.cell_start[c + 1] += 1;
+        }
+        for c in 0..total {
+            self.cell_start[c + 1] += self.cell_start[c];
+        }
+        self.sorted.resize(positions.len(), 0);
+        self.fill.clear();
+        self.fill.extend_from_slice(&self.cell_start[..total]);
+        for (i, &c) in self.cell_of.iter().enumerate() {
+            let slot = &mut self.fill[c as usize];
+            self.sorted[*slot as usize] = i as u32;
+            *slot += 1;
+        }
+        Ok(())
+    }
+
+    #[inline(always)]
+    fn cell_coords(&self, x: &Vector<D>) -> [usize; D] {
+        let mut c = [0usize; D];
+        for k in 0..D {
+            let v = ((x[k] - self.origin[k]) / self.cell_size[k]).floor();
+            c[k] = (v.max(0.0) as usize).min(self.cells[k] - 1);
+        }
+        c
+    }
+
+    #[inline(always)]
+    fn cell_index(&self, c: &[usize; D]) -> usize {
+        let mut idx = 0;
+        for k in (0..D).rev() {
+            idx = idx * self.cells[k] + c[k];
+        }
+        idx
+    }
+
+    /// Particle indices ordered cell by cell: a spatially coherent ordering for re-sorting.
+    pub fn ordering(&self) -> &[u32] {
+        &self.sorted
+    }
+
+    /// Number of cells along each axis.
+    pub fn cells(&self) -> [usize; D] {
+        self.cells
+    }
+
+    /// Calls `visit(j)` for every particle in the cells around `x`, in a fixed order.
+    #[inline(always)]
+    fn for_each_candidate(&self, x: &Vector<D>, mut visit: impl FnMut(u32)) {
+        let centre = self.cell_coords(x);
+        // per-axis distinct neighbour cell coordinates
+        let mut axis_cells = [[0usize; 3]; D];
+        let mut axis_count = [0usize; D];
+        for k in 0..D {
+            let n = self.cells[k];
+            let mut m = 0;
+            for o in [-1i64, 0, 1] {
+                let c = centre[k] as i64 + o;
+                let c = if self.periodic[k] {
+                    c.rem_euclid(n as i64) as usize
+                } else if c < 0 || c >= n as i64 {
+                    continue;
+                } else {
+                    c as usize
+                };
+                if !axis_cells[k][..m].contains(&c) {
+                    axis_cells[k][m] = c;
+                    m += 1;
+                }
+            }
+            axis_count[k] = m;
+        }
+        let combos: usize = axis_count.iter().product();
+        for combo in 0..combos {
+            let mut rest = combo;
+            let mut c = [0usize; D];
+            for k in 0..D {
+                c[k] = axis_cells[k][rest % axis_count[k]];
+                rest /= axis_count[k];
+            }
+            let idx = self.cell_index(&c);
+            let (a, b) = (self.cell_start[idx] as usize, self.cell_start[idx + 1] as usize);
+            for &j in &self.sorted[a..b] {
+                visit(j);
+            }
+        }
+    }
+}
+
+/// Fixed-stride neighbour lists: particle `i`'s neighbours are
+/// `index[i * stride .. i * stride + count[i]]`, excluding `i` itself.
+#[derive(Debug, Clone, Default)]
+pub struct NeighbourList {
+    stride: usize,
+    count: Vec<u32>,
+    index: Vec<u32>,
+}
+
+impl NeighbourList {
+    /// Neighbours of particle `i` (self excluded), in the fixed walk order.
+    #[inline(always)]
+    pub fn of(&self, i: usize) -> &[u32] {
+        let start = i * self.stride;
+        &self.index[start..start + self.count[i] as usize]
+    }
+
+    /// Number of particles the list covers.
+    pub fn len(&self) -> usize {
+        self.count.len()
+    }
+
+    /// True when the list covers no particle.
+    pub fn is_empty(&self) -> bool {
+        self.count.is_empty()
+    }
+
+    /// Total number of (directed) pairs in the list.
+    pub fn pairs(&self) -> usize {
+        self.count.iter().map(|&c| c as usize).sum()
+    }
+
+    /// Bytes held per particle.
+    pub fn bytes_per_particle(&self) -> usize {
+        4 * self.stride + 4
+    }
+
+    /// Fills the lists of `destinations` with the `sources` within `radius`, using `grid` (built
+    /// over `sources`). When `same_set`, a particle is not its own neighbour.
+    pub fn build<const D: usize>(
+        &mut self,
+        destinations: &[Vector<D>],
+        sources: &[Vector<D>],
+        grid: &CellGrid<D>,
+        domain: &Domain<D>,
+        radius: f64,
+        same_set: bool,
+    ) {
+        let n = destinations.len();
+        self.count.resize(n, 0);
+        if self.stride == 0 {
+            self.stride = 16;
+        }
+        let r2 = radius * radius;
+        loop {
+            if self.index.len() < n * self.stride {
+                self.index.resize(n * self.stride, 0);
+            }
+            let stride = self.stride;
+            let max_count = self.index[..n * stride]
+                .par_chunks_mut(stride)
+                .zip(self.count.par_iter_mut())
+                .enumerate()
+                .map(|(i, (slots, count))| {
+                    let xi = &destinations[i];
+                    let mut c = 0usize;
+                    grid.for_each_candidate(xi, |j| {
+                        if same_set && j as usize == i {
+                            return;
+                        }
+                        let d = domain.displacement(xi, &sources[j as usize]);
+                        if crate::vector::norm2(&d) < r2 {
+                            if c < stride {
+                                slots[c] = j;
+                            }
+                            c += 1;
+                        }
+                    });
+                    *count = c.min(stride) as u32;
+                    c
+                })
+                .max()
+                .unwrap_or(0);
+            if max_count <= self.stride {
+                return;
+            }
+            // grow with headroom so that a slowly compressing flow does not rebuild often
+            self.stride = max_count + max_count / 4 + 1;
+        }
+    }
+}
+
+/// A neighbour search over one particle set, with a Verlet skin to reuse lists.
+#[derive(Debug, Clone, Default)]
+pub struct NeighbourSearch<const D: usize> {
+    /// The cell grid of the last build.
+    pub grid: CellGrid<D>,
+    /// The neighbour lists of the last build.
+    pub list: NeighbourList,
+    reference: Vec<Vector<D>>,
+    support: f64,
+    skin: f64,
+    builds: u64,
+    built: bool,
+}
+
+impl<const D: usize> NeighbourSearch<D> {
+    /// A search for interaction radius `support` with a Verlet `skin` (0 rebuilds every time).
+    pub fn new(support: f64, skin: f64) -> Self {
+        NeighbourSearch { support, skin, ..Default::default() }
+    }
+
+    /// Radius the lists are built with.
+    pub fn list_radius(&self) -> f64 {
+        self.support + self.skin
+    }
+
+    /// Number of list builds so far.
+    pub fn builds(&self) -> u64 {
+        self.builds
+    }
+
+    /// Forces a rebuild at the next [`update`](Self::update).
+    pub fn invalidate(&mut self) {
+        self.built = false;
+    }
+
+    /// Rebuilds the lists if some particle moved more than half the skin since the last build.
+    /// Returns whether it rebuilt.
+    pub fn update(&mut self, positions: &[Vector<D>], domain: &Domain<D>) -> Result<bool, BoxTooSmall> {
+        if self.built && self.reference.len() == positions.len() {
+            let limit = 0.25 * self.skin * self.skin;
+            let moved = positions
+                .iter()
+                .zip(&self.reference)
+                .any(|(a, b)| crate::vector::norm2(&domain.displacement(a, b)) > limit);
+            if !moved {
+                return Ok(false);
+            }
+        }
+        let radius = self.list_radius();
+        self.grid.build(positions, domain, radius)?;
+        self.list.build(positions, positions, &self.grid, domain, radius, true);
+        self.reference.clear();
+        self.reference.extend_from_slice(positions);
+        self.builds += 1;
+        self.built = true;
+        Ok(true)
+    }
+}
+
+#[cfg(test)]
+mod tests;

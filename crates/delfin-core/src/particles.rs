@@ -1,0 +1,148 @@
+//! Struct-of-arrays particle sets with a per-particle smoothing length.
+
+use crate::vector::Vector;
+
+/// A set of particles stored field by field (struct of arrays).
+///
+/// This is the persistent state of a fluid (or, later, of wall and body particles): position,
+/// velocity, density, pressure, mass, smoothing length and a stable identifier. Scheme-specific
+/// work arrays live in the scheme, not here.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct ParticleSet<const D: usize> {
+    /// Positions r.
+    pub position: Vec<Vector<D>>,
+    /// Velocities u.
+    pub velocity: Vec<Vector<D>>,
+    /// Densities ρ.
+    pub density: Vec<f64>,
+    /// Pressures p.
+    pub pressure: Vec<f64>,
+    /// Masses m.
+    pub mass: Vec<f64>,
+    /// Smoothing lengths h (per particle, for adaptive refinement).
+    pub smoothing_length: Vec<f64>,
+    /// Stable identifiers, kept through re-ordering.
+    pub id: Vec<u64>,
+}
+
+impl<const D: usize> ParticleSet<D> {
+    /// An empty set with room for `n` particles.
+    pub fn with_capacity(n: usize) -> Self {
+        ParticleSet {
+            position: Vec::with_capacity(n),
+            velocity: Vec::with_capacity(n),
+            density: Vec::with_capacity(n),
+            pressure: Vec::with_capacity(n),
+            mass: Vec::with_capacity(n),
+            smoothing_length: Vec::with_capacity(n),
+            id: Vec::with_capacity(n),
+        }
+    }
+
+    /// Number of particles.
+    pub fn len(&self) -> usize {
+        self.position.len()
+    }
+
+    /// True when the set holds no particles.
+    pub fn is_empty(&self) -> bool {
+        self.position.is_empty()
+    }
+
+    /// Appends one particle; returns its index.
+    #[allow(clippy::too_many_arguments)]
+    pub fn push(
+        &mut self,
+        position: Vector<D>,
+        velocity: Vector<D>,
+        density: f64,
+        pressure: f64,
+        mass: f64,
+        smoothing_length: f64,
+        id: u64,
+    ) -> usize {
+        self.position.push(position);
+        self.velocity.push(velocity);
+        self.density.push(density);
+        self.pressure.push(pressure);
+        self.mass.push(mass);
+        self.smoothing_length.push(smoothing_length);
+        self.id.push(id);
+        self.len() - 1
+    }
+
+    /// Removes particle `i` by swapping the last particle into its place.
+    pub fn swap_remove(&mut self, i: usize) {
+        self.position.swap_remove(i);
+        self.velocity.swap_remove(i);
+        self.density.swap_remove(i);
+        self.pressure.swap_remove(i);
+        self.mass.swap_remove(i);
+        self.smoothing_length.swap_remove(i);
+        self.id.swap_remove(i);
+    }
+
+    /// Re-orders every field so that new index `k` holds old particle `order[k]`.
+    pub fn reorder(&mut self, order: &[u32]) {
+        permute(&mut self.position, order);
+        permute(&mut self.velocity, order);
+        permute(&mut self.density, order);
+        permute(&mut self.pressure, order);
+        permute(&mut self.mass, order);
+        permute(&mut self.smoothing_length, order);
+        permute(&mut self.id, order);
+    }
+
+    /// Bytes held per particle by the fields of the set.
+    pub fn bytes_per_particle() -> usize {
+        2 * std::mem::size_of::<Vector<D>>() + 5 * 8
+    }
+
+    /// Total mass.
+    pub fn total_mass(&self) -> f64 {
+        self.mass.iter().sum()
+    }
+
+    /// Total linear momentum Σ m u, summed in index order.
+    pub fn linear_momentum(&self) -> Vector<D> {
+        let mut p = [0.0; D];
+        for (m, u) in self.mass.iter().zip(&self.velocity) {
+            for k in 0..D {
+                p[k] += m * u[k];
+            }
+        }
+        p
+    }
+
+    /// Kinetic energy ½ Σ m |u|², summed in index order.
+    pub fn kinetic_energy(&self) -> f64 {
+        0.5 * self.mass.iter().zip(&self.velocity).map(|(m, u)| m * crate::vector::norm2(u)).sum::<f64>()
+    }
+}
+
+/// Applies a gather permutation to a vector: `v'[k] = v[order[k]]`. Allocates a copy; call it
+/// between steps (re-sorting), never inside one.
+pub fn permute<T: Copy>(v: &mut Vec<T>, order: &[u32]) {
+    let old = std::mem::take(v);
+    *v = order.iter().map(|&o| old[o as usize]).collect();
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn push_remove_reorder() {
+        let mut s = ParticleSet::<2>::with_capacity(3);
+        for k in 0..3 {
+            s.push([k as f64, 0.0], [0.0, 1.0], 1.0, 0.0, 2.0, 0.1, k as u64);
+        }
+        s.reorder(&[2, 0, 1]);
+        assert_eq!(s.id, vec![2, 0, 1]);
+        assert_eq!(s.position[0], [2.0, 0.0]);
+        s.swap_remove(0);
+        assert_eq!(s.id, vec![1, 0]);
+        assert_eq!(s.total_mass(), 4.0);
+        assert_eq!(s.linear_momentum(), [0.0, 4.0]);
+    }
+}

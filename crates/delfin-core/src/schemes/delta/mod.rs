@@ -1,0 +1,380 @@
+//! The δ-SPH family: δ⁺-SPH, δ-SPH and the seed's three iterations.
+//!
+//! Sun, Colagrossi, Marrone & Zhang (2017), "The δ-plus-SPH model: simple procedures for a
+//! further improvement of the SPH scheme", CMAME 315:25–49; equations.md §2.
+//!
+//! Order of work in one evaluation: neighbours (Verlet skin) → pressure from the linear EOS →
+//! renormalisation tensor and density gradient (only when the diffusive terms are evaluated and
+//! RDGC is on) → continuity + momentum. After the integration step, particle shifting.
+
+mod renormalisation;
+mod rates;
+mod shifting;
+
+pub use rates::{rates, RateInputs, RateOutputs};
+pub use renormalisation::{density_gradient, renormalisation_tensor};
+pub use shifting::{shifts, ShiftInputs};
+
+use super::{Counters, IntegratorKind, Scheme, SchemeError, SchemeParameters, ShiftStatistics};
+use crate::domain::Domain;
+use crate::eos::EquationOfState;
+use crate::kernel::Kernel;
+use crate::neighbours::{NeighbourList, NeighbourSearch};
+use crate::particles::ParticleSet;
+use crate::vector::{norm, Matrix, Vector};
+use rayon::prelude::*;
+use std::marker::PhantomData;
+
+/// δ-SPH family scheme, monomorphised over kernel `K` and dimension `D`.
+pub struct DeltaSph<K: Kernel<D>, const D: usize> {
+    parameters: SchemeParameters,
+    eos: EquationOfState,
+    search: NeighbourSearch<D>,
+    x0: Vec<Vector<D>>,
+    u0: Vec<Vector<D>>,
+    rho0: Vec<f64>,
+    sum_x: Vec<Vector<D>>,
+    sum_u: Vec<Vector<D>>,
+    sum_rho: Vec<f64>,
+    du: Vec<Vector<D>>,
+    drho: Vec<f64>,
+    diffusive_du: Vec<Vector<D>>,
+    diffusive_drho: Vec<f64>,
+    l: Vec<Matrix<D>>,
+    grad_rho: Vec<Vector<D>>,
+    shift: Vec<Vector<D>>,
+    statistics: ShiftStatistics,
+    counters: Counters,
+    max_acceleration: f64,
+    _kernel: PhantomData<K>,
+}
+
+impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
+    /// A scheme with the given parameters (work arrays are sized at initialisation).
+    pub fn new(parameters: SchemeParameters) -> Self {
+        let support = K::SUPPORT * parameters.h();
+        DeltaSph {
+            parameters,
+            eos: EquationOfState::Linear { rho0: parameters.rho0, c0: parameters.c0 },
+            search: NeighbourSearch::new(support, parameters.skin * support),
+            x0: Vec::new(),
+            u0: Vec::new(),
+            rho0: Vec::new(),
+            sum_x: Vec::new(),
+            sum_u: Vec::new(),
+            sum_rho: Vec::new(),
+            du: Vec::new(),
+            drho: Vec::new(),
+            diffusive_du: Vec::new(),
+            diffusive_drho: Vec::new(),
+            l: Vec::new(),
+            grad_rho: Vec::new(),
+            shift: Vec::new(),
+            statistics: ShiftStatistics::default(),
+            counters: Counters::default(),
+            max_acceleration: 0.0,
+            _kernel: PhantomData,
+        }
+    }
+
+    fn resize(&mut self, n: usize) {
+        let z = [0.0; D];
+        self.x0.resize(n, z);
+        self.u0.resize(n, z);
+        self.rho0.resize(n, 0.0);
+        self.sum_x.resize(n, z);
+        self.sum_u.resize(n, z);
+        self.sum_rho.resize(n, 0.0);
+        self.du.resize(n, z);
+        self.drho.resize(n, 0.0);
+        self.diffusive_du.resize(n, z);
+        self.diffusive_drho.resize(n, 0.0);
+        self.l.resize(n, crate::vector::identity::<D>());
+        self.grad_rho.resize(n, z);
+        self.shift.resize(n, z);
+    }
+
+    fn update_neighbours(&mut self, fluid: &ParticleSet<D>, domain: &Domain<D>) -> Result<(), SchemeError> {
+        if self.search.update(&fluid.position, domain)? {
+            self.counters.neighbour_builds += 1;
+        }
+        Ok(())
+    }
+
+    fn count_pass(&mut self) {
+        self.counters.passes += 1;
+        self.counters.pair_visits += self.search.list.pairs() as u64;
+    }
+
+    /// One right-hand-side evaluation at the fluid's current state. With `diffuse`, the
+    /// diffusive terms are recomputed; otherwise the stored (frozen) ones are kept.
+    fn evaluate(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, diffuse: bool) -> Result<(), SchemeError> {
+        self.update_neighbours(fluid, domain)?;
+        self.counters.evaluations += 1;
+        let eos = self.eos;
+        fluid
+            .pressure
+            .par_iter_mut()
+            .zip(fluid.density.par_iter())
+            .for_each(|(p, &rho)| *p = eos.pressure(rho));
+        let prm = &self.parameters;
+        let h = prm.h();
+        let rdgc = diffuse && prm.rdgc;
+        if rdgc {
+            renormalisation_tensor::<K, D>(domain, &self.search.list, h, &fluid.position, &fluid.mass, &fluid.density, &mut self.l);
+            density_gradient::<K, D>(
+                domain,
+                &self.search.list,
+                h,
+                &fluid.position,
+                &fluid.mass,
+                &fluid.density,
+                &self.l,
+                &mut self.grad_rho,
+            );
+        }
+        let kinematic = if prm.nu > 0.0 { 2.0 * (D as f64 + 2.0) * prm.nu } else { prm.artificial_alpha * h * prm.c0 };
+        let mut body_force = [0.0; D];
+        body_force.copy_from_slice(&prm.body_force[..D]);
+        let inputs = RateInputs {
+            domain,
+            list: &self.search.list,
+            h,
+            x: &fluid.position,
+            u: &fluid.velocity,
+            rho: &fluid.density,
+            p: &fluid.pressure,
+            mass: &fluid.mass,
+            grad_rho: &self.grad_rho,
+            rdgc,
+            tic: prm.tic,
+            delta_coefficient: prm.delta * h * prm.c0,
+            viscous_coefficient: kinematic * prm.rho0,
+            body_force,
+        };
+        let outputs = RateOutputs {
+            du: &mut self.du,
+            drho: &mut self.drho,
+            diffusive_du: &mut self.diffusive_du,
+            diffusive_drho: &mut self.diffusive_drho,
+        };
+        if diffuse {
+            rates::<K, D, true>(&inputs, outputs);
+        } else {
+            rates::<K, D, false>(&inputs, outputs);
+        }
+        if rdgc {
+            self.count_pass();
+            self.count_pass();
+        }
+        self.count_pass();
+        Ok(())
+    }
+
+    /// Sets the fluid to `y0 + c k` for the latest stage rates, and accumulates `w k`.
+    fn stage_update(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, c: f64, w: f64, first: bool) {
+        let (du, ddu, drho, ddrho) = (&self.du, &self.diffusive_du, &self.drho, &self.diffusive_drho);
+        let (x0, u0, r0) = (&self.x0, &self.u0, &self.rho0);
+        fluid
+            .position
+            .par_iter_mut()
+            .zip(fluid.velocity.par_iter_mut())
+            .zip(fluid.density.par_iter_mut())
+            .zip(self.sum_x.par_iter_mut().zip(self.sum_u.par_iter_mut()).zip(self.sum_rho.par_iter_mut()))
+            .enumerate()
+            .for_each(|(i, (((x, u), rho), ((sx, su), srho)))| {
+                let kx = *u;
+                let mut ku = [0.0; D];
+                for k in 0..D {
+                    ku[k] = du[i][k] + ddu[i][k];
+                }
+                let krho = drho[i] + ddrho[i];
+                if first {
+                    *sx = [0.0; D];
+                    *su = [0.0; D];
+                    *srho = 0.0;
+                }
+                for k in 0..D {
+                    sx[k] += w * kx[k];
+                    su[k] += w * ku[k];
+                    x[k] = x0[i][k] + c * kx[k];
+                    u[k] = u0[i][k] + c * ku[k];
+                }
+                *srho += w * krho;
+                *rho = r0[i] + c * krho;
+                domain.wrap(x);
+            });
+    }
+
+    /// Sets the fluid to `y0 + c Σ`.
+    fn final_update(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, c: f64) {
+        let (x0, u0, r0) = (&self.x0, &self.u0, &self.rho0);
+        let (sx, su, sr) = (&self.sum_x, &self.sum_u, &self.sum_rho);
+        fluid
+            .position
+            .par_iter_mut()
+            .zip(fluid.velocity.par_iter_mut())
+            .zip(fluid.density.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, ((x, u), rho))| {
+                for k in 0..D {
+                    x[k] = x0[i][k] + c * sx[i][k];
+                    u[k] = u0[i][k] + c * su[i][k];
+                }
+                *rho = r0[i] + c * sr[i];
+                domain.wrap(x);
+            });
+    }
+
+    fn save_state(&mut self, fluid: &ParticleSet<D>) {
+        self.x0.copy_from_slice(&fluid.position);
+        self.u0.copy_from_slice(&fluid.velocity);
+        self.rho0.copy_from_slice(&fluid.density);
+    }
+
+    fn record_max_acceleration(&mut self) {
+        self.max_acceleration = self
+            .du
+            .iter()
+            .zip(&self.diffusive_du)
+            .map(|(a, b)| {
+                let mut s = [0.0; D];
+                for k in 0..D {
+                    s[k] = a[k] + b[k];
+                }
+                norm(&s)
+            })
+            .fold(0.0, f64::max);
+    }
+
+    fn apply_shifting(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, dt: f64) -> Result<(), SchemeError> {
+        self.update_neighbours(fluid, domain)?;
+        let prm = self.parameters;
+        let h = prm.h();
+        let u_max = fluid.velocity.iter().map(norm).fold(0.0, f64::max);
+        let cfl_ma = dt * u_max / h;
+        let w_dx = K::value(prm.dx, h);
+        let inputs = ShiftInputs {
+            domain,
+            list: &self.search.list,
+            h,
+            x: &fluid.position,
+            rho: &fluid.density,
+            mass: &fluid.mass,
+            prefactor: cfl_ma * (2.0 * h) * (2.0 * h) * prm.shift_factor,
+            inverse_w_dx: 1.0 / w_dx,
+            r: prm.shift_r,
+            n: prm.shift_n,
+        };
+        shifts::<K, D>(&inputs, &mut self.shift);
+        self.count_pass();
+        let inv_dx = 1.0 / prm.dx;
+        let clamp = prm.shift_clamp;
+        let mut clamped = 0u64;
+        for s in self.shift.iter_mut() {
+            if let Some(c) = clamp {
+                if norm(s) * inv_dx > c {
+                    *s = [0.0; D];
+                    clamped += 1;
+                }
+            }
+        }
+        self.statistics.clamped += clamped;
+        self.statistics.record_step(self.shift.iter().map(|s| norm(s) * inv_dx));
+        let shift = &self.shift;
+        fluid.position.par_iter_mut().zip(shift.par_iter()).for_each(|(x, s)| {
+            for k in 0..D {
+                x[k] += s[k];
+            }
+            domain.wrap(x);
+        });
+        Ok(())
+    }
+}
+
+impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D> {
+    fn parameters(&self) -> &SchemeParameters {
+        &self.parameters
+    }
+
+    fn initialise(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>) -> Result<(), SchemeError> {
+        self.resize(fluid.len());
+        self.search.invalidate();
+        self.evaluate(fluid, domain, true)?;
+        self.record_max_acceleration();
+        Ok(())
+    }
+
+    fn time_step(&self, _fluid: &ParticleSet<D>) -> f64 {
+        let prm = &self.parameters;
+        let h = prm.h();
+        match prm.integrator {
+            IntegratorKind::Euler => prm.pysph_time_step(),
+            _ => {
+                let mut dt = prm.cfl * h / prm.c0;
+                if prm.nu > 0.0 {
+                    dt = dt.min(0.125 * h * h / prm.nu);
+                }
+                if self.max_acceleration > 0.0 {
+                    dt = dt.min(0.25 * (h / self.max_acceleration).sqrt());
+                }
+                dt
+            }
+        }
+    }
+
+    fn step(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, dt: f64) -> Result<(), SchemeError> {
+        self.save_state(fluid);
+        match self.parameters.integrator {
+            IntegratorKind::Euler => {
+                self.evaluate(fluid, domain, true)?;
+                self.record_max_acceleration();
+                self.stage_update(fluid, domain, dt, 1.0, true);
+            }
+            _ => {
+                let freeze = self.parameters.frozen_diffusion;
+                self.evaluate(fluid, domain, true)?;
+                self.record_max_acceleration();
+                self.stage_update(fluid, domain, 0.5 * dt, 1.0, true);
+                self.evaluate(fluid, domain, !freeze)?;
+                self.stage_update(fluid, domain, 0.5 * dt, 2.0, false);
+                self.evaluate(fluid, domain, !freeze)?;
+                self.stage_update(fluid, domain, dt, 2.0, false);
+                self.evaluate(fluid, domain, !freeze)?;
+                self.stage_update(fluid, domain, 0.0, 1.0, false);
+                self.final_update(fluid, domain, dt / 6.0);
+            }
+        }
+        if self.parameters.shifting {
+            self.apply_shifting(fluid, domain, dt)?;
+        }
+        Ok(())
+    }
+
+    fn reorder(&mut self, order: &[u32]) {
+        // Only the frozen diffusive rates and the acceleration bound outlive a step; the
+        // diffusive rates are recomputed at the first stage, so nothing needs permuting.
+        let _ = order;
+        self.search.invalidate();
+    }
+
+    fn shift_statistics(&self) -> Option<&ShiftStatistics> {
+        self.parameters.shifting.then_some(&self.statistics)
+    }
+
+    fn counters(&self) -> Counters {
+        self.counters
+    }
+
+    fn neighbours(&self) -> &NeighbourList {
+        &self.search.list
+    }
+
+    fn bytes_per_particle(&self) -> usize {
+        let v = std::mem::size_of::<Vector<D>>();
+        let m = std::mem::size_of::<Matrix<D>>();
+        // x0 u0 sum_x sum_u du diffusive_du grad_rho shift; rho0 sum_rho drho diffusive_drho; L;
+        // the search's reference positions; the cell arrays (~2 u32)
+        8 * v + 4 * 8 + m + v + 8 + self.search.list.bytes_per_particle()
+    }
+}

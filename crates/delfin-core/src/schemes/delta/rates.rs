@@ -1,0 +1,132 @@
+//! Continuity and momentum right-hand sides of the δ-SPH family, in one pass over the pairs.
+//!
+//! Sun, Colagrossi, Marrone & Zhang (2017), CMAME 315:25, Eq. 1–4, and equations.md §2:
+//! - continuity `Dρ_i/Dt = −ρ_i Σ_j (u_j − u_i)·∇_i W_ij V_j + δ h c0 Σ_j ψ_ij (r_ji·∇_i W_ij)/|r_ji|² V_j`
+//!   with `ψ_ij = 2(ρ_j − ρ_i) − (⟨∇ρ⟩_i + ⟨∇ρ⟩_j)·r_ji` (Antuono et al. 2010; without RDGC the
+//!   gradient term is dropped);
+//! - momentum `Du_i/Dt = −(1/ρ_i) Σ_j F_ij ∇_i W_ij V_j + K ν (ρ0/ρ_i) Σ_j π_ij ∇_i W_ij V_j + f`,
+//!   `F_ij = p_j + p_i` unless tensile-instability control is on and `p_i < 0`, then `p_j − p_i`
+//!   (Sun et al. 2018, AOR 72:60, Eq. 9); `π_ij = u_ji·r_ji / |r_ji|²`, `K = 2(d + 2)`.
+//!
+//! The diffusive terms (δ-term and viscosity) go to separate outputs so that RK4 can freeze them.
+
+use crate::domain::Domain;
+use crate::kernel::Kernel;
+use crate::neighbours::NeighbourList;
+use crate::schemes::pair_geometry;
+use crate::vector::{dot, Vector};
+use rayon::prelude::*;
+
+/// Inputs of the rates pass.
+pub struct RateInputs<'a, const D: usize> {
+    /// Box.
+    pub domain: &'a Domain<D>,
+    /// Neighbour lists.
+    pub list: &'a NeighbourList,
+    /// Smoothing length.
+    pub h: f64,
+    /// Positions.
+    pub x: &'a [Vector<D>],
+    /// Velocities.
+    pub u: &'a [Vector<D>],
+    /// Densities.
+    pub rho: &'a [f64],
+    /// Pressures.
+    pub p: &'a [f64],
+    /// Masses.
+    pub mass: &'a [f64],
+    /// Renormalised density gradients (used when `rdgc`).
+    pub grad_rho: &'a [Vector<D>],
+    /// Use the density gradient in ψ.
+    pub rdgc: bool,
+    /// Tensile-instability control.
+    pub tic: bool,
+    /// δ h c0.
+    pub delta_coefficient: f64,
+    /// K ν ρ0 (or α h c0 ρ0 for inviscid runs).
+    pub viscous_coefficient: f64,
+    /// Body force.
+    pub body_force: Vector<D>,
+}
+
+/// Outputs of the rates pass: non-diffusive parts, and (when `DIFFUSE`) diffusive parts.
+pub struct RateOutputs<'a, const D: usize> {
+    /// Du/Dt from pressure and body force.
+    pub du: &'a mut [Vector<D>],
+    /// Dρ/Dt from the velocity divergence.
+    pub drho: &'a mut [f64],
+    /// Du/Dt from viscosity.
+    pub diffusive_du: &'a mut [Vector<D>],
+    /// Dρ/Dt from the δ-term.
+    pub diffusive_drho: &'a mut [f64],
+}
+
+/// Evaluates the rates; with `DIFFUSE = false` the diffusive outputs are left untouched.
+pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool>(inp: &RateInputs<D>, out: RateOutputs<D>) {
+    let RateOutputs { du, drho, diffusive_du, diffusive_drho } = out;
+    du.par_iter_mut()
+        .zip(drho.par_iter_mut())
+        .zip(diffusive_du.par_iter_mut().zip(diffusive_drho.par_iter_mut()))
+        .enumerate()
+        .for_each(|(i, ((du_i, drho_i), (ddu_i, ddrho_i)))| {
+            let xi = &inp.x[i];
+            let ui = &inp.u[i];
+            let rho_i = inp.rho[i];
+            let p_i = inp.p[i];
+            let gi = &inp.grad_rho[i];
+            // TIC sign of p_i, hoisted out of the pair loop
+            let p_i_term = if inp.tic && p_i < 0.0 { -p_i } else { p_i };
+            let mut divergence = 0.0;
+            let mut pressure = [0.0; D];
+            let mut diffusion = 0.0;
+            let mut viscous = [0.0; D];
+            for &j in inp.list.of(i) {
+                let j = j as usize;
+                let (r_ij, r, _w, f) = pair_geometry::<K, D>(inp.domain, xi, &inp.x[j], inp.h);
+                let vj = inp.mass[j] / inp.rho[j];
+                let uj = &inp.u[j];
+                let mut u_ji = [0.0; D];
+                for k in 0..D {
+                    u_ji[k] = uj[k] - ui[k];
+                }
+                let fv = f * vj;
+                let u_ji_dot_r_ij = dot(&u_ji, &r_ij);
+                divergence += fv * u_ji_dot_r_ij;
+                let pf = (inp.p[j] + p_i_term) * fv;
+                for k in 0..D {
+                    pressure[k] += pf * r_ij[k];
+                }
+                if DIFFUSE {
+                    let mut psi = 2.0 * (inp.rho[j] - rho_i);
+                    if inp.rdgc {
+                        let gj = &inp.grad_rho[j];
+                        let mut s = 0.0;
+                        for k in 0..D {
+                            s += (gi[k] + gj[k]) * r_ij[k];
+                        }
+                        // −(⟨∇ρ⟩_i + ⟨∇ρ⟩_j)·r_ji = +(…)·r_ij
+                        psi += s;
+                    }
+                    // (r_ji·∇_i W_ij)/r² = −f
+                    diffusion -= psi * fv;
+                    // π_ij ∇_i W_ij V_j with π_ij = u_ji·r_ji/r² = −u_ji·r_ij/r²
+                    let pv = -u_ji_dot_r_ij / (r * r) * fv;
+                    for k in 0..D {
+                        viscous[k] += pv * r_ij[k];
+                    }
+                }
+            }
+            *drho_i = -rho_i * divergence;
+            let inv_rho = 1.0 / rho_i;
+            for k in 0..D {
+                du_i[k] = -inv_rho * pressure[k] + inp.body_force[k];
+            }
+            if DIFFUSE {
+                *ddrho_i = inp.delta_coefficient * diffusion;
+                let c = inp.viscous_coefficient * inv_rho;
+                for k in 0..D {
+                    ddu_i[k] = c * viscous[k];
+                }
+            }
+        });
+}

@@ -1,0 +1,58 @@
+//! Particle shifting technique of δ⁺-SPH.
+//!
+//! Sun, Colagrossi, Marrone & Zhang (2017), CMAME 315:25, Eq. 10 (anti-clustering term after
+//! Monaghan 2000): `δr_i = −CFL·Ma·(2h)² Σ_j [1 + R (W_ij/W(Δx))ⁿ] ∇_i W_ij · φ m_j/(ρ_i + ρ_j)`
+//! with `CFL·Ma = Δt U_max / h`, R = 0.2, n = 4, and φ the prefactor (1 or 2) whose
+//! transcription is ambiguous (equations.md §2). Applied after each step to positions only.
+
+use crate::domain::Domain;
+use crate::kernel::Kernel;
+use crate::neighbours::NeighbourList;
+use crate::schemes::pair_geometry;
+use crate::vector::Vector;
+use rayon::prelude::*;
+
+/// Inputs of the shifting pass.
+pub struct ShiftInputs<'a, const D: usize> {
+    /// Box.
+    pub domain: &'a Domain<D>,
+    /// Neighbour lists.
+    pub list: &'a NeighbourList,
+    /// Smoothing length.
+    pub h: f64,
+    /// Positions.
+    pub x: &'a [Vector<D>],
+    /// Densities.
+    pub rho: &'a [f64],
+    /// Masses.
+    pub mass: &'a [f64],
+    /// The whole prefactor `CFL·Ma·(2h)²·φ`.
+    pub prefactor: f64,
+    /// 1 / W(Δx).
+    pub inverse_w_dx: f64,
+    /// R.
+    pub r: f64,
+    /// n.
+    pub n: i32,
+}
+
+/// Computes the shifts δr_i.
+pub fn shifts<K: Kernel<D>, const D: usize>(inp: &ShiftInputs<D>, shift: &mut [Vector<D>]) {
+    shift.par_iter_mut().enumerate().for_each(|(i, s_i)| {
+        let xi = &inp.x[i];
+        let rho_i = inp.rho[i];
+        let mut s = [0.0; D];
+        for &j in inp.list.of(i) {
+            let j = j as usize;
+            let (r_ij, _r, w, f) = pair_geometry::<K, D>(inp.domain, xi, &inp.x[j], inp.h);
+            let ratio = w * inp.inverse_w_dx;
+            let weight = (1.0 + inp.r * ratio.powi(inp.n)) * f * inp.mass[j] / (rho_i + inp.rho[j]);
+            for k in 0..D {
+                s[k] += weight * r_ij[k];
+            }
+        }
+        for k in 0..D {
+            s_i[k] = -inp.prefactor * s[k];
+        }
+    });
+}

@@ -1,0 +1,65 @@
+//! Entropically damped artificial compressibility (Ramachandran & Puri 2019, Comput. Fluids
+//! 179:579), internal-flow form with transport velocity, PySPH 1.0b2's `EDACScheme` semantics
+//! (equations.md §3).
+//!
+//! As TVF, but `p̃_ij = [ρ_j (p_i − p̄_i) + ρ_i (p_j − p̄_i)]/(ρ_i + ρ_j)` with p̄_i the plain mean of
+//! p over i's neighbourhood, and the pressure evolves by
+//! `Dp_i/Dt = Σ_j (ρ_i/ρ_j) c0² m_j u_ij·∇_i W_ij + Σ_j (1/m_i)(σ_i⁻² + σ_j⁻²) η_ij (r_ij·∇_i W_ij)/(r² + 0.01h²) (p_i − p_j)`,
+//! `η_ij = 2 ν_e ρ_i ρ_j/(ρ_i + ρ_j)`, `ν_e = α_e h c0 / 8`.
+
+use super::tvf::{PressureLaw, Tvf};
+use super::{Counters, Scheme, SchemeError, SchemeParameters};
+use crate::domain::Domain;
+use crate::kernel::Kernel;
+use crate::neighbours::NeighbourList;
+use crate::particles::ParticleSet;
+
+/// EDAC scheme.
+pub struct Edac<K: Kernel<D>, const D: usize> {
+    core: Tvf<K, D>,
+}
+
+impl<K: Kernel<D>, const D: usize> Edac<K, D> {
+    /// An EDAC scheme with the given parameters.
+    pub fn new(parameters: SchemeParameters) -> Self {
+        Edac { core: Tvf::with_law(parameters, PressureLaw::Edac) }
+    }
+}
+
+impl<K: Kernel<D>, const D: usize> Scheme<D> for Edac<K, D> {
+    fn parameters(&self) -> &SchemeParameters {
+        &self.core.parameters
+    }
+
+    fn initialise(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>) -> Result<(), SchemeError> {
+        self.core.resize(fluid);
+        self.core.evaluate(fluid, domain)
+    }
+
+    fn time_step(&self, _fluid: &ParticleSet<D>) -> f64 {
+        self.core.parameters.pysph_time_step()
+    }
+
+    fn step(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, dt: f64) -> Result<(), SchemeError> {
+        self.core.kick_drift(fluid, domain, dt);
+        self.core.evaluate(fluid, domain)?;
+        self.core.kick(fluid, dt, dt);
+        Ok(())
+    }
+
+    fn reorder(&mut self, order: &[u32]) {
+        self.core.reorder_arrays(order);
+    }
+
+    fn counters(&self) -> Counters {
+        self.core.counters
+    }
+
+    fn neighbours(&self) -> &NeighbourList {
+        &self.core.search.list
+    }
+
+    fn bytes_per_particle(&self) -> usize {
+        self.core.work_bytes()
+    }
+}

@@ -1,0 +1,184 @@
+//! SPH schemes: the δ-SPH family (δ⁺-SPH, δ-SPH, the seed's three iterations) and the reference
+//! schemes WCSPH, TVF and EDAC with PySPH 1.0b2's semantics.
+//!
+//! A scheme owns what one right-hand-side evaluation computes and the stage order of its
+//! integrator (RK4 or Euler for the δ family; predictor–corrector for WCSPH; kick–drift–kick for
+//! TVF and EDAC). Each is a preset selectable by name through [`SchemeKind`].
+
+pub mod delta;
+pub mod edac;
+mod parameters;
+pub mod tvf;
+pub mod wcsph;
+
+pub use parameters::{IntegratorKind, SchemeKind, SchemeParameters, UnknownScheme};
+
+use crate::domain::Domain;
+use crate::kernel::Kernel;
+use crate::neighbours::{BoxTooSmall, NeighbourList};
+use crate::particles::ParticleSet;
+use crate::vector::Vector;
+
+/// Work counters of a scheme, for benchmarks.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Counters {
+    /// Neighbour-pair visits summed over all passes.
+    pub pair_visits: u64,
+    /// Pair passes executed.
+    pub passes: u64,
+    /// Neighbour list builds.
+    pub neighbour_builds: u64,
+    /// Right-hand-side evaluations.
+    pub evaluations: u64,
+}
+
+/// Statistics of the particle shifts |δr|/Δx, accumulated over the run.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ShiftStatistics {
+    /// Largest |δr|/Δx seen.
+    pub max: f64,
+    /// Sum of |δr|/Δx over all particles and steps.
+    pub sum: f64,
+    /// Number of shifts accumulated.
+    pub samples: u64,
+    /// Shifts zeroed by the optional clamp.
+    pub clamped: u64,
+    /// Histogram counts for the bins of [`ShiftStatistics::BIN_EDGES`] (last bin open-ended).
+    pub histogram: [u64; 9],
+    /// Largest |δr|/Δx in the most recent step.
+    pub last_max: f64,
+    /// Mean |δr|/Δx in the most recent step.
+    pub last_mean: f64,
+}
+
+impl ShiftStatistics {
+    /// Lower edges of the histogram bins of |δr|/Δx.
+    pub const BIN_EDGES: [f64; 9] = [0.0, 0.001, 0.0025, 0.005, 0.01, 0.025, 0.05, 0.075, 0.1];
+
+    /// Mean |δr|/Δx over the run.
+    pub fn mean(&self) -> f64 {
+        if self.samples == 0 {
+            0.0
+        } else {
+            self.sum / self.samples as f64
+        }
+    }
+
+    pub(crate) fn record_step(&mut self, shifts: impl Iterator<Item = f64>) {
+        let mut step_max = 0.0f64;
+        let mut step_sum = 0.0;
+        let mut n = 0u64;
+        for s in shifts {
+            step_max = step_max.max(s);
+            step_sum += s;
+            n += 1;
+            let bin = Self::BIN_EDGES.iter().rposition(|&e| s >= e).unwrap_or(0);
+            self.histogram[bin] += 1;
+        }
+        self.max = self.max.max(step_max);
+        self.sum += step_sum;
+        self.samples += n;
+        self.last_max = step_max;
+        self.last_mean = if n > 0 { step_sum / n as f64 } else { 0.0 };
+    }
+}
+
+/// Errors a scheme can raise while stepping.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SchemeError {
+    /// The periodic box is too small for the neighbour radius.
+    Box(BoxTooSmall),
+}
+
+impl std::fmt::Display for SchemeError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            SchemeError::Box(b) => b.fmt(f),
+        }
+    }
+}
+
+impl std::error::Error for SchemeError {}
+
+impl From<BoxTooSmall> for SchemeError {
+    fn from(b: BoxTooSmall) -> Self {
+        SchemeError::Box(b)
+    }
+}
+
+/// What a scheme provides to the simulation driver.
+pub trait Scheme<const D: usize>: Send {
+    /// The resolved parameters.
+    fn parameters(&self) -> &SchemeParameters;
+
+    /// Prepares work arrays and performs the initial evaluation at t = 0.
+    fn initialise(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>) -> Result<(), SchemeError>;
+
+    /// The stable time step for the current state.
+    fn time_step(&self, fluid: &ParticleSet<D>) -> f64;
+
+    /// Advances the fluid by `dt`.
+    fn step(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, dt: f64) -> Result<(), SchemeError>;
+
+    /// Re-orders the scheme's persistent per-particle arrays (`new[k] = old[order[k]]`).
+    fn reorder(&mut self, order: &[u32]);
+
+    /// Shift statistics, for shifting schemes.
+    fn shift_statistics(&self) -> Option<&ShiftStatistics> {
+        None
+    }
+
+    /// Work counters.
+    fn counters(&self) -> Counters;
+
+    /// The current neighbour lists (radius `support + skin`).
+    fn neighbours(&self) -> &NeighbourList;
+
+    /// Bytes of per-particle storage held by the scheme (work arrays and neighbour lists).
+    fn bytes_per_particle(&self) -> usize;
+}
+
+/// Geometry of one pair: `r_ij`, `r`, `W_ij` and `W'(r)/r` (so that `∇_i W_ij = f r_ij`).
+#[inline(always)]
+pub(crate) fn pair_geometry<K: Kernel<D>, const D: usize>(
+    domain: &Domain<D>,
+    xi: &Vector<D>,
+    xj: &Vector<D>,
+    h: f64,
+) -> (Vector<D>, f64, f64, f64) {
+    let r_ij = domain.displacement(xi, xj);
+    let r = crate::vector::norm2(&r_ij).sqrt();
+    let (w, dw) = K::value_and_derivative(r, h);
+    (r_ij, r, w, dw / r.max(f64::MIN_POSITIVE))
+}
+
+/// Creates the scheme for `parameters`, monomorphised over its kernel.
+pub fn build<const D: usize>(parameters: SchemeParameters) -> Box<dyn Scheme<D>> {
+    use crate::kernel::{CubicSpline, KernelKind, QuinticSpline, WendlandC2};
+    macro_rules! with_kernel {
+        ($ty:ident) => {
+            match parameters.kernel {
+                KernelKind::WendlandC2 => Box::new($ty::<WendlandC2, D>::new(parameters)),
+                KernelKind::QuinticSpline => Box::new($ty::<QuinticSpline, D>::new(parameters)),
+                KernelKind::CubicSpline => Box::new($ty::<CubicSpline, D>::new(parameters)),
+            }
+        };
+    }
+    use delta::DeltaSph;
+    use edac::Edac;
+    use tvf::Tvf;
+    use wcsph::Wcsph;
+    match parameters.kind {
+        SchemeKind::Wcsph => with_kernel!(Wcsph),
+        SchemeKind::Tvf => with_kernel!(Tvf),
+        SchemeKind::Edac => with_kernel!(Edac),
+        _ => with_kernel!(DeltaSph),
+    }
+}
+
+/// `v[k] = v[order[k]]` through a reusable scratch buffer (no allocation once warmed up).
+pub(crate) fn gather<T: Copy>(v: &mut Vec<T>, order: &[u32], scratch: &mut Vec<T>) {
+    scratch.clear();
+    scratch.extend(order.iter().map(|&o| v[o as usize]));
+    std::mem::swap(v, scratch);
+}

@@ -1,0 +1,296 @@
+//! Scheme presets and their resolved parameters. Every default names its source.
+
+use crate::kernel::KernelKind;
+
+/// The schemes delfin implements, selectable by name.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum SchemeKind {
+    /// δ⁺-SPH (Sun et al. 2017): Wendland C2, RK4, RDGC, TIC, particle shifting.
+    DeltaPlus,
+    /// δ-SPH: δ⁺-SPH without shifting.
+    DeltaSph,
+    /// Seed iteration 1: quintic spline, Euler, continuity without RDGC.
+    Iteration1,
+    /// Seed iteration 2: iteration 1 with the renormalised density gradient (RDGC).
+    Iteration2,
+    /// Seed iteration 3: Wendland C2, Euler, RDGC and particle shifting.
+    Iteration3,
+    /// Weakly compressible SPH with PySPH's `WCSPHScheme` semantics.
+    Wcsph,
+    /// Transport-velocity formulation (Adami, Hu & Adams 2013), PySPH's `TVFScheme`.
+    Tvf,
+    /// Entropically damped artificial compressibility (Ramachandran & Puri 2019), PySPH's `EDACScheme`.
+    Edac,
+}
+
+/// Error for an unrecognised scheme name.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct UnknownScheme(pub String);
+
+impl std::fmt::Display for UnknownScheme {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "unknown scheme '{}' (allowed: {})", self.0, SchemeKind::names().join(", "))
+    }
+}
+
+impl std::error::Error for UnknownScheme {}
+
+impl SchemeKind {
+    /// Every scheme, in the order figures list them.
+    pub const ALL: [SchemeKind; 8] = [
+        SchemeKind::DeltaPlus,
+        SchemeKind::DeltaSph,
+        SchemeKind::Iteration1,
+        SchemeKind::Iteration2,
+        SchemeKind::Iteration3,
+        SchemeKind::Wcsph,
+        SchemeKind::Tvf,
+        SchemeKind::Edac,
+    ];
+
+    /// The scheme's command-line name.
+    pub fn name(self) -> &'static str {
+        match self {
+            SchemeKind::DeltaPlus => "delta-plus",
+            SchemeKind::DeltaSph => "delta-sph",
+            SchemeKind::Iteration1 => "iteration1",
+            SchemeKind::Iteration2 => "iteration2",
+            SchemeKind::Iteration3 => "iteration3",
+            SchemeKind::Wcsph => "wcsph",
+            SchemeKind::Tvf => "tvf",
+            SchemeKind::Edac => "edac",
+        }
+    }
+
+    /// All names.
+    pub fn names() -> Vec<&'static str> {
+        Self::ALL.iter().map(|s| s.name()).collect()
+    }
+
+    /// True for the δ-SPH family.
+    pub fn is_delta_family(self) -> bool {
+        !matches!(self, SchemeKind::Wcsph | SchemeKind::Tvf | SchemeKind::Edac)
+    }
+}
+
+impl std::str::FromStr for SchemeKind {
+    type Err = UnknownScheme;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        SchemeKind::ALL
+            .iter()
+            .copied()
+            .find(|k| k.name() == s)
+            .ok_or_else(|| UnknownScheme(s.to_string()))
+    }
+}
+
+/// Time integrators.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum IntegratorKind {
+    /// Classical fourth-order Runge–Kutta (Sun et al. 2017).
+    RungeKutta4,
+    /// Forward Euler (the seed's iterations).
+    Euler,
+    /// PySPH's predict–evaluate–correct midpoint scheme (WCSPH).
+    PredictorCorrector,
+    /// Kick–drift–kick (TVF, EDAC).
+    KickDriftKick,
+}
+
+impl IntegratorKind {
+    /// Name for output.
+    pub fn name(self) -> &'static str {
+        match self {
+            IntegratorKind::RungeKutta4 => "rk4",
+            IntegratorKind::Euler => "euler",
+            IntegratorKind::PredictorCorrector => "predictor-corrector",
+            IntegratorKind::KickDriftKick => "kick-drift-kick",
+        }
+    }
+}
+
+/// Fully resolved parameters of a scheme. Built from a preset by [`SchemeParameters::preset`]
+/// and then adjusted field by field.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SchemeParameters {
+    /// Which scheme.
+    pub kind: SchemeKind,
+    /// Smoothing kernel.
+    pub kernel: KernelKind,
+    /// Initial particle spacing Δx.
+    pub dx: f64,
+    /// Smoothing length as a multiple of Δx.
+    pub hdx: f64,
+    /// Reference density ρ0.
+    pub rho0: f64,
+    /// Artificial speed of sound c0.
+    pub c0: f64,
+    /// Kinematic viscosity ν.
+    pub nu: f64,
+    /// Reference velocity U (time step and background pressure).
+    pub u_ref: f64,
+    /// Constant body force per unit mass.
+    pub body_force: [f64; 3],
+    /// Time integrator.
+    pub integrator: IntegratorKind,
+    /// δ-SPH diffusion coefficient δ (Antuono et al. 2010: 0.1).
+    pub delta: f64,
+    /// Renormalised density gradient in the δ-term (Antuono et al. 2010).
+    pub rdgc: bool,
+    /// Tensile-instability control (Sun et al. 2018, Eq. 9).
+    pub tic: bool,
+    /// Freeze the diffusive terms over the RK4 stages (Sun et al. 2017 §3.3).
+    pub frozen_diffusion: bool,
+    /// Artificial viscosity α used in place of Kν when ν = 0 (Sun et al. 2017: 0.01).
+    pub artificial_alpha: f64,
+    /// Apply the particle shifting technique after every step.
+    pub shifting: bool,
+    /// PST prefactor on m_j/(ρ_i + ρ_j): 1 or 2 (equations.md §2, ambiguity settled in docs).
+    pub shift_factor: f64,
+    /// PST anti-clustering coefficient R (Monaghan 2000: 0.2).
+    pub shift_r: f64,
+    /// PST exponent n (Monaghan 2000: 4).
+    pub shift_n: i32,
+    /// Zero shifts with |δr|/Δx above this (the seed's 0.075); `None` to keep all.
+    pub shift_clamp: Option<f64>,
+    /// Acoustic CFL number of the δ family, Δt ≤ CFL h / c0 (Sun et al. 2017: 1.5 for RK4).
+    pub cfl: f64,
+    /// Tait exponent γ (PySPH WCSPH: 7).
+    pub gamma: f64,
+    /// XSPH ε (PySPH WCSPH: 0.5).
+    pub xsph_eps: f64,
+    /// Background pressure of TVF/EDAC as a multiple of ρ0 c0² (PySPH taylor_green: 1).
+    pub pb_factor: f64,
+    /// EDAC α_e (Ramachandran & Puri 2019: 0.5).
+    pub edac_alpha: f64,
+    /// Verlet skin as a fraction of the kernel support.
+    pub skin: f64,
+}
+
+impl SchemeParameters {
+    /// The preset for `kind` at spacing `dx`, with ρ0, c0, ν and U set by the case.
+    pub fn preset(kind: SchemeKind, dx: f64, rho0: f64, c0: f64, nu: f64, u_ref: f64) -> Self {
+        let base = SchemeParameters {
+            kind,
+            kernel: KernelKind::WendlandC2,
+            dx,
+            hdx: 2.0,
+            rho0,
+            c0,
+            nu,
+            u_ref,
+            body_force: [0.0; 3],
+            integrator: IntegratorKind::RungeKutta4,
+            delta: 0.1,
+            rdgc: true,
+            tic: true,
+            frozen_diffusion: true,
+            artificial_alpha: 0.01,
+            shifting: true,
+            shift_factor: 1.0,
+            shift_r: 0.2,
+            shift_n: 4,
+            shift_clamp: None,
+            cfl: 1.5,
+            gamma: 7.0,
+            xsph_eps: 0.5,
+            pb_factor: 1.0,
+            edac_alpha: 0.5,
+            skin: 0.15,
+        };
+        let reference = SchemeParameters {
+            kernel: KernelKind::QuinticSpline,
+            hdx: 1.0,
+            shifting: false,
+            tic: false,
+            rdgc: false,
+            ..base
+        };
+        match kind {
+            SchemeKind::DeltaPlus => base,
+            SchemeKind::DeltaSph => SchemeParameters { shifting: false, ..base },
+            SchemeKind::Iteration1 => SchemeParameters {
+                kernel: KernelKind::QuinticSpline,
+                hdx: 1.0,
+                integrator: IntegratorKind::Euler,
+                rdgc: false,
+                tic: false,
+                shifting: false,
+                frozen_diffusion: false,
+                ..base
+            },
+            SchemeKind::Iteration2 => SchemeParameters {
+                kernel: KernelKind::QuinticSpline,
+                hdx: 1.0,
+                integrator: IntegratorKind::Euler,
+                tic: false,
+                shifting: false,
+                frozen_diffusion: false,
+                ..base
+            },
+            SchemeKind::Iteration3 => SchemeParameters {
+                integrator: IntegratorKind::Euler,
+                tic: false,
+                frozen_diffusion: false,
+                shift_clamp: Some(0.075),
+                ..base
+            },
+            SchemeKind::Wcsph => SchemeParameters { integrator: IntegratorKind::PredictorCorrector, ..reference },
+            SchemeKind::Tvf => SchemeParameters { integrator: IntegratorKind::KickDriftKick, ..reference },
+            SchemeKind::Edac => SchemeParameters { integrator: IntegratorKind::KickDriftKick, ..reference },
+        }
+    }
+
+    /// Smoothing length h = hdx Δx.
+    pub fn h(&self) -> f64 {
+        self.hdx * self.dx
+    }
+
+    /// Kernel support radius.
+    pub fn support(&self) -> f64 {
+        self.kernel.support() * self.h()
+    }
+
+    /// The fixed PySPH time step `min(0.25 h/(c0 + U), 0.125 h²/ν)` of the reference schemes and
+    /// the Euler-integrated seed iterations.
+    pub fn pysph_time_step(&self) -> f64 {
+        let h = self.h();
+        let mut dt = 0.25 * h / (self.c0 + self.u_ref);
+        if self.nu > 0.0 {
+            dt = dt.min(0.125 * h * h / self.nu);
+        }
+        dt
+    }
+
+    /// Key–value description of every parameter, for run records.
+    pub fn describe(&self) -> Vec<(&'static str, String)> {
+        vec![
+            ("scheme", self.kind.name().to_string()),
+            ("kernel", self.kernel.name().to_string()),
+            ("dx", format!("{}", self.dx)),
+            ("hdx", format!("{}", self.hdx)),
+            ("h", format!("{}", self.h())),
+            ("rho0", format!("{}", self.rho0)),
+            ("c0", format!("{}", self.c0)),
+            ("nu", format!("{}", self.nu)),
+            ("u_ref", format!("{}", self.u_ref)),
+            ("integrator", self.integrator.name().to_string()),
+            ("delta", format!("{}", self.delta)),
+            ("rdgc", format!("{}", self.rdgc)),
+            ("tic", format!("{}", self.tic)),
+            ("frozen_diffusion", format!("{}", self.frozen_diffusion)),
+            ("artificial_alpha", format!("{}", self.artificial_alpha)),
+            ("shifting", format!("{}", self.shifting)),
+            ("shift_factor", format!("{}", self.shift_factor)),
+            ("shift_r", format!("{}", self.shift_r)),
+            ("shift_n", format!("{}", self.shift_n)),
+            ("shift_clamp", self.shift_clamp.map_or("none".into(), |c| format!("{c}"))),
+            ("cfl", format!("{}", self.cfl)),
+            ("gamma", format!("{}", self.gamma)),
+            ("xsph_eps", format!("{}", self.xsph_eps)),
+            ("pb_factor", format!("{}", self.pb_factor)),
+            ("edac_alpha", format!("{}", self.edac_alpha)),
+            ("skin", format!("{}", self.skin)),
+        ]
+    }
+}

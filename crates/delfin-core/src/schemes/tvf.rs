@@ -1,0 +1,314 @@
+//! Transport-velocity formulation (Adami, Hu & Adams 2013, J. Comput. Phys. 241:292) with PySPH
+//! 1.0b2's `TVFScheme` semantics (equations.md §3).
+//!
+//! Summation density `ρ_i = m_i σ_i`, `σ_i = Σ_j W_ij` (self included); EOS `p = p0(ρ/ρ0 − 1)`;
+//! pressure `a_i = −(1/m_i) Σ_j (σ_i⁻² + σ_j⁻²) p̃_ij ∇_i W_ij`,
+//! `p̃_ij = (ρ_j p_i + ρ_i p_j)/(ρ_i + ρ_j)`; background pressure into the transport
+//! acceleration `â_i = −(p_b/m_i) Σ_j (σ_i⁻² + σ_j⁻²) ∇_i W_ij`; viscosity
+//! `(1/m_i) Σ_j (σ_i⁻² + σ_j⁻²) η̄_ij (r_ij·∇_i W_ij)/(r² + 0.01h²) u_ij`; artificial stress
+//! `(1/m_i) Σ_j (σ_i⁻² + σ_j⁻²) ½(A_i + A_j)·∇_i W_ij` with `A = ρ u ⊗ (ũ − u)`.
+//! Kick–drift–kick: `u += Δt/2 a; ũ = u + Δt/2 â; r += Δt ũ;` evaluate; `u += Δt/2 a`.
+
+use super::{pair_geometry, Counters, Scheme, SchemeError, SchemeParameters};
+use crate::domain::Domain;
+use crate::eos::EquationOfState;
+use crate::kernel::Kernel;
+use crate::neighbours::{NeighbourList, NeighbourSearch};
+use crate::particles::ParticleSet;
+use crate::vector::Vector;
+use rayon::prelude::*;
+use std::marker::PhantomData;
+
+/// Which pressure-rate law runs alongside the transport-velocity momentum equation.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub(crate) enum PressureLaw {
+    /// TVF: pressure from summation density through `p = p0(ρ/ρ0 − 1)`.
+    StateEquation,
+    /// EDAC: pressure evolved by its own equation, with the neighbourhood mean subtracted.
+    Edac,
+}
+
+/// Transport-velocity scheme; also the core of [`super::edac::Edac`].
+pub struct Tvf<K: Kernel<D>, const D: usize> {
+    pub(crate) parameters: SchemeParameters,
+    law: PressureLaw,
+    eos: EquationOfState,
+    pub(crate) search: NeighbourSearch<D>,
+    sigma: Vec<f64>,
+    pressure_mean: Vec<f64>,
+    au: Vec<Vector<D>>,
+    auhat: Vec<Vector<D>>,
+    uhat: Vec<Vector<D>>,
+    ap: Vec<f64>,
+    scratch_vectors: Vec<Vector<D>>,
+    scratch_scalars: Vec<f64>,
+    pub(crate) counters: Counters,
+    _kernel: PhantomData<K>,
+}
+
+impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
+    /// A TVF scheme with the given parameters.
+    pub fn new(parameters: SchemeParameters) -> Self {
+        Self::with_law(parameters, PressureLaw::StateEquation)
+    }
+
+    pub(crate) fn with_law(parameters: SchemeParameters, law: PressureLaw) -> Self {
+        let support = K::SUPPORT * parameters.h();
+        let p0 = parameters.rho0 * parameters.c0 * parameters.c0;
+        Tvf {
+            parameters,
+            law,
+            eos: EquationOfState::Background { rho0: parameters.rho0, p0, b: 1.0 },
+            search: NeighbourSearch::new(support, parameters.skin * support),
+            sigma: Vec::new(),
+            pressure_mean: Vec::new(),
+            au: Vec::new(),
+            auhat: Vec::new(),
+            uhat: Vec::new(),
+            ap: Vec::new(),
+            scratch_vectors: Vec::new(),
+            scratch_scalars: Vec::new(),
+            counters: Counters::default(),
+            _kernel: PhantomData,
+        }
+    }
+
+    fn count_pass(&mut self) {
+        self.counters.passes += 1;
+        self.counters.pair_visits += self.search.list.pairs() as u64;
+    }
+
+    /// Summation density (and, for EDAC, the neighbourhood mean pressure), then pressure.
+    fn density_pass(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>) {
+        let h = self.parameters.h();
+        let w0 = K::value(0.0, h);
+        let list = &self.search.list;
+        let x = &fluid.position;
+        let p = &fluid.pressure;
+        let edac = self.law == PressureLaw::Edac;
+        self.sigma
+            .par_iter_mut()
+            .zip(self.pressure_mean.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, (s_i, pm_i))| {
+                let mut s = w0;
+                let mut psum = p[i];
+                let mut count = 1.0;
+                let support2 = (K::SUPPORT * h) * (K::SUPPORT * h);
+                for &j in list.of(i) {
+                    let j = j as usize;
+                    let (_r_ij, r, w, _f) = pair_geometry::<K, D>(domain, &x[i], &x[j], h);
+                    s += w;
+                    if edac && r * r < support2 {
+                        psum += p[j];
+                        count += 1.0;
+                    }
+                }
+                *s_i = s;
+                *pm_i = psum / count;
+            });
+        self.count_pass();
+        let (sigma, eos) = (&self.sigma, self.eos);
+        fluid
+            .density
+            .par_iter_mut()
+            .zip(fluid.pressure.par_iter_mut())
+            .zip(fluid.mass.par_iter())
+            .enumerate()
+            .for_each(|(i, ((rho, p), &m))| {
+                *rho = m * sigma[i];
+                if !edac {
+                    *p = eos.pressure(*rho);
+                }
+            });
+    }
+
+    /// One evaluation: density, then momentum (and the EDAC pressure rate).
+    pub(crate) fn evaluate(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>) -> Result<(), SchemeError> {
+        if self.search.update(&fluid.position, domain)? {
+            self.counters.neighbour_builds += 1;
+        }
+        self.counters.evaluations += 1;
+        self.density_pass(fluid, domain);
+        let prm = &self.parameters;
+        let h = prm.h();
+        let eta2 = 0.01 * h * h;
+        let nu = prm.nu;
+        let c2 = prm.c0 * prm.c0;
+        let pb = prm.pb_factor * prm.rho0 * c2;
+        let nu_edac = prm.edac_alpha * h * prm.c0 / 8.0;
+        let edac = self.law == PressureLaw::Edac;
+        let mut g = [0.0; D];
+        g.copy_from_slice(&prm.body_force[..D]);
+        let list = &self.search.list;
+        let (x, u, rho, p, m) = (&fluid.position, &fluid.velocity, &fluid.density, &fluid.pressure, &fluid.mass);
+        let (sigma, pmean, uhat) = (&self.sigma, &self.pressure_mean, &self.uhat);
+        self.au
+            .par_iter_mut()
+            .zip(self.auhat.par_iter_mut())
+            .zip(self.ap.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, ((au_i, auhat_i), ap_i))| {
+                let (xi, ui, rho_i, p_i) = (&x[i], &u[i], rho[i], p[i]);
+                let inv_m = 1.0 / m[i];
+                let vi2 = 1.0 / (sigma[i] * sigma[i]);
+                let p_ref = if edac { pmean[i] } else { 0.0 };
+                let mut a_i = [[0.0; D]; D];
+                for a in 0..D {
+                    for b in 0..D {
+                        a_i[a][b] = rho_i * ui[a] * (uhat[i][b] - ui[b]);
+                    }
+                }
+                let eta_i = nu * rho_i;
+                let mut acc = [0.0; D];
+                let mut acc_hat = [0.0; D];
+                let mut dp = 0.0;
+                for &j in list.of(i) {
+                    let j = j as usize;
+                    let (r_ij, r, _w, f) = pair_geometry::<K, D>(domain, xi, &x[j], h);
+                    let rho_j = rho[j];
+                    let v2 = vi2 + 1.0 / (sigma[j] * sigma[j]);
+                    let p_tilde = (rho_j * (p_i - p_ref) + rho_i * (p[j] - p_ref)) / (rho_i + rho_j);
+                    let mut u_ij = [0.0; D];
+                    for k in 0..D {
+                        u_ij[k] = ui[k] - u[j][k];
+                    }
+                    let eta_j = nu * rho_j;
+                    let eta_ij = if eta_i + eta_j > 0.0 { 2.0 * eta_i * eta_j / (eta_i + eta_j) } else { 0.0 };
+                    let x_dot_grad = f * r * r;
+                    let visc = v2 * eta_ij * x_dot_grad / (r * r + eta2);
+                    let pres = -p_tilde * v2 * f;
+                    let back = -pb * v2 * f;
+                    // artificial stress ½(A_i + A_j)·∇W, A_j = ρ_j u_j ⊗ (ũ_j − u_j)
+                    let uj = &u[j];
+                    let uhj = &uhat[j];
+                    for a in 0..D {
+                        let mut s = 0.0;
+                        for b in 0..D {
+                            let a_j = rho_j * uj[a] * (uhj[b] - uj[b]);
+                            s += 0.5 * (a_i[a][b] + a_j) * f * r_ij[b];
+                        }
+                        acc[a] += pres * r_ij[a] + visc * u_ij[a] + v2 * s;
+                        acc_hat[a] += back * r_ij[a];
+                    }
+                    if edac {
+                        let mut u_dot = 0.0;
+                        for k in 0..D {
+                            u_dot += u_ij[k] * r_ij[k];
+                        }
+                        let eta_e = 2.0 * nu_edac * rho_i * rho_j / (rho_i + rho_j);
+                        dp += rho_i / rho_j * c2 * m[j] * f * u_dot
+                            + inv_m * v2 * eta_e * x_dot_grad / (r * r + eta2) * (p_i - p[j]);
+                    }
+                }
+                for k in 0..D {
+                    au_i[k] = inv_m * acc[k] + g[k];
+                    auhat_i[k] = inv_m * acc_hat[k];
+                }
+                *ap_i = dp;
+            });
+        self.count_pass();
+        Ok(())
+    }
+
+    pub(crate) fn resize(&mut self, fluid: &ParticleSet<D>) {
+        let n = fluid.len();
+        self.sigma.resize(n, 0.0);
+        self.pressure_mean.resize(n, 0.0);
+        self.au.resize(n, [0.0; D]);
+        self.auhat.resize(n, [0.0; D]);
+        self.ap.resize(n, 0.0);
+        self.uhat.clear();
+        self.uhat.extend_from_slice(&fluid.velocity);
+        self.scratch_vectors.reserve(n);
+        self.scratch_scalars.reserve(n);
+        self.search.invalidate();
+    }
+
+    /// First kick and drift: `u += Δt/2 a; ũ = u + Δt/2 â; r += Δt ũ`.
+    pub(crate) fn kick_drift(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, dt: f64) {
+        let (au, auhat) = (&self.au, &self.auhat);
+        fluid
+            .position
+            .par_iter_mut()
+            .zip(fluid.velocity.par_iter_mut())
+            .zip(self.uhat.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, ((x, u), uh))| {
+                for k in 0..D {
+                    u[k] += 0.5 * dt * au[i][k];
+                    uh[k] = u[k] + 0.5 * dt * auhat[i][k];
+                    x[k] += dt * uh[k];
+                }
+                domain.wrap(x);
+            });
+    }
+
+    /// Second kick `u += Δt/2 a`; EDAC also advances `p += Δt ṗ`.
+    pub(crate) fn kick(&mut self, fluid: &mut ParticleSet<D>, dt: f64, pressure_step: f64) {
+        let (au, ap) = (&self.au, &self.ap);
+        fluid
+            .velocity
+            .par_iter_mut()
+            .zip(fluid.pressure.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, (u, p))| {
+                for k in 0..D {
+                    u[k] += 0.5 * dt * au[i][k];
+                }
+                *p += pressure_step * ap[i];
+            });
+    }
+
+    pub(crate) fn reorder_arrays(&mut self, order: &[u32]) {
+        super::gather(&mut self.au, order, &mut self.scratch_vectors);
+        super::gather(&mut self.auhat, order, &mut self.scratch_vectors);
+        super::gather(&mut self.uhat, order, &mut self.scratch_vectors);
+        super::gather(&mut self.ap, order, &mut self.scratch_scalars);
+        super::gather(&mut self.sigma, order, &mut self.scratch_scalars);
+        super::gather(&mut self.pressure_mean, order, &mut self.scratch_scalars);
+        self.search.invalidate();
+    }
+
+    pub(crate) fn work_bytes(&self) -> usize {
+        3 * std::mem::size_of::<Vector<D>>() + 3 * 8 + std::mem::size_of::<Vector<D>>() + 8 + self.search.list.bytes_per_particle()
+    }
+}
+
+impl<K: Kernel<D>, const D: usize> Scheme<D> for Tvf<K, D> {
+    fn parameters(&self) -> &SchemeParameters {
+        &self.parameters
+    }
+
+    fn initialise(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>) -> Result<(), SchemeError> {
+        self.resize(fluid);
+        self.evaluate(fluid, domain)
+    }
+
+    fn time_step(&self, _fluid: &ParticleSet<D>) -> f64 {
+        self.parameters.pysph_time_step()
+    }
+
+    fn step(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, dt: f64) -> Result<(), SchemeError> {
+        self.kick_drift(fluid, domain, dt);
+        self.evaluate(fluid, domain)?;
+        self.kick(fluid, dt, 0.0);
+        Ok(())
+    }
+
+    fn reorder(&mut self, order: &[u32]) {
+        self.reorder_arrays(order);
+    }
+
+    fn counters(&self) -> Counters {
+        self.counters
+    }
+
+    fn neighbours(&self) -> &NeighbourList {
+        &self.search.list
+    }
+
+    fn bytes_per_particle(&self) -> usize {
+        self.work_bytes()
+    }
+}

@@ -1,0 +1,183 @@
+//! Weakly compressible SPH with PySPH 1.0b2's `WCSPHScheme` semantics (equations.md §3).
+//!
+//! Monaghan (1994), J. Comput. Phys. 110:399; Morris, Fox & Zhu (1997), J. Comput. Phys. 136:214
+//! for the viscous term; XSPH after Monaghan (1989). Tait EOS `p = (ρ0 c0²/γ)[(ρ/ρ0)^γ − 1]`;
+//! continuity `Dρ_i/Dt = Σ_j m_j u_ij·∇_i W_ij`; momentum
+//! `a_i = −Σ_j m_j (p_i/ρ_i² + p_j/ρ_j²) ∇_i W_ij + Σ_j m_j 4ν (r_ij·∇_i W_ij)/((ρ_i + ρ_j)(r² + 0.01h²)) u_ij`;
+//! XSPH velocity `ẋ_i = u_i − ε Σ_j m_j u_ij W_ij / ρ̄_ij`, ρ̄_ij = (ρ_i + ρ_j)/2.
+//! Integrator: PySPH's `PECIntegrator` with `WCSPHStep` — predict half a step with the previous
+//! rates, evaluate, correct the full step from the saved state.
+
+use super::{pair_geometry, Counters, Scheme, SchemeError, SchemeParameters};
+use crate::domain::Domain;
+use crate::eos::EquationOfState;
+use crate::kernel::Kernel;
+use crate::neighbours::{NeighbourList, NeighbourSearch};
+use crate::particles::ParticleSet;
+use crate::vector::{dot, Vector};
+use rayon::prelude::*;
+use std::marker::PhantomData;
+
+/// WCSPH scheme.
+pub struct Wcsph<K: Kernel<D>, const D: usize> {
+    parameters: SchemeParameters,
+    eos: EquationOfState,
+    search: NeighbourSearch<D>,
+    x0: Vec<Vector<D>>,
+    u0: Vec<Vector<D>>,
+    rho0: Vec<f64>,
+    ax: Vec<Vector<D>>,
+    au: Vec<Vector<D>>,
+    arho: Vec<f64>,
+    scratch_vectors: Vec<Vector<D>>,
+    scratch_scalars: Vec<f64>,
+    counters: Counters,
+    _kernel: PhantomData<K>,
+}
+
+impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
+    /// A scheme with the given parameters.
+    pub fn new(parameters: SchemeParameters) -> Self {
+        let support = K::SUPPORT * parameters.h();
+        Wcsph {
+            parameters,
+            eos: EquationOfState::Tait { rho0: parameters.rho0, c0: parameters.c0, gamma: parameters.gamma },
+            search: NeighbourSearch::new(support, parameters.skin * support),
+            x0: Vec::new(),
+            u0: Vec::new(),
+            rho0: Vec::new(),
+            ax: Vec::new(),
+            au: Vec::new(),
+            arho: Vec::new(),
+            scratch_vectors: Vec::new(),
+            scratch_scalars: Vec::new(),
+            counters: Counters::default(),
+            _kernel: PhantomData,
+        }
+    }
+
+    fn evaluate(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>) -> Result<(), SchemeError> {
+        if self.search.update(&fluid.position, domain)? {
+            self.counters.neighbour_builds += 1;
+        }
+        self.counters.evaluations += 1;
+        self.counters.passes += 1;
+        self.counters.pair_visits += self.search.list.pairs() as u64;
+        let eos = self.eos;
+        fluid.pressure.par_iter_mut().zip(fluid.density.par_iter()).for_each(|(p, &rho)| *p = eos.pressure(rho));
+        let prm = &self.parameters;
+        let h = prm.h();
+        let eta2 = 0.01 * h * h;
+        let (nu, eps) = (prm.nu, prm.xsph_eps);
+        let mut g = [0.0; D];
+        g.copy_from_slice(&prm.body_force[..D]);
+        let list = &self.search.list;
+        let (x, u, rho, p, m) = (&fluid.position, &fluid.velocity, &fluid.density, &fluid.pressure, &fluid.mass);
+        self.ax
+            .par_iter_mut()
+            .zip(self.au.par_iter_mut())
+            .zip(self.arho.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, ((ax_i, au_i), arho_i))| {
+                let (xi, ui, rho_i, p_i) = (&x[i], &u[i], rho[i], p[i]);
+                let pi_rho2 = p_i / (rho_i * rho_i);
+                let mut acc = g;
+                let mut drho = 0.0;
+                let mut xsph = [0.0; D];
+                for &j in list.of(i) {
+                    let j = j as usize;
+                    let (r_ij, r, w, f) = pair_geometry::<K, D>(domain, xi, &x[j], h);
+                    let mut u_ij = [0.0; D];
+                    for k in 0..D {
+                        u_ij[k] = ui[k] - u[j][k];
+                    }
+                    let mj = m[j];
+                    // ∇_i W_ij = f r_ij
+                    drho += mj * f * dot(&u_ij, &r_ij);
+                    let pressure = -mj * (pi_rho2 + p[j] / (rho[j] * rho[j])) * f;
+                    let viscous = mj * 4.0 * nu * f * r * r / ((rho_i + rho[j]) * (r * r + eta2));
+                    let xs = -eps * mj * w / (0.5 * (rho_i + rho[j]));
+                    for k in 0..D {
+                        acc[k] += pressure * r_ij[k] + viscous * u_ij[k];
+                        xsph[k] += xs * u_ij[k];
+                    }
+                }
+                *arho_i = drho;
+                *au_i = acc;
+                for k in 0..D {
+                    ax_i[k] = ui[k] + xsph[k];
+                }
+            });
+        Ok(())
+    }
+
+    fn update(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, c: f64) {
+        let (x0, u0, r0, ax, au, ar) = (&self.x0, &self.u0, &self.rho0, &self.ax, &self.au, &self.arho);
+        fluid
+            .position
+            .par_iter_mut()
+            .zip(fluid.velocity.par_iter_mut())
+            .zip(fluid.density.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, ((x, u), rho))| {
+                for k in 0..D {
+                    x[k] = x0[i][k] + c * ax[i][k];
+                    u[k] = u0[i][k] + c * au[i][k];
+                }
+                *rho = r0[i] + c * ar[i];
+                domain.wrap(x);
+            });
+    }
+}
+
+impl<K: Kernel<D>, const D: usize> Scheme<D> for Wcsph<K, D> {
+    fn parameters(&self) -> &SchemeParameters {
+        &self.parameters
+    }
+
+    fn initialise(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>) -> Result<(), SchemeError> {
+        let n = fluid.len();
+        for v in [&mut self.x0, &mut self.u0, &mut self.ax, &mut self.au] {
+            v.resize(n, [0.0; D]);
+        }
+        self.rho0.resize(n, 0.0);
+        self.arho.resize(n, 0.0);
+        self.scratch_vectors.reserve(n);
+        self.scratch_scalars.reserve(n);
+        self.search.invalidate();
+        self.evaluate(fluid, domain)
+    }
+
+    fn time_step(&self, _fluid: &ParticleSet<D>) -> f64 {
+        self.parameters.pysph_time_step()
+    }
+
+    fn step(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, dt: f64) -> Result<(), SchemeError> {
+        self.x0.copy_from_slice(&fluid.position);
+        self.u0.copy_from_slice(&fluid.velocity);
+        self.rho0.copy_from_slice(&fluid.density);
+        self.update(fluid, domain, 0.5 * dt);
+        self.evaluate(fluid, domain)?;
+        self.update(fluid, domain, dt);
+        Ok(())
+    }
+
+    fn reorder(&mut self, order: &[u32]) {
+        super::gather(&mut self.ax, order, &mut self.scratch_vectors);
+        super::gather(&mut self.au, order, &mut self.scratch_vectors);
+        super::gather(&mut self.arho, order, &mut self.scratch_scalars);
+        self.search.invalidate();
+    }
+
+    fn counters(&self) -> Counters {
+        self.counters
+    }
+
+    fn neighbours(&self) -> &NeighbourList {
+        &self.search.list
+    }
+
+    fn bytes_per_particle(&self) -> usize {
+        5 * std::mem::size_of::<Vector<D>>() + 2 * 8 + std::mem::size_of::<Vector<D>>() + 8 + self.search.list.bytes_per_particle()
+    }
+}

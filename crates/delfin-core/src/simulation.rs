@@ -1,0 +1,188 @@
+//! The time loop: a particle set, a domain and a scheme, stepped with stability checks and
+//! periodic spatial re-sorting. Cases never write their own time loop.
+
+use crate::domain::Domain;
+use crate::neighbours::CellGrid;
+use crate::particles::ParticleSet;
+use crate::schemes::{build, gather, Scheme, SchemeError, SchemeParameters};
+use crate::vector::Vector;
+
+/// Why a run stopped.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StepError {
+    /// The scheme could not evaluate (e.g. the box is too small for the kernel).
+    Scheme(SchemeError),
+    /// A quantity left its admissible range.
+    Unstable {
+        /// Step number at which it was detected (after the step).
+        step: u64,
+        /// Simulation time.
+        time: f64,
+        /// Stable identifier of the offending particle.
+        particle: u64,
+        /// Which quantity.
+        quantity: &'static str,
+        /// Its value.
+        value: f64,
+    },
+}
+
+impl std::fmt::Display for StepError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            StepError::Scheme(e) => write!(f, "{e}"),
+            StepError::Unstable { step, time, particle, quantity, value } => write!(
+                f,
+                "unstable at step {step}, t = {time:.6}: particle {particle} has {quantity} = {value:e}"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for StepError {}
+
+impl From<SchemeError> for StepError {
+    fn from(e: SchemeError) -> Self {
+        StepError::Scheme(e)
+    }
+}
+
+/// A running simulation of one fluid.
+pub struct Simulation<const D: usize> {
+    /// The fluid particles.
+    pub fluid: ParticleSet<D>,
+    /// The box.
+    pub domain: Domain<D>,
+    scheme: Box<dyn Scheme<D>>,
+    time: f64,
+    steps: u64,
+    /// Re-sort particles along the cell order every this many steps (0: never).
+    pub resort_interval: u64,
+    /// Admissible density band, as multiples of ρ0.
+    pub density_band: (f64, f64),
+    grid: CellGrid<D>,
+    scratch_vectors: Vec<Vector<D>>,
+    scratch_scalars: Vec<f64>,
+    scratch_ids: Vec<u64>,
+}
+
+impl<const D: usize> Simulation<D> {
+    /// Builds the scheme for `parameters` and performs its initial evaluation.
+    pub fn new(parameters: SchemeParameters, fluid: ParticleSet<D>, domain: Domain<D>) -> Result<Self, StepError> {
+        let mut sim = Simulation {
+            fluid,
+            domain,
+            scheme: build::<D>(parameters),
+            time: 0.0,
+            steps: 0,
+            resort_interval: 50,
+            density_band: (0.5, 2.0),
+            grid: CellGrid::default(),
+            scratch_vectors: Vec::new(),
+            scratch_scalars: Vec::new(),
+            scratch_ids: Vec::new(),
+        };
+        let n = sim.fluid.len();
+        sim.scratch_vectors.reserve(n);
+        sim.scratch_scalars.reserve(n);
+        sim.scratch_ids.reserve(n);
+        sim.scheme.initialise(&mut sim.fluid, &sim.domain)?;
+        sim.check()?;
+        Ok(sim)
+    }
+
+    /// Current time.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Steps taken.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// The scheme.
+    pub fn scheme(&self) -> &dyn Scheme<D> {
+        self.scheme.as_ref()
+    }
+
+    /// The time step the scheme would take now.
+    pub fn time_step(&self) -> f64 {
+        self.scheme.time_step(&self.fluid)
+    }
+
+    /// Takes one step of at most `max_dt`; returns the step taken.
+    pub fn step(&mut self, max_dt: f64) -> Result<f64, StepError> {
+        let dt = self.scheme.time_step(&self.fluid).min(max_dt);
+        self.scheme.step(&mut self.fluid, &self.domain, dt)?;
+        self.time += dt;
+        self.steps += 1;
+        self.check()?;
+        if self.resort_interval > 0 && self.steps % self.resort_interval == 0 {
+            self.resort()?;
+        }
+        Ok(dt)
+    }
+
+    /// Steps until `t_end` (the last step is shortened to land on it), calling `observe` after
+    /// each step.
+    pub fn advance_to(&mut self, t_end: f64, mut observe: impl FnMut(&Self)) -> Result<(), StepError> {
+        let tolerance = 1e-12 * t_end.abs().max(1.0);
+        while t_end - self.time > tolerance {
+            self.step(t_end - self.time)?;
+            observe(self);
+        }
+        Ok(())
+    }
+
+    /// Re-orders the particles along the cell order of the neighbour grid, for cache locality.
+    pub fn resort(&mut self) -> Result<(), StepError> {
+        let radius = self.scheme.parameters().support();
+        self.grid
+            .build(&self.fluid.position, &self.domain, radius)
+            .map_err(|e| StepError::Scheme(SchemeError::Box(e)))?;
+        let order = self.grid.ordering();
+        let f = &mut self.fluid;
+        gather(&mut f.position, order, &mut self.scratch_vectors);
+        gather(&mut f.velocity, order, &mut self.scratch_vectors);
+        gather(&mut f.density, order, &mut self.scratch_scalars);
+        gather(&mut f.pressure, order, &mut self.scratch_scalars);
+        gather(&mut f.mass, order, &mut self.scratch_scalars);
+        gather(&mut f.smoothing_length, order, &mut self.scratch_scalars);
+        gather(&mut f.id, order, &mut self.scratch_ids);
+        self.scheme.reorder(order);
+        Ok(())
+    }
+
+    /// Checks every particle for non-finite values and densities outside the band.
+    fn check(&self) -> Result<(), StepError> {
+        let rho0 = self.scheme.parameters().rho0;
+        let (lo, hi) = (self.density_band.0 * rho0, self.density_band.1 * rho0);
+        let f = &self.fluid;
+        for i in 0..f.len() {
+            let bad = |quantity, value| StepError::Unstable {
+                step: self.steps,
+                time: self.time,
+                particle: f.id[i],
+                quantity,
+                value,
+            };
+            let rho = f.density[i];
+            if !rho.is_finite() || rho < lo || rho > hi {
+                return Err(bad("density", rho));
+            }
+            for k in 0..D {
+                if !f.velocity[i][k].is_finite() {
+                    return Err(bad("velocity", f.velocity[i][k]));
+                }
+                if !f.position[i][k].is_finite() {
+                    return Err(bad("position", f.position[i][k]));
+                }
+            }
+            if !f.pressure[i].is_finite() {
+                return Err(bad("pressure", f.pressure[i]));
+            }
+        }
+        Ok(())
+    }
+}
