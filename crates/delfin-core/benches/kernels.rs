@@ -18,7 +18,8 @@ fn kernels(c: &mut Criterion) {
         b.iter(|| {
             let mut s = 0.0;
             for &r in &radii {
-                let (w, d) = <QuinticSpline as Kernel<2>>::value_and_derivative(black_box(r * 0.75), 1.0);
+                let (w, d) =
+                    <QuinticSpline as Kernel<2>>::value_and_derivative(black_box(r * 0.75), 1.0);
                 s += w + d;
             }
             s

@@ -16,7 +16,11 @@ pub struct Domain<const D: usize> {
 impl<const D: usize> Domain<D> {
     /// A box periodic along every axis.
     pub fn periodic(lower: Vector<D>, upper: Vector<D>) -> Self {
-        Domain { lower, upper, periodic: [true; D] }
+        Domain {
+            lower,
+            upper,
+            periodic: [true; D],
+        }
     }
 
     /// Edge lengths.

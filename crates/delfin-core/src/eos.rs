@@ -68,9 +68,20 @@ mod tests {
     #[test]
     fn inverse_round_trips() {
         for eos in [
-            EquationOfState::Linear { rho0: 1000.0, c0: 15.0 },
-            EquationOfState::Tait { rho0: 1.0, c0: 10.0, gamma: 7.0 },
-            EquationOfState::Background { rho0: 1.0, p0: 100.0, b: 1.0 },
+            EquationOfState::Linear {
+                rho0: 1000.0,
+                c0: 15.0,
+            },
+            EquationOfState::Tait {
+                rho0: 1.0,
+                c0: 10.0,
+                gamma: 7.0,
+            },
+            EquationOfState::Background {
+                rho0: 1.0,
+                p0: 100.0,
+                b: 1.0,
+            },
         ] {
             for rho in [0.98, 1.0, 1.03] {
                 let r = eos.density(eos.pressure(rho));

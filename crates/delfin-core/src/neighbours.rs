@@ -68,7 +68,12 @@ impl<const D: usize> Default for CellGrid<D> {
 
 impl<const D: usize> CellGrid<D> {
     /// Bins `positions` into cells at least `radius` wide.
-    pub fn build(&mut self, positions: &[Vector<D>], domain: &Domain<D>, radius: f64) -> Result<(), BoxTooSmall> {
+    pub fn build(
+        &mut self,
+        positions: &[Vector<D>],
+        domain: &Domain<D>,
+        radius: f64,
+    ) -> Result<(), BoxTooSmall> {
         let mut lo = [f64::INFINITY; D];
         let mut hi = [f64::NEG_INFINITY; D];
         for x in positions {
@@ -83,7 +88,11 @@ impl<const D: usize> CellGrid<D> {
             if domain.periodic[k] {
                 let l = domain.upper[k] - domain.lower[k];
                 if l < 2.0 * radius {
-                    return Err(BoxTooSmall { axis: k, length: l, radius });
+                    return Err(BoxTooSmall {
+                        axis: k,
+                        length: l,
+                        radius,
+                    });
                 }
                 let n = ((l / radius).floor() as usize).max(1);
                 self.origin[k] = domain.lower[k];
@@ -187,7 +196,10 @@ impl<const D: usize> CellGrid<D> {
                 rest /= axis_count[k];
             }
             let idx = self.cell_index(&c);
-            let (a, b) = (self.cell_start[idx] as usize, self.cell_start[idx + 1] as usize);
+            let (a, b) = (
+                self.cell_start[idx] as usize,
+                self.cell_start[idx + 1] as usize,
+            );
             for &j in &self.sorted[a..b] {
                 visit(j);
             }
@@ -304,7 +316,11 @@ pub struct NeighbourSearch<const D: usize> {
 impl<const D: usize> NeighbourSearch<D> {
     /// A search for interaction radius `support` with a Verlet `skin` (0 rebuilds every time).
     pub fn new(support: f64, skin: f64) -> Self {
-        NeighbourSearch { support, skin, ..Default::default() }
+        NeighbourSearch {
+            support,
+            skin,
+            ..Default::default()
+        }
     }
 
     /// Radius the lists are built with.
@@ -324,7 +340,11 @@ impl<const D: usize> NeighbourSearch<D> {
 
     /// Rebuilds the lists if some particle moved more than half the skin since the last build.
     /// Returns whether it rebuilt.
-    pub fn update(&mut self, positions: &[Vector<D>], domain: &Domain<D>) -> Result<bool, BoxTooSmall> {
+    pub fn update(
+        &mut self,
+        positions: &[Vector<D>],
+        domain: &Domain<D>,
+    ) -> Result<bool, BoxTooSmall> {
         if self.built && self.reference.len() == positions.len() {
             let limit = 0.25 * self.skin * self.skin;
             let moved = positions
@@ -337,7 +357,8 @@ impl<const D: usize> NeighbourSearch<D> {
         }
         let radius = self.list_radius();
         self.grid.build(positions, domain, radius)?;
-        self.list.build(positions, positions, &self.grid, domain, radius, true);
+        self.list
+            .build(positions, positions, &self.grid, domain, radius, true);
         self.reference.clear();
         self.reference.extend_from_slice(positions);
         self.builds += 1;

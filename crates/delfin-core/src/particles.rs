@@ -116,7 +116,12 @@ impl<const D: usize> ParticleSet<D> {
 
     /// Kinetic energy ½ Σ m |u|², summed in index order.
     pub fn kinetic_energy(&self) -> f64 {
-        0.5 * self.mass.iter().zip(&self.velocity).map(|(m, u)| m * crate::vector::norm2(u)).sum::<f64>()
+        0.5 * self
+            .mass
+            .iter()
+            .zip(&self.velocity)
+            .map(|(m, u)| m * crate::vector::norm2(u))
+            .sum::<f64>()
     }
 }
 

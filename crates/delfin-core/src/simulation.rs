@@ -47,6 +47,18 @@ impl From<SchemeError> for StepError {
     }
 }
 
+/// The admissible density band, as multiples of ρ0, for a scheme. Where ρ comes from the
+/// continuity equation (δ family, WCSPH) a density of half or twice ρ0 means a pressure of the
+/// order of ρ0 c0², far beyond any weakly compressible flow: the run has failed. Where ρ is a
+/// summation density (TVF, EDAC) it only weights the pairs, and two particles passing close by
+/// can transiently double it, so the band is wider.
+pub fn default_density_band(kind: crate::SchemeKind) -> (f64, f64) {
+    match kind {
+        crate::SchemeKind::Tvf | crate::SchemeKind::Edac => (0.1, 10.0),
+        _ => (0.5, 2.0),
+    }
+}
+
 /// A running simulation of one fluid.
 pub struct Simulation<const D: usize> {
     /// The fluid particles.
@@ -68,7 +80,11 @@ pub struct Simulation<const D: usize> {
 
 impl<const D: usize> Simulation<D> {
     /// Builds the scheme for `parameters` and performs its initial evaluation.
-    pub fn new(parameters: SchemeParameters, fluid: ParticleSet<D>, domain: Domain<D>) -> Result<Self, StepError> {
+    pub fn new(
+        parameters: SchemeParameters,
+        fluid: ParticleSet<D>,
+        domain: Domain<D>,
+    ) -> Result<Self, StepError> {
         let mut sim = Simulation {
             fluid,
             domain,
@@ -76,7 +92,7 @@ impl<const D: usize> Simulation<D> {
             time: 0.0,
             steps: 0,
             resort_interval: 50,
-            density_band: (0.5, 2.0),
+            density_band: default_density_band(parameters.kind),
             grid: CellGrid::default(),
             scratch_vectors: Vec::new(),
             scratch_scalars: Vec::new(),
@@ -126,13 +142,28 @@ impl<const D: usize> Simulation<D> {
 
     /// Steps until `t_end` (the last step is shortened to land on it), calling `observe` after
     /// each step.
-    pub fn advance_to(&mut self, t_end: f64, mut observe: impl FnMut(&Self)) -> Result<(), StepError> {
+    pub fn advance_to(
+        &mut self,
+        t_end: f64,
+        mut observe: impl FnMut(&Self),
+    ) -> Result<(), StepError> {
         let tolerance = 1e-12 * t_end.abs().max(1.0);
         while t_end - self.time > tolerance {
             self.step(t_end - self.time)?;
             observe(self);
         }
         Ok(())
+    }
+
+    /// Recomputes p from ρ through the scheme's equation of state (a no-op for EDAC, whose
+    /// pressure is a state variable). Schemes leave p at its value from the last evaluation,
+    /// which for multi-stage integrators lags the final density; call this before output.
+    pub fn refresh_pressure(&mut self) {
+        if let Some(eos) = self.scheme.parameters().equation_of_state() {
+            for (p, &rho) in self.fluid.pressure.iter_mut().zip(&self.fluid.density) {
+                *p = eos.pressure(rho);
+            }
+        }
     }
 
     /// Re-orders the particles along the cell order of the neighbour grid, for cache locality.

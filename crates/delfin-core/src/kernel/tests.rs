@@ -22,7 +22,13 @@ fn integral<K: Kernel<D>, const D: usize>(h: f64, n: usize) -> f64 {
 
 fn check_normalisation<K: Kernel<D>, const D: usize>(n: usize, tol: f64) {
     let v = integral::<K, D>(0.7, n);
-    assert!((v - 1.0).abs() < tol, "{} in {}D integrates to {}", K::NAME, D, v);
+    assert!(
+        (v - 1.0).abs() < tol,
+        "{} in {}D integrates to {}",
+        K::NAME,
+        D,
+        v
+    );
 }
 
 #[test]
@@ -47,7 +53,12 @@ fn check_derivative<K: Kernel<D>, const D: usize>() {
         let fd = (K::value(r + eps, h) - K::value(r - eps, h)) / (2.0 * eps);
         let an = K::derivative(r, h);
         let scale = K::sigma(h) / h;
-        assert!((fd - an).abs() < 1e-6 * scale, "{} {}D r={r}: fd {fd} vs {an}", K::NAME, D);
+        assert!(
+            (fd - an).abs() < 1e-6 * scale,
+            "{} {}D r={r}: fd {fd} vs {an}",
+            K::NAME,
+            D
+        );
         r += 0.0137;
     }
     assert_eq!(K::value(K::SUPPORT * h * 1.001, h), 0.0);

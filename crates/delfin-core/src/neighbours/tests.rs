@@ -5,7 +5,11 @@ fn brute_force<const D: usize>(x: &[Vector<D>], domain: &Domain<D>, radius: f64)
     (0..x.len())
         .map(|i| {
             let mut v: Vec<u32> = (0..x.len())
-                .filter(|&j| j != i && crate::vector::norm2(&domain.displacement(&x[i], &x[j])) < radius * radius)
+                .filter(|&j| {
+                    j != i
+                        && crate::vector::norm2(&domain.displacement(&x[i], &x[j]))
+                            < radius * radius
+                })
                 .map(|j| j as u32)
                 .collect();
             v.sort_unstable();
@@ -72,11 +76,19 @@ fn open_box_3d() {
         for j in 0..6 {
             for i in 0..6 {
                 let f = (i * 7 + j * 13 + k * 29) as f64 * 0.0137 % 0.05;
-                x.push([i as f64 * 0.1 + f, j as f64 * 0.1 - f, k as f64 * 0.1 + 0.5 * f]);
+                x.push([
+                    i as f64 * 0.1 + f,
+                    j as f64 * 0.1 - f,
+                    k as f64 * 0.1 + 0.5 * f,
+                ]);
             }
         }
     }
-    let d = Domain { lower: [0.0; 3], upper: [1.0; 3], periodic: [false; 3] };
+    let d = Domain {
+        lower: [0.0; 3],
+        upper: [1.0; 3],
+        periodic: [false; 3],
+    };
     check(&x, &d, 0.17);
     let dp = Domain::periodic([0.0; 3], [0.6; 3]);
     check(&x, &dp, 0.17);

@@ -6,6 +6,10 @@
 //! p over i's neighbourhood, and the pressure evolves by
 //! `Dp_i/Dt = Σ_j (ρ_i/ρ_j) c0² m_j u_ij·∇_i W_ij + Σ_j (1/m_i)(σ_i⁻² + σ_j⁻²) η_ij (r_ij·∇_i W_ij)/(r² + 0.01h²) (p_i − p_j)`,
 //! `η_ij = 2 ν_e ρ_i ρ_j/(ρ_i + ρ_j)`, `ν_e = α_e h c0 / 8`.
+//!
+//! Integrator: PySPH's `EDACTVFStep` under `PECIntegrator` (midpoint with a lagged predictor):
+//! predict `u = u⁰ + Δt/2 a_old; ũ = u + Δt/2 â_old; r = r⁰ + Δt/2 ũ; p = p⁰ + Δt/2 ṗ_old`,
+//! evaluate, then correct `u = u⁰ + Δt a; ũ = u + Δt â; r = r⁰ + Δt ũ; p = p⁰ + Δt ṗ`.
 
 use super::tvf::{PressureLaw, Tvf};
 use super::{Counters, Scheme, SchemeError, SchemeParameters};
@@ -13,16 +17,25 @@ use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
 use crate::particles::ParticleSet;
+use crate::vector::Vector;
 
 /// EDAC scheme.
 pub struct Edac<K: Kernel<D>, const D: usize> {
     core: Tvf<K, D>,
+    x0: Vec<Vector<D>>,
+    u0: Vec<Vector<D>>,
+    p0: Vec<f64>,
 }
 
 impl<K: Kernel<D>, const D: usize> Edac<K, D> {
     /// An EDAC scheme with the given parameters.
     pub fn new(parameters: SchemeParameters) -> Self {
-        Edac { core: Tvf::with_law(parameters, PressureLaw::Edac) }
+        Edac {
+            core: Tvf::with_law(parameters, PressureLaw::Edac),
+            x0: Vec::new(),
+            u0: Vec::new(),
+            p0: Vec::new(),
+        }
     }
 }
 
@@ -31,8 +44,15 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Edac<K, D> {
         &self.core.parameters
     }
 
-    fn initialise(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>) -> Result<(), SchemeError> {
+    fn initialise(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        domain: &Domain<D>,
+    ) -> Result<(), SchemeError> {
         self.core.resize(fluid);
+        self.x0.resize(fluid.len(), [0.0; D]);
+        self.u0.resize(fluid.len(), [0.0; D]);
+        self.p0.resize(fluid.len(), 0.0);
         self.core.evaluate(fluid, domain)
     }
 
@@ -40,10 +60,20 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Edac<K, D> {
         self.core.parameters.pysph_time_step()
     }
 
-    fn step(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, dt: f64) -> Result<(), SchemeError> {
-        self.core.kick_drift(fluid, domain, dt);
+    fn step(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        domain: &Domain<D>,
+        dt: f64,
+    ) -> Result<(), SchemeError> {
+        self.x0.copy_from_slice(&fluid.position);
+        self.u0.copy_from_slice(&fluid.velocity);
+        self.p0.copy_from_slice(&fluid.pressure);
+        self.core
+            .midpoint_update(fluid, domain, (&self.x0, &self.u0, &self.p0), 0.5 * dt);
         self.core.evaluate(fluid, domain)?;
-        self.core.kick(fluid, dt, dt);
+        self.core
+            .midpoint_update(fluid, domain, (&self.x0, &self.u0, &self.p0), dt);
         Ok(())
     }
 

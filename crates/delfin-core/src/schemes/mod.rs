@@ -112,13 +112,22 @@ pub trait Scheme<const D: usize>: Send {
     fn parameters(&self) -> &SchemeParameters;
 
     /// Prepares work arrays and performs the initial evaluation at t = 0.
-    fn initialise(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>) -> Result<(), SchemeError>;
+    fn initialise(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        domain: &Domain<D>,
+    ) -> Result<(), SchemeError>;
 
     /// The stable time step for the current state.
     fn time_step(&self, fluid: &ParticleSet<D>) -> f64;
 
     /// Advances the fluid by `dt`.
-    fn step(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, dt: f64) -> Result<(), SchemeError>;
+    fn step(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        domain: &Domain<D>,
+        dt: f64,
+    ) -> Result<(), SchemeError>;
 
     /// Re-orders the scheme's persistent per-particle arrays (`new[k] = old[order[k]]`).
     fn reorder(&mut self, order: &[u32]);

@@ -29,7 +29,12 @@ pub struct UnknownScheme(pub String);
 
 impl std::fmt::Display for UnknownScheme {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "unknown scheme '{}' (allowed: {})", self.0, SchemeKind::names().join(", "))
+        write!(
+            f,
+            "unknown scheme '{}' (allowed: {})",
+            self.0,
+            SchemeKind::names().join(", ")
+        )
     }
 }
 
@@ -208,7 +213,10 @@ impl SchemeParameters {
         };
         match kind {
             SchemeKind::DeltaPlus => base,
-            SchemeKind::DeltaSph => SchemeParameters { shifting: false, ..base },
+            SchemeKind::DeltaSph => SchemeParameters {
+                shifting: false,
+                ..base
+            },
             SchemeKind::Iteration1 => SchemeParameters {
                 kernel: KernelKind::QuinticSpline,
                 hdx: 1.0,
@@ -235,9 +243,18 @@ impl SchemeParameters {
                 shift_clamp: Some(0.075),
                 ..base
             },
-            SchemeKind::Wcsph => SchemeParameters { integrator: IntegratorKind::PredictorCorrector, ..reference },
-            SchemeKind::Tvf => SchemeParameters { integrator: IntegratorKind::KickDriftKick, ..reference },
-            SchemeKind::Edac => SchemeParameters { integrator: IntegratorKind::KickDriftKick, ..reference },
+            SchemeKind::Wcsph => SchemeParameters {
+                integrator: IntegratorKind::PredictorCorrector,
+                ..reference
+            },
+            SchemeKind::Tvf => SchemeParameters {
+                integrator: IntegratorKind::KickDriftKick,
+                ..reference
+            },
+            SchemeKind::Edac => SchemeParameters {
+                integrator: IntegratorKind::KickDriftKick,
+                ..reference
+            },
         }
     }
 
@@ -262,6 +279,28 @@ impl SchemeParameters {
         dt
     }
 
+    /// The equation of state that gives p from ρ, or `None` where p is a state variable (EDAC).
+    pub fn equation_of_state(&self) -> Option<crate::eos::EquationOfState> {
+        use crate::eos::EquationOfState;
+        match self.kind {
+            SchemeKind::Wcsph => Some(EquationOfState::Tait {
+                rho0: self.rho0,
+                c0: self.c0,
+                gamma: self.gamma,
+            }),
+            SchemeKind::Tvf => Some(EquationOfState::Background {
+                rho0: self.rho0,
+                p0: self.rho0 * self.c0 * self.c0,
+                b: 1.0,
+            }),
+            SchemeKind::Edac => None,
+            _ => Some(EquationOfState::Linear {
+                rho0: self.rho0,
+                c0: self.c0,
+            }),
+        }
+    }
+
     /// Key–value description of every parameter, for run records.
     pub fn describe(&self) -> Vec<(&'static str, String)> {
         vec![
@@ -284,7 +323,10 @@ impl SchemeParameters {
             ("shift_factor", format!("{}", self.shift_factor)),
             ("shift_r", format!("{}", self.shift_r)),
             ("shift_n", format!("{}", self.shift_n)),
-            ("shift_clamp", self.shift_clamp.map_or("none".into(), |c| format!("{c}"))),
+            (
+                "shift_clamp",
+                self.shift_clamp.map_or("none".into(), |c| format!("{c}")),
+            ),
             ("cfl", format!("{}", self.cfl)),
             ("gamma", format!("{}", self.gamma)),
             ("xsph_eps", format!("{}", self.xsph_eps)),

@@ -58,7 +58,11 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         Tvf {
             parameters,
             law,
-            eos: EquationOfState::Background { rho0: parameters.rho0, p0, b: 1.0 },
+            eos: EquationOfState::Background {
+                rho0: parameters.rho0,
+                p0,
+                b: 1.0,
+            },
             search: NeighbourSearch::new(support, parameters.skin * support),
             sigma: Vec::new(),
             pressure_mean: Vec::new(),
@@ -124,7 +128,11 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
     }
 
     /// One evaluation: density, then momentum (and the EDAC pressure rate).
-    pub(crate) fn evaluate(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>) -> Result<(), SchemeError> {
+    pub(crate) fn evaluate(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        domain: &Domain<D>,
+    ) -> Result<(), SchemeError> {
         if self.search.update(&fluid.position, domain)? {
             self.counters.neighbour_builds += 1;
         }
@@ -141,7 +149,13 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         let mut g = [0.0; D];
         g.copy_from_slice(&prm.body_force[..D]);
         let list = &self.search.list;
-        let (x, u, rho, p, m) = (&fluid.position, &fluid.velocity, &fluid.density, &fluid.pressure, &fluid.mass);
+        let (x, u, rho, p, m) = (
+            &fluid.position,
+            &fluid.velocity,
+            &fluid.density,
+            &fluid.pressure,
+            &fluid.mass,
+        );
         let (sigma, pmean, uhat) = (&self.sigma, &self.pressure_mean, &self.uhat);
         self.au
             .par_iter_mut()
@@ -168,13 +182,18 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
                     let (r_ij, r, _w, f) = pair_geometry::<K, D>(domain, xi, &x[j], h);
                     let rho_j = rho[j];
                     let v2 = vi2 + 1.0 / (sigma[j] * sigma[j]);
-                    let p_tilde = (rho_j * (p_i - p_ref) + rho_i * (p[j] - p_ref)) / (rho_i + rho_j);
+                    let p_tilde =
+                        (rho_j * (p_i - p_ref) + rho_i * (p[j] - p_ref)) / (rho_i + rho_j);
                     let mut u_ij = [0.0; D];
                     for k in 0..D {
                         u_ij[k] = ui[k] - u[j][k];
                     }
                     let eta_j = nu * rho_j;
-                    let eta_ij = if eta_i + eta_j > 0.0 { 2.0 * eta_i * eta_j / (eta_i + eta_j) } else { 0.0 };
+                    let eta_ij = if eta_i + eta_j > 0.0 {
+                        2.0 * eta_i * eta_j / (eta_i + eta_j)
+                    } else {
+                        0.0
+                    };
                     let x_dot_grad = f * r * r;
                     let visc = v2 * eta_ij * x_dot_grad / (r * r + eta2);
                     let pres = -p_tilde * v2 * f;
@@ -218,8 +237,10 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         self.au.resize(n, [0.0; D]);
         self.auhat.resize(n, [0.0; D]);
         self.ap.resize(n, 0.0);
+        // PySPH 1.0b2 starts with ũ = 0, so the artificial stress of the initial evaluation is
+        // −ρ u ⊗ u (a one-off start-up error that delfin reproduces for comparability).
         self.uhat.clear();
-        self.uhat.extend_from_slice(&fluid.velocity);
+        self.uhat.resize(n, [0.0; D]);
         self.scratch_vectors.reserve(n);
         self.scratch_scalars.reserve(n);
         self.search.invalidate();
@@ -244,19 +265,44 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
             });
     }
 
-    /// Second kick `u += Δt/2 a`; EDAC also advances `p += Δt ṗ`.
-    pub(crate) fn kick(&mut self, fluid: &mut ParticleSet<D>, dt: f64, pressure_step: f64) {
-        let (au, ap) = (&self.au, &self.ap);
+    /// Second kick `u += Δt/2 a`.
+    pub(crate) fn kick(&mut self, fluid: &mut ParticleSet<D>, dt: f64) {
+        let au = &self.au;
         fluid
             .velocity
             .par_iter_mut()
-            .zip(fluid.pressure.par_iter_mut())
             .enumerate()
-            .for_each(|(i, (u, p))| {
+            .for_each(|(i, u)| {
                 for k in 0..D {
                     u[k] += 0.5 * dt * au[i][k];
                 }
-                *p += pressure_step * ap[i];
+            });
+    }
+
+    /// EDAC's stage from the saved state: `u = u⁰ + c a; ũ = u + c â; r = r⁰ + c ũ; p = p⁰ + c ṗ`.
+    pub(crate) fn midpoint_update(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        domain: &Domain<D>,
+        saved: (&[Vector<D>], &[Vector<D>], &[f64]),
+        c: f64,
+    ) {
+        let (x0, u0, p0) = saved;
+        let (au, auhat, ap) = (&self.au, &self.auhat, &self.ap);
+        fluid
+            .position
+            .par_iter_mut()
+            .zip(fluid.velocity.par_iter_mut())
+            .zip(fluid.pressure.par_iter_mut().zip(self.uhat.par_iter_mut()))
+            .enumerate()
+            .for_each(|(i, ((x, u), (p, uh)))| {
+                for k in 0..D {
+                    u[k] = u0[i][k] + c * au[i][k];
+                    uh[k] = u[k] + c * auhat[i][k];
+                    x[k] = x0[i][k] + c * uh[k];
+                }
+                *p = p0[i] + c * ap[i];
+                domain.wrap(x);
             });
     }
 
@@ -271,7 +317,11 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
     }
 
     pub(crate) fn work_bytes(&self) -> usize {
-        3 * std::mem::size_of::<Vector<D>>() + 3 * 8 + std::mem::size_of::<Vector<D>>() + 8 + self.search.list.bytes_per_particle()
+        3 * std::mem::size_of::<Vector<D>>()
+            + 3 * 8
+            + std::mem::size_of::<Vector<D>>()
+            + 8
+            + self.search.list.bytes_per_particle()
     }
 }
 
@@ -280,7 +330,11 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Tvf<K, D> {
         &self.parameters
     }
 
-    fn initialise(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>) -> Result<(), SchemeError> {
+    fn initialise(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        domain: &Domain<D>,
+    ) -> Result<(), SchemeError> {
         self.resize(fluid);
         self.evaluate(fluid, domain)
     }
@@ -289,10 +343,15 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Tvf<K, D> {
         self.parameters.pysph_time_step()
     }
 
-    fn step(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, dt: f64) -> Result<(), SchemeError> {
+    fn step(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        domain: &Domain<D>,
+        dt: f64,
+    ) -> Result<(), SchemeError> {
         self.kick_drift(fluid, domain, dt);
         self.evaluate(fluid, domain)?;
-        self.kick(fluid, dt, 0.0);
+        self.kick(fluid, dt);
         Ok(())
     }
 

@@ -41,7 +41,11 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
         let support = K::SUPPORT * parameters.h();
         Wcsph {
             parameters,
-            eos: EquationOfState::Tait { rho0: parameters.rho0, c0: parameters.c0, gamma: parameters.gamma },
+            eos: EquationOfState::Tait {
+                rho0: parameters.rho0,
+                c0: parameters.c0,
+                gamma: parameters.gamma,
+            },
             search: NeighbourSearch::new(support, parameters.skin * support),
             x0: Vec::new(),
             u0: Vec::new(),
@@ -56,7 +60,11 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
         }
     }
 
-    fn evaluate(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>) -> Result<(), SchemeError> {
+    fn evaluate(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        domain: &Domain<D>,
+    ) -> Result<(), SchemeError> {
         if self.search.update(&fluid.position, domain)? {
             self.counters.neighbour_builds += 1;
         }
@@ -64,7 +72,11 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
         self.counters.passes += 1;
         self.counters.pair_visits += self.search.list.pairs() as u64;
         let eos = self.eos;
-        fluid.pressure.par_iter_mut().zip(fluid.density.par_iter()).for_each(|(p, &rho)| *p = eos.pressure(rho));
+        fluid
+            .pressure
+            .par_iter_mut()
+            .zip(fluid.density.par_iter())
+            .for_each(|(p, &rho)| *p = eos.pressure(rho));
         let prm = &self.parameters;
         let h = prm.h();
         let eta2 = 0.01 * h * h;
@@ -72,7 +84,13 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
         let mut g = [0.0; D];
         g.copy_from_slice(&prm.body_force[..D]);
         let list = &self.search.list;
-        let (x, u, rho, p, m) = (&fluid.position, &fluid.velocity, &fluid.density, &fluid.pressure, &fluid.mass);
+        let (x, u, rho, p, m) = (
+            &fluid.position,
+            &fluid.velocity,
+            &fluid.density,
+            &fluid.pressure,
+            &fluid.mass,
+        );
         self.ax
             .par_iter_mut()
             .zip(self.au.par_iter_mut())
@@ -112,7 +130,9 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
     }
 
     fn update(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, c: f64) {
-        let (x0, u0, r0, ax, au, ar) = (&self.x0, &self.u0, &self.rho0, &self.ax, &self.au, &self.arho);
+        let (x0, u0, r0, ax, au, ar) = (
+            &self.x0, &self.u0, &self.rho0, &self.ax, &self.au, &self.arho,
+        );
         fluid
             .position
             .par_iter_mut()
@@ -135,7 +155,11 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Wcsph<K, D> {
         &self.parameters
     }
 
-    fn initialise(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>) -> Result<(), SchemeError> {
+    fn initialise(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        domain: &Domain<D>,
+    ) -> Result<(), SchemeError> {
         let n = fluid.len();
         for v in [&mut self.x0, &mut self.u0, &mut self.ax, &mut self.au] {
             v.resize(n, [0.0; D]);
@@ -152,7 +176,12 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Wcsph<K, D> {
         self.parameters.pysph_time_step()
     }
 
-    fn step(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, dt: f64) -> Result<(), SchemeError> {
+    fn step(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        domain: &Domain<D>,
+        dt: f64,
+    ) -> Result<(), SchemeError> {
         self.x0.copy_from_slice(&fluid.position);
         self.u0.copy_from_slice(&fluid.velocity);
         self.rho0.copy_from_slice(&fluid.density);
@@ -178,6 +207,10 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Wcsph<K, D> {
     }
 
     fn bytes_per_particle(&self) -> usize {
-        5 * std::mem::size_of::<Vector<D>>() + 2 * 8 + std::mem::size_of::<Vector<D>>() + 8 + self.search.list.bytes_per_particle()
+        5 * std::mem::size_of::<Vector<D>>()
+            + 2 * 8
+            + std::mem::size_of::<Vector<D>>()
+            + 8
+            + self.search.list.bytes_per_particle()
     }
 }

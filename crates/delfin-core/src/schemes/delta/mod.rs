@@ -7,8 +7,8 @@
 //! renormalisation tensor and density gradient (only when the diffusive terms are evaluated and
 //! RDGC is on) → continuity + momentum. After the integration step, particle shifting.
 
-mod renormalisation;
 mod rates;
+mod renormalisation;
 mod shifting;
 
 pub use rates::{rates, RateInputs, RateOutputs};
@@ -55,7 +55,10 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         let support = K::SUPPORT * parameters.h();
         DeltaSph {
             parameters,
-            eos: EquationOfState::Linear { rho0: parameters.rho0, c0: parameters.c0 },
+            eos: EquationOfState::Linear {
+                rho0: parameters.rho0,
+                c0: parameters.c0,
+            },
             search: NeighbourSearch::new(support, parameters.skin * support),
             x0: Vec::new(),
             u0: Vec::new(),
@@ -94,7 +97,11 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         self.shift.resize(n, z);
     }
 
-    fn update_neighbours(&mut self, fluid: &ParticleSet<D>, domain: &Domain<D>) -> Result<(), SchemeError> {
+    fn update_neighbours(
+        &mut self,
+        fluid: &ParticleSet<D>,
+        domain: &Domain<D>,
+    ) -> Result<(), SchemeError> {
         if self.search.update(&fluid.position, domain)? {
             self.counters.neighbour_builds += 1;
         }
@@ -108,7 +115,12 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
 
     /// One right-hand-side evaluation at the fluid's current state. With `diffuse`, the
     /// diffusive terms are recomputed; otherwise the stored (frozen) ones are kept.
-    fn evaluate(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, diffuse: bool) -> Result<(), SchemeError> {
+    fn evaluate(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        domain: &Domain<D>,
+        diffuse: bool,
+    ) -> Result<(), SchemeError> {
         self.update_neighbours(fluid, domain)?;
         self.counters.evaluations += 1;
         let eos = self.eos;
@@ -121,7 +133,15 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         let h = prm.h();
         let rdgc = diffuse && prm.rdgc;
         if rdgc {
-            renormalisation_tensor::<K, D>(domain, &self.search.list, h, &fluid.position, &fluid.mass, &fluid.density, &mut self.l);
+            renormalisation_tensor::<K, D>(
+                domain,
+                &self.search.list,
+                h,
+                &fluid.position,
+                &fluid.mass,
+                &fluid.density,
+                &mut self.l,
+            );
             density_gradient::<K, D>(
                 domain,
                 &self.search.list,
@@ -133,7 +153,11 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
                 &mut self.grad_rho,
             );
         }
-        let kinematic = if prm.nu > 0.0 { 2.0 * (D as f64 + 2.0) * prm.nu } else { prm.artificial_alpha * h * prm.c0 };
+        let kinematic = if prm.nu > 0.0 {
+            2.0 * (D as f64 + 2.0) * prm.nu
+        } else {
+            prm.artificial_alpha * h * prm.c0
+        };
         let mut body_force = [0.0; D];
         body_force.copy_from_slice(&prm.body_force[..D]);
         let inputs = RateInputs {
@@ -172,15 +196,32 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
     }
 
     /// Sets the fluid to `y0 + c k` for the latest stage rates, and accumulates `w k`.
-    fn stage_update(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, c: f64, w: f64, first: bool) {
-        let (du, ddu, drho, ddrho) = (&self.du, &self.diffusive_du, &self.drho, &self.diffusive_drho);
+    fn stage_update(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        domain: &Domain<D>,
+        c: f64,
+        w: f64,
+        first: bool,
+    ) {
+        let (du, ddu, drho, ddrho) = (
+            &self.du,
+            &self.diffusive_du,
+            &self.drho,
+            &self.diffusive_drho,
+        );
         let (x0, u0, r0) = (&self.x0, &self.u0, &self.rho0);
         fluid
             .position
             .par_iter_mut()
             .zip(fluid.velocity.par_iter_mut())
             .zip(fluid.density.par_iter_mut())
-            .zip(self.sum_x.par_iter_mut().zip(self.sum_u.par_iter_mut()).zip(self.sum_rho.par_iter_mut()))
+            .zip(
+                self.sum_x
+                    .par_iter_mut()
+                    .zip(self.sum_u.par_iter_mut())
+                    .zip(self.sum_rho.par_iter_mut()),
+            )
             .enumerate()
             .for_each(|(i, (((x, u), rho), ((sx, su), srho)))| {
                 let kx = *u;
@@ -247,7 +288,12 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             .fold(0.0, f64::max);
     }
 
-    fn apply_shifting(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, dt: f64) -> Result<(), SchemeError> {
+    fn apply_shifting(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        domain: &Domain<D>,
+        dt: f64,
+    ) -> Result<(), SchemeError> {
         self.update_neighbours(fluid, domain)?;
         let prm = self.parameters;
         let h = prm.h();
@@ -280,14 +326,19 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             }
         }
         self.statistics.clamped += clamped;
-        self.statistics.record_step(self.shift.iter().map(|s| norm(s) * inv_dx));
+        self.statistics
+            .record_step(self.shift.iter().map(|s| norm(s) * inv_dx));
         let shift = &self.shift;
-        fluid.position.par_iter_mut().zip(shift.par_iter()).for_each(|(x, s)| {
-            for k in 0..D {
-                x[k] += s[k];
-            }
-            domain.wrap(x);
-        });
+        fluid
+            .position
+            .par_iter_mut()
+            .zip(shift.par_iter())
+            .for_each(|(x, s)| {
+                for k in 0..D {
+                    x[k] += s[k];
+                }
+                domain.wrap(x);
+            });
         Ok(())
     }
 }
@@ -297,7 +348,11 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D> {
         &self.parameters
     }
 
-    fn initialise(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>) -> Result<(), SchemeError> {
+    fn initialise(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        domain: &Domain<D>,
+    ) -> Result<(), SchemeError> {
         self.resize(fluid.len());
         self.search.invalidate();
         self.evaluate(fluid, domain, true)?;
@@ -323,7 +378,12 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D> {
         }
     }
 
-    fn step(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, dt: f64) -> Result<(), SchemeError> {
+    fn step(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        domain: &Domain<D>,
+        dt: f64,
+    ) -> Result<(), SchemeError> {
         self.save_state(fluid);
         match self.parameters.integrator {
             IntegratorKind::Euler => {

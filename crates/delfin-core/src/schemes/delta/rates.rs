@@ -62,11 +62,23 @@ pub struct RateOutputs<'a, const D: usize> {
 }
 
 /// Evaluates the rates; with `DIFFUSE = false` the diffusive outputs are left untouched.
-pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool>(inp: &RateInputs<D>, out: RateOutputs<D>) {
-    let RateOutputs { du, drho, diffusive_du, diffusive_drho } = out;
+pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool>(
+    inp: &RateInputs<D>,
+    out: RateOutputs<D>,
+) {
+    let RateOutputs {
+        du,
+        drho,
+        diffusive_du,
+        diffusive_drho,
+    } = out;
     du.par_iter_mut()
         .zip(drho.par_iter_mut())
-        .zip(diffusive_du.par_iter_mut().zip(diffusive_drho.par_iter_mut()))
+        .zip(
+            diffusive_du
+                .par_iter_mut()
+                .zip(diffusive_drho.par_iter_mut()),
+        )
         .enumerate()
         .for_each(|(i, ((du_i, drho_i), (ddu_i, ddrho_i)))| {
             let xi = &inp.x[i];

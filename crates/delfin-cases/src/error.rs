@@ -1,0 +1,58 @@
+//! Errors of case set-up and runs.
+
+use std::path::PathBuf;
+
+/// A parameter outside its allowed range: names the field, its value and what is allowed.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("invalid {field} = {value}: allowed {allowed}")]
+pub struct ParameterError {
+    /// Parameter name, as on the command line without dashes.
+    pub field: &'static str,
+    /// The offending value.
+    pub value: String,
+    /// What is allowed.
+    pub allowed: &'static str,
+}
+
+/// Why a case run failed.
+#[derive(Debug, thiserror::Error)]
+pub enum CaseError {
+    /// Bad input.
+    #[error(transparent)]
+    Parameter(#[from] ParameterError),
+    /// The output directory cannot be used.
+    #[error("cannot write to output directory {path}: {source}")]
+    Output {
+        /// The directory.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// Writing a file failed mid-run.
+    #[error("writing {path}: {source}")]
+    Io {
+        /// The file.
+        path: PathBuf,
+        /// The cause.
+        source: std::io::Error,
+    },
+    /// The simulation stopped (instability, bad geometry).
+    #[error("{0}")]
+    Simulation(#[from] delfin_core::StepError),
+    /// A figure could not be drawn.
+    #[error("drawing {path}: {message}")]
+    Plot {
+        /// The figure.
+        path: PathBuf,
+        /// The cause.
+        message: String,
+    },
+}
+
+impl CaseError {
+    /// Wraps an I/O error on `path`.
+    pub fn io(path: impl Into<PathBuf>) -> impl FnOnce(std::io::Error) -> CaseError {
+        let path = path.into();
+        move |source| CaseError::Io { path, source }
+    }
+}

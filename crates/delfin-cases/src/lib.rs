@@ -1,0 +1,16 @@
+//! # delfin-cases
+//!
+//! The cases delfin runs: presets with typed, validated parameters (each default names its
+//! source), their exact solutions and error metrics, and the drivers that run them and write
+//! run directories (metrics, snapshots, run records) through `delfin-io`.
+
+#![warn(missing_docs)]
+
+pub mod analysis;
+pub mod bench;
+pub mod compare;
+mod error;
+pub mod run;
+pub mod taylor_green;
+
+pub use error::{CaseError, ParameterError};

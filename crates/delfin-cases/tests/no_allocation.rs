@@ -1,0 +1,71 @@
+//! A time step allocates nothing once the work arrays are warmed up (counting allocator).
+//! This file holds one test so that no other test thread allocates while it counts.
+
+use delfin_cases::taylor_green::TaylorGreen;
+use delfin_core::schemes::SchemeKind;
+use delfin_core::Simulation;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+
+struct Counting;
+static COUNTING: AtomicBool = AtomicBool::new(false);
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: Layout) -> *mut u8 {
+        if COUNTING.load(Ordering::Relaxed) {
+            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        }
+        System.alloc(layout)
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: Layout) {
+        System.dealloc(ptr, layout)
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: Layout, new_size: usize) -> *mut u8 {
+        if COUNTING.load(Ordering::Relaxed) {
+            ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        }
+        System.realloc(ptr, layout, new_size)
+    }
+}
+
+#[global_allocator]
+static GLOBAL: Counting = Counting;
+
+#[test]
+fn time_steps_do_not_allocate() {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(2)
+        .build()
+        .unwrap();
+    for kind in SchemeKind::ALL {
+        let case = TaylorGreen {
+            nx: 24,
+            perturb: 0.1,
+            ..Default::default()
+        };
+        let prm = case.scheme_parameters(kind);
+        let fluid = case.build_fluid(&prm);
+        let count = pool.install(|| {
+            let mut sim = Simulation::new(prm, fluid, case.domain()).unwrap();
+            sim.resort_interval = 5;
+            // warm up: first neighbour builds and re-sorts size every buffer
+            for _ in 0..12 {
+                sim.step(f64::INFINITY).unwrap();
+            }
+            ALLOCATIONS.store(0, Ordering::SeqCst);
+            COUNTING.store(true, Ordering::SeqCst);
+            for _ in 0..20 {
+                sim.step(f64::INFINITY).unwrap();
+            }
+            COUNTING.store(false, Ordering::SeqCst);
+            ALLOCATIONS.load(Ordering::SeqCst)
+        });
+        assert_eq!(
+            count,
+            0,
+            "{} allocated {count} times in 20 steps",
+            kind.name()
+        );
+    }
+}

@@ -1,0 +1,327 @@
+//! `delfin`: the command-line front end. Parses flags into typed case parameters, validates
+//! them, and hands them to `delfin-cases`. With no arguments it runs the Taylor–Green
+//! comparison at nx = 50 into `out/taylor-green`.
+
+mod progress;
+
+use anyhow::Result;
+use clap::{Args, Parser, Subcommand};
+use delfin_cases::compare::compare_taylor_green;
+use delfin_cases::run::{run_taylor_green, RunOptions};
+use delfin_cases::taylor_green::TaylorGreen;
+use delfin_cases::CaseError;
+use delfin_core::schemes::SchemeKind;
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+#[derive(Parser, Debug)]
+#[command(name = "delfin", version, about = "δ⁺-SPH solver for fluids and swimming bodies", long_about = None)]
+struct Cli {
+    /// Print nothing but errors.
+    #[arg(long, global = true)]
+    quiet: bool,
+    #[command(subcommand)]
+    command: Option<Command>,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Run the 2D Taylor–Green vortex with one scheme.
+    TaylorGreen(TaylorGreenArgs),
+    /// Run several schemes on one case and draw the comparison figures.
+    Compare {
+        #[command(subcommand)]
+        case: CompareCase,
+    },
+    /// Measure particle-steps per second and nanoseconds per neighbour pair.
+    Bench(BenchArgs),
+    /// List the schemes.
+    Schemes,
+}
+
+#[derive(Subcommand, Debug)]
+enum CompareCase {
+    /// The Taylor–Green vortex.
+    TaylorGreen(CompareArgs),
+}
+
+#[derive(Args, Debug, Clone)]
+struct CaseArgs {
+    /// Particles along each side.
+    #[arg(long, default_value_t = 50)]
+    nx: i64,
+    /// Initial random perturbation as a fraction of Δx, in [0, 1).
+    #[arg(long, default_value_t = 0.0)]
+    perturb: f64,
+    /// Reynolds number.
+    #[arg(long, default_value_t = 100.0)]
+    re: f64,
+    /// Final time.
+    #[arg(long, default_value_t = 2.0)]
+    tf: f64,
+    /// Time between outputs.
+    #[arg(long, default_value_t = 0.04)]
+    output_interval: f64,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    threads: Option<usize>,
+}
+
+#[derive(Args, Debug)]
+struct TaylorGreenArgs {
+    /// Scheme (delta-plus, delta-sph, iteration1, iteration2, iteration3, wcsph, tvf, edac).
+    #[arg(long, default_value = "delta-plus")]
+    scheme: String,
+    #[command(flatten)]
+    case: CaseArgs,
+    /// Output directory.
+    #[arg(long, default_value = "out/taylor-green-run")]
+    out: PathBuf,
+    /// Do not write ParaView snapshots.
+    #[arg(long)]
+    no_snapshots: bool,
+    /// PST prefactor on m_j/(ρ_i + ρ_j): 1 or 2.
+    #[arg(long)]
+    shift_factor: Option<f64>,
+    /// Acoustic CFL number of the δ family.
+    #[arg(long)]
+    cfl: Option<f64>,
+    /// Freeze the diffusive terms over the RK4 stages (true/false).
+    #[arg(long)]
+    frozen_diffusion: Option<bool>,
+}
+
+#[derive(Args, Debug)]
+struct CompareArgs {
+    #[command(flatten)]
+    case: CaseArgs,
+    /// Output directory.
+    #[arg(long, default_value = "out/taylor-green")]
+    out: PathBuf,
+    /// Comma-separated schemes (default: all).
+    #[arg(long, value_delimiter = ',')]
+    schemes: Option<Vec<String>>,
+}
+
+#[derive(Args, Debug)]
+struct BenchArgs {
+    /// Comma-separated schemes (default: delta-plus, wcsph, tvf, edac).
+    #[arg(long, value_delimiter = ',')]
+    schemes: Option<Vec<String>>,
+    /// Comma-separated resolutions.
+    #[arg(long, value_delimiter = ',', default_value = "100,200")]
+    nx: Vec<usize>,
+    /// Comma-separated thread counts.
+    #[arg(long, value_delimiter = ',', default_value = "1,2")]
+    threads: Vec<usize>,
+    /// Particle-steps per measurement.
+    #[arg(long, default_value_t = 4.0e6)]
+    work: f64,
+    /// Where to write the JSON results.
+    #[arg(long, default_value = "bench.json")]
+    out: PathBuf,
+}
+
+/// Input errors exit with 2, run failures with 1.
+enum Failure {
+    Input(String),
+    Run(String),
+}
+
+impl From<CaseError> for Failure {
+    fn from(e: CaseError) -> Self {
+        match e {
+            CaseError::Parameter(p) => Failure::Input(format!(
+                "invalid --{} = {}: allowed {}",
+                p.field, p.value, p.allowed
+            )),
+            CaseError::Output { .. } => Failure::Input(format!("--out: {e}")),
+            other => Failure::Run(other.to_string()),
+        }
+    }
+}
+
+fn case_from(args: &CaseArgs) -> Result<TaylorGreen, Failure> {
+    if args.nx <= 0 {
+        return Err(Failure::Input(format!(
+            "invalid --nx = {}: allowed an integer in [4, 20000]",
+            args.nx
+        )));
+    }
+    let case = TaylorGreen {
+        nx: args.nx as usize,
+        perturb: args.perturb,
+        re: args.re,
+        tf: args.tf,
+        output_interval: args.output_interval,
+        ..Default::default()
+    };
+    case.validate()
+        .map_err(|e| Failure::from(CaseError::from(e)))?;
+    Ok(case)
+}
+
+fn scheme_from(name: &str) -> Result<SchemeKind, Failure> {
+    name.parse::<SchemeKind>()
+        .map_err(|e| Failure::Input(format!("--scheme: {e}")))
+}
+
+fn threads(args: &CaseArgs) -> Result<usize, Failure> {
+    match args.threads {
+        Some(0) => Err(Failure::Input(
+            "invalid --threads = 0: allowed an integer ≥ 1".into(),
+        )),
+        Some(k) => Ok(k),
+        None => Ok(std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1)),
+    }
+}
+
+fn run(cli: Cli) -> Result<(), Failure> {
+    let quiet = cli.quiet;
+    let command = cli.command.unwrap_or_else(|| Command::Compare {
+        case: CompareCase::TaylorGreen(CompareArgs {
+            case: CaseArgs {
+                nx: 50,
+                perturb: 0.0,
+                re: 100.0,
+                tf: 2.0,
+                output_interval: 0.04,
+                threads: None,
+            },
+            out: PathBuf::from("out/taylor-green"),
+            schemes: None,
+        }),
+    });
+    match command {
+        Command::Schemes => {
+            for k in SchemeKind::ALL {
+                println!("{}", k.name());
+            }
+            Ok(())
+        }
+        Command::TaylorGreen(a) => {
+            let case = case_from(&a.case)?;
+            let kind = scheme_from(&a.scheme)?;
+            let mut prm = case.scheme_parameters(kind);
+            if let Some(f) = a.shift_factor {
+                if !(f > 0.0 && f <= 4.0) {
+                    return Err(Failure::Input(format!(
+                        "invalid --shift-factor = {f}: allowed a number in (0, 4]"
+                    )));
+                }
+                prm.shift_factor = f;
+            }
+            if let Some(c) = a.cfl {
+                if !(c > 0.0 && c <= 4.0) {
+                    return Err(Failure::Input(format!(
+                        "invalid --cfl = {c}: allowed a number in (0, 4]"
+                    )));
+                }
+                prm.cfl = c;
+            }
+            if let Some(z) = a.frozen_diffusion {
+                prm.frozen_diffusion = z;
+            }
+            let options = RunOptions {
+                out: a.out.clone(),
+                snapshots: !a.no_snapshots,
+                threads: threads(&a.case)?,
+            };
+            let mut bar = progress::Bar::new(quiet);
+            let summary = run_taylor_green(&case, prm, &options, &mut bar)?;
+            if let Some(f) = summary.failure {
+                return Err(Failure::Run(format!(
+                    "{f} (output so far is in {})",
+                    a.out.display()
+                )));
+            }
+            if !quiet {
+                let m = summary.metrics.last().copied().unwrap_or_default();
+                println!(
+                    "{}: {} particles, {} steps, {:.2} s; at t = {:.3}: L1 = {:.3e}, L∞ = {:.3e}, p L1 = {:.3e} (local) {:.3e} (global) → {}",
+                    summary.scheme, summary.particles, summary.steps, summary.wall_seconds, m.t, m.l1, m.linf, m.p_l1,
+                    m.p_l1_global, a.out.display()
+                );
+            }
+            Ok(())
+        }
+        Command::Compare {
+            case: CompareCase::TaylorGreen(a),
+        } => {
+            let case = case_from(&a.case)?;
+            let schemes = match &a.schemes {
+                None => SchemeKind::ALL.to_vec(),
+                Some(list) => list
+                    .iter()
+                    .map(|s| scheme_from(s))
+                    .collect::<Result<Vec<_>, _>>()?,
+            };
+            let mut bar = progress::Bar::new(quiet);
+            let results =
+                compare_taylor_green(&case, &schemes, &a.out, threads(&a.case)?, &mut bar)?;
+            if !quiet {
+                for r in &results {
+                    let status = r.run.failure.as_deref().unwrap_or("completed");
+                    println!(
+                        "{:>11}: L1 {:.3e}  L∞ {:.3e}  p L1 {:.3e}/{:.3e}  {:6.2} s  {}",
+                        r.run.scheme,
+                        r.last.l1,
+                        r.last.linf,
+                        r.last.p_l1,
+                        r.last.p_l1_global,
+                        r.run.wall_seconds,
+                        status
+                    );
+                }
+                println!("figures and summary in {}", a.out.display());
+            }
+            Ok(())
+        }
+        Command::Bench(b) => {
+            let schemes = match &b.schemes {
+                None => vec![
+                    SchemeKind::DeltaPlus,
+                    SchemeKind::Wcsph,
+                    SchemeKind::Tvf,
+                    SchemeKind::Edac,
+                ],
+                Some(list) => list
+                    .iter()
+                    .map(|s| scheme_from(s))
+                    .collect::<Result<Vec<_>, _>>()?,
+            };
+            if b.nx.iter().any(|&n| n < 4) || b.threads.contains(&0) || !(b.work > 0.0) {
+                return Err(Failure::Input(
+                    "invalid --nx/--threads/--work: allowed nx ≥ 4, threads ≥ 1, work > 0".into(),
+                ));
+            }
+            let config = delfin_cases::bench::BenchConfig {
+                schemes,
+                nx: b.nx.clone(),
+                threads: b.threads.clone(),
+                work: b.work,
+                out: Some(b.out.clone()),
+            };
+            delfin_cases::bench::run_bench(&config, quiet)
+                .map(|_| ())
+                .map_err(Failure::from)
+        }
+    }
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    match run(cli) {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure::Input(m)) => {
+            eprintln!("error: {m}");
+            ExitCode::from(2)
+        }
+        Err(Failure::Run(m)) => {
+            eprintln!("error: {m}");
+            ExitCode::from(1)
+        }
+    }
+}
