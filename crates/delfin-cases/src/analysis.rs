@@ -64,7 +64,7 @@ fn vorticity_with<K: Kernel<2>>(
                 let r_ij = domain.displacement(&x[i], &x[j]);
                 let g = K::gradient(&r_ij, (r_ij[0] * r_ij[0] + r_ij[1] * r_ij[1]).sqrt(), h);
                 let du = [u[j][0] - u[i][0], u[j][1] - u[i][1]];
-                w += (du[0] * g[1] - du[1] * g[0]) * volume[j];
+                w += (du[1] * g[0] - du[0] * g[1]) * volume[j];
             }
             w
         })

@@ -39,8 +39,13 @@ impl<const D: usize> Domain<D> {
         for k in 0..D {
             let mut v = a[k] - b[k];
             if self.periodic[k] {
+                // Both points lie in the box, so |v| < l and one conditional shift gives the
+                // minimum image; written as selects so the pair loop stays branch-free (and
+                // without a libm `round` call on targets lacking SSE4.1).
                 let l = self.upper[k] - self.lower[k];
-                v -= l * (v / l).round();
+                let half = 0.5 * l;
+                v -= if v > half { l } else { 0.0 };
+                v += if v < -half { l } else { 0.0 };
             }
             d[k] = v;
         }

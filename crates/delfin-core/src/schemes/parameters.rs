@@ -192,7 +192,7 @@ impl SchemeParameters {
             frozen_diffusion: true,
             artificial_alpha: 0.01,
             shifting: true,
-            shift_factor: 1.0,
+            shift_factor: 2.0,
             shift_r: 0.2,
             shift_n: 4,
             shift_clamp: None,

@@ -1,0 +1,20 @@
+//! File output for the delfin SPH solver.
+//!
+//! Everything here is pure Rust and writes files so that a reader (ParaView, a
+//! plotting script, a person) never sees a half-written file:
+//!
+//! * [`atomic_write`] — write to a temporary file in the same directory, then rename.
+//! * [`vtk`] — ParaView XML point clouds (`.vtu`, raw appended binary) and
+//!   time-series collections (`.pvd`).
+//! * [`plot`] — PNG line and bar charts with an embedded DejaVu Sans font.
+//! * [`table`] — CSV tables, written at once ([`table::write_csv`]) or grown row by
+//!   row during a run ([`table::CsvAppender`]).
+#![warn(missing_docs)]
+
+mod atomic;
+mod num;
+pub mod plot;
+pub mod table;
+pub mod vtk;
+
+pub use atomic::atomic_write;
