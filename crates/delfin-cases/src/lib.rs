@@ -5,6 +5,8 @@
 //! run directories (metrics, snapshots, run records) through `delfin-io`.
 
 #![warn(missing_docs)]
+// Index loops over the dimension mirror the papers' component notation (r_ij[k], L_i[a][b]).
+#![allow(clippy::needless_range_loop)]
 
 pub mod analysis;
 pub mod bench;
@@ -12,5 +14,6 @@ pub mod compare;
 mod error;
 pub mod run;
 pub mod taylor_green;
+pub mod validate;
 
 pub use error::{CaseError, ParameterError};

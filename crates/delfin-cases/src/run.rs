@@ -128,7 +128,7 @@ fn run_inner(
         None
     };
     let mut collection = if options.snapshots {
-        Some(Collection::new(&out.join("fluid.pvd")))
+        Some(Collection::new(out.join("fluid.pvd")))
     } else {
         None
     };

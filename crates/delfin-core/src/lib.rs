@@ -11,6 +11,8 @@
 //! number of threads.
 
 #![warn(missing_docs)]
+// Index loops over the dimension mirror the papers' component notation (r_ij[k], L_i[a][b]).
+#![allow(clippy::needless_range_loop)]
 
 pub mod domain;
 pub mod eos;

@@ -134,7 +134,7 @@ impl<const D: usize> Simulation<D> {
         self.time += dt;
         self.steps += 1;
         self.check()?;
-        if self.resort_interval > 0 && self.steps % self.resort_interval == 0 {
+        if self.resort_interval > 0 && self.steps.is_multiple_of(self.resort_interval) {
             self.resort()?;
         }
         Ok(dt)

@@ -35,8 +35,47 @@ enum Command {
     },
     /// Measure particle-steps per second and nanoseconds per neighbour pair.
     Bench(BenchArgs),
+    /// Run a validation study and record its tables and figures.
+    Validate {
+        #[command(subcommand)]
+        case: ValidateCase,
+    },
     /// List the schemes.
     Schemes,
+}
+
+#[derive(Subcommand, Debug)]
+enum ValidateCase {
+    /// Convergence of the Taylor–Green vortex with resolution.
+    TaylorGreen(ValidateArgs),
+}
+
+#[derive(Args, Debug)]
+struct ValidateArgs {
+    /// Initial perturbation as a fraction of Δx.
+    #[arg(long, default_value_t = 0.0)]
+    perturb: f64,
+    /// Reynolds number.
+    #[arg(long, default_value_t = 100.0)]
+    re: f64,
+    /// Final time (errors are taken there).
+    #[arg(long, default_value_t = 2.0)]
+    tf: f64,
+    /// Comma-separated schemes (default: delta-plus, delta-sph, wcsph, tvf, edac).
+    #[arg(long, value_delimiter = ',')]
+    schemes: Option<Vec<String>>,
+    /// Comma-separated resolutions.
+    #[arg(long, value_delimiter = ',', default_value = "25,50,100")]
+    nx: Vec<i64>,
+    /// Extra resolutions for delta-plus only (e.g. 200).
+    #[arg(long, value_delimiter = ',')]
+    delta_plus_extra: Vec<i64>,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    threads: Option<usize>,
+    /// Output directory.
+    #[arg(long, default_value = "out/validate-taylor-green")]
+    out: PathBuf,
 }
 
 #[derive(Subcommand, Debug)]
@@ -279,6 +318,37 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
             Ok(())
         }
+        Command::Validate { case: ValidateCase::TaylorGreen(v) } => {
+            let all: Vec<i64> = v.nx.iter().chain(&v.delta_plus_extra).copied().collect();
+            if all.iter().any(|&n| !(4..=20_000).contains(&n)) {
+                return Err(Failure::Input("invalid --nx: allowed integers in [4, 20000]".into()));
+            }
+            let base = TaylorGreen { nx: v.nx[0] as usize, perturb: v.perturb, re: v.re, tf: v.tf, ..Default::default() };
+            base.validate().map_err(|e| Failure::from(CaseError::from(e)))?;
+            let schemes = match &v.schemes {
+                None => vec![SchemeKind::DeltaPlus, SchemeKind::DeltaSph, SchemeKind::Wcsph, SchemeKind::Tvf, SchemeKind::Edac],
+                Some(list) => list.iter().map(|s| scheme_from(s)).collect::<Result<Vec<_>, _>>()?,
+            };
+            let plan: Vec<(SchemeKind, Vec<usize>)> = schemes
+                .into_iter()
+                .map(|k| {
+                    let mut n: Vec<usize> = v.nx.iter().map(|&x| x as usize).collect();
+                    if k == SchemeKind::DeltaPlus {
+                        n.extend(v.delta_plus_extra.iter().map(|&x| x as usize));
+                    }
+                    (k, n)
+                })
+                .collect();
+            let args = CaseArgs { nx: 50, perturb: 0.0, re: 100.0, tf: 2.0, output_interval: 0.04, threads: v.threads };
+            let mut bar = progress::Bar::new(quiet);
+            let rows = delfin_cases::validate::convergence_study(&base, &plan, &v.out, threads(&args)?, &mut bar)?;
+            if !quiet {
+                let md = std::fs::read_to_string(v.out.join("convergence.md")).unwrap_or_default();
+                println!("{md}");
+                println!("{} runs; tables and figure in {}", rows.len(), v.out.display());
+            }
+            Ok(())
+        }
         Command::Bench(b) => {
             let schemes = match &b.schemes {
                 None => vec![
@@ -292,7 +362,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     .map(|s| scheme_from(s))
                     .collect::<Result<Vec<_>, _>>()?,
             };
-            if b.nx.iter().any(|&n| n < 4) || b.threads.contains(&0) || !(b.work > 0.0) {
+            if b.nx.iter().any(|&n| n < 4) || b.threads.contains(&0) || b.work.is_nan() || b.work <= 0.0 {
                 return Err(Failure::Input(
                     "invalid --nx/--threads/--work: allowed nx ≥ 4, threads ≥ 1, work > 0".into(),
                 ));

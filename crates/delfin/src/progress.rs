@@ -58,7 +58,7 @@ impl Progress for Bar {
         }
         if let Some(bar) = &self.bar {
             bar.set_position((t * SCALE) as u64);
-            if step % 10 == 0 {
+            if step.is_multiple_of(10) {
                 bar.set_message(format!("{t:.3}/{:.3}, step {step}", self.t_end));
             }
         }
