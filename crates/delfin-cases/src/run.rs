@@ -59,8 +59,8 @@ pub struct RunSummary {
     pub failure: Option<String>,
 }
 
-/// Checks that `dir` can be created and written, without leaving anything behind if it could
-/// not. Returns whether the directory existed before.
+/// Creates `dir` if needed and checks that it can be written (by creating and removing a probe
+/// file). A directory that cannot be created is not written at all.
 pub fn prepare_output(dir: &Path) -> Result<(), CaseError> {
     let err = |source| CaseError::Output {
         path: dir.to_path_buf(),
@@ -96,6 +96,7 @@ fn run_inner(
     progress: &mut (dyn Progress + Send),
 ) -> Result<RunSummary, CaseError> {
     let out = &options.out;
+    clear_previous_run(out)?;
     let fluid = case.build_fluid(&parameters);
     let particles = fluid.len();
     let mut record = json!({
@@ -237,6 +238,24 @@ fn run_inner(
         record,
         failure,
     })
+}
+
+/// Removes the files a previous run wrote into `out` (metrics, shifts, record, snapshots), so
+/// that a directory never mixes two runs. Other files are left alone.
+fn clear_previous_run(out: &Path) -> Result<(), CaseError> {
+    let entries = std::fs::read_dir(out).map_err(CaseError::io(out))?;
+    for entry in entries.flatten() {
+        let name = entry.file_name();
+        let name = name.to_string_lossy();
+        let owned = matches!(
+            name.as_ref(),
+            "metrics.csv" | "shift.csv" | "run.json" | "fluid.pvd"
+        ) || (name.starts_with("fluid_") && name.ends_with(".vtu"));
+        if owned {
+            std::fs::remove_file(entry.path()).map_err(CaseError::io(entry.path()))?;
+        }
+    }
+    Ok(())
 }
 
 fn describe(p: &SchemeParameters) -> Value {

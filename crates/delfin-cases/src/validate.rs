@@ -43,9 +43,17 @@ pub fn convergence_study(
         for &nx in resolutions {
             let case = TaylorGreen { nx, ..base.clone() };
             let dir = out.join(format!("{}-nx{nx}", scheme.name()));
-            let options = RunOptions { out: dir, snapshots: false, threads };
+            let options = RunOptions {
+                out: dir,
+                snapshots: false,
+                threads,
+            };
             let run = run_taylor_green(&case, case.scheme_parameters(*scheme), &options, progress)?;
-            rows.push(ConvergenceRow { scheme: *scheme, nx, run });
+            rows.push(ConvergenceRow {
+                scheme: *scheme,
+                nx,
+                run,
+            });
         }
     }
     write_study(base, &rows, out)?;
@@ -68,31 +76,72 @@ fn write_study(base: &TaylorGreen, rows: &[ConvergenceRow], out: &Path) -> Resul
         let (o1, oinf) = match previous {
             Some(p) => {
                 let pm = p.run.metrics.last().copied().unwrap_or_default();
-                (observed_order(pm.l1, m.l1, p.nx, row.nx), observed_order(pm.linf, m.linf, p.nx, row.nx))
+                (
+                    observed_order(pm.l1, m.l1, p.nx, row.nx),
+                    observed_order(pm.linf, m.linf, p.nx, row.nx),
+                )
             }
             None => (f64::NAN, f64::NAN),
         };
-        let status = if row.run.failure.is_some() { "unstable" } else { "completed" };
+        let status = if row.run.failure.is_some() {
+            "unstable"
+        } else {
+            "completed"
+        };
         let momentum = row.run.record["momentum"].as_array().map(|a| {
-            a.iter().map(|v| v.as_f64().unwrap_or(0.0).powi(2)).sum::<f64>().sqrt()
+            a.iter()
+                .map(|v| v.as_f64().unwrap_or(0.0).powi(2))
+                .sum::<f64>()
+                .sqrt()
         });
         let momentum = momentum.unwrap_or(f64::NAN);
         let mass = row.run.record["mass_total"].as_f64().unwrap_or(f64::NAN);
-        let case = TaylorGreen { nx: row.nx, ..base.clone() };
-        let mass0 = case.build_fluid(&case.scheme_parameters(row.scheme)).total_mass();
+        let case = TaylorGreen {
+            nx: row.nx,
+            ..base.clone()
+        };
+        let mass0 = case
+            .build_fluid(&case.scheme_parameters(row.scheme))
+            .total_mass();
         writeln!(
             csv,
             "{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-            row.scheme.name(), row.nx, row.run.particles, row.run.steps, status, m.t, m.l1, m.linf, m.p_l1_global,
-            o1, oinf, mass - mass0, momentum, row.run.wall_seconds
+            row.scheme.name(),
+            row.nx,
+            row.run.particles,
+            row.run.steps,
+            status,
+            m.t,
+            m.l1,
+            m.linf,
+            m.p_l1_global,
+            o1,
+            oinf,
+            mass - mass0,
+            momentum,
+            row.run.wall_seconds
         )
         .expect("string");
-        let fmt_order = |o: f64| if o.is_nan() { "–".to_string() } else { format!("{o:.2}") };
+        let fmt_order = |o: f64| {
+            if o.is_nan() {
+                "–".to_string()
+            } else {
+                format!("{o:.2}")
+            }
+        };
         writeln!(
             md,
             "| {} | {} | {} | {:.3e} | {} | {:.3e} | {} | {:.3e} | {:.1e} | {:.1} |",
-            row.scheme.name(), row.nx, row.run.steps, m.l1, fmt_order(o1), m.linf, fmt_order(oinf), m.p_l1_global,
-            momentum, row.run.wall_seconds
+            row.scheme.name(),
+            row.nx,
+            row.run.steps,
+            m.l1,
+            fmt_order(o1),
+            m.linf,
+            fmt_order(oinf),
+            m.p_l1_global,
+            momentum,
+            row.run.wall_seconds
         )
         .expect("string");
         json_rows.push(json!({
@@ -102,7 +151,11 @@ fn write_study(base: &TaylorGreen, rows: &[ConvergenceRow], out: &Path) -> Resul
             "wall_seconds": row.run.wall_seconds,
         }));
         if previous.is_none() {
-            series_l1.push(Series { name: row.scheme.name().to_string(), points: Vec::new(), style: LineStyle::Markers });
+            series_l1.push(Series {
+                name: row.scheme.name().to_string(),
+                points: Vec::new(),
+                style: LineStyle::Markers,
+            });
         }
         if let Some(s) = series_l1.last_mut() {
             s.points.push((row.nx as f64, m.l1));
@@ -118,16 +171,25 @@ fn write_study(base: &TaylorGreen, rows: &[ConvergenceRow], out: &Path) -> Resul
         "case": "taylor-green", "perturb": base.perturb, "re": base.re, "tf": base.tf,
         "version": env!("CARGO_PKG_VERSION"), "runs": json_rows,
     });
-    delfin_io::atomic_write(&p, serde_json::to_string_pretty(&doc).expect("json").as_bytes())
-        .map_err(CaseError::io(&p))?;
+    delfin_io::atomic_write(
+        &p,
+        serde_json::to_string_pretty(&doc).expect("json").as_bytes(),
+    )
+    .map_err(CaseError::io(&p))?;
     let p = out.join("convergence.png");
     let chart = Chart {
-        title: format!("Taylor–Green L1 error at t = {} against nx (perturb = {})", base.tf, base.perturb),
+        title: format!(
+            "Taylor–Green L1 error at t = {} against nx (perturb = {})",
+            base.tf, base.perturb
+        ),
         x_label: "nx".into(),
         y_label: "L1".into(),
         log_y: true,
     };
-    line_chart(&p, &chart, &series_l1).map_err(|e| CaseError::Plot { path: p.clone(), message: e.to_string() })?;
+    line_chart(&p, &chart, &series_l1).map_err(|e| CaseError::Plot {
+        path: p.clone(),
+        message: e.to_string(),
+    })?;
     Ok(())
 }
 

@@ -24,6 +24,8 @@ pub enum StepError {
         quantity: &'static str,
         /// Its value.
         value: f64,
+        /// The admissible range of the quantity, where it has one.
+        allowed: Option<(f64, f64)>,
     },
 }
 
@@ -31,10 +33,20 @@ impl std::fmt::Display for StepError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             StepError::Scheme(e) => write!(f, "{e}"),
-            StepError::Unstable { step, time, particle, quantity, value } => write!(
-                f,
-                "unstable at step {step}, t = {time:.6}: particle {particle} has {quantity} = {value:e}"
-            ),
+            StepError::Unstable {
+                step,
+                time,
+                particle,
+                quantity,
+                value,
+                allowed,
+            } => {
+                write!(f, "unstable at step {step}, t = {time:.6}: particle {particle} has {quantity} = {value:.6}")?;
+                match allowed {
+                    Some((lo, hi)) => write!(f, " (admissible {lo} to {hi})"),
+                    None => write!(f, " (not finite)"),
+                }
+            }
         }
     }
 }
@@ -197,10 +209,18 @@ impl<const D: usize> Simulation<D> {
                 particle: f.id[i],
                 quantity,
                 value,
+                allowed: None,
             };
             let rho = f.density[i];
             if !rho.is_finite() || rho < lo || rho > hi {
-                return Err(bad("density", rho));
+                return Err(StepError::Unstable {
+                    step: self.steps,
+                    time: self.time,
+                    particle: f.id[i],
+                    quantity: "density",
+                    value: rho,
+                    allowed: Some((lo, hi)),
+                });
             }
             for k in 0..D {
                 if !f.velocity[i][k].is_finite() {

@@ -53,25 +53,30 @@ enum ValidateCase {
 #[derive(Args, Debug)]
 struct ValidateArgs {
     /// Initial perturbation as a fraction of Δx.
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     perturb: f64,
     /// Reynolds number.
-    #[arg(long, default_value_t = 100.0)]
+    #[arg(long, default_value_t = 100.0, allow_negative_numbers = true)]
     re: f64,
     /// Final time (errors are taken there).
-    #[arg(long, default_value_t = 2.0)]
+    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
     tf: f64,
     /// Comma-separated schemes (default: delta-plus, delta-sph, wcsph, tvf, edac).
     #[arg(long, value_delimiter = ',')]
     schemes: Option<Vec<String>>,
     /// Comma-separated resolutions.
-    #[arg(long, value_delimiter = ',', default_value = "25,50,100")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "25,50,100",
+        allow_negative_numbers = true
+    )]
     nx: Vec<i64>,
     /// Extra resolutions for delta-plus only (e.g. 200).
-    #[arg(long, value_delimiter = ',')]
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
     delta_plus_extra: Vec<i64>,
     /// Worker threads (default: all cores).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     threads: Option<usize>,
     /// Output directory.
     #[arg(long, default_value = "out/validate-taylor-green")]
@@ -87,22 +92,22 @@ enum CompareCase {
 #[derive(Args, Debug, Clone)]
 struct CaseArgs {
     /// Particles along each side.
-    #[arg(long, default_value_t = 50)]
+    #[arg(long, default_value_t = 50, allow_negative_numbers = true)]
     nx: i64,
     /// Initial random perturbation as a fraction of Δx, in [0, 1).
-    #[arg(long, default_value_t = 0.0)]
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     perturb: f64,
     /// Reynolds number.
-    #[arg(long, default_value_t = 100.0)]
+    #[arg(long, default_value_t = 100.0, allow_negative_numbers = true)]
     re: f64,
     /// Final time.
-    #[arg(long, default_value_t = 2.0)]
+    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
     tf: f64,
     /// Time between outputs.
-    #[arg(long, default_value_t = 0.04)]
+    #[arg(long, default_value_t = 0.04, allow_negative_numbers = true)]
     output_interval: f64,
     /// Worker threads (default: all cores).
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     threads: Option<usize>,
 }
 
@@ -120,10 +125,10 @@ struct TaylorGreenArgs {
     #[arg(long)]
     no_snapshots: bool,
     /// PST prefactor on m_j/(ρ_i + ρ_j): 1 or 2.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     shift_factor: Option<f64>,
     /// Acoustic CFL number of the δ family.
-    #[arg(long)]
+    #[arg(long, allow_negative_numbers = true)]
     cfl: Option<f64>,
     /// Freeze the diffusive terms over the RK4 stages (true/false).
     #[arg(long)]
@@ -154,7 +159,7 @@ struct BenchArgs {
     #[arg(long, value_delimiter = ',', default_value = "1,2")]
     threads: Vec<usize>,
     /// Particle-steps per measurement.
-    #[arg(long, default_value_t = 4.0e6)]
+    #[arg(long, default_value_t = 4.0e6, allow_negative_numbers = true)]
     work: f64,
     /// Where to write the JSON results.
     #[arg(long, default_value = "bench.json")]
@@ -200,9 +205,9 @@ fn case_from(args: &CaseArgs) -> Result<TaylorGreen, Failure> {
     Ok(case)
 }
 
-fn scheme_from(name: &str) -> Result<SchemeKind, Failure> {
+fn scheme_from(name: &str, option: &str) -> Result<SchemeKind, Failure> {
     name.parse::<SchemeKind>()
-        .map_err(|e| Failure::Input(format!("--scheme: {e}")))
+        .map_err(|e| Failure::Input(format!("{option}: {e}")))
 }
 
 fn threads(args: &CaseArgs) -> Result<usize, Failure> {
@@ -242,7 +247,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
         }
         Command::TaylorGreen(a) => {
             let case = case_from(&a.case)?;
-            let kind = scheme_from(&a.scheme)?;
+            let kind = scheme_from(&a.scheme, "--scheme")?;
             let mut prm = case.scheme_parameters(kind);
             if let Some(f) = a.shift_factor {
                 if !(f > 0.0 && f <= 4.0) {
@@ -294,7 +299,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 None => SchemeKind::ALL.to_vec(),
                 Some(list) => list
                     .iter()
-                    .map(|s| scheme_from(s))
+                    .map(|s| scheme_from(s, "--schemes"))
                     .collect::<Result<Vec<_>, _>>()?,
             };
             let mut bar = progress::Bar::new(quiet);
@@ -318,16 +323,36 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
             Ok(())
         }
-        Command::Validate { case: ValidateCase::TaylorGreen(v) } => {
+        Command::Validate {
+            case: ValidateCase::TaylorGreen(v),
+        } => {
             let all: Vec<i64> = v.nx.iter().chain(&v.delta_plus_extra).copied().collect();
             if all.iter().any(|&n| !(4..=20_000).contains(&n)) {
-                return Err(Failure::Input("invalid --nx: allowed integers in [4, 20000]".into()));
+                return Err(Failure::Input(
+                    "invalid --nx: allowed integers in [4, 20000]".into(),
+                ));
             }
-            let base = TaylorGreen { nx: v.nx[0] as usize, perturb: v.perturb, re: v.re, tf: v.tf, ..Default::default() };
-            base.validate().map_err(|e| Failure::from(CaseError::from(e)))?;
+            let base = TaylorGreen {
+                nx: v.nx[0] as usize,
+                perturb: v.perturb,
+                re: v.re,
+                tf: v.tf,
+                ..Default::default()
+            };
+            base.validate()
+                .map_err(|e| Failure::from(CaseError::from(e)))?;
             let schemes = match &v.schemes {
-                None => vec![SchemeKind::DeltaPlus, SchemeKind::DeltaSph, SchemeKind::Wcsph, SchemeKind::Tvf, SchemeKind::Edac],
-                Some(list) => list.iter().map(|s| scheme_from(s)).collect::<Result<Vec<_>, _>>()?,
+                None => vec![
+                    SchemeKind::DeltaPlus,
+                    SchemeKind::DeltaSph,
+                    SchemeKind::Wcsph,
+                    SchemeKind::Tvf,
+                    SchemeKind::Edac,
+                ],
+                Some(list) => list
+                    .iter()
+                    .map(|s| scheme_from(s, "--schemes"))
+                    .collect::<Result<Vec<_>, _>>()?,
             };
             let plan: Vec<(SchemeKind, Vec<usize>)> = schemes
                 .into_iter()
@@ -339,13 +364,30 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     (k, n)
                 })
                 .collect();
-            let args = CaseArgs { nx: 50, perturb: 0.0, re: 100.0, tf: 2.0, output_interval: 0.04, threads: v.threads };
+            let args = CaseArgs {
+                nx: 50,
+                perturb: 0.0,
+                re: 100.0,
+                tf: 2.0,
+                output_interval: 0.04,
+                threads: v.threads,
+            };
             let mut bar = progress::Bar::new(quiet);
-            let rows = delfin_cases::validate::convergence_study(&base, &plan, &v.out, threads(&args)?, &mut bar)?;
+            let rows = delfin_cases::validate::convergence_study(
+                &base,
+                &plan,
+                &v.out,
+                threads(&args)?,
+                &mut bar,
+            )?;
             if !quiet {
                 let md = std::fs::read_to_string(v.out.join("convergence.md")).unwrap_or_default();
                 println!("{md}");
-                println!("{} runs; tables and figure in {}", rows.len(), v.out.display());
+                println!(
+                    "{} runs; tables and figure in {}",
+                    rows.len(),
+                    v.out.display()
+                );
             }
             Ok(())
         }
@@ -359,14 +401,31 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 ],
                 Some(list) => list
                     .iter()
-                    .map(|s| scheme_from(s))
+                    .map(|s| scheme_from(s, "--schemes"))
                     .collect::<Result<Vec<_>, _>>()?,
             };
-            if b.nx.iter().any(|&n| n < 4) || b.threads.contains(&0) || b.work.is_nan() || b.work <= 0.0 {
+            if let Some(n) = b.nx.iter().find(|&&n| !(4..=20_000).contains(&n)) {
+                return Err(Failure::Input(format!(
+                    "invalid --nx = {n}: allowed integers in [4, 20000]"
+                )));
+            }
+            if b.threads.contains(&0) {
                 return Err(Failure::Input(
-                    "invalid --nx/--threads/--work: allowed nx ≥ 4, threads ≥ 1, work > 0".into(),
+                    "invalid --threads = 0: allowed integers ≥ 1".into(),
                 ));
             }
+            if b.work.is_nan() || b.work <= 0.0 {
+                return Err(Failure::Input(format!(
+                    "invalid --work = {}: allowed a positive number",
+                    b.work
+                )));
+            }
+            let parent = b
+                .out
+                .parent()
+                .filter(|p| !p.as_os_str().is_empty())
+                .unwrap_or(std::path::Path::new("."));
+            delfin_cases::run::prepare_output(parent).map_err(Failure::from)?;
             let config = delfin_cases::bench::BenchConfig {
                 schemes,
                 nx: b.nx.clone(),
@@ -382,7 +441,27 @@ fn run(cli: Cli) -> Result<(), Failure> {
 }
 
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            use clap::error::ErrorKind;
+            if matches!(
+                e.kind(),
+                ErrorKind::DisplayHelp
+                    | ErrorKind::DisplayVersion
+                    | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+            ) {
+                e.exit();
+            }
+            // one line: clap's first line names the option and the problem
+            let text = e.to_string();
+            eprintln!(
+                "{}",
+                text.lines().next().unwrap_or("error: invalid arguments")
+            );
+            return ExitCode::from(2);
+        }
+    };
     match run(cli) {
         Ok(()) => ExitCode::SUCCESS,
         Err(Failure::Input(m)) => {

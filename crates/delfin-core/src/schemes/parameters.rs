@@ -172,6 +172,12 @@ pub struct SchemeParameters {
     pub skin: f64,
 }
 
+/// Acoustic CFL number of the Euler-integrated seed iterations, Δt = CFL h/c0. Measured on the
+/// Taylor–Green vortex at nx = 50 (docs/validation-taylor-green.md): at PySPH's step
+/// `0.25 h/(c0 + U)` (CFL 0.23) forward Euler amplifies the acoustic modes and iteration 3 blows
+/// up by t ≈ 1; at 0.05 it is stable and accurate.
+pub const EULER_CFL: f64 = 0.05;
+
 impl SchemeParameters {
     /// The preset for `kind` at spacing `dx`, with ρ0, c0, ν and U set by the case.
     pub fn preset(kind: SchemeKind, dx: f64, rho0: f64, c0: f64, nu: f64, u_ref: f64) -> Self {
@@ -218,6 +224,7 @@ impl SchemeParameters {
                 ..base
             },
             SchemeKind::Iteration1 => SchemeParameters {
+                cfl: EULER_CFL,
                 kernel: KernelKind::QuinticSpline,
                 hdx: 1.0,
                 integrator: IntegratorKind::Euler,
@@ -228,6 +235,7 @@ impl SchemeParameters {
                 ..base
             },
             SchemeKind::Iteration2 => SchemeParameters {
+                cfl: EULER_CFL,
                 kernel: KernelKind::QuinticSpline,
                 hdx: 1.0,
                 integrator: IntegratorKind::Euler,
@@ -237,6 +245,7 @@ impl SchemeParameters {
                 ..base
             },
             SchemeKind::Iteration3 => SchemeParameters {
+                cfl: EULER_CFL,
                 integrator: IntegratorKind::Euler,
                 tic: false,
                 frozen_diffusion: false,

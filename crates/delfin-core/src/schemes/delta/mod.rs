@@ -363,9 +363,8 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D> {
     fn time_step(&self, _fluid: &ParticleSet<D>) -> f64 {
         let prm = &self.parameters;
         let h = prm.h();
-        match prm.integrator {
-            IntegratorKind::Euler => prm.pysph_time_step(),
-            _ => {
+        {
+            {
                 let mut dt = prm.cfl * h / prm.c0;
                 if prm.nu > 0.0 {
                     dt = dt.min(0.125 * h * h / prm.nu);
