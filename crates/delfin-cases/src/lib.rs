@@ -12,6 +12,7 @@ pub mod analysis;
 pub mod bench;
 pub mod compare;
 mod error;
+pub mod mersenne;
 pub mod run;
 pub mod taylor_green;
 pub mod validate;

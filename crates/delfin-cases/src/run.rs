@@ -99,6 +99,7 @@ fn run_inner(
     clear_previous_run(out)?;
     let fluid = case.build_fluid(&parameters);
     let particles = fluid.len();
+    let momentum_initial = fluid.linear_momentum();
     let mut record = json!({
         "program": "delfin",
         "version": env!("CARGO_PKG_VERSION"),
@@ -211,6 +212,7 @@ fn run_inner(
         }),
     );
     obj.insert("mass_total".into(), json!(sim.fluid.total_mass()));
+    obj.insert("momentum_initial".into(), json!(momentum_initial));
     obj.insert("momentum".into(), json!(sim.fluid.linear_momentum()));
     if let Some(s) = sim.scheme().shift_statistics() {
         obj.insert(

@@ -8,8 +8,6 @@ use crate::analysis;
 use crate::error::ParameterError;
 use delfin_core::schemes::SchemeKind;
 use delfin_core::{Domain, ParticleSet, SchemeParameters, Simulation};
-use rand::Rng;
-use rand::SeedableRng;
 use std::f64::consts::PI;
 
 /// Parameters of the Taylor–Green case. Defaults are the seed's comparison runs (§8.1.2) and
@@ -26,7 +24,8 @@ pub struct TaylorGreen {
     pub tf: f64,
     /// Time between outputs. Default 0.04 (50 outputs to t = 2).
     pub output_interval: f64,
-    /// Seed of the perturbation generator. Default 1 (as PySPH seeds numpy).
+    /// Seed of the perturbation generator (MT19937, numpy's legacy conventions). Default 1, as
+    /// PySPH's example seeds numpy, so both codes start from the same particles.
     pub seed: u64,
 }
 
@@ -185,12 +184,13 @@ impl TaylorGreen {
             }
         }
         if self.perturb > 0.0 {
-            let mut rng = rand_pcg::Pcg64::seed_from_u64(self.seed);
+            // numpy's legacy generator, as PySPH's example draws it: all x shifts, then all y
+            let mut rng = crate::mersenne::Mt19937::new(self.seed as u32);
             for p in positions.iter_mut() {
-                p[0] += self.perturb * dx * rng.gen::<f64>();
+                p[0] += self.perturb * dx * rng.next_f64();
             }
             for p in positions.iter_mut() {
-                p[1] += self.perturb * dx * rng.gen::<f64>();
+                p[1] += self.perturb * dx * rng.next_f64();
             }
         }
         let domain = self.domain();
@@ -305,6 +305,17 @@ mod tests {
         };
         assert_eq!(bad.validate().unwrap_err().field, "nx");
         assert!(TaylorGreen::default().validate().is_ok());
+    }
+
+    #[test]
+    fn perturbation_matches_pysph_initial_positions() {
+        // first particles of PySPH 1.0b2's taylor_green --nx 50 --perturb 0.2 initial state
+        let tg = TaylorGreen { nx: 50, perturb: 0.2, ..Default::default() };
+        let f = tg.build_fluid(&tg.scheme_parameters(SchemeKind::Edac));
+        let pysph = [[0.011668088018810297, 0.01383644807007681], [0.032881297973768632, 0.012213375797838082]];
+        for (k, x) in pysph.iter().enumerate() {
+            assert!((f.position[k][0] - x[0]).abs() < 1e-17 && (f.position[k][1] - x[1]).abs() < 1e-17);
+        }
     }
 
     #[test]

@@ -61,10 +61,10 @@ pub fn convergence_study(
 }
 
 fn write_study(base: &TaylorGreen, rows: &[ConvergenceRow], out: &Path) -> Result<(), CaseError> {
-    let mut csv = String::from("scheme,nx,particles,steps,status,t_end,l1,linf,p_l1_global,order_l1,order_linf,mass_change,momentum,wall_seconds\n");
+    let mut csv = String::from("scheme,nx,particles,steps,status,t_end,l1,linf,p_l1_global,order_l1,order_linf,mass_change,momentum_change,wall_seconds\n");
     let mut md = format!(
         "# Taylor–Green convergence: perturb = {}, Re = {}, errors at t = {}\n\n\
-         | scheme | nx | steps | L1 | order | L∞ | order | p L1 (global) | |Σ m u| | wall s |\n\
+         | scheme | nx | steps | L1 | order | L∞ | order | p L1 (global) | \\|ΔΣ m u\\| | wall s |\n\
          |---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n",
         base.perturb, base.re, base.tf
     );
@@ -88,13 +88,10 @@ fn write_study(base: &TaylorGreen, rows: &[ConvergenceRow], out: &Path) -> Resul
         } else {
             "completed"
         };
-        let momentum = row.run.record["momentum"].as_array().map(|a| {
-            a.iter()
-                .map(|v| v.as_f64().unwrap_or(0.0).powi(2))
-                .sum::<f64>()
-                .sqrt()
-        });
-        let momentum = momentum.unwrap_or(f64::NAN);
+        let component = |key: &str, k: usize| row.run.record[key][k].as_f64().unwrap_or(f64::NAN);
+        let momentum = ((component("momentum", 0) - component("momentum_initial", 0)).powi(2)
+            + (component("momentum", 1) - component("momentum_initial", 1)).powi(2))
+        .sqrt();
         let mass = row.run.record["mass_total"].as_f64().unwrap_or(f64::NAN);
         let case = TaylorGreen {
             nx: row.nx,
@@ -147,7 +144,7 @@ fn write_study(base: &TaylorGreen, rows: &[ConvergenceRow], out: &Path) -> Resul
         json_rows.push(json!({
             "scheme": row.scheme.name(), "nx": row.nx, "status": status, "t": m.t, "l1": m.l1, "linf": m.linf,
             "p_l1_global": m.p_l1_global, "order_l1": (!o1.is_nan()).then_some(o1),
-            "order_linf": (!oinf.is_nan()).then_some(oinf), "mass_change": mass - mass0, "momentum": momentum,
+            "order_linf": (!oinf.is_nan()).then_some(oinf), "mass_change": mass - mass0, "momentum_change": momentum,
             "wall_seconds": row.run.wall_seconds,
         }));
         if previous.is_none() {
