@@ -310,11 +310,20 @@ mod tests {
     #[test]
     fn perturbation_matches_pysph_initial_positions() {
         // first particles of PySPH 1.0b2's taylor_green --nx 50 --perturb 0.2 initial state
-        let tg = TaylorGreen { nx: 50, perturb: 0.2, ..Default::default() };
+        let tg = TaylorGreen {
+            nx: 50,
+            perturb: 0.2,
+            ..Default::default()
+        };
         let f = tg.build_fluid(&tg.scheme_parameters(SchemeKind::Edac));
-        let pysph = [[0.011668088018810297, 0.01383644807007681], [0.032881297973768632, 0.012213375797838082]];
+        let pysph = [
+            [0.011668088018810297, 0.01383644807007681],
+            [0.03288129797376863, 0.012213375797838082],
+        ];
         for (k, x) in pysph.iter().enumerate() {
-            assert!((f.position[k][0] - x[0]).abs() < 1e-17 && (f.position[k][1] - x[1]).abs() < 1e-17);
+            assert!(
+                (f.position[k][0] - x[0]).abs() < 1e-17 && (f.position[k][1] - x[1]).abs() < 1e-17
+            );
         }
     }
 
