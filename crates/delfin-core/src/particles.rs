@@ -82,15 +82,16 @@ impl<const D: usize> ParticleSet<D> {
         self.id.swap_remove(i);
     }
 
-    /// Re-orders every field so that new index `k` holds old particle `order[k]`.
-    pub fn reorder(&mut self, order: &[u32]) {
-        permute(&mut self.position, order);
-        permute(&mut self.velocity, order);
-        permute(&mut self.density, order);
-        permute(&mut self.pressure, order);
-        permute(&mut self.mass, order);
-        permute(&mut self.smoothing_length, order);
-        permute(&mut self.id, order);
+    /// Re-orders every field so that new index `k` holds old particle `order[k]`, through
+    /// reusable scratch buffers (no allocation once they have grown to the set's size).
+    pub fn reorder(&mut self, order: &[u32], scratch: &mut ReorderScratch<D>) {
+        gather(&mut self.position, order, &mut scratch.vectors);
+        gather(&mut self.velocity, order, &mut scratch.vectors);
+        gather(&mut self.density, order, &mut scratch.scalars);
+        gather(&mut self.pressure, order, &mut scratch.scalars);
+        gather(&mut self.mass, order, &mut scratch.scalars);
+        gather(&mut self.smoothing_length, order, &mut scratch.scalars);
+        gather(&mut self.id, order, &mut scratch.ids);
     }
 
     /// Bytes held per particle by the fields of the set.
@@ -125,11 +126,19 @@ impl<const D: usize> ParticleSet<D> {
     }
 }
 
-/// Applies a gather permutation to a vector: `v'[k] = v[order[k]]`. Allocates a copy; call it
-/// between steps (re-sorting), never inside one.
-pub fn permute<T: Copy>(v: &mut Vec<T>, order: &[u32]) {
-    let old = std::mem::take(v);
-    *v = order.iter().map(|&o| old[o as usize]).collect();
+/// Scratch buffers for [`ParticleSet::reorder`].
+#[derive(Debug, Clone, Default)]
+pub struct ReorderScratch<const D: usize> {
+    vectors: Vec<Vector<D>>,
+    scalars: Vec<f64>,
+    ids: Vec<u64>,
+}
+
+/// `v[k] = v[order[k]]` through a reusable scratch buffer (no allocation once warmed up).
+pub fn gather<T: Copy>(v: &mut Vec<T>, order: &[u32], scratch: &mut Vec<T>) {
+    scratch.clear();
+    scratch.extend(order.iter().map(|&o| v[o as usize]));
+    std::mem::swap(v, scratch);
 }
 
 #[cfg(test)]
@@ -142,7 +151,7 @@ mod tests {
         for k in 0..3 {
             s.push([k as f64, 0.0], [0.0, 1.0], 1.0, 0.0, 2.0, 0.1, k as u64);
         }
-        s.reorder(&[2, 0, 1]);
+        s.reorder(&[2, 0, 1], &mut ReorderScratch::default());
         assert_eq!(s.id, vec![2, 0, 1]);
         assert_eq!(s.position[0], [2.0, 0.0]);
         s.swap_remove(0);

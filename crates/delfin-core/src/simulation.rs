@@ -4,8 +4,8 @@
 use crate::domain::Domain;
 use crate::neighbours::CellGrid;
 use crate::particles::ParticleSet;
-use crate::schemes::{build, gather, Scheme, SchemeError, SchemeParameters};
-use crate::vector::Vector;
+use crate::particles::ReorderScratch;
+use crate::schemes::{build, Scheme, SchemeError, SchemeParameters};
 
 /// Why a run stopped.
 #[derive(Debug, Clone, PartialEq)]
@@ -85,9 +85,7 @@ pub struct Simulation<const D: usize> {
     /// Admissible density band, as multiples of ρ0.
     pub density_band: (f64, f64),
     grid: CellGrid<D>,
-    scratch_vectors: Vec<Vector<D>>,
-    scratch_scalars: Vec<f64>,
-    scratch_ids: Vec<u64>,
+    scratch: ReorderScratch<D>,
 }
 
 impl<const D: usize> Simulation<D> {
@@ -106,14 +104,8 @@ impl<const D: usize> Simulation<D> {
             resort_interval: 50,
             density_band: default_density_band(parameters.kind),
             grid: CellGrid::default(),
-            scratch_vectors: Vec::new(),
-            scratch_scalars: Vec::new(),
-            scratch_ids: Vec::new(),
+            scratch: ReorderScratch::default(),
         };
-        let n = sim.fluid.len();
-        sim.scratch_vectors.reserve(n);
-        sim.scratch_scalars.reserve(n);
-        sim.scratch_ids.reserve(n);
         sim.scheme.initialise(&mut sim.fluid, &sim.domain)?;
         sim.check()?;
         Ok(sim)
@@ -185,14 +177,7 @@ impl<const D: usize> Simulation<D> {
             .build(&self.fluid.position, &self.domain, radius)
             .map_err(|e| StepError::Scheme(SchemeError::Box(e)))?;
         let order = self.grid.ordering();
-        let f = &mut self.fluid;
-        gather(&mut f.position, order, &mut self.scratch_vectors);
-        gather(&mut f.velocity, order, &mut self.scratch_vectors);
-        gather(&mut f.density, order, &mut self.scratch_scalars);
-        gather(&mut f.pressure, order, &mut self.scratch_scalars);
-        gather(&mut f.mass, order, &mut self.scratch_scalars);
-        gather(&mut f.smoothing_length, order, &mut self.scratch_scalars);
-        gather(&mut f.id, order, &mut self.scratch_ids);
+        self.fluid.reorder(order, &mut self.scratch);
         self.scheme.reorder(order);
         Ok(())
     }

@@ -11,8 +11,20 @@ fn lattice(n: usize, velocity: [f64; 3]) -> ParticleSet<3> {
     for k in 0..n {
         for j in 0..n {
             for i in 0..n {
-                let x = [(i as f64 + 0.5) * dx, (j as f64 + 0.5) * dx, (k as f64 + 0.5) * dx];
-                set.push(x, velocity, 1.0, 0.0, dx * dx * dx, 2.0 * dx, (k * n * n + j * n + i) as u64);
+                let x = [
+                    (i as f64 + 0.5) * dx,
+                    (j as f64 + 0.5) * dx,
+                    (k as f64 + 0.5) * dx,
+                ];
+                set.push(
+                    x,
+                    velocity,
+                    1.0,
+                    0.0,
+                    dx * dx * dx,
+                    2.0 * dx,
+                    (k * n * n + j * n + i) as u64,
+                );
             }
         }
     }
@@ -27,18 +39,34 @@ fn lattice_at_rest_and_in_translation_stays_so_in_3d() {
         for velocity in [[0.0; 3], [0.3, -0.2, 0.1]] {
             let prm = SchemeParameters::preset(kind, dx, 1.0, 10.0, 0.01, 1.0);
             let fluid = lattice(n, velocity);
-            let mut sim = Simulation::new(prm, fluid, Domain::periodic([0.0; 3], [1.0; 3])).unwrap();
+            let mut sim =
+                Simulation::new(prm, fluid, Domain::periodic([0.0; 3], [1.0; 3])).unwrap();
             for _ in 0..3 {
                 sim.step(f64::INFINITY).unwrap();
             }
             let t = sim.time();
-            for (i, (x, u)) in sim.fluid.position.iter().zip(&sim.fluid.velocity).enumerate() {
+            for (i, (x, u)) in sim
+                .fluid
+                .position
+                .iter()
+                .zip(&sim.fluid.velocity)
+                .enumerate()
+            {
                 for c in 0..3 {
-                    assert!((u[c] - velocity[c]).abs() < 1e-9, "{} u {:?} at {i}", kind.name(), u);
+                    assert!(
+                        (u[c] - velocity[c]).abs() < 1e-9,
+                        "{} u {:?} at {i}",
+                        kind.name(),
+                        u
+                    );
                 }
                 // the particle moved with the translation (modulo the periodic box)
                 let k = i;
-                let start = [(k % n) as f64 + 0.5, ((k / n) % n) as f64 + 0.5, (k / (n * n)) as f64 + 0.5];
+                let start = [
+                    (k % n) as f64 + 0.5,
+                    ((k / n) % n) as f64 + 0.5,
+                    (k / (n * n)) as f64 + 0.5,
+                ];
                 for c in 0..3 {
                     let expected = start[c] * dx + velocity[c] * t;
                     let d = (x[c] - expected) - (x[c] - expected).round();

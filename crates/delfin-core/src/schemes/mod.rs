@@ -185,9 +185,4 @@ pub fn build<const D: usize>(parameters: SchemeParameters) -> Box<dyn Scheme<D>>
     }
 }
 
-/// `v[k] = v[order[k]]` through a reusable scratch buffer (no allocation once warmed up).
-pub(crate) fn gather<T: Copy>(v: &mut Vec<T>, order: &[u32], scratch: &mut Vec<T>) {
-    scratch.clear();
-    scratch.extend(order.iter().map(|&o| v[o as usize]));
-    std::mem::swap(v, scratch);
-}
+pub(crate) use crate::particles::gather;
