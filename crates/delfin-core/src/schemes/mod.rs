@@ -32,6 +32,14 @@ pub struct Counters {
     pub evaluations: u64,
 }
 
+impl Counters {
+    /// Records one pair pass over `list`.
+    pub(crate) fn pass(&mut self, list: &NeighbourList) {
+        self.passes += 1;
+        self.pair_visits += list.pairs() as u64;
+    }
+}
+
 /// Statistics of the particle shifts |δr|/Δx, accumulated over the run.
 #[derive(Debug, Clone, PartialEq, Default)]
 pub struct ShiftStatistics {

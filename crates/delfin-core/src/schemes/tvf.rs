@@ -78,8 +78,7 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
     }
 
     fn count_pass(&mut self) {
-        self.counters.passes += 1;
-        self.counters.pair_visits += self.search.list.pairs() as u64;
+        self.counters.pass(&self.search.list);
     }
 
     /// Summation density (and, for EDAC, the neighbourhood mean pressure), then pressure.

@@ -69,8 +69,7 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
             self.counters.neighbour_builds += 1;
         }
         self.counters.evaluations += 1;
-        self.counters.passes += 1;
-        self.counters.pair_visits += self.search.list.pairs() as u64;
+        self.counters.pass(&self.search.list);
         let eos = self.eos;
         fluid
             .pressure

@@ -109,8 +109,7 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
     }
 
     fn count_pass(&mut self) {
-        self.counters.passes += 1;
-        self.counters.pair_visits += self.search.list.pairs() as u64;
+        self.counters.pass(&self.search.list);
     }
 
     /// One right-hand-side evaluation at the fluid's current state. With `diffuse`, the
