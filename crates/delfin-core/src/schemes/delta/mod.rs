@@ -40,6 +40,7 @@ pub struct DeltaSph<K: Kernel<D>, const D: usize> {
     drho: Vec<f64>,
     diffusive_du: Vec<Vector<D>>,
     diffusive_drho: Vec<f64>,
+    volume: Vec<f64>,
     l: Vec<Matrix<D>>,
     grad_rho: Vec<Vector<D>>,
     shift: Vec<Vector<D>>,
@@ -70,6 +71,7 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             drho: Vec::new(),
             diffusive_du: Vec::new(),
             diffusive_drho: Vec::new(),
+            volume: Vec::new(),
             l: Vec::new(),
             grad_rho: Vec::new(),
             shift: Vec::new(),
@@ -92,6 +94,7 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         self.drho.resize(n, 0.0);
         self.diffusive_du.resize(n, z);
         self.diffusive_drho.resize(n, 0.0);
+        self.volume.resize(n, 0.0);
         self.l.resize(n, crate::vector::identity::<D>());
         self.grad_rho.resize(n, z);
         self.shift.resize(n, z);
@@ -126,8 +129,12 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         fluid
             .pressure
             .par_iter_mut()
-            .zip(fluid.density.par_iter())
-            .for_each(|(p, &rho)| *p = eos.pressure(rho));
+            .zip(self.volume.par_iter_mut())
+            .zip(fluid.density.par_iter().zip(fluid.mass.par_iter()))
+            .for_each(|((p, v), (&rho, &m))| {
+                *p = eos.pressure(rho);
+                *v = m / rho;
+            });
         let prm = &self.parameters;
         let h = prm.h();
         let rdgc = diffuse && prm.rdgc;
@@ -137,8 +144,7 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
                 &self.search.list,
                 h,
                 &fluid.position,
-                &fluid.mass,
-                &fluid.density,
+                &self.volume,
                 &mut self.l,
             );
             density_gradient::<K, D>(
@@ -167,7 +173,7 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             u: &fluid.velocity,
             rho: &fluid.density,
             p: &fluid.pressure,
-            mass: &fluid.mass,
+            volume: &self.volume,
             grad_rho: &self.grad_rho,
             rdgc,
             tic: prm.tic,
@@ -431,8 +437,8 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D> {
     fn bytes_per_particle(&self) -> usize {
         let v = std::mem::size_of::<Vector<D>>();
         let m = std::mem::size_of::<Matrix<D>>();
-        // x0 u0 sum_x sum_u du diffusive_du grad_rho shift; rho0 sum_rho drho diffusive_drho; L;
+        // x0 u0 sum_x sum_u du diffusive_du grad_rho shift; rho0 sum_rho drho diffusive_drho volume; L;
         // the search's reference positions; the cell arrays (~2 u32)
-        8 * v + 4 * 8 + m + v + 8 + self.search.list.bytes_per_particle()
+        8 * v + 5 * 8 + m + v + 8 + self.search.list.bytes_per_particle()
     }
 }

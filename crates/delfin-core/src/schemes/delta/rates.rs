@@ -33,8 +33,8 @@ pub struct RateInputs<'a, const D: usize> {
     pub rho: &'a [f64],
     /// Pressures.
     pub p: &'a [f64],
-    /// Masses.
-    pub mass: &'a [f64],
+    /// Volumes V = m/ρ.
+    pub volume: &'a [f64],
     /// Renormalised density gradients (used when `rdgc`).
     pub grad_rho: &'a [Vector<D>],
     /// Use the density gradient in ψ.
@@ -95,7 +95,7 @@ pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool>(
             for &j in inp.list.of(i) {
                 let j = j as usize;
                 let (r_ij, r, _w, f) = pair_geometry::<K, D>(inp.domain, xi, &inp.x[j], inp.h);
-                let vj = inp.mass[j] / inp.rho[j];
+                let vj = inp.volume[j];
                 let uj = &inp.u[j];
                 let mut u_ji = [0.0; D];
                 for k in 0..D {

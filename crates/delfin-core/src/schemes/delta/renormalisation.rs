@@ -18,8 +18,7 @@ pub fn renormalisation_tensor<K: Kernel<D>, const D: usize>(
     list: &NeighbourList,
     h: f64,
     x: &[Vector<D>],
-    mass: &[f64],
-    rho: &[f64],
+    volume: &[f64],
     l: &mut [Matrix<D>],
 ) {
     l.par_iter_mut().enumerate().for_each(|(i, l_i)| {
@@ -28,7 +27,7 @@ pub fn renormalisation_tensor<K: Kernel<D>, const D: usize>(
         for &j in list.of(i) {
             let j = j as usize;
             let (r_ij, _r, _w, f) = pair_geometry::<K, D>(domain, xi, &x[j], h);
-            let vj = mass[j] / rho[j];
+            let vj = volume[j];
             // (r_j − r_i) ⊗ ∇_i W_ij V_j = −r_ij ⊗ (f r_ij) V_j
             let s = -f * vj;
             for a in 0..D {

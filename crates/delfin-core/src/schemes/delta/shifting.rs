@@ -46,7 +46,8 @@ pub fn shifts<K: Kernel<D>, const D: usize>(inp: &ShiftInputs<D>, shift: &mut [V
             let j = j as usize;
             let (r_ij, _r, w, f) = pair_geometry::<K, D>(inp.domain, xi, &inp.x[j], inp.h);
             let ratio = w * inp.inverse_w_dx;
-            let weight = (1.0 + inp.r * ratio.powi(inp.n)) * f * inp.mass[j] / (rho_i + inp.rho[j]);
+            let weight = (1.0 + inp.r * integer_power(ratio, inp.n)) * f * inp.mass[j]
+                / (rho_i + inp.rho[j]);
             for k in 0..D {
                 s[k] += weight * r_ij[k];
             }
@@ -55,4 +56,44 @@ pub fn shifts<K: Kernel<D>, const D: usize>(inp: &ShiftInputs<D>, shift: &mut [V
             s_i[k] = -inp.prefactor * s[k];
         }
     });
+}
+
+/// `x^n` by repeated squaring, inlined in the pair loop. The same sequence of multiplications as
+/// the runtime's `powi` (compiler-rt's `__powidf2`), so results are unchanged, without a call
+/// per pair.
+#[inline(always)]
+fn integer_power(mut x: f64, mut n: i32) -> f64 {
+    let reciprocal = n < 0;
+    let mut r = 1.0;
+    loop {
+        if n & 1 != 0 {
+            r *= x;
+        }
+        n /= 2;
+        if n == 0 {
+            break;
+        }
+        x *= x;
+    }
+    if reciprocal {
+        1.0 / r
+    } else {
+        r
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn integer_power_matches_powi() {
+        for &x in &[0.0, 0.3, 0.6328, 1.0, 1.7] {
+            for n in -3..9 {
+                assert_eq!(
+                    super::integer_power(x, n).to_bits(),
+                    x.powi(n).to_bits(),
+                    "{x}^{n}"
+                );
+            }
+        }
+    }
 }
