@@ -1,0 +1,46 @@
+#!/usr/bin/env bash
+# Regression guard on instruction counts (not wall time): runs small fixed Taylor–Green cases
+# under `valgrind --tool=callgrind`, single-threaded, and compares the total instructions with
+# the values recorded in docs/callgrind-baseline.txt. Fails if any grew by more than the
+# tolerance (default 3 %). Instruction counts are repeatable for the same binary and inputs.
+#
+# Usage: scripts/callgrind-guard.sh [--record] [--tolerance PERCENT]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+record=0 tolerance=3
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --record) record=1; shift ;;
+    --tolerance) tolerance=$2; shift 2 ;;
+    *) echo "unknown option $1 (allowed: --record, --tolerance PERCENT)" >&2; exit 2 ;;
+  esac
+done
+command -v valgrind >/dev/null || { echo "valgrind not found" >&2; exit 2; }
+cargo build --release --quiet
+baseline=docs/callgrind-baseline.txt
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+cases=("delta-plus --nx 20 --tf 0.2" "edac --nx 20 --tf 0.1" "wcsph --nx 20 --tf 0.1")
+status=0
+[ $record = 1 ] && echo "# scheme and options, total instructions (callgrind, 1 thread); scripts/callgrind-guard.sh --record" > "$baseline.new"
+for c in "${cases[@]}"; do
+  set -- $c
+  scheme=$1; shift
+  valgrind --tool=callgrind --callgrind-out-file="$work/cg.out" target/release/delfin --quiet taylor-green \
+    --scheme "$scheme" "$@" --perturb 0.2 --threads 1 --no-snapshots --out "$work/run" > /dev/null 2> "$work/vg.log"
+  total=$(grep -E "^(summary|totals):" "$work/cg.out" | head -1 | awk '{print $2}')
+  key="$scheme $*"
+  if [ $record = 1 ]; then
+    echo "$key,$total" >> "$baseline.new"
+    echo "$key: $total instructions (recorded)"
+  else
+    ref=$(grep -F "$key," "$baseline" | cut -d, -f2)
+    if [ -z "$ref" ]; then echo "$key: no baseline in $baseline" >&2; status=1; continue; fi
+    change=$(python3 -c "print(f'{100.0*($total-$ref)/$ref:+.2f}')")
+    verdict=$(python3 -c "print('ok' if $total <= $ref*(1+$tolerance/100) else 'REGRESSION')")
+    echo "$key: $total instructions, baseline $ref ($change %) $verdict"
+    [ "$verdict" = ok ] || status=1
+  fi
+done
+[ $record = 1 ] && mv "$baseline.new" "$baseline"
+exit $status
