@@ -98,6 +98,8 @@ fn write_figures(
             style: LineStyle::Dashed,
         });
     }
+    // Errors span three decades between schemes, so they are drawn on log axes (the first
+    // output, where every error is zero, is left out by the log axis).
     let figures: [(&str, &str, &str, Vec<Series>, bool); 4] = [
         ("decay.png", "decay of max |u|", "max |u|", decay, true),
         (
@@ -105,14 +107,14 @@ fn write_figures(
             "L1 error of |u|",
             "L1",
             series(results, |m| m.l1),
-            false,
+            true,
         ),
         (
             "linf.png",
             "L∞ error of max |u|",
             "L∞",
             series(results, |m| m.linf),
-            false,
+            true,
         ),
         (
             "p_l1.png",
@@ -137,7 +139,7 @@ fn write_figures(
         title: title(case, "L1 error of p − mean(p) (global mean)"),
         x_label: "t".into(),
         y_label: "pressure L1".into(),
-        log_y: false,
+        log_y: true,
     };
     line_chart(&path, &chart, &series(results, |m| m.p_l1_global))
         .map_err(|e| plot_error(&path, e))?;
