@@ -38,7 +38,8 @@ pub fn vorticity_2d(
 ) -> Vec<f64> {
     match kernel {
         KernelKind::QuinticSpline => vorticity_with::<QuinticSpline>(domain, x, u, volume, h),
-        _ => vorticity_with::<WendlandC2>(domain, x, u, volume, h * kernel.support() / 2.0),
+        // Wendland C2 and the cubic spline share the support 2h
+        _ => vorticity_with::<WendlandC2>(domain, x, u, volume, h),
     }
 }
 

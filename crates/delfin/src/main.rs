@@ -52,15 +52,8 @@ enum ValidateCase {
 
 #[derive(Args, Debug)]
 struct ValidateArgs {
-    /// Initial perturbation as a fraction of Δx.
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
-    perturb: f64,
-    /// Reynolds number.
-    #[arg(long, default_value_t = 100.0, allow_negative_numbers = true)]
-    re: f64,
-    /// Final time (errors are taken there).
-    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
-    tf: f64,
+    #[command(flatten)]
+    flow: FlowArgs,
     /// Comma-separated schemes (default: delta-plus, delta-sph, wcsph, tvf, edac).
     #[arg(long, value_delimiter = ',')]
     schemes: Option<Vec<String>>,
@@ -89,20 +82,27 @@ enum CompareCase {
     TaylorGreen(CompareArgs),
 }
 
+/// The flow parameters shared by every Taylor–Green command.
 #[derive(Args, Debug, Clone)]
-struct CaseArgs {
-    /// Particles along each side.
-    #[arg(long, default_value_t = 50, allow_negative_numbers = true)]
-    nx: i64,
+struct FlowArgs {
     /// Initial random perturbation as a fraction of Δx, in [0, 1).
     #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
     perturb: f64,
     /// Reynolds number.
     #[arg(long, default_value_t = 100.0, allow_negative_numbers = true)]
     re: f64,
-    /// Final time.
+    /// Final time (errors are reported there).
     #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
     tf: f64,
+}
+
+#[derive(Args, Debug, Clone)]
+struct CaseArgs {
+    /// Particles along each side.
+    #[arg(long, default_value_t = 50, allow_negative_numbers = true)]
+    nx: i64,
+    #[command(flatten)]
+    flow: FlowArgs,
     /// Time between outputs.
     #[arg(long, default_value_t = 0.04, allow_negative_numbers = true)]
     output_interval: f64,
@@ -194,9 +194,9 @@ fn case_from(args: &CaseArgs) -> Result<TaylorGreen, Failure> {
     }
     let case = TaylorGreen {
         nx: args.nx as usize,
-        perturb: args.perturb,
-        re: args.re,
-        tf: args.tf,
+        perturb: args.flow.perturb,
+        re: args.flow.re,
+        tf: args.flow.tf,
         output_interval: args.output_interval,
         ..Default::default()
     };
@@ -210,8 +210,8 @@ fn scheme_from(name: &str, option: &str) -> Result<SchemeKind, Failure> {
         .map_err(|e| Failure::Input(format!("{option}: {e}")))
 }
 
-fn threads(args: &CaseArgs) -> Result<usize, Failure> {
-    match args.threads {
+fn threads(requested: Option<usize>) -> Result<usize, Failure> {
+    match requested {
         Some(0) => Err(Failure::Input(
             "invalid --threads = 0: allowed an integer ≥ 1".into(),
         )),
@@ -224,20 +224,13 @@ fn threads(args: &CaseArgs) -> Result<usize, Failure> {
 
 fn run(cli: Cli) -> Result<(), Failure> {
     let quiet = cli.quiet;
-    let command = cli.command.unwrap_or_else(|| Command::Compare {
-        case: CompareCase::TaylorGreen(CompareArgs {
-            case: CaseArgs {
-                nx: 50,
-                perturb: 0.0,
-                re: 100.0,
-                tf: 2.0,
-                output_interval: 0.04,
-                threads: None,
-            },
-            out: PathBuf::from("out/taylor-green"),
-            schemes: None,
-        }),
-    });
+    // no subcommand: the main job, `compare taylor-green` on its defaults
+    let command = match cli.command {
+        Some(c) => c,
+        None => Cli::parse_from(["delfin", "compare", "taylor-green"])
+            .command
+            .expect("subcommand"),
+    };
     match command {
         Command::Schemes => {
             for k in SchemeKind::ALL {
@@ -271,7 +264,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             let options = RunOptions {
                 out: a.out.clone(),
                 snapshots: !a.no_snapshots,
-                threads: threads(&a.case)?,
+                threads: threads(a.case.threads)?,
             };
             let mut bar = progress::Bar::new(quiet);
             let summary = run_taylor_green(&case, prm, &options, &mut bar)?;
@@ -304,7 +297,7 @@ fn run(cli: Cli) -> Result<(), Failure> {
             };
             let mut bar = progress::Bar::new(quiet);
             let results =
-                compare_taylor_green(&case, &schemes, &a.out, threads(&a.case)?, &mut bar)?;
+                compare_taylor_green(&case, &schemes, &a.out, threads(a.case.threads)?, &mut bar)?;
             if !quiet {
                 for r in &results {
                     let status = r.run.failure.as_deref().unwrap_or("completed");
@@ -334,9 +327,9 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
             let base = TaylorGreen {
                 nx: v.nx[0] as usize,
-                perturb: v.perturb,
-                re: v.re,
-                tf: v.tf,
+                perturb: v.flow.perturb,
+                re: v.flow.re,
+                tf: v.flow.tf,
                 ..Default::default()
             };
             base.validate()
@@ -364,20 +357,12 @@ fn run(cli: Cli) -> Result<(), Failure> {
                     (k, n)
                 })
                 .collect();
-            let args = CaseArgs {
-                nx: 50,
-                perturb: 0.0,
-                re: 100.0,
-                tf: 2.0,
-                output_interval: 0.04,
-                threads: v.threads,
-            };
             let mut bar = progress::Bar::new(quiet);
             let rows = delfin_cases::validate::convergence_study(
                 &base,
                 &plan,
                 &v.out,
-                threads(&args)?,
+                threads(v.threads)?,
                 &mut bar,
             )?;
             if !quiet {

@@ -89,6 +89,7 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         let x = &fluid.position;
         let p = &fluid.pressure;
         let edac = self.law == PressureLaw::Edac;
+        let support2 = (K::SUPPORT * h) * (K::SUPPORT * h);
         self.sigma
             .par_iter_mut()
             .zip(self.pressure_mean.par_iter_mut())
@@ -97,7 +98,6 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
                 let mut s = w0;
                 let mut psum = p[i];
                 let mut count = 1.0;
-                let support2 = (K::SUPPORT * h) * (K::SUPPORT * h);
                 for &j in list.of(i) {
                     let j = j as usize;
                     let (_r_ij, r, w, _f) = pair_geometry::<K, D>(domain, &x[i], &x[j], h);
