@@ -14,6 +14,7 @@
 // Index loops over the dimension mirror the papers' component notation (r_ij[k], L_i[a][b]).
 #![allow(clippy::needless_range_loop)]
 
+pub mod boundary;
 pub mod domain;
 pub mod eos;
 pub mod kernel;
@@ -23,6 +24,7 @@ pub mod schemes;
 pub mod simulation;
 pub mod vector;
 
+pub use boundary::{Body, BodyState, Boundary, GhostPoint, Loads, Motion, Slip};
 pub use domain::Domain;
 pub use kernel::{CubicSpline, Kernel, KernelKind, QuinticSpline, WendlandC2};
 pub use neighbours::NeighbourList;

@@ -1,6 +1,7 @@
 //! The time loop: a particle set, a domain and a scheme, stepped with stability checks and
 //! periodic spatial re-sorting. Cases never write their own time loop.
 
+use crate::boundary::Boundary;
 use crate::domain::Domain;
 use crate::neighbours::CellGrid;
 use crate::particles::ParticleSet;
@@ -77,6 +78,8 @@ pub struct Simulation<const D: usize> {
     pub fluid: ParticleSet<D>,
     /// The box.
     pub domain: Domain<D>,
+    /// Walls and bodies.
+    pub boundary: Boundary<D>,
     scheme: Box<dyn Scheme<D>>,
     time: f64,
     steps: u64,
@@ -95,10 +98,27 @@ impl<const D: usize> Simulation<D> {
         fluid: ParticleSet<D>,
         domain: Domain<D>,
     ) -> Result<Self, StepError> {
+        Self::with_boundary(parameters, fluid, Boundary::new(), domain)
+    }
+
+    /// As [`new`](Self::new), with walls and bodies.
+    pub fn with_boundary(
+        parameters: SchemeParameters,
+        fluid: ParticleSet<D>,
+        boundary: Boundary<D>,
+        domain: Domain<D>,
+    ) -> Result<Self, StepError> {
+        let scheme = build::<D>(parameters);
+        if !boundary.is_empty() && !scheme.supports_walls() {
+            return Err(StepError::Scheme(SchemeError::WallsUnsupported(
+                parameters.kind.name(),
+            )));
+        }
         let mut sim = Simulation {
             fluid,
             domain,
-            scheme: build::<D>(parameters),
+            boundary,
+            scheme,
             time: 0.0,
             steps: 0,
             resort_interval: 50,
@@ -106,7 +126,8 @@ impl<const D: usize> Simulation<D> {
             grid: CellGrid::default(),
             scratch: ReorderScratch::default(),
         };
-        sim.scheme.initialise(&mut sim.fluid, &sim.domain)?;
+        sim.scheme
+            .initialise(&mut sim.fluid, &mut sim.boundary, &sim.domain)?;
         sim.check()?;
         Ok(sim)
     }
@@ -134,7 +155,13 @@ impl<const D: usize> Simulation<D> {
     /// Takes one step of at most `max_dt`; returns the step taken.
     pub fn step(&mut self, max_dt: f64) -> Result<f64, StepError> {
         let dt = self.scheme.time_step(&self.fluid).min(max_dt);
-        self.scheme.step(&mut self.fluid, &self.domain, dt)?;
+        self.scheme.step(
+            &mut self.fluid,
+            &mut self.boundary,
+            &self.domain,
+            self.time,
+            dt,
+        )?;
         self.time += dt;
         self.steps += 1;
         self.check()?;

@@ -13,6 +13,7 @@
 
 use super::tvf::{PressureLaw, Tvf};
 use super::{Counters, Scheme, SchemeError, SchemeParameters};
+use crate::boundary::Boundary;
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
@@ -47,6 +48,7 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Edac<K, D> {
     fn initialise(
         &mut self,
         fluid: &mut ParticleSet<D>,
+        _boundary: &mut Boundary<D>,
         domain: &Domain<D>,
     ) -> Result<(), SchemeError> {
         self.core.resize(fluid);
@@ -63,7 +65,9 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Edac<K, D> {
     fn step(
         &mut self,
         fluid: &mut ParticleSet<D>,
+        _boundary: &mut Boundary<D>,
         domain: &Domain<D>,
+        _time: f64,
         dt: f64,
     ) -> Result<(), SchemeError> {
         self.x0.copy_from_slice(&fluid.position);

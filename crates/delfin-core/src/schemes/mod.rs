@@ -13,6 +13,7 @@ pub mod wcsph;
 
 pub use parameters::{IntegratorKind, SchemeKind, SchemeParameters, UnknownScheme};
 
+use crate::boundary::Boundary;
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::neighbours::{BoxTooSmall, NeighbourList};
@@ -96,12 +97,18 @@ impl ShiftStatistics {
 pub enum SchemeError {
     /// The periodic box is too small for the neighbour radius.
     Box(BoxTooSmall),
+    /// The scheme has no wall treatment, but the run has walls or bodies.
+    WallsUnsupported(&'static str),
 }
 
 impl std::fmt::Display for SchemeError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             SchemeError::Box(b) => b.fmt(f),
+            SchemeError::WallsUnsupported(name) => write!(
+                f,
+                "scheme `{name}` has no wall treatment yet; walls and bodies need a δ-SPH-family scheme (delta-plus, delta-sph, iteration1-3)"
+            ),
         }
     }
 }
@@ -123,17 +130,25 @@ pub trait Scheme<const D: usize>: Send {
     fn initialise(
         &mut self,
         fluid: &mut ParticleSet<D>,
+        boundary: &mut Boundary<D>,
         domain: &Domain<D>,
     ) -> Result<(), SchemeError>;
+
+    /// Whether the scheme couples to walls and bodies (ghost particles).
+    fn supports_walls(&self) -> bool {
+        false
+    }
 
     /// The stable time step for the current state.
     fn time_step(&self, fluid: &ParticleSet<D>) -> f64;
 
-    /// Advances the fluid by `dt`.
+    /// Advances the fluid (and the walls and bodies) from `time` by `dt`.
     fn step(
         &mut self,
         fluid: &mut ParticleSet<D>,
+        boundary: &mut Boundary<D>,
         domain: &Domain<D>,
+        time: f64,
         dt: f64,
     ) -> Result<(), SchemeError>;
 

@@ -10,6 +10,7 @@
 //! Kick–drift–kick: `u += Δt/2 a; ũ = u + Δt/2 â; r += Δt ũ;` evaluate; `u += Δt/2 a`.
 
 use super::{pair_geometry, Counters, Scheme, SchemeError, SchemeParameters};
+use crate::boundary::Boundary;
 use crate::domain::Domain;
 use crate::eos::EquationOfState;
 use crate::kernel::Kernel;
@@ -332,6 +333,7 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Tvf<K, D> {
     fn initialise(
         &mut self,
         fluid: &mut ParticleSet<D>,
+        _boundary: &mut Boundary<D>,
         domain: &Domain<D>,
     ) -> Result<(), SchemeError> {
         self.resize(fluid);
@@ -345,7 +347,9 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Tvf<K, D> {
     fn step(
         &mut self,
         fluid: &mut ParticleSet<D>,
+        _boundary: &mut Boundary<D>,
         domain: &Domain<D>,
+        _time: f64,
         dt: f64,
     ) -> Result<(), SchemeError> {
         self.kick_drift(fluid, domain, dt);

@@ -9,6 +9,7 @@
 //! rates, evaluate, correct the full step from the saved state.
 
 use super::{pair_geometry, Counters, Scheme, SchemeError, SchemeParameters};
+use crate::boundary::Boundary;
 use crate::domain::Domain;
 use crate::eos::EquationOfState;
 use crate::kernel::Kernel;
@@ -157,6 +158,7 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Wcsph<K, D> {
     fn initialise(
         &mut self,
         fluid: &mut ParticleSet<D>,
+        _boundary: &mut Boundary<D>,
         domain: &Domain<D>,
     ) -> Result<(), SchemeError> {
         let n = fluid.len();
@@ -178,7 +180,9 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Wcsph<K, D> {
     fn step(
         &mut self,
         fluid: &mut ParticleSet<D>,
+        _boundary: &mut Boundary<D>,
         domain: &Domain<D>,
+        _time: f64,
         dt: f64,
     ) -> Result<(), SchemeError> {
         self.x0.copy_from_slice(&fluid.position);

@@ -3,9 +3,13 @@
 //! Sun, Colagrossi, Marrone & Zhang (2017), "The δ-plus-SPH model: simple procedures for a
 //! further improvement of the SPH scheme", CMAME 315:25–49; equations.md §2.
 //!
-//! Order of work in one evaluation: neighbours (Verlet skin) → pressure from the linear EOS →
-//! renormalisation tensor and density gradient (only when the diffusive terms are evaluated and
-//! RDGC is on) → continuity + momentum. After the integration step, particle shifting.
+//! Order of work in one evaluation: place the walls and bodies → pressure from the linear EOS →
+//! neighbours over fluid and ghosts (Verlet skin) → ghost values from the fluid → renormalisation
+//! tensor and density gradient (only when the diffusive terms are evaluated and RDGC is on) →
+//! continuity + momentum → loads on the bodies. After the integration step, particle shifting.
+//!
+//! With walls, the sources of every pass are the fluid followed by the ghosts, gathered into
+//! source arrays before each evaluation; without walls the passes read the fluid's own arrays.
 
 mod rates;
 mod renormalisation;
@@ -16,6 +20,7 @@ pub use renormalisation::{density_gradient, renormalisation_tensor};
 pub use shifting::{shifts, ShiftInputs};
 
 use super::{Counters, IntegratorKind, Scheme, SchemeError, SchemeParameters, ShiftStatistics};
+use crate::boundary::{extrapolate, ghost_loads, Boundary, ExtrapolationInputs, LoadInputs, Slip};
 use crate::domain::Domain;
 use crate::eos::EquationOfState;
 use crate::kernel::Kernel;
@@ -44,6 +49,8 @@ pub struct DeltaSph<K: Kernel<D>, const D: usize> {
     l: Vec<Matrix<D>>,
     grad_rho: Vec<Vector<D>>,
     shift: Vec<Vector<D>>,
+    sources: Sources<D>,
+    slip: Vec<Slip>,
     statistics: ShiftStatistics,
     counters: Counters,
     max_acceleration: f64,
@@ -75,6 +82,8 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             l: Vec::new(),
             grad_rho: Vec::new(),
             shift: Vec::new(),
+            sources: Sources::default(),
+            slip: Vec::new(),
             statistics: ShiftStatistics::default(),
             counters: Counters::default(),
             max_acceleration: 0.0,
@@ -82,8 +91,9 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         }
     }
 
-    fn resize(&mut self, n: usize) {
+    fn resize(&mut self, n: usize, n_ghosts: usize) {
         let z = [0.0; D];
+        let all = n + n_ghosts;
         self.x0.resize(n, z);
         self.u0.resize(n, z);
         self.rho0.resize(n, 0.0);
@@ -94,56 +104,143 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         self.drho.resize(n, 0.0);
         self.diffusive_du.resize(n, z);
         self.diffusive_drho.resize(n, 0.0);
-        self.volume.resize(n, 0.0);
+        self.volume.resize(all, 0.0);
         self.l.resize(n, crate::vector::identity::<D>());
-        self.grad_rho.resize(n, z);
+        self.grad_rho.resize(all, z);
         self.shift.resize(n, z);
-    }
-
-    fn update_neighbours(
-        &mut self,
-        fluid: &ParticleSet<D>,
-        domain: &Domain<D>,
-    ) -> Result<(), SchemeError> {
-        if self.search.update(&fluid.position, domain)? {
-            self.counters.neighbour_builds += 1;
-        }
-        Ok(())
+        let extra = if n_ghosts > 0 { all } else { 0 };
+        let s = &mut self.sources;
+        s.x.resize(extra, z);
+        s.u.resize(extra, z);
+        s.rho.resize(extra, 0.0);
+        s.p.resize(extra, 0.0);
+        s.mass.resize(extra, 0.0);
     }
 
     fn count_pass(&mut self) {
         self.counters.pass(&self.search.list);
     }
 
-    /// One right-hand-side evaluation at the fluid's current state. With `diffuse`, the
-    /// diffusive terms are recomputed; otherwise the stored (frozen) ones are kept.
+    /// Places the walls and bodies at `time`, gathers the source arrays (fluid, then ghosts)
+    /// and brings the neighbour lists up to date. Ghost values are those of the last
+    /// extrapolation.
+    fn prepare_sources(
+        &mut self,
+        fluid: &ParticleSet<D>,
+        boundary: &mut Boundary<D>,
+        domain: &Domain<D>,
+        time: f64,
+    ) -> Result<(), SchemeError> {
+        let walls = !boundary.is_empty();
+        if walls {
+            boundary.place(domain, time);
+            let n = fluid.len();
+            let g = &boundary.ghosts;
+            let s = &mut self.sources;
+            s.x[..n].copy_from_slice(&fluid.position);
+            s.x[n..].copy_from_slice(&g.position);
+            s.u[..n].copy_from_slice(&fluid.velocity);
+            s.u[n..].copy_from_slice(&g.velocity);
+            s.rho[..n].copy_from_slice(&fluid.density);
+            s.rho[n..].copy_from_slice(&g.density);
+            s.p[..n].copy_from_slice(&fluid.pressure);
+            s.p[n..].copy_from_slice(&g.pressure);
+            s.mass[..n].copy_from_slice(&fluid.mass);
+            for (k, m) in s.mass[n..].iter_mut().enumerate() {
+                *m = g.mass(k);
+            }
+        }
+        let positions = if walls {
+            &self.sources.x
+        } else {
+            &fluid.position
+        };
+        if self.search.update(positions, domain)? {
+            self.counters.neighbour_builds += 1;
+        }
+        Ok(())
+    }
+
+    /// Extrapolates the ghost values from the fluid and writes them into the source arrays.
+    fn update_ghosts(&mut self, boundary: &mut Boundary<D>, domain: &Domain<D>, n: usize) {
+        let prm = &self.parameters;
+        let s = &mut self.sources;
+        let mut body_force = [0.0; D];
+        body_force.copy_from_slice(&prm.body_force[..D]);
+        let inputs = ExtrapolationInputs {
+            domain,
+            list: &self.search.list,
+            n_fluid: n,
+            h: prm.h(),
+            x: &s.x,
+            u: &s.u,
+            rho: &s.rho,
+            p: &s.p,
+            body_force,
+            rho0: prm.rho0,
+            c0: prm.c0,
+            slip: &self.slip,
+        };
+        extrapolate::<K, D>(&inputs, &mut boundary.ghosts);
+        self.counters.pass(&self.search.list);
+        let g = &boundary.ghosts;
+        s.u[n..].copy_from_slice(&g.velocity);
+        s.rho[n..].copy_from_slice(&g.density);
+        s.p[n..].copy_from_slice(&g.pressure);
+        for (k, m) in s.mass[n..].iter_mut().enumerate() {
+            *m = g.mass(k);
+        }
+        self.volume[n..].copy_from_slice(&g.volume);
+        self.grad_rho[n..].copy_from_slice(&g.density_gradient);
+    }
+
+    /// One right-hand-side evaluation at the fluid's current state and time `time`. With
+    /// `diffuse`, the diffusive terms are recomputed; otherwise the stored (frozen) ones are kept.
     fn evaluate(
         &mut self,
         fluid: &mut ParticleSet<D>,
+        boundary: &mut Boundary<D>,
         domain: &Domain<D>,
+        time: f64,
         diffuse: bool,
     ) -> Result<(), SchemeError> {
-        self.update_neighbours(fluid, domain)?;
         self.counters.evaluations += 1;
+        let n = fluid.len();
         let eos = self.eos;
         fluid
             .pressure
             .par_iter_mut()
-            .zip(self.volume.par_iter_mut())
+            .zip(self.volume[..n].par_iter_mut())
             .zip(fluid.density.par_iter().zip(fluid.mass.par_iter()))
             .for_each(|((p, v), (&rho, &m))| {
                 *p = eos.pressure(rho);
                 *v = m / rho;
             });
+        self.prepare_sources(fluid, boundary, domain, time)?;
+        let walls = !boundary.is_empty();
+        if walls {
+            self.update_ghosts(boundary, domain, n);
+        }
         let prm = &self.parameters;
         let h = prm.h();
         let rdgc = diffuse && prm.rdgc;
+        let src = if walls {
+            self.sources.view()
+        } else {
+            SourceView {
+                x: &fluid.position,
+                u: &fluid.velocity,
+                rho: &fluid.density,
+                p: &fluid.pressure,
+                mass: &fluid.mass,
+            }
+        };
         if rdgc {
             renormalisation_tensor::<K, D>(
                 domain,
                 &self.search.list,
                 h,
-                &fluid.position,
+                src.x,
                 &self.volume,
                 &mut self.l,
             );
@@ -151,11 +248,11 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
                 domain,
                 &self.search.list,
                 h,
-                &fluid.position,
-                &fluid.mass,
-                &fluid.density,
+                src.x,
+                src.mass,
+                src.rho,
                 &self.l,
-                &mut self.grad_rho,
+                &mut self.grad_rho[..n],
             );
         }
         let kinematic = if prm.nu > 0.0 {
@@ -169,10 +266,10 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             domain,
             list: &self.search.list,
             h,
-            x: &fluid.position,
-            u: &fluid.velocity,
-            rho: &fluid.density,
-            p: &fluid.pressure,
+            x: src.x,
+            u: src.u,
+            rho: src.rho,
+            p: src.p,
             volume: &self.volume,
             grad_rho: &self.grad_rho,
             rdgc,
@@ -191,6 +288,29 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             rates::<K, D, true>(&inputs, outputs);
         } else {
             rates::<K, D, false>(&inputs, outputs);
+        }
+        if walls {
+            let loads = LoadInputs {
+                domain,
+                list: &self.search.list,
+                n_fluid: n,
+                h,
+                x: src.x,
+                u: src.u,
+                rho: src.rho,
+                p: src.p,
+                mass: src.mass,
+                volume: &self.volume,
+                tic: prm.tic,
+                viscous_coefficient: kinematic * prm.rho0,
+            };
+            if diffuse {
+                ghost_loads::<K, D, true>(&loads, &mut boundary.ghosts);
+            } else {
+                ghost_loads::<K, D, false>(&loads, &mut boundary.ghosts);
+            }
+            boundary.sum_stage_loads(domain);
+            self.count_pass();
         }
         if rdgc {
             self.count_pass();
@@ -296,10 +416,24 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
     fn apply_shifting(
         &mut self,
         fluid: &mut ParticleSet<D>,
+        boundary: &mut Boundary<D>,
         domain: &Domain<D>,
+        time: f64,
         dt: f64,
     ) -> Result<(), SchemeError> {
-        self.update_neighbours(fluid, domain)?;
+        self.prepare_sources(fluid, boundary, domain, time)?;
+        let walls = !boundary.is_empty();
+        let src = if walls {
+            self.sources.view()
+        } else {
+            SourceView {
+                x: &fluid.position,
+                u: &fluid.velocity,
+                rho: &fluid.density,
+                p: &fluid.pressure,
+                mass: &fluid.mass,
+            }
+        };
         let prm = self.parameters;
         let h = prm.h();
         let u_max = fluid.velocity.iter().map(norm).fold(0.0, f64::max);
@@ -309,9 +443,9 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             domain,
             list: &self.search.list,
             h,
-            x: &fluid.position,
-            rho: &fluid.density,
-            mass: &fluid.mass,
+            x: src.x,
+            rho: src.rho,
+            mass: src.mass,
             prefactor: cfl_ma * (2.0 * h) * (2.0 * h) * prm.shift_factor,
             inverse_w_dx: 1.0 / w_dx,
             r: prm.shift_r,
@@ -348,6 +482,38 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
     }
 }
 
+/// Source arrays (fluid followed by ghosts) for runs with walls.
+#[derive(Debug, Default)]
+struct Sources<const D: usize> {
+    x: Vec<Vector<D>>,
+    u: Vec<Vector<D>>,
+    rho: Vec<f64>,
+    p: Vec<f64>,
+    mass: Vec<f64>,
+}
+
+/// Borrowed source arrays.
+#[derive(Clone, Copy)]
+struct SourceView<'a, const D: usize> {
+    x: &'a [Vector<D>],
+    u: &'a [Vector<D>],
+    rho: &'a [f64],
+    p: &'a [f64],
+    mass: &'a [f64],
+}
+
+impl<const D: usize> Sources<D> {
+    fn view(&self) -> SourceView<'_, D> {
+        SourceView {
+            x: &self.x,
+            u: &self.u,
+            rho: &self.rho,
+            p: &self.p,
+            mass: &self.mass,
+        }
+    }
+}
+
 impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D> {
     fn parameters(&self) -> &SchemeParameters {
         &self.parameters
@@ -356,13 +522,28 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D> {
     fn initialise(
         &mut self,
         fluid: &mut ParticleSet<D>,
+        boundary: &mut Boundary<D>,
         domain: &Domain<D>,
     ) -> Result<(), SchemeError> {
-        self.resize(fluid.len());
+        self.resize(fluid.len(), boundary.ghosts.len());
+        self.slip = boundary.bodies().iter().map(|b| b.slip).collect();
         self.search.invalidate();
-        self.evaluate(fluid, domain, true)?;
+        // a first extrapolation so that the ghosts carry values before the first evaluation
+        if !boundary.is_empty() {
+            let eos = self.eos;
+            for (p, &rho) in fluid.pressure.iter_mut().zip(&fluid.density) {
+                *p = eos.pressure(rho);
+            }
+            self.prepare_sources(fluid, boundary, domain, 0.0)?;
+            self.update_ghosts(boundary, domain, fluid.len());
+        }
+        self.evaluate(fluid, boundary, domain, 0.0, true)?;
         self.record_max_acceleration();
         Ok(())
+    }
+
+    fn supports_walls(&self) -> bool {
+        true
     }
 
     fn time_step(&self, _fluid: &ParticleSet<D>) -> f64 {
@@ -385,32 +566,48 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D> {
     fn step(
         &mut self,
         fluid: &mut ParticleSet<D>,
+        boundary: &mut Boundary<D>,
         domain: &Domain<D>,
+        time: f64,
         dt: f64,
     ) -> Result<(), SchemeError> {
         self.save_state(fluid);
+        boundary.begin_step();
+        let mut f = [0.0; D];
+        f.copy_from_slice(&self.parameters.body_force[..D]);
         match self.parameters.integrator {
             IntegratorKind::Euler => {
-                self.evaluate(fluid, domain, true)?;
+                self.evaluate(fluid, boundary, domain, time, true)?;
                 self.record_max_acceleration();
                 self.stage_update(fluid, domain, dt, 1.0, true);
+                boundary.stage(&f, dt, 1.0, true);
+                boundary.finish_step(dt);
             }
             _ => {
                 let freeze = self.parameters.frozen_diffusion;
-                self.evaluate(fluid, domain, true)?;
+                let half = time + 0.5 * dt;
+                self.evaluate(fluid, boundary, domain, time, true)?;
                 self.record_max_acceleration();
                 self.stage_update(fluid, domain, 0.5 * dt, 1.0, true);
-                self.evaluate(fluid, domain, !freeze)?;
+                boundary.stage(&f, 0.5 * dt, 1.0, true);
+                self.evaluate(fluid, boundary, domain, half, !freeze)?;
                 self.stage_update(fluid, domain, 0.5 * dt, 2.0, false);
-                self.evaluate(fluid, domain, !freeze)?;
+                boundary.stage(&f, 0.5 * dt, 2.0, false);
+                self.evaluate(fluid, boundary, domain, half, !freeze)?;
                 self.stage_update(fluid, domain, dt, 2.0, false);
-                self.evaluate(fluid, domain, !freeze)?;
+                boundary.stage(&f, dt, 2.0, false);
+                self.evaluate(fluid, boundary, domain, time + dt, !freeze)?;
                 self.stage_update(fluid, domain, 0.0, 1.0, false);
+                boundary.stage(&f, 0.0, 1.0, false);
                 self.final_update(fluid, domain, dt / 6.0);
+                boundary.finish_step(dt / 6.0);
             }
         }
         if self.parameters.shifting {
-            self.apply_shifting(fluid, domain, dt)?;
+            self.apply_shifting(fluid, boundary, domain, time + dt, dt)?;
+        } else if !boundary.is_empty() {
+            // leave the ghosts placed at the end of the step, for output and loads
+            boundary.place(domain, time + dt);
         }
         Ok(())
     }
@@ -438,7 +635,9 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D> {
         let v = std::mem::size_of::<Vector<D>>();
         let m = std::mem::size_of::<Matrix<D>>();
         // x0 u0 sum_x sum_u du diffusive_du grad_rho shift; rho0 sum_rho drho diffusive_drho volume; L;
-        // the search's reference positions; the cell arrays (~2 u32)
-        8 * v + 5 * 8 + m + v + 8 + self.search.list.bytes_per_particle()
+        // the search's reference positions; the cell arrays (~2 u32); with walls, the source
+        // arrays (x u rho p mass)
+        let sources = if self.sources.x.is_empty() { 0 } else { 2 * v + 3 * 8 };
+        8 * v + 5 * 8 + m + v + 8 + sources + self.search.list.bytes_per_particle()
     }
 }

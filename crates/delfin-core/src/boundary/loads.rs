@@ -1,0 +1,90 @@
+//! Forces of the fluid on the ghosts, pair by pair, so that the loads on a body are minus the
+//! pair forces its ghosts exert on the fluid (equations.md §5):
+//! `F_g = Σ_i m_i [ (F_ig/ρ_i) ∇_i W_ig V_g − K ν (ρ0/ρ_i) π_ig ∇_i W_ig V_g ]`, the pair terms
+//! of δ⁺-SPH's momentum equation (Sun et al. 2017, CMAME 315:25, Eq. 3, with tensile-instability
+//! control as in Sun et al. 2018, AOR 72:60, Eq. 9) evaluated exactly as the rates pass does.
+
+use super::Ghosts;
+use crate::domain::Domain;
+use crate::kernel::Kernel;
+use crate::neighbours::NeighbourList;
+use crate::schemes::pair_geometry;
+use crate::vector::{dot, Vector};
+use rayon::prelude::*;
+
+/// Inputs of the loads pass (the same arrays the rates pass reads, fluid then ghosts).
+pub(crate) struct LoadInputs<'a, const D: usize> {
+    pub domain: &'a Domain<D>,
+    pub list: &'a NeighbourList,
+    pub n_fluid: usize,
+    pub h: f64,
+    pub x: &'a [Vector<D>],
+    pub u: &'a [Vector<D>],
+    pub rho: &'a [f64],
+    pub p: &'a [f64],
+    pub mass: &'a [f64],
+    pub volume: &'a [f64],
+    pub tic: bool,
+    /// K ν ρ0 (or α h c0 ρ0).
+    pub viscous_coefficient: f64,
+}
+
+/// Fills the ghosts' pressure forces and, when `VISCOUS`, their viscous forces.
+pub(crate) fn ghost_loads<K: Kernel<D>, const D: usize, const VISCOUS: bool>(
+    inp: &LoadInputs<D>,
+    ghosts: &mut Ghosts<D>,
+) {
+    let Ghosts {
+        pressure_force,
+        viscous_force,
+        ..
+    } = ghosts;
+    let n_fluid = inp.n_fluid;
+    pressure_force
+        .par_iter_mut()
+        .zip(viscous_force.par_iter_mut())
+        .enumerate()
+        .for_each(|(g, (fp, fv_out))| {
+            let a = n_fluid + g;
+            let xg = &inp.x[a];
+            let ug = &inp.u[a];
+            let vg = inp.volume[a];
+            let p_g = inp.p[a];
+            let mut pressure = [0.0; D];
+            let mut viscous = [0.0; D];
+            for &i in inp.list.of(a) {
+                let i = i as usize;
+                if i >= n_fluid {
+                    continue;
+                }
+                // the pair as the rates pass sees it: destination i (fluid), source g
+                let (r_ig, r, _w, f) = pair_geometry::<K, D>(inp.domain, &inp.x[i], xg, inp.h);
+                let p_i = inp.p[i];
+                let p_i_term = if inp.tic && p_i < 0.0 { -p_i } else { p_i };
+                let m_over_rho = inp.mass[i] / inp.rho[i];
+                let fv = f * vg;
+                // m_i a_i = −(m_i/ρ_i)(p_g + p̃_i) f V_g r_ig; the force on the ghost is minus it
+                let pf = m_over_rho * (p_g + p_i_term) * fv;
+                for k in 0..D {
+                    pressure[k] += pf * r_ig[k];
+                }
+                if VISCOUS {
+                    let mut u_gi = [0.0; D];
+                    for k in 0..D {
+                        u_gi[k] = ug[k] - inp.u[i][k];
+                    }
+                    let pv = -dot(&u_gi, &r_ig) / (r * r) * fv * m_over_rho;
+                    for k in 0..D {
+                        viscous[k] -= pv * r_ig[k];
+                    }
+                }
+            }
+            *fp = pressure;
+            if VISCOUS {
+                for k in 0..D {
+                    viscous[k] *= inp.viscous_coefficient;
+                }
+                *fv_out = viscous;
+            }
+        });
+}
