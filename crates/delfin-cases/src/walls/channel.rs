@@ -1,0 +1,197 @@
+//! Start-up channel flows between two no-slip plates, periodic along x (Morris, Fox & Zhu 1997,
+//! JCP 136:214, §5.1–5.2; cases.md §3): Poiseuille flow driven by a body force F and Couette
+//! flow driven by the upper plate sliding at U0. L = 1e-3 m, ν = 1e-6 m²/s, F = 1e-4 m/s² so that
+//! u_max = F L²/(8ν) = 1.25e-5 m/s; Couette U0 = 1.25e-5 m/s. Exact solutions: the series of
+//! Morris et al. Eq. 21–22, evaluated by `channel_flow`.
+
+use super::geometry::{fluid_lattice, wall_ghosts, Side};
+use super::{check_positive, check_range, ghost_layers, wall_scheme, Setup};
+use crate::channel_flow::{couette_velocity, poiseuille_velocity, DEFAULT_TERMS};
+use crate::ParameterError;
+use delfin_core::{BodyState, Boundary, Domain, Motion, SchemeParameters, Simulation, Slip};
+use serde::{Deserialize, Serialize};
+
+/// Which channel flow.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ChannelFlow {
+    /// Body-force driven.
+    Poiseuille,
+    /// Driven by the upper plate.
+    Couette,
+}
+
+/// Parameters of a channel flow (SI units; defaults from Morris et al. 1997).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Channel {
+    /// Particles across the gap L.
+    pub nx: usize,
+    /// End time, s (the flow is steady to 1e-4 by t ≈ 1 s).
+    pub tf: f64,
+    /// Time between outputs, s.
+    pub output_interval: f64,
+    /// Reynolds number u_max L/ν (sets ν; the default 0.0125 is Morris et al.'s).
+    pub re: f64,
+    /// Scheme.
+    pub scheme: String,
+}
+
+impl Default for Channel {
+    fn default() -> Self {
+        Channel {
+            nx: 40,
+            tf: 1.0,
+            output_interval: 0.0225,
+            re: 0.0125,
+            scheme: "delta-plus".into(),
+        }
+    }
+}
+
+impl Channel {
+    /// Gap L, m.
+    pub const LENGTH: f64 = 1e-3;
+    /// Peak velocity u_max (Poiseuille) and plate speed U0 (Couette), m/s.
+    pub const U_MAX: f64 = 1.25e-5;
+    /// Density, kg/m³.
+    pub const RHO0: f64 = 1000.0;
+    /// The times Morris et al. compare at, s.
+    pub const TIMES: [f64; 4] = [0.0225, 0.045, 0.1125, 0.225];
+
+    /// Checks every parameter's range.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        check_range("nx", self.nx, 10, 400, "10 to 400")?;
+        check_positive("tf", self.tf)?;
+        check_positive("output_interval", self.output_interval)?;
+        check_positive("re", self.re)?;
+        wall_scheme(&self.scheme)?;
+        Ok(())
+    }
+
+    /// Kinematic viscosity u_max L / Re.
+    pub fn nu(&self) -> f64 {
+        Self::U_MAX * Self::LENGTH / self.re
+    }
+
+    /// The body force (Poiseuille) giving u_max = F L²/(8ν).
+    pub fn force(&self) -> f64 {
+        8.0 * self.nu() * Self::U_MAX / (Self::LENGTH * Self::LENGTH)
+    }
+
+    /// Builds the channel.
+    pub fn setup(&self, flow: ChannelFlow) -> Result<Setup, ParameterError> {
+        self.validate()?;
+        let kind = wall_scheme(&self.scheme)?;
+        let l = Self::LENGTH;
+        let dx = l / self.nx as f64;
+        // c0 = 10 U (equations.md §2); no pressure scale beyond it
+        let c0 = 10.0 * Self::U_MAX;
+        let mut prm = SchemeParameters::preset(kind, dx, Self::RHO0, c0, self.nu(), Self::U_MAX);
+        if flow == ChannelFlow::Poiseuille {
+            prm.body_force = [self.force(), 0.0, 0.0];
+        }
+        let layers = ghost_layers(&prm);
+        // periodic length: at least two neighbour radii
+        let cells = ((2.2 * prm.support() * (1.0 + prm.skin) / dx).ceil() as usize).max(self.nx / 2);
+        let lx = cells as f64 * dx;
+        let (lo, hi) = ([0.0, 0.0], [lx, l]);
+        let fluid = fluid_lattice(lo, hi, dx, prm.h(), |_, _| Self::RHO0, |_, _| true);
+        let mut boundary = Boundary::new();
+        let mut id = fluid.len() as u64;
+        let bottom = wall_ghosts(lo, hi, dx, layers, Side::Bottom, false);
+        let top = wall_ghosts(lo, hi, dx, layers, Side::Top, false);
+        boundary.add_body(
+            "bottom",
+            Motion::Fixed,
+            Slip::NoSlip,
+            BodyState::at_rest([0.0, 0.0]),
+            &bottom,
+            id,
+        );
+        id += bottom.len() as u64;
+        let t = boundary.add_body(
+            "top",
+            Motion::Fixed,
+            Slip::NoSlip,
+            BodyState::at_rest([0.0, l]),
+            &top,
+            id,
+        );
+        if flow == ChannelFlow::Couette {
+            boundary.bodies_mut()[t].surface_velocity = [Self::U_MAX, 0.0];
+        }
+        let margin = (layers + 2) as f64 * dx;
+        let domain = Domain {
+            lower: [0.0, -margin],
+            upper: [lx, l + margin],
+            periodic: [true, false],
+        };
+        Ok(Setup {
+            case: match flow {
+                ChannelFlow::Poiseuille => "poiseuille",
+                ChannelFlow::Couette => "couette",
+            },
+            parameters: prm,
+            fluid,
+            boundary,
+            domain,
+            tf: self.tf,
+            output_interval: self.output_interval,
+        })
+    }
+
+    /// The exact velocity at height y and time t.
+    pub fn exact(&self, flow: ChannelFlow, y: f64, t: f64) -> f64 {
+        match flow {
+            ChannelFlow::Poiseuille => {
+                poiseuille_velocity(y, t, Self::LENGTH, self.nu(), self.force(), DEFAULT_TERMS)
+            }
+            ChannelFlow::Couette => {
+                couette_velocity(y, t, Self::LENGTH, self.nu(), Self::U_MAX, DEFAULT_TERMS)
+            }
+        }
+    }
+
+    /// RMS and largest error of u over all particles, relative to u_max.
+    pub fn errors(&self, flow: ChannelFlow, sim: &Simulation<2>) -> (f64, f64) {
+        let f = &sim.fluid;
+        let t = sim.time();
+        let mut sum = 0.0;
+        let mut max = 0.0f64;
+        for i in 0..f.len() {
+            let e = (f.velocity[i][0] - self.exact(flow, f.position[i][1], t)) / Self::U_MAX;
+            sum += e * e;
+            max = max.max(e.abs());
+        }
+        ((sum / f.len() as f64).sqrt(), max)
+    }
+}
+
+/// `series.csv` of a channel flow: RMS and largest velocity error relative to u_max.
+pub struct ChannelMonitor(pub Channel, pub ChannelFlow);
+
+impl super::driver::Monitor for ChannelMonitor {
+    fn header(&self) -> Vec<String> {
+        ["t", "u_rms_error", "u_max_error", "u_centre", "u_centre_exact"]
+            .map(String::from)
+            .to_vec()
+    }
+    fn row(&mut self, sim: &Simulation<2>) -> Vec<f64> {
+        let (rms, max) = self.0.errors(self.1, sim);
+        // mean u, and mean exact u, of the particles within Δx of the centre line
+        let f = &sim.fluid;
+        let half = 0.5 * Channel::LENGTH;
+        let dx = sim.scheme().parameters().dx;
+        let (mut s, mut e, mut n) = (0.0, 0.0, 0usize);
+        for i in 0..f.len() {
+            let y = f.position[i][1];
+            if (y - half).abs() < dx {
+                s += f.velocity[i][0];
+                e += self.0.exact(self.1, y, sim.time());
+                n += 1;
+            }
+        }
+        let n = n.max(1) as f64;
+        vec![sim.time(), rms, max, s / n, e / n]
+    }
+}

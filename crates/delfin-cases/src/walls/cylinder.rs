@@ -1,0 +1,204 @@
+//! Flow past a circular cylinder, as the Galilean-equivalent tow: a no-slip cylinder of
+//! diameter D starts 5D from the left end of a long tank of fluid at rest and is towed in +x at
+//! speed U (reached after a smooth ramp of 1 D/U); the tank walls are free-slip, so the only
+//! blockage is the tank width W (blockage D/W, reported). Reference values (cases.md §4): Re = 20
+//! Cd 2.0–2.1; Re = 40 Cd 1.5–1.6; Re = 100 Cd 1.32–1.38, Cl amplitude ≈ 0.3, St 0.164–0.170;
+//! Re = 200 Cd 1.3–1.4, St 0.19–0.20 (Tritton 1959; Dennis & Chang 1970; Williamson 1989;
+//! Braza et al. 1986; Liu et al. 1998). Steady wake lengths L_w/D: Re = 20 0.93, Re = 40 2.2–2.35
+//! (Dennis & Chang 1970; Coutanceau & Bouard 1977).
+
+use super::geometry::{disc_ghosts, fluid_lattice, wall_ghosts, Side};
+use super::{check_positive, check_range, ghost_layers, wall_scheme, Setup};
+use crate::sampling::shepard_sample;
+use crate::ParameterError;
+use delfin_core::boundary::Towed;
+use delfin_core::{BodyState, Boundary, Domain, Motion, SchemeParameters, Simulation, Slip};
+use serde::{Deserialize, Serialize};
+
+/// Parameters of the towed cylinder (non-dimensional: D = U = ρ0 = 1).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Cylinder {
+    /// Reynolds number U D/ν.
+    pub re: f64,
+    /// Particles across the diameter.
+    pub nx: usize,
+    /// End time in D/U.
+    pub tf: f64,
+    /// Time between outputs.
+    pub output_interval: f64,
+    /// Tank length in D (at least U tf + 10, so the cylinder stays 5D from the far end).
+    pub length: f64,
+    /// Tank width in D (blockage D/W).
+    pub width: f64,
+    /// Sound speed in U.
+    pub c0: f64,
+    /// Scheme.
+    pub scheme: String,
+}
+
+impl Default for Cylinder {
+    fn default() -> Self {
+        Cylinder {
+            re: 40.0,
+            nx: 10,
+            tf: 30.0,
+            output_interval: 0.25,
+            length: 40.0,
+            width: 10.0,
+            c0: 10.0,
+            scheme: "delta-plus".into(),
+        }
+    }
+}
+
+impl Cylinder {
+    /// Start of the cylinder's centre, in D from the tank's left end.
+    pub const START: f64 = 5.0;
+
+    /// Checks every parameter's range.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        check_range("re", self.re, 1.0, 1000.0, "1 to 1000")?;
+        check_range("nx", self.nx, 4, 200, "4 to 200")?;
+        check_positive("tf", self.tf)?;
+        check_positive("output_interval", self.output_interval)?;
+        check_range("width", self.width, 3.0, 100.0, "3 to 100 diameters")?;
+        check_range("c0", self.c0, 5.0, 100.0, "5 to 100 (in units of the tow speed)")?;
+        if !(self.length >= self.tf + 2.0 * Self::START && self.length <= 2000.0) {
+            return Err(ParameterError {
+                field: "length",
+                value: self.length.to_string(),
+                allowed: "at least tf + 10 diameters (the cylinder must stay 5 D from the far end), at most 2000",
+            });
+        }
+        wall_scheme(&self.scheme)?;
+        Ok(())
+    }
+
+    /// Builds the tank and the cylinder.
+    pub fn setup(&self) -> Result<Setup, ParameterError> {
+        self.validate()?;
+        let kind = wall_scheme(&self.scheme)?;
+        let dx = 1.0 / self.nx as f64;
+        let prm = SchemeParameters::preset(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
+        let (lo, hi) = ([0.0, 0.0], [self.length, self.width]);
+        let centre = [Self::START, 0.5 * self.width];
+        let radius = 0.5;
+        let fluid = fluid_lattice(
+            lo,
+            hi,
+            dx,
+            prm.h(),
+            |_, _| 1.0,
+            |x, y| (x - centre[0]).hypot(y - centre[1]) >= radius,
+        );
+        let layers = ghost_layers(&prm);
+        let mut tank = wall_ghosts(lo, hi, dx, layers, Side::Bottom, true);
+        tank.extend(wall_ghosts(lo, hi, dx, layers, Side::Top, true));
+        tank.extend(wall_ghosts(lo, hi, dx, layers, Side::Left, false));
+        tank.extend(wall_ghosts(lo, hi, dx, layers, Side::Right, false));
+        let disc = disc_ghosts(centre, radius, dx, layers);
+        let mut boundary = Boundary::new();
+        let id = fluid.len() as u64;
+        boundary.add_body(
+            "tank",
+            Motion::Fixed,
+            Slip::FreeSlip,
+            BodyState::at_rest([0.0, 0.0]),
+            &tank,
+            id,
+        );
+        let tow = Towed {
+            start: centre,
+            velocity: [1.0, 0.0],
+            ramp: 1.0,
+        };
+        boundary.add_body(
+            "cylinder",
+            Motion::Prescribed(Box::new(tow)),
+            Slip::NoSlip,
+            BodyState::at_rest(centre),
+            &disc,
+            id + tank.len() as u64,
+        );
+        let domain = Domain {
+            lower: [-1.0, -1.0],
+            upper: [self.length + 1.0, self.width + 1.0],
+            periodic: [false, false],
+        };
+        Ok(Setup {
+            case: "cylinder",
+            parameters: prm,
+            fluid,
+            boundary,
+            domain,
+            tf: self.tf,
+            output_interval: self.output_interval,
+        })
+    }
+
+    /// Drag and lift coefficients from the step loads: `Cd = −2F_x/(ρU²D)` (the tow is in +x),
+    /// `Cl = 2F_y/(ρU²D)`.
+    pub fn coefficients(sim: &Simulation<2>) -> (f64, f64) {
+        let body = sim
+            .boundary
+            .bodies()
+            .iter()
+            .find(|b| b.name == "cylinder")
+            .expect("cylinder");
+        (-2.0 * body.loads.force[0], 2.0 * body.loads.force[1])
+    }
+
+    /// Length of the recirculation bubble behind the cylinder, in D from its rear surface: the
+    /// farthest point on the wake centre line where the fluid overtakes the body (u > U, i.e.
+    /// reversed flow in the body's frame). Sampled every Δx/2 out to 6D.
+    pub fn wake_length(sim: &Simulation<2>) -> f64 {
+        let body = sim
+            .boundary
+            .bodies()
+            .iter()
+            .find(|b| b.name == "cylinder")
+            .expect("cylinder");
+        let c = body.state.centre;
+        let u_body = body.state.velocity[0];
+        let f = &sim.fluid;
+        let prm = sim.scheme().parameters();
+        let step = 0.5 * prm.dx;
+        let n = (6.0 / step) as usize;
+        let points: Vec<[f64; 2]> = (0..=n)
+            .map(|k| [c[0] - 0.5 - k as f64 * step, c[1]])
+            .collect();
+        let volume: Vec<f64> = f.mass.iter().zip(&f.density).map(|(m, r)| m / r).collect();
+        let u: Vec<f64> = f.velocity.iter().map(|v| v[0]).collect();
+        let s = shepard_sample(&points, &f.position, &u, &volume, prm.h());
+        let mut length = 0.0;
+        for (k, v) in s.iter().enumerate() {
+            if let Some(v) = v {
+                if *v > u_body {
+                    length = k as f64 * step;
+                }
+            }
+        }
+        length
+    }
+}
+
+/// `series.csv` of the cylinder: drag and lift coefficients and the position.
+pub struct CylinderMonitor;
+
+impl super::driver::Monitor for CylinderMonitor {
+    fn header(&self) -> Vec<String> {
+        ["t", "cd", "cl", "x"].map(String::from).to_vec()
+    }
+    fn row(&mut self, sim: &Simulation<2>) -> Vec<f64> {
+        let (cd, cl) = Cylinder::coefficients(sim);
+        let x = sim
+            .boundary
+            .bodies()
+            .iter()
+            .find(|b| b.name == "cylinder")
+            .map(|b| b.state.centre[0])
+            .unwrap_or(f64::NAN);
+        vec![sim.time(), cd, cl, x]
+    }
+}

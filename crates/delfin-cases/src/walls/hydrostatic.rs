@@ -1,0 +1,193 @@
+//! Hydrostatic tank: fluid at rest under gravity in a tank with no-slip walls and a free
+//! surface, optionally with a fixed submerged disc that feels the buoyancy `ρ0 g A`.
+//!
+//! Exact solution: `u = 0`, `p = ρ0 g (H − y)`; the pressure at the walls comes from the ghost
+//! extrapolation with the body force (Adami, Hu & Adams 2012, JCP 231:7057, §4.1 runs the same
+//! test). The free surface needs no shifting, so the preset scheme is δ-SPH without the
+//! particle shifting technique (`delta-sph`; the free-surface form of the PST is not yet
+//! implemented).
+
+use super::geometry::{disc_ghosts, fluid_lattice, wall_ghosts, Side};
+use super::{check_positive, check_range, ghost_layers, wall_scheme, Setup};
+use crate::ParameterError;
+use delfin_core::{BodyState, Boundary, Domain, Motion, SchemeParameters, Simulation, Slip};
+use serde::{Deserialize, Serialize};
+
+/// Parameters of the hydrostatic tank (SI units).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Hydrostatic {
+    /// Particles across the depth H.
+    pub nx: usize,
+    /// Depth H of the fluid, m.
+    pub depth: f64,
+    /// Width of the tank, m.
+    pub width: f64,
+    /// Gravity g, m/s².
+    pub gravity: f64,
+    /// Reynolds number √(gH) H/ν of the viscosity that damps the start-up transient.
+    pub re: f64,
+    /// End time, s.
+    pub tf: f64,
+    /// Time between outputs, s.
+    pub output_interval: f64,
+    /// Radius of a fixed submerged disc at the tank's centre (0: none), m.
+    pub disc_radius: f64,
+    /// Scheme.
+    pub scheme: String,
+}
+
+impl Default for Hydrostatic {
+    fn default() -> Self {
+        Hydrostatic {
+            nx: 40,
+            depth: 1.0,
+            width: 1.0,
+            gravity: 9.81,
+            re: 50.0,
+            tf: 4.0,
+            output_interval: 0.1,
+            disc_radius: 0.0,
+            scheme: "delta-sph".into(),
+        }
+    }
+}
+
+impl Hydrostatic {
+    /// Density ρ0 (water), kg/m³.
+    pub const RHO0: f64 = 1000.0;
+
+    /// Checks every parameter's range.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        check_range("nx", self.nx, 8, 1000, "8 to 1000")?;
+        check_positive("depth", self.depth)?;
+        check_positive("width", self.width)?;
+        check_positive("gravity", self.gravity)?;
+        check_positive("re", self.re)?;
+        check_positive("tf", self.tf)?;
+        check_positive("output_interval", self.output_interval)?;
+        if !(self.disc_radius >= 0.0 && self.disc_radius < 0.3 * self.depth.min(self.width)) {
+            return Err(ParameterError {
+                field: "disc_radius",
+                value: self.disc_radius.to_string(),
+                allowed: "0 (none) up to 0.3 × min(depth, width)",
+            });
+        }
+        wall_scheme(&self.scheme)?;
+        Ok(())
+    }
+
+    /// Reference velocity √(gH).
+    pub fn u_ref(&self) -> f64 {
+        (self.gravity * self.depth).sqrt()
+    }
+
+    /// Builds the tank.
+    pub fn setup(&self) -> Result<Setup, ParameterError> {
+        self.validate()?;
+        let kind = wall_scheme(&self.scheme)?;
+        let dx = self.depth / self.nx as f64;
+        // c0 = 10 max(U, √(p_max/ρ0)) = 10 √(gH) (equations.md §2)
+        let c0 = 10.0 * self.u_ref();
+        let nu = self.u_ref() * self.depth / self.re;
+        let mut prm = SchemeParameters::preset(kind, dx, Self::RHO0, c0, nu, self.u_ref());
+        prm.body_force = [0.0, -self.gravity, 0.0];
+        let (lo, hi) = ([0.0, 0.0], [self.width, self.depth]);
+        let centre = [0.5 * self.width, 0.5 * self.depth];
+        let r = self.disc_radius;
+        let (g, h0, rho0) = (self.gravity, self.depth, Self::RHO0);
+        let hydrostatic = move |_x: f64, y: f64| rho0 + rho0 * g * (h0 - y) / (c0 * c0);
+        let outside = move |x: f64, y: f64| r == 0.0 || (x - centre[0]).hypot(y - centre[1]) >= r;
+        let mut fluid = fluid_lattice(lo, hi, dx, prm.h(), hydrostatic, outside);
+        let eos = prm.equation_of_state().expect("linear EOS");
+        for (p, &rho) in fluid.pressure.iter_mut().zip(&fluid.density) {
+            *p = eos.pressure(rho);
+        }
+        let layers = ghost_layers(&prm);
+        let mut walls = wall_ghosts(lo, hi, dx, layers, Side::Bottom, true);
+        // side walls rise a support above the surface
+        let tall = [hi[0], hi[1] + layers as f64 * dx];
+        walls.extend(wall_ghosts(lo, tall, dx, layers, Side::Left, false));
+        walls.extend(wall_ghosts(lo, tall, dx, layers, Side::Right, false));
+        let mut boundary = Boundary::new();
+        let mut next_id = fluid.len() as u64;
+        boundary.add_body(
+            "tank",
+            Motion::Fixed,
+            Slip::NoSlip,
+            BodyState::at_rest([0.0, 0.0]),
+            &walls,
+            next_id,
+        );
+        next_id += walls.len() as u64;
+        if r > 0.0 {
+            let disc = disc_ghosts(centre, r, dx, usize::MAX);
+            boundary.add_body(
+                "disc",
+                Motion::Fixed,
+                Slip::NoSlip,
+                BodyState::at_rest(centre),
+                &disc,
+                next_id,
+            );
+        }
+        let domain = Domain {
+            lower: [-1.0, -1.0],
+            upper: [self.width + 1.0, self.depth + 1.0],
+            periodic: [false, false],
+        };
+        Ok(Setup {
+            case: "hydrostatic",
+            parameters: prm,
+            fluid,
+            boundary,
+            domain,
+            tf: self.tf,
+            output_interval: self.output_interval,
+        })
+    }
+
+    /// Errors against the exact state: (pressure RMS / ρ0 g H over the particles below the
+    /// top two smoothing lengths, max |u| / √(gH)).
+    pub fn errors(&self, sim: &Simulation<2>) -> (f64, f64) {
+        let f = &sim.fluid;
+        let scale = Self::RHO0 * self.gravity * self.depth;
+        let h = sim.scheme().parameters().h();
+        let mut sum = 0.0;
+        let mut n = 0usize;
+        let mut u_max = 0.0f64;
+        for i in 0..f.len() {
+            let y = f.position[i][1];
+            u_max = u_max.max(f.velocity[i][0].hypot(f.velocity[i][1]));
+            if y < self.depth - 2.0 * h {
+                let exact = Self::RHO0 * self.gravity * (self.depth - y);
+                sum += ((f.pressure[i] - exact) / scale).powi(2);
+                n += 1;
+            }
+        }
+        ((sum / n.max(1) as f64).sqrt(), u_max / self.u_ref())
+    }
+
+    /// Buoyancy ratio F_y / (ρ0 g A) of the disc, from the latest step loads.
+    pub fn buoyancy_ratio(&self, sim: &Simulation<2>) -> Option<f64> {
+        let disc = sim.boundary.bodies().iter().find(|b| b.name == "disc")?;
+        let area = std::f64::consts::PI * self.disc_radius * self.disc_radius;
+        Some(disc.loads.force[1] / (Self::RHO0 * self.gravity * area))
+    }
+}
+
+/// `series.csv` of the hydrostatic tank: pressure error, largest speed, buoyancy ratio.
+pub struct HydrostaticMonitor(pub Hydrostatic);
+
+impl super::driver::Monitor for HydrostaticMonitor {
+    fn header(&self) -> Vec<String> {
+        ["t", "pressure_rms", "speed_max", "buoyancy_ratio"]
+            .map(String::from)
+            .to_vec()
+    }
+    fn row(&mut self, sim: &Simulation<2>) -> Vec<f64> {
+        let (p, u) = self.0.errors(sim);
+        let b = self.0.buoyancy_ratio(sim).unwrap_or(f64::NAN);
+        vec![sim.time(), p, u, b]
+    }
+}

@@ -1,0 +1,85 @@
+//! Cases with walls and bodies: their set-up (fluid, ghosts, box, scheme), the run driver that
+//! writes a run directory, and the presets (`hydrostatic`, `poiseuille`, `couette`, `cavity`,
+//! `cylinder`).
+
+pub mod cavity;
+pub mod channel;
+pub mod cylinder;
+pub mod driver;
+pub mod geometry;
+pub mod hydrostatic;
+
+use delfin_core::{Boundary, Domain, ParticleSet, SchemeParameters};
+
+/// Everything a run needs, built by a preset from its parameters.
+pub struct Setup {
+    /// Case name.
+    pub case: &'static str,
+    /// Scheme parameters.
+    pub parameters: SchemeParameters,
+    /// Fluid particles.
+    pub fluid: ParticleSet<2>,
+    /// Walls and bodies.
+    pub boundary: Boundary<2>,
+    /// The box.
+    pub domain: Domain<2>,
+    /// End time.
+    pub tf: f64,
+    /// Time between outputs.
+    pub output_interval: f64,
+}
+
+/// Number of ghost layers for a scheme: the kernel support in lattice spacings, rounded up.
+pub fn ghost_layers(parameters: &SchemeParameters) -> usize {
+    (parameters.support() / parameters.dx - 1e-9).ceil() as usize
+}
+
+/// Parses a scheme name for a case with walls (δ-SPH family only).
+pub fn wall_scheme(name: &str) -> Result<delfin_core::SchemeKind, crate::ParameterError> {
+    use delfin_core::SchemeKind;
+    let kind: SchemeKind = name.parse().map_err(|_| crate::ParameterError {
+        field: "scheme",
+        value: name.to_string(),
+        allowed: "delta-plus, delta-sph, iteration1, iteration2, iteration3",
+    })?;
+    if !kind.is_delta_family() {
+        return Err(crate::ParameterError {
+            field: "scheme",
+            value: name.to_string(),
+            allowed: "a scheme with walls: delta-plus, delta-sph, iteration1, iteration2, iteration3",
+        });
+    }
+    Ok(kind)
+}
+
+/// Checks `lo ≤ value ≤ hi`.
+pub(crate) fn check_range<T: PartialOrd + std::fmt::Display>(
+    field: &'static str,
+    value: T,
+    lo: T,
+    hi: T,
+    allowed: &'static str,
+) -> Result<(), crate::ParameterError> {
+    if value >= lo && value <= hi {
+        Ok(())
+    } else {
+        Err(crate::ParameterError {
+            field,
+            value: value.to_string(),
+            allowed,
+        })
+    }
+}
+
+/// Checks that a float is finite and strictly positive.
+pub(crate) fn check_positive(field: &'static str, value: f64) -> Result<(), crate::ParameterError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(crate::ParameterError {
+            field,
+            value: value.to_string(),
+            allowed: "a finite number > 0",
+        })
+    }
+}
