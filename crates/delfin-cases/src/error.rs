@@ -39,6 +39,9 @@ pub enum CaseError {
     /// The simulation stopped (instability, bad geometry).
     #[error("{0}")]
     Simulation(#[from] delfin_core::StepError),
+    /// A checkpoint could not be written or read.
+    #[error("{0}")]
+    Checkpoint(String),
     /// A figure could not be drawn.
     #[error("drawing {path}: {message}")]
     Plot {

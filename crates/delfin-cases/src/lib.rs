@@ -10,6 +10,7 @@
 
 pub mod analysis;
 pub mod bench;
+pub mod checkpoint;
 pub mod case_file;
 pub mod compare;
 mod error;
@@ -17,5 +18,6 @@ pub mod mersenne;
 pub mod run;
 pub mod taylor_green;
 pub mod validate;
+pub mod walls;
 
 pub use error::{CaseError, ParameterError};

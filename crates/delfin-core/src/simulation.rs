@@ -186,6 +186,17 @@ impl<const D: usize> Simulation<D> {
         Ok(())
     }
 
+    /// The scheme, mutable (for restarts).
+    pub fn scheme_mut(&mut self) -> &mut dyn Scheme<D> {
+        self.scheme.as_mut()
+    }
+
+    /// Sets the clock (for restarts).
+    pub fn set_clock(&mut self, time: f64, steps: u64) {
+        self.time = time;
+        self.steps = steps;
+    }
+
     /// Recomputes p from ρ through the scheme's equation of state (a no-op for EDAC, whose
     /// pressure is a state variable). Schemes leave p at its value from the last evaluation,
     /// which for multi-stage integrators lags the final density; call this before output.

@@ -155,6 +155,22 @@ pub trait Scheme<const D: usize>: Send {
     /// Re-orders the scheme's persistent per-particle arrays (`new[k] = old[order[k]]`).
     fn reorder(&mut self, order: &[u32]);
 
+    /// Forces the neighbour lists to be rebuilt at the next evaluation. A run does this at
+    /// every checkpoint, so that a resumed run (which starts with fresh lists) visits the
+    /// neighbours in the same order as the uninterrupted one.
+    fn invalidate_neighbours(&mut self) {}
+
+    /// The state beyond the particles that carries from one step to the next, for an exact
+    /// restart; `None` when the scheme cannot be restarted exactly.
+    fn restart_state(&self) -> Option<Vec<f64>> {
+        None
+    }
+
+    /// Restores what [`restart_state`](Self::restart_state) returned; false if it does not fit.
+    fn restore_restart_state(&mut self, _state: &[f64]) -> bool {
+        false
+    }
+
     /// Shift statistics, for shifting schemes.
     fn shift_statistics(&self) -> Option<&ShiftStatistics> {
         None

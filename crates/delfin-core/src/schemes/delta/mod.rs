@@ -623,6 +623,46 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D> {
         self.parameters.shifting.then_some(&self.statistics)
     }
 
+    fn invalidate_neighbours(&mut self) {
+        self.search.invalidate();
+    }
+
+    fn restart_state(&self) -> Option<Vec<f64>> {
+        // the acceleration bound sets the next time step; the statistics feed the run record
+        let s = &self.statistics;
+        let mut v = vec![
+            self.max_acceleration,
+            s.max,
+            s.sum,
+            s.samples as f64,
+            s.clamped as f64,
+            s.last_max,
+            s.last_mean,
+        ];
+        v.extend(s.histogram.iter().map(|&c| c as f64));
+        Some(v)
+    }
+
+    fn restore_restart_state(&mut self, state: &[f64]) -> bool {
+        let bins = self.statistics.histogram.len();
+        if state.len() != 7 + bins {
+            return false;
+        }
+        self.max_acceleration = state[0];
+        let s = &mut self.statistics;
+        s.max = state[1];
+        s.sum = state[2];
+        s.samples = state[3] as u64;
+        s.clamped = state[4] as u64;
+        s.last_max = state[5];
+        s.last_mean = state[6];
+        for (h, &c) in s.histogram.iter_mut().zip(&state[7..]) {
+            *h = c as u64;
+        }
+        self.search.invalidate();
+        true
+    }
+
     fn counters(&self) -> Counters {
         self.counters
     }

@@ -1,0 +1,159 @@
+//! Checkpoints of a run with walls and bodies, for an exact restart: the fluid's arrays in
+//! their current order, the clock, every body's state and step loads, the scheme's carried
+//! state (time-step bound, shift statistics) and the resolved case file. The file format
+//! (`delfin_io::checkpoint`) is versioned and checksummed, and written atomically.
+//!
+//! At every checkpoint the neighbour lists are invalidated, in the running simulation as in a
+//! resumed one, so both visit neighbours in the same order from there on: a resumed run ends
+//! bitwise identical to an uninterrupted one.
+
+use crate::error::CaseError;
+use delfin_core::{BodyState, Loads, Simulation};
+use delfin_io::checkpoint::Checkpoint;
+use std::path::Path;
+
+/// Name of the checkpoint file in a run directory.
+pub const FILE: &str = "checkpoint.bin";
+
+/// The program string a checkpoint records and requires.
+pub fn program() -> String {
+    format!("delfin {}", env!("CARGO_PKG_VERSION"))
+}
+
+fn flat<const D: usize>(v: &[[f64; D]]) -> Vec<f64> {
+    v.iter().flat_map(|x| x.iter().copied()).collect()
+}
+
+fn unflat<const D: usize>(v: &[f64], name: &str) -> Result<Vec<[f64; D]>, CaseError> {
+    if !v.len().is_multiple_of(D) {
+        return Err(CaseError::Checkpoint(format!(
+            "section `{name}` has {} values, not a multiple of {D}",
+            v.len()
+        )));
+    }
+    Ok(v.chunks_exact(D)
+        .map(|c| {
+            let mut x = [0.0; D];
+            x.copy_from_slice(c);
+            x
+        })
+        .collect())
+}
+
+/// Writes the state of `sim` to `path` (atomically) and invalidates its neighbour lists.
+pub fn write(path: &Path, sim: &mut Simulation<2>, resolved: &str) -> Result<(), CaseError> {
+    let state = sim.scheme().restart_state().ok_or_else(|| {
+        CaseError::Checkpoint(format!(
+            "scheme `{}` cannot be checkpointed",
+            sim.scheme().parameters().kind.name()
+        ))
+    })?;
+    let mut c = Checkpoint::new(&program());
+    c.put_text("case", resolved);
+    c.put_f64("time", &[sim.time()]);
+    c.put_u64("steps", &[sim.steps()]);
+    let f = &sim.fluid;
+    c.put_f64("position", &flat(&f.position));
+    c.put_f64("velocity", &flat(&f.velocity));
+    c.put_f64("density", &f.density);
+    c.put_f64("pressure", &f.pressure);
+    c.put_f64("mass", &f.mass);
+    c.put_f64("smoothing_length", &f.smoothing_length);
+    c.put_u64("id", &f.id);
+    let mut bodies = Vec::new();
+    for b in sim.boundary.bodies() {
+        let s = &b.state;
+        bodies.extend_from_slice(&s.centre);
+        bodies.push(s.angle);
+        bodies.extend_from_slice(&s.velocity);
+        bodies.push(s.omega);
+        bodies.extend_from_slice(&s.acceleration);
+        bodies.push(s.angular_acceleration);
+        bodies.extend_from_slice(&b.loads.force);
+        bodies.push(b.loads.torque);
+    }
+    c.put_f64("bodies", &bodies);
+    c.put_f64("scheme", &state);
+    c.write(path)
+        .map_err(|e| CaseError::Checkpoint(e.to_string()))?;
+    sim.scheme_mut().invalidate_neighbours();
+    Ok(())
+}
+
+const BODY_VALUES: usize = 12;
+
+/// Reads the resolved case file stored in a checkpoint.
+pub fn case_text(path: &Path) -> Result<String, CaseError> {
+    let c = Checkpoint::read(path, &program()).map_err(|e| CaseError::Checkpoint(e.to_string()))?;
+    c.text("case")
+        .map(str::to_string)
+        .map_err(|e| CaseError::Checkpoint(e.to_string()))
+}
+
+/// Restores `sim` (built from the same case) from the checkpoint at `path`; returns its time.
+pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
+    let err = |e: delfin_io::checkpoint::CheckpointError| CaseError::Checkpoint(e.to_string());
+    let c = Checkpoint::read(path, &program()).map_err(err)?;
+    let time = c.f64s("time").map_err(err)?[0];
+    let steps = c.u64s("steps").map_err(err)?[0];
+    let position = unflat::<2>(c.f64s("position").map_err(err)?, "position")?;
+    let n = position.len();
+    if n != sim.fluid.len() {
+        return Err(CaseError::Checkpoint(format!(
+            "{}: holds {n} fluid particles but the case builds {}; was the case file changed?",
+            path.display(),
+            sim.fluid.len()
+        )));
+    }
+    let f = &mut sim.fluid;
+    f.position = position;
+    f.velocity = unflat::<2>(c.f64s("velocity").map_err(err)?, "velocity")?;
+    f.density = c.f64s("density").map_err(err)?.to_vec();
+    f.pressure = c.f64s("pressure").map_err(err)?.to_vec();
+    f.mass = c.f64s("mass").map_err(err)?.to_vec();
+    f.smoothing_length = c.f64s("smoothing_length").map_err(err)?.to_vec();
+    f.id = c.u64s("id").map_err(err)?.to_vec();
+    let lengths = [f.velocity.len(), f.density.len(), f.pressure.len(), f.mass.len(), f.id.len()];
+    if lengths.iter().any(|&l| l != n) {
+        return Err(CaseError::Checkpoint(format!(
+            "{}: fluid arrays of unequal length",
+            path.display()
+        )));
+    }
+    let bodies = c.f64s("bodies").map_err(err)?;
+    if bodies.len() != BODY_VALUES * sim.boundary.bodies().len() {
+        return Err(CaseError::Checkpoint(format!(
+            "{}: holds {} body values, the case has {} bodies",
+            path.display(),
+            bodies.len(),
+            sim.boundary.bodies().len()
+        )));
+    }
+    for (k, v) in bodies.chunks_exact(BODY_VALUES).enumerate() {
+        let state = BodyState {
+            centre: [v[0], v[1]],
+            angle: v[2],
+            velocity: [v[3], v[4]],
+            omega: v[5],
+            acceleration: [v[6], v[7]],
+            angular_acceleration: v[8],
+        };
+        let loads = Loads {
+            force: [v[9], v[10]],
+            torque: v[11],
+        };
+        sim.boundary.restore_state(k, state, loads);
+    }
+    let state = c.f64s("scheme").map_err(err)?;
+    if !sim.scheme_mut().restore_restart_state(state) {
+        return Err(CaseError::Checkpoint(format!(
+            "{}: the scheme state does not fit this scheme",
+            path.display()
+        )));
+    }
+    sim.set_clock(time, steps);
+    sim.scheme_mut().invalidate_neighbours();
+    let domain = sim.domain;
+    sim.boundary.place(&domain, time);
+    Ok(time)
+}
