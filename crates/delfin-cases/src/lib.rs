@@ -10,6 +10,7 @@
 
 pub mod analysis;
 pub mod bench;
+pub mod channel_flow;
 pub mod compare;
 mod error;
 pub mod mersenne;
