@@ -13,6 +13,7 @@ pub mod bench;
 pub mod channel_flow;
 pub mod compare;
 mod error;
+pub mod ghia;
 pub mod mersenne;
 pub mod run;
 pub mod taylor_green;
