@@ -16,6 +16,7 @@ mod error;
 pub mod ghia;
 pub mod mersenne;
 pub mod run;
+pub mod sampling;
 pub mod taylor_green;
 pub mod validate;
 
