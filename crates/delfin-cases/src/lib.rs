@@ -17,6 +17,7 @@ pub mod ghia;
 pub mod mersenne;
 pub mod run;
 pub mod sampling;
+pub mod signal;
 pub mod taylor_green;
 pub mod validate;
 
