@@ -10,14 +10,18 @@
 
 pub mod analysis;
 pub mod bench;
-pub mod checkpoint;
 pub mod case_file;
+pub mod channel_flow;
+pub mod checkpoint;
 pub mod compare;
-mod error;
+pub mod ghia;
 pub mod mersenne;
 pub mod run;
+pub mod sampling;
+pub mod signal;
 pub mod taylor_green;
 pub mod validate;
 pub mod walls;
+mod error;
 
 pub use error::{CaseError, ParameterError};
