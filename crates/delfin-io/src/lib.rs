@@ -9,9 +9,12 @@
 //! * [`plot`] — PNG line and bar charts with an embedded DejaVu Sans font.
 //! * [`table`] — CSV tables, written at once ([`table::write_csv`]) or grown row by
 //!   row during a run ([`table::CsvAppender`]).
+//! * [`checkpoint`] — checksummed binary checkpoint files for exact restart
+//!   (named `f64`/`u64`/`u32`/text sections, bit-exact round trip).
 #![warn(missing_docs)]
 
 mod atomic;
+pub mod checkpoint;
 mod num;
 pub mod plot;
 pub mod table;
