@@ -8,6 +8,7 @@
 //! bitwise identical to an uninterrupted one.
 
 use crate::error::CaseError;
+use crate::walls::driver::DriverOptions;
 use delfin_core::{BodyState, Loads, Simulation};
 use delfin_io::checkpoint::Checkpoint;
 use std::path::Path;
@@ -40,8 +41,15 @@ fn unflat<const D: usize>(v: &[f64], name: &str) -> Result<Vec<[f64; D]>, CaseEr
         .collect())
 }
 
-/// Writes the state of `sim` to `path` (atomically) and invalidates its neighbour lists.
-pub fn write(path: &Path, sim: &mut Simulation<2>, resolved: &str) -> Result<(), CaseError> {
+/// Writes the state of `sim` to `path` (atomically) and invalidates its neighbour lists. The
+/// run's checkpoint interval and snapshot switch are stored too, so that a resumed run keeps
+/// them (the interval decides where the neighbour lists are rebuilt).
+pub fn write(
+    path: &Path,
+    sim: &mut Simulation<2>,
+    resolved: &str,
+    options: &DriverOptions,
+) -> Result<(), CaseError> {
     let state = sim.scheme().restart_state().ok_or_else(|| {
         CaseError::Checkpoint(format!(
             "scheme `{}` cannot be checkpointed",
@@ -50,6 +58,13 @@ pub fn write(path: &Path, sim: &mut Simulation<2>, resolved: &str) -> Result<(),
     })?;
     let mut c = Checkpoint::new(&program());
     c.put_text("case", resolved);
+    c.put_f64(
+        "run_settings",
+        &[
+            options.checkpoint_every.unwrap_or(f64::NAN),
+            if options.snapshots { 1.0 } else { 0.0 },
+        ],
+    );
     c.put_f64("time", &[sim.time()]);
     c.put_u64("steps", &[sim.steps()]);
     let f = &sim.fluid;
@@ -82,12 +97,20 @@ pub fn write(path: &Path, sim: &mut Simulation<2>, resolved: &str) -> Result<(),
 
 const BODY_VALUES: usize = 12;
 
-/// Reads the resolved case file stored in a checkpoint.
-pub fn case_text(path: &Path) -> Result<String, CaseError> {
-    let c = Checkpoint::read(path, &program()).map_err(|e| CaseError::Checkpoint(e.to_string()))?;
-    c.text("case")
-        .map(str::to_string)
-        .map_err(|e| CaseError::Checkpoint(e.to_string()))
+/// The resolved case file, checkpoint interval and snapshot switch stored in a checkpoint.
+pub fn run_settings(path: &Path) -> Result<(String, Option<f64>, bool), CaseError> {
+    let err = |e: delfin_io::checkpoint::CheckpointError| CaseError::Checkpoint(e.to_string());
+    let c = Checkpoint::read(path, &program()).map_err(err)?;
+    let text = c.text("case").map_err(err)?.to_string();
+    let s = c.f64s("run_settings").map_err(err)?;
+    if s.len() != 2 {
+        return Err(CaseError::Checkpoint(format!(
+            "{}: malformed run settings",
+            path.display()
+        )));
+    }
+    let every = (!s[0].is_nan()).then_some(s[0]);
+    Ok((text, every, s[1] != 0.0))
 }
 
 /// Restores `sim` (built from the same case) from the checkpoint at `path`; returns its time.

@@ -3,6 +3,7 @@
 //! comparison at nx = 50 into `out/taylor-green`.
 
 mod progress;
+mod walls;
 
 use anyhow::Result;
 use clap::{Args, Parser, Subcommand};
@@ -42,12 +43,63 @@ enum Command {
     },
     /// List the schemes.
     Schemes,
+    /// Run a preset (cavity, poiseuille, couette, hydrostatic, cylinder) or a case file.
+    Run(RunArgs),
+    /// Check a case file (and --set values) without running it.
+    Check {
+        /// The case file.
+        file: PathBuf,
+        /// Override a parameter: key=value (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+    },
+    /// List the presets with one-line descriptions.
+    Presets,
+    /// Continue a run from the latest checkpoint in its directory.
+    Resume {
+        /// The run directory.
+        dir: PathBuf,
+        /// Worker threads (default: all cores; results do not depend on it).
+        #[arg(long, allow_negative_numbers = true)]
+        threads: Option<usize>,
+    },
+}
+
+#[derive(Args, Debug)]
+struct RunArgs {
+    /// A preset name (see `delfin presets`) or a case file ending in .toml.
+    case: String,
+    /// Override a parameter: key=value (repeatable), e.g. --set re=1000 --set nx=100.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    sets: Vec<String>,
+    /// Output directory (default: out/<case>).
+    #[arg(long)]
+    out: Option<PathBuf>,
+    /// Worker threads (default: all cores; results do not depend on it).
+    #[arg(long, allow_negative_numbers = true)]
+    threads: Option<usize>,
+    /// Write a checkpoint every this much simulated time.
+    #[arg(long, allow_negative_numbers = true)]
+    checkpoint_every: Option<f64>,
+    /// Do not write ParaView snapshots.
+    #[arg(long)]
+    no_snapshots: bool,
 }
 
 #[derive(Subcommand, Debug)]
 enum ValidateCase {
     /// Convergence of the Taylor–Green vortex with resolution.
     TaylorGreen(ValidateArgs),
+    /// Lid-driven cavity against Ghia et al. 1982, at several resolutions.
+    Cavity(walls::ValidateArgs),
+    /// Poiseuille start-up flow against the series solution, at several resolutions.
+    Poiseuille(walls::ValidateArgs),
+    /// Couette start-up flow against the series solution, at several resolutions.
+    Couette(walls::ValidateArgs),
+    /// Hydrostatic tank (pressure, rest, buoyancy), at several resolutions.
+    Hydrostatic(walls::ValidateArgs),
+    /// Towed cylinder: Cd, Cl amplitude, Strouhal number, wake length.
+    Cylinder(walls::ValidateArgs),
 }
 
 #[derive(Args, Debug)]
@@ -167,7 +219,7 @@ struct BenchArgs {
 }
 
 /// Input errors exit with 2, run failures with 1.
-enum Failure {
+pub(crate) enum Failure {
     Input(String),
     Run(String),
 }
@@ -210,7 +262,7 @@ fn scheme_from(name: &str, option: &str) -> Result<SchemeKind, Failure> {
         .map_err(|e| Failure::Input(format!("{option}: {e}")))
 }
 
-fn threads(requested: Option<usize>) -> Result<usize, Failure> {
+pub(crate) fn threads(requested: Option<usize>) -> Result<usize, Failure> {
     match requested {
         Some(0) => Err(Failure::Input(
             "invalid --threads = 0: allowed an integer ≥ 1".into(),
@@ -316,6 +368,28 @@ fn run(cli: Cli) -> Result<(), Failure> {
             }
             Ok(())
         }
+        Command::Run(a) => walls::run(&a, quiet),
+        Command::Check { file, sets } => walls::check(&file, &sets),
+        Command::Presets => {
+            walls::presets();
+            Ok(())
+        }
+        Command::Resume { dir, threads: t } => walls::resume(&dir, threads(t)?, quiet),
+        Command::Validate {
+            case: ValidateCase::Cavity(v),
+        } => walls::validate("cavity", &v, quiet),
+        Command::Validate {
+            case: ValidateCase::Poiseuille(v),
+        } => walls::validate("poiseuille", &v, quiet),
+        Command::Validate {
+            case: ValidateCase::Couette(v),
+        } => walls::validate("couette", &v, quiet),
+        Command::Validate {
+            case: ValidateCase::Hydrostatic(v),
+        } => walls::validate("hydrostatic", &v, quiet),
+        Command::Validate {
+            case: ValidateCase::Cylinder(v),
+        } => walls::validate("cylinder", &v, quiet),
         Command::Validate {
             case: ValidateCase::TaylorGreen(v),
         } => {

@@ -75,7 +75,7 @@ pub const BODIES_HEADER: [&str; 11] = [
 pub fn run_setup(
     setup: Setup,
     resolved: &str,
-    monitor: &mut dyn Monitor,
+    monitor: &mut (dyn Monitor + Send),
     options: &DriverOptions,
     resume: bool,
     progress: &mut (dyn Progress + Send),
@@ -91,7 +91,7 @@ pub fn run_setup(
 fn run_inner(
     setup: Setup,
     resolved: &str,
-    monitor: &mut dyn Monitor,
+    monitor: &mut (dyn Monitor + Send),
     options: &DriverOptions,
     resume: bool,
     progress: &mut (dyn Progress + Send),
@@ -221,7 +221,12 @@ fn run_inner(
         }
         if let (Some(every), Some(next)) = (options.checkpoint_every, next_checkpoint) {
             if sim.time() >= next - tolerance && !last {
-                crate::checkpoint::write(&out.join(crate::checkpoint::FILE), &sim, resolved)?;
+                crate::checkpoint::write(
+                    &out.join(crate::checkpoint::FILE),
+                    &mut sim,
+                    resolved,
+                    options,
+                )?;
                 next_checkpoint = Some(next_after(sim.time(), every));
             }
         }

@@ -8,6 +8,7 @@ pub mod cylinder;
 pub mod driver;
 pub mod geometry;
 pub mod hydrostatic;
+pub mod presets;
 
 use delfin_core::{Boundary, Domain, ParticleSet, SchemeParameters};
 
