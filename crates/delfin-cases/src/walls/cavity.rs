@@ -3,11 +3,11 @@
 //! Ghia & Shin 1982 (JCP 48:387, Tables I–II): u(y) on x = 0.5 and v(x) on y = 0.5.
 
 use super::geometry::{fluid_lattice, wall_ghosts, Side};
-use super::{check_positive, check_range, ghost_layers, wall_scheme, Setup};
+use super::{wall_parameters, check_positive, check_range, ghost_layers, wall_scheme, Setup};
 use crate::ghia::{ghia, GhiaProfile};
 use crate::sampling::{rms_difference, shepard_sample};
 use crate::ParameterError;
-use delfin_core::{BodyState, Boundary, Domain, Motion, SchemeParameters, Simulation, Slip};
+use delfin_core::{BodyState, Boundary, Domain, Motion, Simulation, Slip};
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the cavity (non-dimensional: L = U = ρ0 = 1).
@@ -71,7 +71,7 @@ impl Cavity {
         self.validate()?;
         let kind = wall_scheme(&self.scheme)?;
         let dx = 1.0 / self.nx as f64;
-        let prm = SchemeParameters::preset(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
+        let prm = wall_parameters(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
         let (lo, hi) = ([0.0, 0.0], [1.0, 1.0]);
         let fluid = fluid_lattice(lo, hi, dx, prm.h(), |_, _| 1.0, |_, _| true);
         let layers = ghost_layers(&prm);

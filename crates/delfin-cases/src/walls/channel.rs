@@ -5,10 +5,10 @@
 //! Morris et al. Eq. 21–22, evaluated by `channel_flow`.
 
 use super::geometry::{fluid_lattice, wall_ghosts, Side};
-use super::{check_positive, check_range, ghost_layers, wall_scheme, Setup};
+use super::{wall_parameters, check_positive, check_range, ghost_layers, wall_scheme, Setup};
 use crate::channel_flow::{couette_velocity, poiseuille_velocity, DEFAULT_TERMS};
 use crate::ParameterError;
-use delfin_core::{BodyState, Boundary, Domain, Motion, SchemeParameters, Simulation, Slip};
+use delfin_core::{BodyState, Boundary, Domain, Motion, Simulation, Slip};
 use serde::{Deserialize, Serialize};
 
 /// Which channel flow.
@@ -78,15 +78,29 @@ impl Channel {
         8.0 * self.nu() * Self::U_MAX / (Self::LENGTH * Self::LENGTH)
     }
 
+    /// The artificial sound speed: the largest of Morris et al.'s (1997, §2.3) three bounds
+    /// for a density variation of 1 %, `c² ≥ max(U²/δ, ν U/(L δ), F L/δ)` with δ = 0.01. Viscous
+    /// stresses dominate this flow (ν/L ≫ U), so the second and third bounds set c0, not the
+    /// `10 U` of equations.md §2; with `10 U` alone the walls excite an acoustic oscillation.
+    pub fn sound_speed(&self, flow: ChannelFlow) -> f64 {
+        let delta = 0.01;
+        let (u, l) = (Self::U_MAX, Self::LENGTH);
+        let force = match flow {
+            ChannelFlow::Poiseuille => self.force(),
+            ChannelFlow::Couette => 0.0,
+        };
+        let c2 = (u * u / delta).max(self.nu() * u / (l * delta)).max(force * l / delta);
+        c2.sqrt().max(10.0 * u)
+    }
+
     /// Builds the channel.
     pub fn setup(&self, flow: ChannelFlow) -> Result<Setup, ParameterError> {
         self.validate()?;
         let kind = wall_scheme(&self.scheme)?;
         let l = Self::LENGTH;
         let dx = l / self.nx as f64;
-        // c0 = 10 U (equations.md §2); no pressure scale beyond it
-        let c0 = 10.0 * Self::U_MAX;
-        let mut prm = SchemeParameters::preset(kind, dx, Self::RHO0, c0, self.nu(), Self::U_MAX);
+        let c0 = self.sound_speed(flow);
+        let mut prm = wall_parameters(kind, dx, Self::RHO0, c0, self.nu(), Self::U_MAX);
         if flow == ChannelFlow::Poiseuille {
             prm.body_force = [self.force(), 0.0, 0.0];
         }

@@ -8,11 +8,11 @@
 //! (Dennis & Chang 1970; Coutanceau & Bouard 1977).
 
 use super::geometry::{disc_ghosts, fluid_lattice, wall_ghosts, Side};
-use super::{check_positive, check_range, ghost_layers, wall_scheme, Setup};
+use super::{wall_parameters, check_positive, check_range, ghost_layers, wall_scheme, Setup};
 use crate::sampling::shepard_sample;
 use crate::ParameterError;
 use delfin_core::boundary::Towed;
-use delfin_core::{BodyState, Boundary, Domain, Motion, SchemeParameters, Simulation, Slip};
+use delfin_core::{BodyState, Boundary, Domain, Motion, Simulation, Slip};
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the towed cylinder (non-dimensional: D = U = ρ0 = 1).
@@ -80,7 +80,7 @@ impl Cylinder {
         self.validate()?;
         let kind = wall_scheme(&self.scheme)?;
         let dx = 1.0 / self.nx as f64;
-        let prm = SchemeParameters::preset(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
+        let prm = wall_parameters(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
         let (lo, hi) = ([0.0, 0.0], [self.length, self.width]);
         let centre = [Self::START, 0.5 * self.width];
         let radius = 0.5;

@@ -8,9 +8,9 @@
 //! implemented).
 
 use super::geometry::{disc_ghosts, fluid_lattice, wall_ghosts, Side};
-use super::{check_positive, check_range, ghost_layers, wall_scheme, Setup};
+use super::{wall_parameters, check_positive, check_range, ghost_layers, wall_scheme, Setup};
 use crate::ParameterError;
-use delfin_core::{BodyState, Boundary, Domain, Motion, SchemeParameters, Simulation, Slip};
+use delfin_core::{BodyState, Boundary, Domain, Motion, Simulation, Slip};
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the hydrostatic tank (SI units).
@@ -90,7 +90,7 @@ impl Hydrostatic {
         // c0 = 10 max(U, √(p_max/ρ0)) = 10 √(gH) (equations.md §2)
         let c0 = 10.0 * self.u_ref();
         let nu = self.u_ref() * self.depth / self.re;
-        let mut prm = SchemeParameters::preset(kind, dx, Self::RHO0, c0, nu, self.u_ref());
+        let mut prm = wall_parameters(kind, dx, Self::RHO0, c0, nu, self.u_ref());
         prm.body_force = [0.0, -self.gravity, 0.0];
         let (lo, hi) = ([0.0, 0.0], [self.width, self.depth]);
         let centre = [0.5 * self.width, 0.5 * self.depth];

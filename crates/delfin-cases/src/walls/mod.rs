@@ -9,6 +9,7 @@ pub mod driver;
 pub mod geometry;
 pub mod hydrostatic;
 pub mod presets;
+pub mod validation;
 
 use delfin_core::{Boundary, Domain, ParticleSet, SchemeParameters};
 
@@ -28,6 +29,21 @@ pub struct Setup {
     pub tf: f64,
     /// Time between outputs.
     pub output_interval: f64,
+}
+
+/// Scheme parameters for a case with walls: the preset, with the viscous time-step factor
+/// halved for the no-slip ghosts (see [`SchemeParameters::viscous_dt_factor`]).
+pub fn wall_parameters(
+    kind: delfin_core::SchemeKind,
+    dx: f64,
+    rho0: f64,
+    c0: f64,
+    nu: f64,
+    u_ref: f64,
+) -> SchemeParameters {
+    let mut p = SchemeParameters::preset(kind, dx, rho0, c0, nu, u_ref);
+    p.viscous_dt_factor = 0.0625;
+    p
 }
 
 /// Number of ghost layers for a scheme: the kernel support in lattice spacings, rounded up.

@@ -170,6 +170,11 @@ pub struct SchemeParameters {
     pub edac_alpha: f64,
     /// Verlet skin as a fraction of the kernel support.
     pub skin: f64,
+    /// Viscous time-step factor C in `Δt ≤ C h²/ν` (δ family). Sun et al. 2017 give 0.125. With
+    /// no-slip ghost walls the mirrored velocity `2u_w − ũ` doubles the viscous coupling of the
+    /// first fluid rows, and 0.125 gives a step-to-step oscillation there (measured on the
+    /// Poiseuille flow); wall cases use 0.0625.
+    pub viscous_dt_factor: f64,
 }
 
 /// Acoustic CFL number of the Euler-integrated seed iterations, Δt = CFL h/c0. Measured on the
@@ -208,6 +213,7 @@ impl SchemeParameters {
             pb_factor: 1.0,
             edac_alpha: 0.5,
             skin: 0.15,
+            viscous_dt_factor: 0.125,
         };
         let reference = SchemeParameters {
             kernel: KernelKind::QuinticSpline,
@@ -342,6 +348,7 @@ impl SchemeParameters {
             ("pb_factor", format!("{}", self.pb_factor)),
             ("edac_alpha", format!("{}", self.edac_alpha)),
             ("skin", format!("{}", self.skin)),
+            ("viscous_dt_factor", format!("{}", self.viscous_dt_factor)),
         ]
     }
 }

@@ -553,7 +553,7 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D> {
             {
                 let mut dt = prm.cfl * h / prm.c0;
                 if prm.nu > 0.0 {
-                    dt = dt.min(0.125 * h * h / prm.nu);
+                    dt = dt.min(prm.viscous_dt_factor * h * h / prm.nu);
                 }
                 if self.max_acceleration > 0.0 {
                     dt = dt.min(0.25 * (h / self.max_acceleration).sqrt());
