@@ -1,5 +1,6 @@
-//! PNG figures: line charts (solution curves, convergence plots) and bar
-//! charts (timings, error summaries).
+//! PNG figures: line charts (solution curves, convergence plots), bar
+//! charts (timings, error summaries) and field pictures of particle data
+//! (vorticity, pressure).
 //!
 //! Figures are 1200 × 800 px, drawn with plotters at twice that resolution and
 //! averaged down (smooth, anti-aliased lines), with an embedded DejaVu Sans
@@ -23,6 +24,7 @@
 
 mod axis;
 mod bar;
+mod field;
 mod format;
 mod frame;
 mod layout;
@@ -31,6 +33,7 @@ mod render;
 mod stroke;
 
 pub use bar::bar_chart;
+pub use field::{field_image, FieldImage};
 pub use line::line_chart;
 
 /// Width of every figure in pixels.
@@ -103,6 +106,9 @@ pub enum PlotError {
     /// PNG encoding failed.
     #[error("PNG encoding failed: {0}")]
     Encode(String),
+    /// The data cannot be drawn (no particles, an empty window, …).
+    #[error("invalid figure input: {0}")]
+    Input(String),
 }
 
 impl<E: std::error::Error + Send + Sync> From<plotters::drawing::DrawingAreaErrorKind<E>>
