@@ -27,9 +27,9 @@ pub struct FieldImage<'a> {
     /// One value per particle; particles with a non-finite value or position
     /// are left out.
     pub values: &'a [f64],
-    /// Particle spacing Δx: each particle paints a square of about this side
-    /// around itself (slightly larger, weighted towards its centre, so that
-    /// overlapping squares average and a disordered distribution shows no gaps).
+    /// Particle spacing Δx: each particle paints a square of side 1.5 Δx
+    /// around itself, weighted towards its centre (smooth on a regular lattice, and
+    /// a disordered distribution shows no gaps).
     pub spacing: f64,
     /// Lower and upper corner of the region shown. Both axes have the same
     /// scale; the plot area is as large as the figure allows for that shape.
@@ -50,7 +50,7 @@ const MAP: [(f64, f64, f64); 3] = [
     (180.0, 4.0, 38.0),
 ];
 /// Splat half-width in units of the particle spacing.
-const SPLAT: f64 = 0.6;
+const SPLAT: f64 = 0.75;
 
 /// Draws `image` and writes it to `path` as a 1200 × 800 PNG (atomically).
 ///
