@@ -136,7 +136,13 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
     f.mass = c.f64s("mass").map_err(err)?.to_vec();
     f.smoothing_length = c.f64s("smoothing_length").map_err(err)?.to_vec();
     f.id = c.u64s("id").map_err(err)?.to_vec();
-    let lengths = [f.velocity.len(), f.density.len(), f.pressure.len(), f.mass.len(), f.id.len()];
+    let lengths = [
+        f.velocity.len(),
+        f.density.len(),
+        f.pressure.len(),
+        f.mass.len(),
+        f.id.len(),
+    ];
     if lengths.iter().any(|&l| l != n) {
         return Err(CaseError::Checkpoint(format!(
             "{}: fluid arrays of unequal length",

@@ -14,6 +14,7 @@ pub mod case_file;
 pub mod channel_flow;
 pub mod checkpoint;
 pub mod compare;
+mod error;
 pub mod ghia;
 pub mod mersenne;
 pub mod run;
@@ -22,6 +23,5 @@ pub mod signal;
 pub mod taylor_green;
 pub mod validate;
 pub mod walls;
-mod error;
 
 pub use error::{CaseError, ParameterError};

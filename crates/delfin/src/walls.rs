@@ -70,18 +70,21 @@ pub fn run(args: &RunArgs, quiet: bool) -> Result<(), Failure> {
     execute(&preset, &options, false, quiet)
 }
 
-fn execute(preset: &Preset, options: &DriverOptions, resume: bool, quiet: bool) -> Result<(), Failure> {
+fn execute(
+    preset: &Preset,
+    options: &DriverOptions,
+    resume: bool,
+    quiet: bool,
+) -> Result<(), Failure> {
     let mut bar = Bar::new(quiet);
-    let finished = preset
-        .run(options, resume, &mut bar)
-        .map_err(|e| match e {
-            CaseError::Parameter(p) => Failure::Input(format!(
-                "invalid {} = {}: allowed {}",
-                p.field, p.value, p.allowed
-            )),
-            CaseError::Output { .. } => Failure::Input(format!("--out: {e}")),
-            other => Failure::Run(other.to_string()),
-        })?;
+    let finished = preset.run(options, resume, &mut bar).map_err(|e| match e {
+        CaseError::Parameter(p) => Failure::Input(format!(
+            "invalid {} = {}: allowed {}",
+            p.field, p.value, p.allowed
+        )),
+        CaseError::Output { .. } => Failure::Input(format!("--out: {e}")),
+        other => Failure::Run(other.to_string()),
+    })?;
     if let Some(f) = finished.failure {
         return Err(Failure::Run(f));
     }
@@ -129,7 +132,8 @@ pub fn resume(dir: &Path, threads: usize, quiet: bool) -> Result<(), Failure> {
     }
     let (text, checkpoint_every, snapshots) =
         delfin_cases::checkpoint::run_settings(&path).map_err(|e| Failure::Run(e.to_string()))?;
-    let input = CaseInput::from_text(&dir.join("case.toml"), &text, &names()).map_err(input_error)?;
+    let input =
+        CaseInput::from_text(&dir.join("case.toml"), &text, &names()).map_err(input_error)?;
     let preset = Preset::from_input(&input).map_err(input_error)?;
     let options = DriverOptions {
         out: dir.to_path_buf(),

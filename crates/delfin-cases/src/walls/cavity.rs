@@ -3,7 +3,7 @@
 //! Ghia & Shin 1982 (JCP 48:387, Tables I–II): u(y) on x = 0.5 and v(x) on y = 0.5.
 
 use super::geometry::{fluid_lattice, wall_ghosts, Side};
-use super::{wall_parameters, check_positive, check_range, ghost_layers, wall_scheme, Setup};
+use super::{check_positive, check_range, ghost_layers, wall_parameters, wall_scheme, Setup};
 use crate::ghia::{ghia, GhiaProfile};
 use crate::sampling::{rms_difference, shepard_sample};
 use crate::ParameterError;
@@ -61,7 +61,13 @@ impl Cavity {
         check_range("nx", self.nx, 10, 1000, "10 to 1000")?;
         check_positive("tf", self.tf)?;
         check_positive("output_interval", self.output_interval)?;
-        check_range("c0", self.c0, 5.0, 100.0, "5 to 100 (in units of the lid speed)")?;
+        check_range(
+            "c0",
+            self.c0,
+            5.0,
+            100.0,
+            "5 to 100 (in units of the lid speed)",
+        )?;
         wall_scheme(&self.scheme)?;
         Ok(())
     }
@@ -130,14 +136,15 @@ impl Cavity {
         let u: Vec<f64> = f.velocity.iter().map(|v| v[0]).collect();
         let v: Vec<f64> = f.velocity.iter().map(|v| v[1]).collect();
         // points on the walls themselves take the wall value exactly
-        let sample = |points: &[[f64; 2]], values: &[f64], wall: &dyn Fn(&[f64; 2]) -> Option<f64>| {
-            let inner = shepard_sample(points, &f.position, values, &volume, h);
-            points
-                .iter()
-                .zip(inner)
-                .map(|(p, s)| wall(p).or(s))
-                .collect::<Vec<_>>()
-        };
+        let sample =
+            |points: &[[f64; 2]], values: &[f64], wall: &dyn Fn(&[f64; 2]) -> Option<f64>| {
+                let inner = shepard_sample(points, &f.position, values, &volume, h);
+                points
+                    .iter()
+                    .zip(inner)
+                    .map(|(p, s)| wall(p).or(s))
+                    .collect::<Vec<_>>()
+            };
         let on_wall = |p: &[f64; 2], lid: f64| {
             if p[1] >= 1.0 - 1e-12 {
                 Some(lid)

@@ -5,7 +5,7 @@
 //! Morris et al. Eq. 21–22, evaluated by `channel_flow`.
 
 use super::geometry::{fluid_lattice, wall_ghosts, Side};
-use super::{wall_parameters, check_positive, check_range, ghost_layers, wall_scheme, Setup};
+use super::{check_positive, check_range, ghost_layers, wall_parameters, wall_scheme, Setup};
 use crate::channel_flow::{couette_velocity, poiseuille_velocity, DEFAULT_TERMS};
 use crate::ParameterError;
 use delfin_core::{BodyState, Boundary, Domain, Motion, Simulation, Slip};
@@ -89,7 +89,9 @@ impl Channel {
             ChannelFlow::Poiseuille => self.force(),
             ChannelFlow::Couette => 0.0,
         };
-        let c2 = (u * u / delta).max(self.nu() * u / (l * delta)).max(force * l / delta);
+        let c2 = (u * u / delta)
+            .max(self.nu() * u / (l * delta))
+            .max(force * l / delta);
         c2.sqrt().max(10.0 * u)
     }
 
@@ -106,7 +108,8 @@ impl Channel {
         }
         let layers = ghost_layers(&prm);
         // periodic length: at least two neighbour radii
-        let cells = ((2.2 * prm.support() * (1.0 + prm.skin) / dx).ceil() as usize).max(self.nx / 2);
+        let cells =
+            ((2.2 * prm.support() * (1.0 + prm.skin) / dx).ceil() as usize).max(self.nx / 2);
         let lx = cells as f64 * dx;
         let (lo, hi) = ([0.0, 0.0], [lx, l]);
         let fluid = fluid_lattice(lo, hi, dx, prm.h(), |_, _| Self::RHO0, |_, _| true);
@@ -186,9 +189,15 @@ pub struct ChannelMonitor(pub Channel, pub ChannelFlow);
 
 impl super::driver::Monitor for ChannelMonitor {
     fn header(&self) -> Vec<String> {
-        ["t", "u_rms_error", "u_max_error", "u_centre", "u_centre_exact"]
-            .map(String::from)
-            .to_vec()
+        [
+            "t",
+            "u_rms_error",
+            "u_max_error",
+            "u_centre",
+            "u_centre_exact",
+        ]
+        .map(String::from)
+        .to_vec()
     }
     fn row(&mut self, sim: &Simulation<2>) -> Vec<f64> {
         let (rms, max) = self.0.errors(self.1, sim);

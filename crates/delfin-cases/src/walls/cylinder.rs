@@ -8,7 +8,7 @@
 //! (Dennis & Chang 1970; Coutanceau & Bouard 1977).
 
 use super::geometry::{disc_ghosts, fluid_lattice, wall_ghosts, Side};
-use super::{wall_parameters, check_positive, check_range, ghost_layers, wall_scheme, Setup};
+use super::{check_positive, check_range, ghost_layers, wall_parameters, wall_scheme, Setup};
 use crate::sampling::shepard_sample;
 use crate::ParameterError;
 use delfin_core::boundary::Towed;
@@ -63,7 +63,13 @@ impl Cylinder {
         check_positive("tf", self.tf)?;
         check_positive("output_interval", self.output_interval)?;
         check_range("width", self.width, 3.0, 100.0, "3 to 100 diameters")?;
-        check_range("c0", self.c0, 5.0, 100.0, "5 to 100 (in units of the tow speed)")?;
+        check_range(
+            "c0",
+            self.c0,
+            5.0,
+            100.0,
+            "5 to 100 (in units of the tow speed)",
+        )?;
         if !(self.length >= self.tf + 2.0 * Self::START && self.length <= 2000.0) {
             return Err(ParameterError {
                 field: "length",

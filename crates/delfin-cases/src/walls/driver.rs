@@ -107,7 +107,12 @@ fn run_inner(
         output_interval,
     } = setup;
     let mut sim = Simulation::with_boundary(parameters, fluid, boundary, domain)?;
-    let names: Vec<String> = sim.boundary.bodies().iter().map(|b| b.name.clone()).collect();
+    let names: Vec<String> = sim
+        .boundary
+        .bodies()
+        .iter()
+        .map(|b| b.name.clone())
+        .collect();
     let mut record = json!({
         "program": "delfin",
         "version": env!("CARGO_PKG_VERSION"),
@@ -141,11 +146,12 @@ fn run_inner(
     } else {
         clear_previous_run(out, &names)?;
         let case_path = out.join("case.toml");
-        delfin_io::atomic_write(&case_path, resolved.as_bytes()).map_err(CaseError::io(&case_path))?;
+        delfin_io::atomic_write(&case_path, resolved.as_bytes())
+            .map_err(CaseError::io(&case_path))?;
         bodies_csv = CsvAppender::create(&bodies_path, &BODIES_HEADER)
             .map_err(CaseError::io(&bodies_path))?;
-        series_csv = CsvAppender::create(&series_path, &series_refs)
-            .map_err(CaseError::io(&series_path))?;
+        series_csv =
+            CsvAppender::create(&series_path, &series_refs).map_err(CaseError::io(&series_path))?;
         fluid_pvd = Collection::new(out.join("fluid.pvd"));
         body_pvds = names
             .iter()
@@ -200,7 +206,8 @@ fn run_inner(
         observe(&mut sim, &mut output_index)?;
     }
     let tolerance = 1e-12 * tf.max(1e-300);
-    let next_after = |t: f64, interval: f64| ((t + tolerance) / interval).floor() * interval + interval;
+    let next_after =
+        |t: f64, interval: f64| ((t + tolerance) / interval).floor() * interval + interval;
     let mut next_output = next_after(sim.time(), output_interval);
     let mut next_checkpoint = options.checkpoint_every.map(|c| next_after(sim.time(), c));
     progress.start(case, tf);

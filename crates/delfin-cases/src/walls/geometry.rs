@@ -159,7 +159,11 @@ mod tests {
             (Side::Left, false),
             (Side::Right, false),
         ] {
-            all.extend(wall_ghosts(lo, hi, dx, 3, side, corners).iter().map(|g| g.position));
+            all.extend(
+                wall_ghosts(lo, hi, dx, 3, side, corners)
+                    .iter()
+                    .map(|g| g.position),
+            );
         }
         // a closed container: (10 + 6) × (5 + 6) lattice points, none repeated
         assert_eq!(all.len(), 16 * 11);

@@ -8,8 +8,9 @@
 //! implemented).
 
 use super::geometry::{disc_ghosts, fluid_lattice, wall_ghosts, Side};
-use super::{wall_parameters, check_positive, check_range, ghost_layers, wall_scheme, Setup};
+use super::{check_positive, check_range, ghost_layers, wall_parameters, wall_scheme, Setup};
 use crate::ParameterError;
+use delfin_core::boundary::FreeDofs;
 use delfin_core::{BodyState, Boundary, Domain, Motion, Simulation, Slip};
 use serde::{Deserialize, Serialize};
 
@@ -31,8 +32,13 @@ pub struct Hydrostatic {
     pub tf: f64,
     /// Time between outputs, s.
     pub output_interval: f64,
-    /// Radius of a fixed submerged disc at the tank's centre (0: none), m.
+    /// Radius of a submerged disc at the tank's centre (0: none), m.
     pub disc_radius: f64,
+    /// The disc is free to move vertically (heave) under gravity and the fluid's loads,
+    /// instead of fixed.
+    pub disc_free: bool,
+    /// Density of a free disc, in units of the fluid's.
+    pub disc_density: f64,
     /// Scheme.
     pub scheme: String,
 }
@@ -48,6 +54,8 @@ impl Default for Hydrostatic {
             tf: 4.0,
             output_interval: 0.1,
             disc_radius: 0.0,
+            disc_free: false,
+            disc_density: 1.0,
             scheme: "delta-sph".into(),
         }
     }
@@ -73,8 +81,16 @@ impl Hydrostatic {
                 allowed: "0 (none) up to 0.3 × min(depth, width)",
             });
         }
+        check_range("disc_density", self.disc_density, 0.1, 10.0, "0.1 to 10")?;
         wall_scheme(&self.scheme)?;
         Ok(())
+    }
+
+    /// Initial vertical acceleration of a free disc released from rest, with the added mass of a
+    /// circle in unbounded fluid (C_a = 1, Lamb 1932 §92): `a = −g (ρ_b − ρ)/(ρ_b + ρ)`.
+    pub fn release_acceleration(&self) -> f64 {
+        let r = self.disc_density;
+        -self.gravity * (r - 1.0) / (r + 1.0)
     }
 
     /// Reference velocity √(gH).
@@ -122,9 +138,23 @@ impl Hydrostatic {
         next_id += walls.len() as u64;
         if r > 0.0 {
             let disc = disc_ghosts(centre, r, dx, usize::MAX);
+            let area = std::f64::consts::PI * r * r;
+            let mass = self.disc_density * Self::RHO0 * area;
+            let motion = if self.disc_free {
+                Motion::Free {
+                    mass,
+                    inertia: 0.5 * mass * r * r,
+                    dofs: FreeDofs {
+                        translation: [false, true],
+                        rotation: false,
+                    },
+                }
+            } else {
+                Motion::Fixed
+            };
             boundary.add_body(
                 "disc",
-                Motion::Fixed,
+                motion,
                 Slip::NoSlip,
                 BodyState::at_rest(centre),
                 &disc,

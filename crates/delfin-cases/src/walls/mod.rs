@@ -63,7 +63,8 @@ pub fn wall_scheme(name: &str) -> Result<delfin_core::SchemeKind, crate::Paramet
         return Err(crate::ParameterError {
             field: "scheme",
             value: name.to_string(),
-            allowed: "a scheme with walls: delta-plus, delta-sph, iteration1, iteration2, iteration3",
+            allowed:
+                "a scheme with walls: delta-plus, delta-sph, iteration1, iteration2, iteration3",
         });
     }
     Ok(kind)

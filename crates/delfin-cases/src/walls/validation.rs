@@ -54,7 +54,9 @@ pub fn validate(
             h.disc_radius = 0.15 * h.depth.min(h.width);
         }
     }
-    let resolutions = nx.map(<[usize]>::to_vec).unwrap_or_else(|| default_resolutions(&preset));
+    let resolutions = nx
+        .map(<[usize]>::to_vec)
+        .unwrap_or_else(|| default_resolutions(&preset));
     for &n in &resolutions {
         with_nx(&preset, n).validate()?;
     }
@@ -92,7 +94,11 @@ fn read_csv(path: &Path) -> Result<(Vec<String>, Vec<Vec<f64>>), CaseError> {
         .map(str::to_string)
         .collect();
     let rows = lines
-        .map(|l| l.split(',').map(|v| v.parse().unwrap_or(f64::NAN)).collect())
+        .map(|l| {
+            l.split(',')
+                .map(|v| v.parse().unwrap_or(f64::NAN))
+                .collect()
+        })
         .collect();
     Ok((header, rows))
 }
@@ -118,9 +124,9 @@ fn measure(preset: &Preset, finished: &Finished, dir: &Path) -> Result<Figures, 
             let e = column(&h, &rows, "u_rms_error");
             for target in Channel::TIMES.iter().chain(&[sim.time()]) {
                 // the output nearest to the comparison time
-                if let Some(k) = (0..t.len()).min_by(|&a, &b| {
-                    (t[a] - target).abs().total_cmp(&(t[b] - target).abs())
-                }) {
+                if let Some(k) = (0..t.len())
+                    .min_by(|&a, &b| (t[a] - target).abs().total_cmp(&(t[b] - target).abs()))
+                {
                     f.push((format!("u_rms_error_t{target}"), e[k]));
                 }
             }
@@ -139,8 +145,14 @@ fn measure(preset: &Preset, finished: &Finished, dir: &Path) -> Result<Figures, 
             let cd = column(&h, &rows, "cd");
             let cl = column(&h, &rows, "cl");
             let start = 0.5 * c.tf;
-            f.push(("cd_mean".into(), window_mean(&t, &cd, start).unwrap_or(f64::NAN)));
-            f.push(("cl_amplitude".into(), amplitude(&t, &cl, start).unwrap_or(f64::NAN)));
+            f.push((
+                "cd_mean".into(),
+                window_mean(&t, &cd, start).unwrap_or(f64::NAN),
+            ));
+            f.push((
+                "cl_amplitude".into(),
+                amplitude(&t, &cl, start).unwrap_or(f64::NAN),
+            ));
             // Strouhal number f D/U (D = U = 1)
             f.push((
                 "strouhal".into(),
@@ -181,9 +193,24 @@ fn references(preset: &Preset) -> Value {
         Preset::Cylinder(c) => {
             let (cd, cl, st, wake) = match c.re.round() as i64 {
                 20 => (json!([2.0, 2.1]), Value::Null, Value::Null, json!(0.93)),
-                40 => (json!([1.5, 1.6]), Value::Null, Value::Null, json!([2.2, 2.35])),
-                100 => (json!([1.32, 1.38]), json!(0.3), json!([0.164, 0.170]), Value::Null),
-                200 => (json!([1.3, 1.4]), Value::Null, json!([0.19, 0.20]), Value::Null),
+                40 => (
+                    json!([1.5, 1.6]),
+                    Value::Null,
+                    Value::Null,
+                    json!([2.2, 2.35]),
+                ),
+                100 => (
+                    json!([1.32, 1.38]),
+                    json!(0.3),
+                    json!([0.164, 0.170]),
+                    Value::Null,
+                ),
+                200 => (
+                    json!([1.3, 1.4]),
+                    Value::Null,
+                    json!([0.19, 0.20]),
+                    Value::Null,
+                ),
                 _ => (Value::Null, Value::Null, Value::Null, Value::Null),
             };
             json!({
@@ -255,7 +282,11 @@ fn plot(path: &Path, chart: &Chart, series: &[Series]) -> Result<(), CaseError> 
     })
 }
 
-fn figures(preset: &Preset, finals: &[(usize, Finished, PathBuf)], out: &Path) -> Result<(), CaseError> {
+fn figures(
+    preset: &Preset,
+    finals: &[(usize, Finished, PathBuf)],
+    out: &Path,
+) -> Result<(), CaseError> {
     match preset {
         Preset::Cavity(c) => cavity_figures(c, finals, out),
         Preset::Poiseuille(c) => channel_figures(c, ChannelFlow::Poiseuille, finals, out),
@@ -294,8 +325,16 @@ fn figures(preset: &Preset, finals: &[(usize, Finished, PathBuf)], out: &Path) -
                 let t = column(&h, &rows, "t");
                 let d = column(&h, &rows, "cd");
                 let l = column(&h, &rows, "cl");
-                cd.push(Series::new(&format!("Cd, nx = {n}"), t.iter().copied().zip(d).collect(), LineStyle::Solid));
-                cl.push(Series::new(&format!("Cl, nx = {n}"), t.iter().copied().zip(l).collect(), LineStyle::Solid));
+                cd.push(Series::new(
+                    &format!("Cd, nx = {n}"),
+                    t.iter().copied().zip(d).collect(),
+                    LineStyle::Solid,
+                ));
+                cl.push(Series::new(
+                    &format!("Cl, nx = {n}"),
+                    t.iter().copied().zip(l).collect(),
+                    LineStyle::Solid,
+                ));
             }
             let chart = |title: &str, y: &str| Chart {
                 title: title.into(),
@@ -303,35 +342,73 @@ fn figures(preset: &Preset, finals: &[(usize, Finished, PathBuf)], out: &Path) -
                 y_label: y.into(),
                 log_y: false,
             };
-            plot(&out.join("cd.png"), &chart("Towed cylinder: drag coefficient", "Cd"), &cd)?;
-            plot(&out.join("cl.png"), &chart("Towed cylinder: lift coefficient", "Cl"), &cl)
+            plot(
+                &out.join("cd.png"),
+                &chart("Towed cylinder: drag coefficient", "Cd"),
+                &cd,
+            )?;
+            plot(
+                &out.join("cl.png"),
+                &chart("Towed cylinder: lift coefficient", "Cl"),
+                &cl,
+            )
         }
     }
 }
 
-fn cavity_figures(c: &Cavity, finals: &[(usize, Finished, PathBuf)], out: &Path) -> Result<(), CaseError> {
+fn cavity_figures(
+    c: &Cavity,
+    finals: &[(usize, Finished, PathBuf)],
+    out: &Path,
+) -> Result<(), CaseError> {
     let mut u = Vec::new();
     let mut v = Vec::new();
     let mut reference = None;
     for (n, fin, _) in finals {
         if let Some(p) = c.profiles(&fin.sim) {
-            u.push(Series::new(&format!("nx = {n}"), p.u.iter().map(|&(y, _, s)| (s, y)).collect(), LineStyle::Solid));
-            v.push(Series::new(&format!("nx = {n}"), p.v.iter().map(|&(x, _, s)| (x, s)).collect(), LineStyle::Solid));
+            u.push(Series::new(
+                &format!("nx = {n}"),
+                p.u.iter().map(|&(y, _, s)| (s, y)).collect(),
+                LineStyle::Solid,
+            ));
+            v.push(Series::new(
+                &format!("nx = {n}"),
+                p.v.iter().map(|&(x, _, s)| (x, s)).collect(),
+                LineStyle::Solid,
+            ));
             reference = Some(p);
         }
     }
     let Some(p) = reference else { return Ok(()) };
-    u.push(Series::new("Ghia et al. 1982", p.u.iter().map(|&(y, g, _)| (g, y)).collect(), LineStyle::Markers));
-    v.push(Series::new("Ghia et al. 1982", p.v.iter().map(|&(x, g, _)| (x, g)).collect(), LineStyle::Markers));
+    u.push(Series::new(
+        "Ghia et al. 1982",
+        p.u.iter().map(|&(y, g, _)| (g, y)).collect(),
+        LineStyle::Markers,
+    ));
+    v.push(Series::new(
+        "Ghia et al. 1982",
+        p.v.iter().map(|&(x, g, _)| (x, g)).collect(),
+        LineStyle::Markers,
+    ));
     let re = c.re;
     plot(
         &out.join("u_centreline.png"),
-        &Chart { title: format!("Cavity Re = {re}: u on x = 0.5"), x_label: "u / U".into(), y_label: "y / L".into(), log_y: false },
+        &Chart {
+            title: format!("Cavity Re = {re}: u on x = 0.5"),
+            x_label: "u / U".into(),
+            y_label: "y / L".into(),
+            log_y: false,
+        },
         &u,
     )?;
     plot(
         &out.join("v_centreline.png"),
-        &Chart { title: format!("Cavity Re = {re}: v on y = 0.5"), x_label: "x / L".into(), y_label: "v / U".into(), log_y: false },
+        &Chart {
+            title: format!("Cavity Re = {re}: v on y = 0.5"),
+            x_label: "x / L".into(),
+            y_label: "v / U".into(),
+            log_y: false,
+        },
         &v,
     )
 }
@@ -351,27 +428,51 @@ fn channel_figures(
         let (h, rows) = read_csv(&dir.join("series.csv"))?;
         let t = column(&h, &rows, "t");
         let e = column(&h, &rows, "u_rms_error");
-        errors.push(Series::new(&format!("nx = {n}"), t.into_iter().zip(e).skip(1).collect(), LineStyle::Solid));
+        errors.push(Series::new(
+            &format!("nx = {n}"),
+            t.into_iter().zip(e).skip(1).collect(),
+            LineStyle::Solid,
+        ));
     }
     plot(
         &out.join("error.png"),
-        &Chart { title: format!("{name} flow: RMS velocity error"), x_label: "t (s)".into(), y_label: "RMS(u − u_exact) / u_max".into(), log_y: true },
+        &Chart {
+            title: format!("{name} flow: RMS velocity error"),
+            x_label: "t (s)".into(),
+            y_label: "RMS(u − u_exact) / u_max".into(),
+            log_y: true,
+        },
         &errors,
     )?;
     // the finest run's final profile against the series solution
     if let Some((n, fin, _)) = finals.iter().max_by_key(|f| f.0) {
         let f = &fin.sim.fluid;
         let l = Channel::LENGTH;
-        let pts = f.position.iter().zip(&f.velocity).map(|(x, u)| (u[0] / Channel::U_MAX, x[1] / l)).collect();
+        let pts = f
+            .position
+            .iter()
+            .zip(&f.velocity)
+            .map(|(x, u)| (u[0] / Channel::U_MAX, x[1] / l))
+            .collect();
         let t = fin.sim.time();
-        let exact = (0..=100).map(|k| {
-            let y = k as f64 / 100.0 * l;
-            (c.exact(flow, y, t) / Channel::U_MAX, y / l)
-        }).collect();
+        let exact = (0..=100)
+            .map(|k| {
+                let y = k as f64 / 100.0 * l;
+                (c.exact(flow, y, t) / Channel::U_MAX, y / l)
+            })
+            .collect();
         plot(
             &out.join("profile.png"),
-            &Chart { title: format!("{name} flow at t = {t:.3} s, nx = {n}"), x_label: "u / u_max".into(), y_label: "y / L".into(), log_y: false },
-            &[Series::new("delfin", pts, LineStyle::Markers), Series::new("series solution", exact, LineStyle::Dashed)],
+            &Chart {
+                title: format!("{name} flow at t = {t:.3} s, nx = {n}"),
+                x_label: "u / u_max".into(),
+                y_label: "y / L".into(),
+                log_y: false,
+            },
+            &[
+                Series::new("delfin", pts, LineStyle::Markers),
+                Series::new("series solution", exact, LineStyle::Dashed),
+            ],
         )?;
     }
     Ok(())

@@ -380,7 +380,10 @@ impl<const D: usize> Boundary<D> {
 
 /// Rates of a body's state: `(dx/dt, dθ/dt, dV/dt, dω/dt)`. Free degrees of freedom follow
 /// `M dV/dt = M f + F` and `I dω/dt = T`; locked ones keep their velocity.
-fn rates<const D: usize>(body: &Body<D>, body_force: &Vector<D>) -> (Vector<D>, f64, Vector<D>, f64) {
+fn rates<const D: usize>(
+    body: &Body<D>,
+    body_force: &Vector<D>,
+) -> (Vector<D>, f64, Vector<D>, f64) {
     let s = &body.state;
     let mut acceleration = [0.0; D];
     let mut alpha = 0.0;

@@ -145,7 +145,10 @@ impl<const D: usize> std::fmt::Debug for Motion<D> {
                 mass,
                 inertia,
                 dofs,
-            } => write!(f, "Free {{ mass: {mass}, inertia: {inertia}, dofs: {dofs:?} }}"),
+            } => write!(
+                f,
+                "Free {{ mass: {mass}, inertia: {inertia}, dofs: {dofs:?} }}"
+            ),
         }
     }
 }
@@ -168,7 +171,11 @@ mod tests {
             let s = k.state(t);
             let v = (b.centre[0] - a.centre[0]) / (2.0 * e);
             let acc = (b.velocity[0] - a.velocity[0]) / (2.0 * e);
-            assert!((v - s.velocity[0]).abs() < 1e-7, "t {t}: {v} {}", s.velocity[0]);
+            assert!(
+                (v - s.velocity[0]).abs() < 1e-7,
+                "t {t}: {v} {}",
+                s.velocity[0]
+            );
             assert!((acc - s.acceleration[0]).abs() < 1e-6);
         }
         assert_eq!(k.state(0.0).centre, [1.0, 2.0]);

@@ -677,7 +677,11 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D> {
         // x0 u0 sum_x sum_u du diffusive_du grad_rho shift; rho0 sum_rho drho diffusive_drho volume; L;
         // the search's reference positions; the cell arrays (~2 u32); with walls, the source
         // arrays (x u rho p mass)
-        let sources = if self.sources.x.is_empty() { 0 } else { 2 * v + 3 * 8 };
+        let sources = if self.sources.x.is_empty() {
+            0
+        } else {
+            2 * v + 3 * 8
+        };
         8 * v + 5 * 8 + m + v + 8 + sources + self.search.list.bytes_per_particle()
     }
 }

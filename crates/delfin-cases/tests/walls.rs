@@ -1,0 +1,336 @@
+//! Walls, bodies and forces: small versions of the wall cases, conservation across the
+//! fluid–body interface, rigid-body coupling, thread independence and exact restart.
+
+use delfin_cases::run::Silent;
+use delfin_cases::walls::cavity::Cavity;
+use delfin_cases::walls::channel::{Channel, ChannelFlow};
+use delfin_cases::walls::cylinder::Cylinder;
+use delfin_cases::walls::driver::DriverOptions;
+use delfin_cases::walls::geometry::{disc_ghosts, fluid_lattice};
+use delfin_cases::walls::hydrostatic::Hydrostatic;
+use delfin_cases::walls::presets::Preset;
+use delfin_core::boundary::FreeDofs;
+use delfin_core::{
+    BodyState, Boundary, Domain, Motion, SchemeKind, SchemeParameters, Simulation, Slip,
+};
+use std::path::PathBuf;
+
+fn out_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("delfin-walls-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+fn options(name: &str, threads: usize) -> DriverOptions {
+    DriverOptions {
+        out: out_dir(name),
+        threads,
+        snapshots: false,
+        checkpoint_every: None,
+        stop_at: None,
+    }
+}
+
+fn run(preset: &Preset, o: &DriverOptions) -> delfin_cases::walls::driver::Finished {
+    let f = preset.run(o, false, &mut Silent).expect("run");
+    assert!(f.failure.is_none(), "{:?}", f.failure);
+    f
+}
+
+/// Fluid at rest stays at rest, with the hydrostatic pressure. Bounds: 1 % of ρ0 g H and of
+/// √(gH), the weakly compressible model's own error level at Mach 0.1 (density varies by
+/// ~1 %); measured 0.55 % and 0.28 % at nx = 20, t = 1.
+#[test]
+fn hydrostatic_tank_stays_at_rest() {
+    let h = Hydrostatic {
+        nx: 20,
+        tf: 1.0,
+        ..Default::default()
+    };
+    let f = run(&Preset::Hydrostatic(h.clone()), &options("hydrostatic", 2));
+    let (p, u) = h.errors(&f.sim);
+    assert!(p < 0.01, "pressure RMS {p}");
+    assert!(u < 0.01, "speed {u}");
+}
+
+/// A fixed submerged disc feels the buoyancy ρ0 g A (Archimedes). Measured ratios at t = 2:
+/// 1.04, 0.97, 0.997 at nx = 20, 30, 40 (disc radius 3, 4.5, 6 Δx). Bound 2 % at nx = 40, the
+/// pressure-error level above.
+#[test]
+fn buoyancy_of_a_submerged_disc() {
+    let h = Hydrostatic {
+        nx: 40,
+        tf: 1.0,
+        disc_radius: 0.15,
+        ..Default::default()
+    };
+    let f = run(&Preset::Hydrostatic(h.clone()), &options("buoyancy", 2));
+    let ratio = h.buoyancy_ratio(&f.sim).unwrap();
+    assert!((ratio - 1.0).abs() < 0.02, "buoyancy ratio {ratio}");
+}
+
+/// Newton's third law at the interface: over a step, the fluid's momentum change equals the
+/// body force's impulse minus the loads' impulse, to round-off (symmetric pair forces, i.e.
+/// without tensile-instability control).
+#[test]
+fn fluid_momentum_change_equals_minus_body_impulse() {
+    let h = Hydrostatic {
+        nx: 20,
+        disc_radius: 0.15,
+        ..Default::default()
+    };
+    let mut setup = h.setup().unwrap();
+    setup.parameters.tic = false;
+    let mut sim =
+        Simulation::with_boundary(setup.parameters, setup.fluid, setup.boundary, setup.domain)
+            .unwrap();
+    for _ in 0..5 {
+        let p0 = sim.fluid.linear_momentum();
+        let dt = sim.step(f64::INFINITY).unwrap();
+        let p1 = sim.fluid.linear_momentum();
+        let mass = sim.fluid.total_mass();
+        let g = -h.gravity;
+        let loads: f64 = sim.boundary.bodies().iter().map(|b| b.loads.force[1]).sum();
+        let loads_x: f64 = sim.boundary.bodies().iter().map(|b| b.loads.force[0]).sum();
+        let scale = mass * h.gravity * dt;
+        let residual_y = (p1[1] - p0[1]) - dt * (mass * g - loads);
+        let residual_x = (p1[0] - p0[0]) + dt * loads_x;
+        assert!(
+            residual_y.abs() < 1e-10 * scale,
+            "y residual {residual_y} of {scale}"
+        );
+        assert!(
+            residual_x.abs() < 1e-10 * scale,
+            "x residual {residual_x} of {scale}"
+        );
+    }
+}
+
+/// A free disc moving through fluid in a periodic box without gravity: the momentum of fluid
+/// plus body is conserved to round-off, since the body integrates the same stage loads the
+/// fluid feels, with the same weights.
+#[test]
+fn free_body_and_fluid_conserve_momentum() {
+    let dx = 1.0 / 32.0;
+    let mut prm = SchemeParameters::preset(SchemeKind::DeltaSph, dx, 1.0, 10.0, 0.01, 1.0);
+    prm.tic = false;
+    let (c, r) = ([0.5, 0.5], 0.15);
+    let fluid = fluid_lattice(
+        [0.0, 0.0],
+        [1.0, 1.0],
+        dx,
+        prm.h(),
+        |_, _| 1.0,
+        |x, y| (x - c[0]).hypot(y - c[1]) >= r,
+    );
+    let mut boundary = Boundary::new();
+    let mass = std::f64::consts::PI * r * r;
+    let mut state = BodyState::at_rest(c);
+    state.velocity = [0.2, 0.1];
+    state.omega = 0.5;
+    boundary.add_body(
+        "disc",
+        Motion::Free {
+            mass,
+            inertia: 0.5 * mass * r * r,
+            dofs: FreeDofs {
+                translation: [true, true],
+                rotation: true,
+            },
+        },
+        Slip::NoSlip,
+        state,
+        &disc_ghosts(c, r, dx, usize::MAX),
+        fluid.len() as u64,
+    );
+    let domain = Domain::periodic([0.0, 0.0], [1.0, 1.0]);
+    let mut sim = Simulation::with_boundary(prm, fluid, boundary, domain).unwrap();
+    let total = |sim: &Simulation<2>| {
+        let p = sim.fluid.linear_momentum();
+        let v = sim.boundary.bodies()[0].state.velocity;
+        [p[0] + mass * v[0], p[1] + mass * v[1]]
+    };
+    let p0 = total(&sim);
+    for _ in 0..20 {
+        sim.step(f64::INFINITY).unwrap();
+    }
+    let p1 = total(&sim);
+    let v = sim.boundary.bodies()[0].state.velocity;
+    // the fluid has taken up momentum from the body, and the sum is unchanged
+    assert!(v[0] < 0.2 - 1e-4, "body speed {v:?}");
+    for k in 0..2 {
+        assert!(
+            (p1[k] - p0[k]).abs() < 1e-12 * mass * 0.2,
+            "axis {k}: {p0:?} → {p1:?}"
+        );
+    }
+}
+
+/// A heavy free disc released from rest accelerates at most at the unbounded added-mass value
+/// g (ρ_b − ρ)/(ρ_b + ρ) (C_a = 1, Lamb 1932 §92; the tank's confinement adds mass and the
+/// viscosity drag, both slowing it), and not much less (measured 0.93 of it at t = 0.03).
+#[test]
+fn heavy_disc_sinks_with_its_added_mass() {
+    let h = Hydrostatic {
+        nx: 30,
+        re: 5000.0,
+        tf: 0.03,
+        output_interval: 0.03,
+        disc_radius: 0.15,
+        disc_free: true,
+        disc_density: 2.0,
+        ..Default::default()
+    };
+    let f = run(&Preset::Hydrostatic(h.clone()), &options("sinking", 2));
+    let disc = &f.sim.boundary.bodies()[1];
+    let mean_acceleration = disc.state.velocity[1] / f.sim.time();
+    let ratio = mean_acceleration / h.release_acceleration();
+    assert!(ratio > 0.8 && ratio < 1.0, "acceleration ratio {ratio}");
+    assert!(disc.state.centre[1] < 0.5);
+}
+
+/// Start-up channel flows against the series solutions (Morris et al. 1997). Bounds: the
+/// measured RMS errors at nx = 10 with a margin of ~1.5× (docs/validation.md gives the
+/// convergence study).
+#[test]
+fn channel_flows_follow_the_series_solutions() {
+    for (flow, bound) in [
+        (ChannelFlow::Poiseuille, 0.05),
+        (ChannelFlow::Couette, 0.02),
+    ] {
+        let c = Channel {
+            nx: 10,
+            tf: 0.3,
+            ..Default::default()
+        };
+        let preset = match flow {
+            ChannelFlow::Poiseuille => Preset::Poiseuille(c.clone()),
+            ChannelFlow::Couette => Preset::Couette(c.clone()),
+        };
+        let f = run(&preset, &options("channel", 2));
+        let (rms, _) = c.errors(flow, &f.sim);
+        assert!(rms < bound, "{flow:?}: RMS error {rms}");
+    }
+}
+
+/// The cavity develops its primary vortex: the centre-line profiles approach Ghia's. Bound:
+/// measured RMS at nx = 20, t = 10, with margin.
+#[test]
+fn cavity_approaches_ghia() {
+    let c = Cavity {
+        nx: 20,
+        tf: 10.0,
+        ..Default::default()
+    };
+    let f = run(&Preset::Cavity(c.clone()), &options("cavity", 2));
+    let p = c.profiles(&f.sim).unwrap();
+    assert!(p.u_rms < 0.08 && p.v_rms < 0.06, "{} {}", p.u_rms, p.v_rms);
+}
+
+/// The towed cylinder feels a drag opposing its motion and no mean lift at Re = 40.
+#[test]
+fn towed_cylinder_feels_drag() {
+    let c = Cylinder {
+        nx: 6,
+        tf: 4.0,
+        length: 14.0,
+        width: 6.0,
+        ..Default::default()
+    };
+    let f = run(&Preset::Cylinder(c.clone()), &options("cylinder", 2));
+    let (cd, cl) = Cylinder::coefficients(&f.sim);
+    assert!(cd > 0.8 && cd < 4.0, "Cd {cd}");
+    assert!(cl.abs() < 0.1, "Cl {cl}");
+}
+
+fn fluid_bits(sim: &Simulation<2>) -> Vec<u64> {
+    let f = &sim.fluid;
+    let mut v: Vec<u64> = Vec::new();
+    for i in 0..f.len() {
+        v.extend(f.position[i].iter().map(|x| x.to_bits()));
+        v.extend(f.velocity[i].iter().map(|x| x.to_bits()));
+        v.push(f.density[i].to_bits());
+        v.push(f.id[i]);
+    }
+    for b in sim.boundary.bodies() {
+        v.extend(b.state.centre.iter().map(|x| x.to_bits()));
+        v.extend(b.state.velocity.iter().map(|x| x.to_bits()));
+        v.extend(b.loads.force.iter().map(|x| x.to_bits()));
+    }
+    v
+}
+
+#[test]
+fn wall_runs_do_not_depend_on_the_thread_count() {
+    let h = Preset::Hydrostatic(Hydrostatic {
+        nx: 16,
+        tf: 0.1,
+        disc_radius: 0.15,
+        disc_free: true,
+        disc_density: 1.5,
+        ..Default::default()
+    });
+    let a = run(&h, &options("threads1", 1));
+    let b = run(&h, &options("threads2", 2));
+    assert_eq!(fluid_bits(&a.sim), fluid_bits(&b.sim));
+}
+
+/// A run stopped after a checkpoint and resumed ends bitwise identical to one that ran
+/// through, fluid, bodies and time series alike, for a fixed-wall case and for a free body.
+#[test]
+fn resumed_runs_are_bitwise_identical() {
+    let cases = [
+        (
+            Preset::Cavity(Cavity {
+                nx: 16,
+                tf: 0.6,
+                output_interval: 0.1,
+                ..Default::default()
+            }),
+            0.2,
+            0.45,
+        ),
+        (
+            Preset::Hydrostatic(Hydrostatic {
+                nx: 16,
+                tf: 0.2,
+                output_interval: 0.02,
+                disc_radius: 0.15,
+                disc_free: true,
+                disc_density: 2.0,
+                ..Default::default()
+            }),
+            0.05,
+            0.13,
+        ),
+    ];
+    for (preset, every, stop) in cases {
+        let mut through = options("through", 2);
+        through.checkpoint_every = Some(every);
+        through.snapshots = true;
+        let a = run(&preset, &through);
+        let mut stopped = options("stopped", 2);
+        stopped.checkpoint_every = Some(every);
+        stopped.snapshots = true;
+        stopped.stop_at = Some(stop);
+        let s = run(&preset, &stopped);
+        assert!(s.sim.time() < preset_tf(&preset));
+        let mut resumed = stopped.clone();
+        resumed.stop_at = None;
+        let b = preset.run(&resumed, true, &mut Silent).expect("resume");
+        assert_eq!(fluid_bits(&a.sim), fluid_bits(&b.sim), "{}", preset.name());
+        for file in ["bodies.csv", "series.csv", "fluid.pvd"] {
+            let x = std::fs::read_to_string(through.out.join(file)).unwrap();
+            let y = std::fs::read_to_string(stopped.out.join(file)).unwrap();
+            assert_eq!(x, y, "{} {file}", preset.name());
+        }
+    }
+}
+
+fn preset_tf(p: &Preset) -> f64 {
+    match p {
+        Preset::Cavity(c) => c.tf,
+        Preset::Hydrostatic(h) => h.tf,
+        _ => unreachable!(),
+    }
+}
