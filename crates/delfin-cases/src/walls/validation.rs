@@ -302,7 +302,7 @@ fn figures(
                     .zip(&f.pressure)
                     .map(|(x, p)| (p / scale, x[1] / h.depth))
                     .collect();
-                series.push(Series::new(&format!("nx = {n}"), pts, LineStyle::Markers));
+                series.push(Series::new(format!("nx = {n}"), pts, LineStyle::Markers));
             }
             series.push(Series::new(
                 "exact ρ0 g (H − y)",
@@ -326,12 +326,12 @@ fn figures(
                 let d = column(&h, &rows, "cd");
                 let l = column(&h, &rows, "cl");
                 cd.push(Series::new(
-                    &format!("Cd, nx = {n}"),
+                    format!("Cd, nx = {n}"),
                     t.iter().copied().zip(d).collect(),
                     LineStyle::Solid,
                 ));
                 cl.push(Series::new(
-                    &format!("Cl, nx = {n}"),
+                    format!("Cl, nx = {n}"),
                     t.iter().copied().zip(l).collect(),
                     LineStyle::Solid,
                 ));
@@ -367,12 +367,12 @@ fn cavity_figures(
     for (n, fin, _) in finals {
         if let Some(p) = c.profiles(&fin.sim) {
             u.push(Series::new(
-                &format!("nx = {n}"),
+                format!("nx = {n}"),
                 p.u.iter().map(|&(y, _, s)| (s, y)).collect(),
                 LineStyle::Solid,
             ));
             v.push(Series::new(
-                &format!("nx = {n}"),
+                format!("nx = {n}"),
                 p.v.iter().map(|&(x, _, s)| (x, s)).collect(),
                 LineStyle::Solid,
             ));
@@ -429,7 +429,7 @@ fn channel_figures(
         let t = column(&h, &rows, "t");
         let e = column(&h, &rows, "u_rms_error");
         errors.push(Series::new(
-            &format!("nx = {n}"),
+            format!("nx = {n}"),
             t.into_iter().zip(e).skip(1).collect(),
             LineStyle::Solid,
         ));
