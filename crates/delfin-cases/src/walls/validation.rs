@@ -282,11 +282,109 @@ fn plot(path: &Path, chart: &Chart, series: &[Series]) -> Result<(), CaseError> 
     })
 }
 
+/// A picture of the vorticity of `sim` in `window`, with closed `outlines` drawn on top.
+fn vorticity_picture(
+    path: &Path,
+    title: String,
+    sim: &delfin_core::Simulation<2>,
+    window: ([f64; 2], [f64; 2]),
+    outlines: Vec<Vec<[f64; 2]>>,
+    scale: &str,
+) -> Result<(), CaseError> {
+    let f = &sim.fluid;
+    let prm = sim.scheme().parameters();
+    let volume: Vec<f64> = f.mass.iter().zip(&f.density).map(|(m, r)| m / r).collect();
+    let w = crate::analysis::vorticity_2d(
+        &sim.domain,
+        &f.position,
+        &f.velocity,
+        &volume,
+        prm.kernel,
+        prm.h(),
+    );
+    let image = delfin_io::plot::FieldImage {
+        title,
+        x_label: "x".into(),
+        y_label: "y".into(),
+        label: format!("vorticity ω {scale}"),
+        positions: &f.position,
+        values: &w,
+        spacing: prm.dx,
+        window,
+        range: None,
+        outlines,
+    };
+    delfin_io::plot::field_image(path, &image).map_err(|e| CaseError::Plot {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    })
+}
+
+fn circle(c: [f64; 2], r: f64) -> Vec<[f64; 2]> {
+    (0..=96)
+        .map(|k| {
+            let a = 2.0 * std::f64::consts::PI * k as f64 / 96.0;
+            [c[0] + r * a.cos(), c[1] + r * a.sin()]
+        })
+        .collect()
+}
+
+fn pictures(
+    preset: &Preset,
+    finals: &[(usize, Finished, PathBuf)],
+    out: &Path,
+) -> Result<(), CaseError> {
+    let Some((n, fin, _)) = finals.iter().max_by_key(|f| f.0) else {
+        return Ok(());
+    };
+    let sim = &fin.sim;
+    match preset {
+        Preset::Cavity(c) => vorticity_picture(
+            &out.join("vorticity.png"),
+            format!("Cavity Re = {}, nx = {n}, t = {:.1}", c.re, sim.time()),
+            sim,
+            ([0.0, 0.0], [1.0, 1.0]),
+            vec![vec![
+                [0.0, 0.0],
+                [1.0, 0.0],
+                [1.0, 1.0],
+                [0.0, 1.0],
+                [0.0, 0.0],
+            ]],
+            "L/U",
+        ),
+        Preset::Cylinder(c) => {
+            let Some(b) = sim.boundary.bodies().iter().find(|b| b.name == "cylinder") else {
+                return Ok(());
+            };
+            let x = b.state.centre;
+            let half = (0.5 * c.width).min(4.0);
+            vorticity_picture(
+                &out.join("vorticity.png"),
+                format!(
+                    "Towed cylinder Re = {}, D/Δx = {n}, t U/D = {:.1}",
+                    c.re,
+                    sim.time()
+                ),
+                sim,
+                (
+                    [(x[0] - 14.0).max(0.0), x[1] - half],
+                    [x[0] + 3.0, x[1] + half],
+                ),
+                vec![circle(x, 0.5)],
+                "D/U",
+            )
+        }
+        _ => Ok(()),
+    }
+}
+
 fn figures(
     preset: &Preset,
     finals: &[(usize, Finished, PathBuf)],
     out: &Path,
 ) -> Result<(), CaseError> {
+    pictures(preset, finals, out)?;
     match preset {
         Preset::Cavity(c) => cavity_figures(c, finals, out),
         Preset::Poiseuille(c) => channel_figures(c, ChannelFlow::Poiseuille, finals, out),
