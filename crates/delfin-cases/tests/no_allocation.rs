@@ -2,6 +2,9 @@
 //! This file holds one test so that no other test thread allocates while it counts.
 
 use delfin_cases::taylor_green::TaylorGreen;
+use delfin_cases::walls::cylinder::Cylinder;
+use delfin_cases::walls::hydrostatic::Hydrostatic;
+use delfin_cases::walls::presets::Preset;
 use delfin_core::schemes::SchemeKind;
 use delfin_core::Simulation;
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -66,6 +69,52 @@ fn time_steps_do_not_allocate() {
             0,
             "{} allocated {count} times in 20 steps",
             kind.name()
+        );
+    }
+    // with walls and a free body: the towed cylinder and the heaving disc
+    let presets = [
+        Preset::Cylinder(Cylinder {
+            nx: 6,
+            tf: 4.0,
+            length: 14.0,
+            width: 6.0,
+            ..Default::default()
+        }),
+        Preset::Hydrostatic(Hydrostatic {
+            nx: 16,
+            disc_radius: 0.15,
+            disc_free: true,
+            disc_density: 2.0,
+            ..Default::default()
+        }),
+    ];
+    for preset in presets {
+        let setup = preset.setup().unwrap();
+        let count = pool.install(|| {
+            let mut sim = Simulation::with_boundary(
+                setup.parameters,
+                setup.fluid,
+                setup.boundary,
+                setup.domain,
+            )
+            .unwrap();
+            sim.resort_interval = 5;
+            for _ in 0..12 {
+                sim.step(f64::INFINITY).unwrap();
+            }
+            ALLOCATIONS.store(0, Ordering::SeqCst);
+            COUNTING.store(true, Ordering::SeqCst);
+            for _ in 0..20 {
+                sim.step(f64::INFINITY).unwrap();
+            }
+            COUNTING.store(false, Ordering::SeqCst);
+            ALLOCATIONS.load(Ordering::SeqCst)
+        });
+        assert_eq!(
+            count,
+            0,
+            "{} allocated {count} times in 20 steps",
+            preset.name()
         );
     }
 }
