@@ -334,3 +334,31 @@ fn preset_tf(p: &Preset) -> f64 {
         _ => unreachable!(),
     }
 }
+
+/// A checkpoint written by another version is refused, with both versions named.
+#[test]
+fn checkpoint_from_another_version_is_refused() {
+    let dir = out_dir("version");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(delfin_cases::checkpoint::FILE);
+    let mut c = delfin_io::checkpoint::Checkpoint::new("delfin 0.0.1");
+    c.put_f64("time", &[0.5]);
+    c.write(&path).unwrap();
+    let setup = Preset::Cavity(Cavity {
+        nx: 12,
+        ..Default::default()
+    })
+    .setup()
+    .unwrap();
+    let mut sim =
+        Simulation::with_boundary(setup.parameters, setup.fluid, setup.boundary, setup.domain)
+            .unwrap();
+    let e = delfin_cases::checkpoint::restore(&path, &mut sim)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("delfin 0.0.1") && e.contains("incompatible"),
+        "{e}"
+    );
+    assert!(e.contains(&delfin_cases::checkpoint::program()), "{e}");
+}
