@@ -122,12 +122,16 @@ fn measure(preset: &Preset, finished: &Finished, dir: &Path) -> Result<Figures, 
             let (h, rows) = read_csv(&dir.join("series.csv"))?;
             let t = column(&h, &rows, "t");
             let e = column(&h, &rows, "u_rms_error");
-            for target in Channel::TIMES.iter().chain(&[sim.time()]) {
+            let targets = Channel::TIMES
+                .iter()
+                .map(|&t| (format!("u_rms_error_t{t}"), t))
+                .chain([("u_rms_error_final".to_string(), sim.time())]);
+            for (name, target) in targets {
                 // the output nearest to the comparison time
                 if let Some(k) = (0..t.len())
                     .min_by(|&a, &b| (t[a] - target).abs().total_cmp(&(t[b] - target).abs()))
                 {
-                    f.push((format!("u_rms_error_t{target}"), e[k]));
+                    f.push((name, e[k]));
                 }
             }
         }
