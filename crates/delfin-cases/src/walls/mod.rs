@@ -51,20 +51,21 @@ pub fn ghost_layers(parameters: &SchemeParameters) -> usize {
     (parameters.support() / parameters.dx - 1e-9).ceil() as usize
 }
 
-/// Parses a scheme name for a case with walls (δ-SPH family only).
+/// Parses a scheme name for a case with walls: the δ-SPH family, or TVF with PySPH's wall
+/// treatment (fixed and prescribed bodies only).
 pub fn wall_scheme(name: &str) -> Result<delfin_core::SchemeKind, crate::ParameterError> {
     use delfin_core::SchemeKind;
+    const ALLOWED: &str = "a scheme with walls: delta-plus, delta-sph, iteration1, iteration2, iteration3, tvf";
     let kind: SchemeKind = name.parse().map_err(|_| crate::ParameterError {
         field: "scheme",
         value: name.to_string(),
-        allowed: "delta-plus, delta-sph, iteration1, iteration2, iteration3",
+        allowed: ALLOWED,
     })?;
-    if !kind.is_delta_family() {
+    if !(kind.is_delta_family() || kind == SchemeKind::Tvf) {
         return Err(crate::ParameterError {
             field: "scheme",
             value: name.to_string(),
-            allowed:
-                "a scheme with walls: delta-plus, delta-sph, iteration1, iteration2, iteration3",
+            allowed: ALLOWED,
         });
     }
     Ok(kind)

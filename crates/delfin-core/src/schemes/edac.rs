@@ -48,14 +48,14 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Edac<K, D> {
     fn initialise(
         &mut self,
         fluid: &mut ParticleSet<D>,
-        _boundary: &mut Boundary<D>,
+        boundary: &mut Boundary<D>,
         domain: &Domain<D>,
     ) -> Result<(), SchemeError> {
-        self.core.resize(fluid);
+        self.core.resize(fluid, boundary)?;
         self.x0.resize(fluid.len(), [0.0; D]);
         self.u0.resize(fluid.len(), [0.0; D]);
         self.p0.resize(fluid.len(), 0.0);
-        self.core.evaluate(fluid, domain)
+        self.core.evaluate(fluid, boundary, domain, 0.0)
     }
 
     fn time_step(&self, _fluid: &ParticleSet<D>) -> f64 {
@@ -65,9 +65,9 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Edac<K, D> {
     fn step(
         &mut self,
         fluid: &mut ParticleSet<D>,
-        _boundary: &mut Boundary<D>,
+        boundary: &mut Boundary<D>,
         domain: &Domain<D>,
-        _time: f64,
+        time: f64,
         dt: f64,
     ) -> Result<(), SchemeError> {
         self.x0.copy_from_slice(&fluid.position);
@@ -75,7 +75,7 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Edac<K, D> {
         self.p0.copy_from_slice(&fluid.pressure);
         self.core
             .midpoint_update(fluid, domain, (&self.x0, &self.u0, &self.p0), 0.5 * dt);
-        self.core.evaluate(fluid, domain)?;
+        self.core.evaluate(fluid, boundary, domain, time + 0.5 * dt)?;
         self.core
             .midpoint_update(fluid, domain, (&self.x0, &self.u0, &self.p0), dt);
         Ok(())

@@ -99,15 +99,21 @@ pub enum SchemeError {
     Box(BoxTooSmall),
     /// The scheme has no wall treatment, but the run has walls or bodies.
     WallsUnsupported(&'static str),
+    /// The scheme cannot integrate free bodies.
+    FreeBodiesUnsupported(&'static str),
 }
 
 impl std::fmt::Display for SchemeError {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             SchemeError::Box(b) => b.fmt(f),
+            SchemeError::FreeBodiesUnsupported(name) => write!(
+                f,
+                "scheme `{name}` cannot move free bodies; use a δ-SPH-family scheme (delta-plus, delta-sph)"
+            ),
             SchemeError::WallsUnsupported(name) => write!(
                 f,
-                "scheme `{name}` has no wall treatment yet; walls and bodies need a δ-SPH-family scheme (delta-plus, delta-sph, iteration1-3)"
+                "scheme `{name}` has no wall treatment yet; walls and bodies need delta-plus, delta-sph, iteration1-3 or tvf"
             ),
         }
     }

@@ -8,9 +8,16 @@
 //! `(1/m_i) Σ_j (σ_i⁻² + σ_j⁻²) η̄_ij (r_ij·∇_i W_ij)/(r² + 0.01h²) u_ij`; artificial stress
 //! `(1/m_i) Σ_j (σ_i⁻² + σ_j⁻²) ½(A_i + A_j)·∇_i W_ij` with `A = ρ u ⊗ (ũ − u)`.
 //! Kick–drift–kick: `u += Δt/2 a; ũ = u + Δt/2 â; r += Δt ũ;` evaluate; `u += Δt/2 a`.
+//!
+//! Walls as in PySPH's `TVFScheme` with solids (Adami, Hu & Adams 2012, JCP 231:7057): the
+//! summation density and the pressure and background-pressure terms run over fluid and ghosts;
+//! the ghosts carry the Shepard-extrapolated pressure (`SolidWallPressureBC`), the density
+//! `ρ0(p/p0 + 1)`, the inverse volume of their lattice, and the no-slip velocity `2u_w − ũ`
+//! that the viscous term sees (`SetWallVelocity`, `SolidWallNoSlipBC`); the artificial stress
+//! runs over the fluid only.
 
 use super::{pair_geometry, Counters, Scheme, SchemeError, SchemeParameters};
-use crate::boundary::Boundary;
+use crate::boundary::{extrapolate, Boundary, ExtrapolationInputs, Motion, Slip};
 use crate::domain::Domain;
 use crate::eos::EquationOfState;
 use crate::kernel::Kernel;
@@ -43,6 +50,8 @@ pub struct Tvf<K: Kernel<D>, const D: usize> {
     ap: Vec<f64>,
     scratch_vectors: Vec<Vector<D>>,
     scratch_scalars: Vec<f64>,
+    sources: WallSources<D>,
+    slip: Vec<Slip>,
     pub(crate) counters: Counters,
     _kernel: PhantomData<K>,
 }
@@ -73,6 +82,8 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
             ap: Vec::new(),
             scratch_vectors: Vec::new(),
             scratch_scalars: Vec::new(),
+            sources: WallSources::default(),
+            slip: Vec::new(),
             counters: Counters::default(),
             _kernel: PhantomData,
         }
@@ -83,11 +94,15 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
     }
 
     /// Summation density (and, for EDAC, the neighbourhood mean pressure), then pressure.
-    fn density_pass(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>) {
+    fn density_pass(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, walls: bool) {
         let h = self.parameters.h();
         let w0 = K::value(0.0, h);
         let list = &self.search.list;
-        let x = &fluid.position;
+        let x = if walls {
+            &self.sources.x
+        } else {
+            &fluid.position
+        };
         let p = &fluid.pressure;
         let edac = self.law == PressureLaw::Edac;
         let support2 = (K::SUPPORT * h) * (K::SUPPORT * h);
@@ -131,13 +146,30 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
     pub(crate) fn evaluate(
         &mut self,
         fluid: &mut ParticleSet<D>,
+        boundary: &mut Boundary<D>,
         domain: &Domain<D>,
+        time: f64,
     ) -> Result<(), SchemeError> {
-        if self.search.update(&fluid.position, domain)? {
+        let walls = !boundary.is_empty();
+        let n = fluid.len();
+        if walls {
+            boundary.place(domain, time);
+            self.sources.x[..n].copy_from_slice(&fluid.position);
+            self.sources.x[n..].copy_from_slice(&boundary.ghosts.position);
+        }
+        let positions = if walls {
+            &self.sources.x
+        } else {
+            &fluid.position
+        };
+        if self.search.update(positions, domain)? {
             self.counters.neighbour_builds += 1;
         }
         self.counters.evaluations += 1;
-        self.density_pass(fluid, domain);
+        self.density_pass(fluid, domain, walls);
+        if walls {
+            self.update_ghosts(fluid, boundary, domain);
+        }
         let prm = &self.parameters;
         let h = prm.h();
         let eta2 = 0.01 * h * h;
@@ -149,14 +181,21 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         let mut g = [0.0; D];
         g.copy_from_slice(&prm.body_force[..D]);
         let list = &self.search.list;
-        let (x, u, rho, p, m) = (
-            &fluid.position,
-            &fluid.velocity,
-            &fluid.density,
-            &fluid.pressure,
-            &fluid.mass,
-        );
-        let (sigma, pmean, uhat) = (&self.sigma, &self.pressure_mean, &self.uhat);
+        let (x, u, rho, p, m, sigma, uhat) = if walls {
+            let s = &self.sources;
+            (&s.x, &s.u, &s.rho, &s.p, &s.m, &s.sigma, &s.uhat)
+        } else {
+            (
+                &fluid.position,
+                &fluid.velocity,
+                &fluid.density,
+                &fluid.pressure,
+                &fluid.mass,
+                &self.sigma,
+                &self.uhat,
+            )
+        };
+        let pmean = &self.pressure_mean;
         self.au
             .par_iter_mut()
             .zip(self.auhat.par_iter_mut())
@@ -198,16 +237,18 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
                     let visc = v2 * eta_ij * x_dot_grad / (r * r + eta2);
                     let pres = -p_tilde * v2 * f;
                     let back = -pb * v2 * f;
-                    // artificial stress ½(A_i + A_j)·∇W, A_j = ρ_j u_j ⊗ (ũ_j − u_j)
+                    // artificial stress ½(A_i + A_j)·∇W, A_j = ρ_j u_j ⊗ (ũ_j − u_j), over
+                    // the fluid only
                     let uj = &u[j];
                     let uhj = &uhat[j];
+                    let stress = if j < n { v2 } else { 0.0 };
                     for a in 0..D {
                         let mut s = 0.0;
                         for b in 0..D {
                             let a_j = rho_j * uj[a] * (uhj[b] - uj[b]);
                             s += 0.5 * (a_i[a][b] + a_j) * f * r_ij[b];
                         }
-                        acc[a] += pres * r_ij[a] + visc * u_ij[a] + v2 * s;
+                        acc[a] += pres * r_ij[a] + visc * u_ij[a] + stress * s;
                         acc_hat[a] += back * r_ij[a];
                     }
                     if edac {
@@ -227,11 +268,135 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
                 *ap_i = dp;
             });
         self.count_pass();
+        if walls {
+            self.ghost_loads(boundary, domain, n);
+        }
         Ok(())
     }
 
-    pub(crate) fn resize(&mut self, fluid: &ParticleSet<D>) {
+    /// Ghost pressure, density and velocity from the fluid (Adami et al. 2012, Eq. 22–23 and
+    /// 27–28), then the source arrays: fluid followed by ghosts.
+    fn update_ghosts(
+        &mut self,
+        fluid: &ParticleSet<D>,
+        boundary: &mut Boundary<D>,
+        domain: &Domain<D>,
+    ) {
         let n = fluid.len();
+        let prm = &self.parameters;
+        let s = &mut self.sources;
+        s.u[..n].copy_from_slice(&fluid.velocity);
+        s.rho[..n].copy_from_slice(&fluid.density);
+        s.p[..n].copy_from_slice(&fluid.pressure);
+        s.m[..n].copy_from_slice(&fluid.mass);
+        s.sigma[..n].copy_from_slice(&self.sigma);
+        s.uhat[..n].copy_from_slice(&self.uhat);
+        let mut body_force = [0.0; D];
+        body_force.copy_from_slice(&prm.body_force[..D]);
+        let inputs = ExtrapolationInputs {
+            domain,
+            list: &self.search.list,
+            n_fluid: n,
+            h: prm.h(),
+            x: &s.x,
+            u: &s.u,
+            rho: &s.rho,
+            p: &s.p,
+            body_force,
+            rho0: prm.rho0,
+            // ρ0 (p/p0 + 1) with p0 = ρ0 c0² is the linear inverse ρ0 + p/c0²
+            c0: prm.c0,
+            slip: &self.slip,
+        };
+        extrapolate::<K, D>(&inputs, &mut boundary.ghosts);
+        self.counters.pass(&self.search.list);
+        let g = &boundary.ghosts;
+        s.u[n..].copy_from_slice(&g.velocity);
+        s.rho[n..].copy_from_slice(&g.density);
+        s.p[n..].copy_from_slice(&g.pressure);
+        for (k, (sg, mg)) in s.sigma[n..].iter_mut().zip(&mut s.m[n..]).enumerate() {
+            // PySPH's solid `V = 1/volume`
+            *sg = 1.0 / g.volume[k];
+            *mg = g.density[k] * g.volume[k];
+        }
+    }
+
+    /// Forces of the fluid on the ghosts: minus the pressure and viscous pair forces each ghost
+    /// exerts on its fluid neighbours, as the momentum pass computes them.
+    fn ghost_loads(&mut self, boundary: &mut Boundary<D>, domain: &Domain<D>, n: usize) {
+        let prm = &self.parameters;
+        let h = prm.h();
+        let eta2 = 0.01 * h * h;
+        let nu = prm.nu;
+        let s = &self.sources;
+        let list = &self.search.list;
+        let g = &mut boundary.ghosts;
+        g.pressure_force
+            .par_iter_mut()
+            .zip(g.viscous_force.par_iter_mut())
+            .enumerate()
+            .for_each(|(k, (fp, fv))| {
+                let a = n + k;
+                let (xg, rho_g, p_g) = (&s.x[a], s.rho[a], s.p[a]);
+                let vg2 = 1.0 / (s.sigma[a] * s.sigma[a]);
+                let mut pressure = [0.0; D];
+                let mut viscous = [0.0; D];
+                for &i in list.of(a) {
+                    let i = i as usize;
+                    if i >= n {
+                        continue;
+                    }
+                    let (r_ig, r, _w, f) = pair_geometry::<K, D>(domain, &s.x[i], xg, h);
+                    let rho_i = s.rho[i];
+                    let v2 = 1.0 / (s.sigma[i] * s.sigma[i]) + vg2;
+                    let p_tilde = (rho_g * s.p[i] + rho_i * p_g) / (rho_i + rho_g);
+                    let (eta_i, eta_j) = (nu * rho_i, nu * rho_g);
+                    let eta = if eta_i + eta_j > 0.0 {
+                        2.0 * eta_i * eta_j / (eta_i + eta_j)
+                    } else {
+                        0.0
+                    };
+                    let visc = v2 * eta * f * r * r / (r * r + eta2);
+                    for d in 0..D {
+                        // m_i a_i from g is −p̃ v2 f r_ig + visc u_ig; the ghost takes minus it
+                        pressure[d] += p_tilde * v2 * f * r_ig[d];
+                        viscous[d] -= visc * (s.u[i][d] - s.u[a][d]);
+                    }
+                }
+                *fp = pressure;
+                *fv = viscous;
+            });
+        boundary.sum_stage_loads(domain);
+    }
+
+    pub(crate) fn resize(
+        &mut self,
+        fluid: &ParticleSet<D>,
+        boundary: &Boundary<D>,
+    ) -> Result<(), SchemeError> {
+        let n = fluid.len();
+        if boundary
+            .bodies()
+            .iter()
+            .any(|b| matches!(b.motion, Motion::Free { .. }))
+        {
+            return Err(SchemeError::FreeBodiesUnsupported(self.parameters.kind.name()));
+        }
+        self.slip = boundary.bodies().iter().map(|b| b.slip).collect();
+        let all = if boundary.is_empty() {
+            0
+        } else {
+            n + boundary.ghosts.len()
+        };
+        let z = [0.0; D];
+        let s = &mut self.sources;
+        s.x.resize(all, z);
+        s.u.resize(all, z);
+        s.uhat.resize(all, z);
+        s.rho.resize(all, 0.0);
+        s.p.resize(all, 0.0);
+        s.m.resize(all, 0.0);
+        s.sigma.resize(all, 0.0);
         self.sigma.resize(n, 0.0);
         self.pressure_mean.resize(n, 0.0);
         self.au.resize(n, [0.0; D]);
@@ -244,6 +409,7 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         self.scratch_vectors.reserve(n);
         self.scratch_scalars.reserve(n);
         self.search.invalidate();
+        Ok(())
     }
 
     /// First kick and drift: `u += Δt/2 a; ũ = u + Δt/2 â; r += Δt ũ`.
@@ -333,11 +499,18 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Tvf<K, D> {
     fn initialise(
         &mut self,
         fluid: &mut ParticleSet<D>,
-        _boundary: &mut Boundary<D>,
+        boundary: &mut Boundary<D>,
         domain: &Domain<D>,
     ) -> Result<(), SchemeError> {
-        self.resize(fluid);
-        self.evaluate(fluid, domain)
+        self.resize(fluid, boundary)?;
+        boundary.begin_step();
+        self.evaluate(fluid, boundary, domain, 0.0)?;
+        finish_loads(boundary);
+        Ok(())
+    }
+
+    fn supports_walls(&self) -> bool {
+        true
     }
 
     fn time_step(&self, _fluid: &ParticleSet<D>) -> f64 {
@@ -347,13 +520,15 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Tvf<K, D> {
     fn step(
         &mut self,
         fluid: &mut ParticleSet<D>,
-        _boundary: &mut Boundary<D>,
+        boundary: &mut Boundary<D>,
         domain: &Domain<D>,
-        _time: f64,
+        time: f64,
         dt: f64,
     ) -> Result<(), SchemeError> {
         self.kick_drift(fluid, domain, dt);
-        self.evaluate(fluid, domain)?;
+        boundary.begin_step();
+        self.evaluate(fluid, boundary, domain, time + dt)?;
+        finish_loads(boundary);
         self.kick(fluid, dt);
         Ok(())
     }
@@ -373,4 +548,23 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Tvf<K, D> {
     fn bytes_per_particle(&self) -> usize {
         self.work_bytes()
     }
+}
+
+/// Source arrays (fluid followed by ghosts) for runs with walls.
+#[derive(Debug, Default)]
+struct WallSources<const D: usize> {
+    x: Vec<Vector<D>>,
+    u: Vec<Vector<D>>,
+    uhat: Vec<Vector<D>>,
+    rho: Vec<f64>,
+    p: Vec<f64>,
+    m: Vec<f64>,
+    sigma: Vec<f64>,
+}
+
+/// The loads of a one-evaluation step are those of its evaluation (no body moves freely).
+pub(crate) fn finish_loads<const D: usize>(boundary: &mut Boundary<D>) {
+    let zero = [0.0; D];
+    boundary.stage(&zero, 0.0, 1.0, true);
+    boundary.finish_step(0.0);
 }
