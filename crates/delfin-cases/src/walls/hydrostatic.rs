@@ -82,7 +82,17 @@ impl Hydrostatic {
             });
         }
         check_range("disc_density", self.disc_density, 0.1, 10.0, "0.1 to 10")?;
-        wall_scheme(&self.scheme)?;
+        let kind = wall_scheme(&self.scheme)?;
+        if matches!(
+            kind,
+            delfin_core::SchemeKind::Tvf | delfin_core::SchemeKind::Edac
+        ) {
+            return Err(ParameterError {
+                field: "scheme",
+                value: self.scheme.clone(),
+                allowed: "a scheme with a free surface (the tank has one; TVF and EDAC's background pressure does not allow it): delta-plus, delta-sph, iteration1-3, wcsph",
+            });
+        }
         Ok(())
     }
 
@@ -115,7 +125,9 @@ impl Hydrostatic {
         let hydrostatic = move |_x: f64, y: f64| rho0 + rho0 * g * (h0 - y) / (c0 * c0);
         let outside = move |x: f64, y: f64| r == 0.0 || (x - centre[0]).hypot(y - centre[1]) >= r;
         let mut fluid = fluid_lattice(lo, hi, dx, prm.h(), hydrostatic, outside);
-        let eos = prm.equation_of_state().expect("linear EOS");
+        let eos = prm
+            .equation_of_state()
+            .expect("the free-surface schemes have an equation of state");
         for (p, &rho) in fluid.pressure.iter_mut().zip(&fluid.density) {
             *p = eos.pressure(rho);
         }

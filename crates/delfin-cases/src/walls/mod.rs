@@ -51,17 +51,20 @@ pub fn ghost_layers(parameters: &SchemeParameters) -> usize {
     (parameters.support() / parameters.dx - 1e-9).ceil() as usize
 }
 
-/// Parses a scheme name for a case with walls: the δ-SPH family, or TVF with PySPH's wall
-/// treatment (fixed and prescribed bodies only).
+/// Parses a scheme name for a case with walls: the δ-SPH family, or WCSPH, TVF and EDAC with
+/// PySPH's wall treatments (fixed and prescribed bodies only).
 pub fn wall_scheme(name: &str) -> Result<delfin_core::SchemeKind, crate::ParameterError> {
     use delfin_core::SchemeKind;
-    const ALLOWED: &str = "a scheme with walls: delta-plus, delta-sph, iteration1, iteration2, iteration3, tvf";
+    const ALLOWED: &str =
+        "a scheme with walls: delta-plus, delta-sph, iteration1, iteration2, iteration3, wcsph, tvf, edac";
     let kind: SchemeKind = name.parse().map_err(|_| crate::ParameterError {
         field: "scheme",
         value: name.to_string(),
         allowed: ALLOWED,
     })?;
-    if !(kind.is_delta_family() || kind == SchemeKind::Tvf) {
+    if !(kind.is_delta_family()
+        || matches!(kind, SchemeKind::Wcsph | SchemeKind::Tvf | SchemeKind::Edac))
+    {
         return Err(crate::ParameterError {
             field: "scheme",
             value: name.to_string(),

@@ -55,7 +55,14 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Edac<K, D> {
         self.x0.resize(fluid.len(), [0.0; D]);
         self.u0.resize(fluid.len(), [0.0; D]);
         self.p0.resize(fluid.len(), 0.0);
-        self.core.evaluate(fluid, boundary, domain, 0.0)
+        boundary.begin_step();
+        self.core.evaluate(fluid, boundary, domain, 0.0)?;
+        super::tvf::finish_loads(boundary);
+        Ok(())
+    }
+
+    fn supports_walls(&self) -> bool {
+        true
     }
 
     fn time_step(&self, _fluid: &ParticleSet<D>) -> f64 {
@@ -75,7 +82,10 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Edac<K, D> {
         self.p0.copy_from_slice(&fluid.pressure);
         self.core
             .midpoint_update(fluid, domain, (&self.x0, &self.u0, &self.p0), 0.5 * dt);
-        self.core.evaluate(fluid, boundary, domain, time + 0.5 * dt)?;
+        boundary.begin_step();
+        self.core
+            .evaluate(fluid, boundary, domain, time + 0.5 * dt)?;
+        super::tvf::finish_loads(boundary);
         self.core
             .midpoint_update(fluid, domain, (&self.x0, &self.u0, &self.p0), dt);
         Ok(())

@@ -103,7 +103,11 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         } else {
             &fluid.position
         };
-        let p = &fluid.pressure;
+        let p = if walls {
+            &self.sources.p
+        } else {
+            &fluid.pressure
+        };
         let edac = self.law == PressureLaw::Edac;
         let support2 = (K::SUPPORT * h) * (K::SUPPORT * h);
         self.sigma
@@ -166,9 +170,21 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
             self.counters.neighbour_builds += 1;
         }
         self.counters.evaluations += 1;
+        let edac = self.law == PressureLaw::Edac;
+        if walls && edac {
+            // PySPH's EDAC: the wall pressure first, then the fluid's mean pressure over fluid
+            // and walls
+            self.update_ghosts(fluid, boundary, domain);
+        }
         self.density_pass(fluid, domain, walls);
         if walls {
-            self.update_ghosts(fluid, boundary, domain);
+            if edac {
+                let n = fluid.len();
+                self.sources.rho[..n].copy_from_slice(&fluid.density);
+                self.sources.sigma[..n].copy_from_slice(&self.sigma);
+            } else {
+                self.update_ghosts(fluid, boundary, domain);
+            }
         }
         let prm = &self.parameters;
         let h = prm.h();
@@ -177,13 +193,12 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         let c2 = prm.c0 * prm.c0;
         let pb = prm.pb_factor * prm.rho0 * c2;
         let nu_edac = prm.edac_alpha * h * prm.c0 / 8.0;
-        let edac = self.law == PressureLaw::Edac;
         let mut g = [0.0; D];
         g.copy_from_slice(&prm.body_force[..D]);
         let list = &self.search.list;
-        let (x, u, rho, p, m, sigma, uhat) = if walls {
+        let (x, u, rho, p, m, sigma, uhat, u_wall) = if walls {
             let s = &self.sources;
-            (&s.x, &s.u, &s.rho, &s.p, &s.m, &s.sigma, &s.uhat)
+            (&s.x, &s.u, &s.rho, &s.p, &s.m, &s.sigma, &s.uhat, &s.u_wall)
         } else {
             (
                 &fluid.position,
@@ -193,6 +208,7 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
                 &fluid.mass,
                 &self.sigma,
                 &self.uhat,
+                &fluid.velocity,
             )
         };
         let pmean = &self.pressure_mean;
@@ -252,9 +268,10 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
                         acc_hat[a] += back * r_ij[a];
                     }
                     if edac {
+                        // the walls enter with their own velocity (PySPH's EDACEquation)
                         let mut u_dot = 0.0;
                         for k in 0..D {
-                            u_dot += u_ij[k] * r_ij[k];
+                            u_dot += (ui[k] - u_wall[j][k]) * r_ij[k];
                         }
                         let eta_e = 2.0 * nu_edac * rho_i * rho_j / (rho_i + rho_j);
                         dp += rho_i / rho_j * c2 * m[j] * f * u_dot
@@ -312,12 +329,38 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         self.counters.pass(&self.search.list);
         let g = &boundary.ghosts;
         s.u[n..].copy_from_slice(&g.velocity);
-        s.rho[n..].copy_from_slice(&g.density);
+        s.u_wall[..n].copy_from_slice(&fluid.velocity);
+        s.u_wall[n..].copy_from_slice(&g.wall_velocity);
         s.p[n..].copy_from_slice(&g.pressure);
-        for (k, (sg, mg)) in s.sigma[n..].iter_mut().zip(&mut s.m[n..]).enumerate() {
-            // PySPH's solid `V = 1/volume`
-            *sg = 1.0 / g.volume[k];
-            *mg = g.density[k] * g.volume[k];
+        if self.law == PressureLaw::Edac {
+            // PySPH's EDAC keeps the walls at ρ0 with mass ρ0 V, and sums their inverse
+            // volume over fluid and walls (`VolumeSummation`, self included)
+            let h = prm.h();
+            let w0 = K::value(0.0, h);
+            let list = &self.search.list;
+            let WallSources { x, sigma, .. } = s;
+            let x = &*x;
+            sigma[n..].par_iter_mut().enumerate().for_each(|(k, sg)| {
+                let a = n + k;
+                let mut sum = w0;
+                for &j in list.of(a) {
+                    let (_r, _d, w, _f) = pair_geometry::<K, D>(domain, &x[a], &x[j as usize], h);
+                    sum += w;
+                }
+                *sg = sum;
+            });
+            self.counters.pass(&self.search.list);
+            for k in 0..g.len() {
+                s.rho[n + k] = prm.rho0;
+                s.m[n + k] = prm.rho0 * g.volume[k];
+            }
+        } else {
+            s.rho[n..].copy_from_slice(&g.density);
+            for (k, (sg, mg)) in s.sigma[n..].iter_mut().zip(&mut s.m[n..]).enumerate() {
+                // PySPH's solid `V = 1/volume`
+                *sg = 1.0 / g.volume[k];
+                *mg = g.density[k] * g.volume[k];
+            }
         }
     }
 
@@ -330,6 +373,8 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         let nu = prm.nu;
         let s = &self.sources;
         let list = &self.search.list;
+        let pmean = &self.pressure_mean;
+        let edac = self.law == PressureLaw::Edac;
         let g = &mut boundary.ghosts;
         g.pressure_force
             .par_iter_mut()
@@ -349,7 +394,9 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
                     let (r_ig, r, _w, f) = pair_geometry::<K, D>(domain, &s.x[i], xg, h);
                     let rho_i = s.rho[i];
                     let v2 = 1.0 / (s.sigma[i] * s.sigma[i]) + vg2;
-                    let p_tilde = (rho_g * s.p[i] + rho_i * p_g) / (rho_i + rho_g);
+                    let p_ref = if edac { pmean[i] } else { 0.0 };
+                    let p_tilde =
+                        (rho_g * (s.p[i] - p_ref) + rho_i * (p_g - p_ref)) / (rho_i + rho_g);
                     let (eta_i, eta_j) = (nu * rho_i, nu * rho_g);
                     let eta = if eta_i + eta_j > 0.0 {
                         2.0 * eta_i * eta_j / (eta_i + eta_j)
@@ -380,7 +427,9 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
             .iter()
             .any(|b| matches!(b.motion, Motion::Free { .. }))
         {
-            return Err(SchemeError::FreeBodiesUnsupported(self.parameters.kind.name()));
+            return Err(SchemeError::FreeBodiesUnsupported(
+                self.parameters.kind.name(),
+            ));
         }
         self.slip = boundary.bodies().iter().map(|b| b.slip).collect();
         let all = if boundary.is_empty() {
@@ -392,6 +441,7 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         let s = &mut self.sources;
         s.x.resize(all, z);
         s.u.resize(all, z);
+        s.u_wall.resize(all, z);
         s.uhat.resize(all, z);
         s.rho.resize(all, 0.0);
         s.p.resize(all, 0.0);
@@ -555,6 +605,7 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Tvf<K, D> {
 struct WallSources<const D: usize> {
     x: Vec<Vector<D>>,
     u: Vec<Vector<D>>,
+    u_wall: Vec<Vector<D>>,
     uhat: Vec<Vector<D>>,
     rho: Vec<f64>,
     p: Vec<f64>,

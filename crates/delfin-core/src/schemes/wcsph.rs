@@ -7,9 +7,15 @@
 //! XSPH velocity `ẋ_i = u_i − ε Σ_j m_j u_ij W_ij / ρ̄_ij`, ρ̄_ij = (ρ_i + ρ_j)/2.
 //! Integrator: PySPH's `PECIntegrator` with `WCSPHStep` — predict half a step with the previous
 //! rates, evaluate, correct the full step from the saved state.
+//!
+//! Walls as in PySPH's `WCSPHScheme` with solids: dynamic boundary particles (Monaghan 1994;
+//! Crespo et al. 2007). The ghosts move with their body, carry the wall velocity, and evolve
+//! their density by continuity from the fluid, `Dρ_g/Dt = Σ_f m_f u_gf·∇_g W_gf`, integrated
+//! with the fluid's steps; their pressure follows from the Tait EOS. Continuity, momentum and
+//! viscosity of the fluid run over fluid and ghosts; XSPH over the fluid only.
 
 use super::{pair_geometry, Counters, Scheme, SchemeError, SchemeParameters};
-use crate::boundary::Boundary;
+use crate::boundary::{Boundary, Motion};
 use crate::domain::Domain;
 use crate::eos::EquationOfState;
 use crate::kernel::Kernel;
@@ -32,8 +38,22 @@ pub struct Wcsph<K: Kernel<D>, const D: usize> {
     arho: Vec<f64>,
     scratch_vectors: Vec<Vector<D>>,
     scratch_scalars: Vec<f64>,
+    walls: DynamicWalls<D>,
     counters: Counters,
     _kernel: PhantomData<K>,
+}
+
+/// Dynamic boundary particles: the ghosts' density state and the fluid-then-ghost sources.
+#[derive(Debug, Default)]
+struct DynamicWalls<const D: usize> {
+    rho: Vec<f64>,
+    rho0: Vec<f64>,
+    arho: Vec<f64>,
+    x: Vec<Vector<D>>,
+    u: Vec<Vector<D>>,
+    density: Vec<f64>,
+    p: Vec<f64>,
+    m: Vec<f64>,
 }
 
 impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
@@ -56,6 +76,7 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
             arho: Vec::new(),
             scratch_vectors: Vec::new(),
             scratch_scalars: Vec::new(),
+            walls: DynamicWalls::default(),
             counters: Counters::default(),
             _kernel: PhantomData,
         }
@@ -64,19 +85,45 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
     fn evaluate(
         &mut self,
         fluid: &mut ParticleSet<D>,
+        boundary: &mut Boundary<D>,
         domain: &Domain<D>,
+        time: f64,
     ) -> Result<(), SchemeError> {
-        if self.search.update(&fluid.position, domain)? {
-            self.counters.neighbour_builds += 1;
-        }
-        self.counters.evaluations += 1;
-        self.counters.pass(&self.search.list);
         let eos = self.eos;
         fluid
             .pressure
             .par_iter_mut()
             .zip(fluid.density.par_iter())
             .for_each(|(p, &rho)| *p = eos.pressure(rho));
+        let n = fluid.len();
+        let has_walls = !boundary.is_empty();
+        if has_walls {
+            boundary.place(domain, time);
+            let g = &boundary.ghosts;
+            let w = &mut self.walls;
+            w.x[..n].copy_from_slice(&fluid.position);
+            w.x[n..].copy_from_slice(&g.position);
+            w.u[..n].copy_from_slice(&fluid.velocity);
+            w.u[n..].copy_from_slice(&g.wall_velocity);
+            w.density[..n].copy_from_slice(&fluid.density);
+            w.density[n..].copy_from_slice(&w.rho);
+            w.p[..n].copy_from_slice(&fluid.pressure);
+            w.m[..n].copy_from_slice(&fluid.mass);
+            for k in 0..g.len() {
+                w.p[n + k] = eos.pressure(w.rho[k]);
+                w.m[n + k] = self.parameters.rho0 * g.volume[k];
+            }
+        }
+        let positions = if has_walls {
+            &self.walls.x
+        } else {
+            &fluid.position
+        };
+        if self.search.update(positions, domain)? {
+            self.counters.neighbour_builds += 1;
+        }
+        self.counters.evaluations += 1;
+        self.counters.pass(&self.search.list);
         let prm = &self.parameters;
         let h = prm.h();
         let eta2 = 0.01 * h * h;
@@ -84,13 +131,18 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
         let mut g = [0.0; D];
         g.copy_from_slice(&prm.body_force[..D]);
         let list = &self.search.list;
-        let (x, u, rho, p, m) = (
-            &fluid.position,
-            &fluid.velocity,
-            &fluid.density,
-            &fluid.pressure,
-            &fluid.mass,
-        );
+        let (x, u, rho, p, m) = if has_walls {
+            let w = &self.walls;
+            (&w.x, &w.u, &w.density, &w.p, &w.m)
+        } else {
+            (
+                &fluid.position,
+                &fluid.velocity,
+                &fluid.density,
+                &fluid.pressure,
+                &fluid.mass,
+            )
+        };
         self.ax
             .par_iter_mut()
             .zip(self.au.par_iter_mut())
@@ -114,7 +166,12 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
                     drho += mj * f * dot(&u_ij, &r_ij);
                     let pressure = -mj * (pi_rho2 + p[j] / (rho[j] * rho[j])) * f;
                     let viscous = mj * 4.0 * nu * f * r * r / ((rho_i + rho[j]) * (r * r + eta2));
-                    let xs = -eps * mj * w / (0.5 * (rho_i + rho[j]));
+                    // XSPH over the fluid only
+                    let xs = if j < n {
+                        -eps * mj * w / (0.5 * (rho_i + rho[j]))
+                    } else {
+                        0.0
+                    };
                     for k in 0..D {
                         acc[k] += pressure * r_ij[k] + viscous * u_ij[k];
                         xsph[k] += xs * u_ij[k];
@@ -126,10 +183,76 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
                     ax_i[k] = ui[k] + xsph[k];
                 }
             });
+        if has_walls {
+            self.wall_rates(boundary, domain, n);
+        }
         Ok(())
     }
 
+    /// The ghosts' continuity rates and the loads: minus the pressure and viscous pair
+    /// forces each ghost exerts on its fluid neighbours.
+    fn wall_rates(&mut self, boundary: &mut Boundary<D>, domain: &Domain<D>, n: usize) {
+        let prm = &self.parameters;
+        let h = prm.h();
+        let eta2 = 0.01 * h * h;
+        let nu = prm.nu;
+        let list = &self.search.list;
+        let DynamicWalls {
+            arho,
+            x,
+            u,
+            density,
+            p,
+            m,
+            ..
+        } = &mut self.walls;
+        let g = &mut boundary.ghosts;
+        arho.par_iter_mut()
+            .zip(g.pressure_force.par_iter_mut())
+            .zip(g.viscous_force.par_iter_mut())
+            .enumerate()
+            .for_each(|(k, ((arho_g, fp), fv))| {
+                let a = n + k;
+                let (xg, ug, rho_g, p_g, m_g) = (&x[a], &u[a], density[a], p[a], m[a]);
+                let pg_rho2 = p_g / (rho_g * rho_g);
+                let mut drho = 0.0;
+                let mut pressure = [0.0; D];
+                let mut viscous = [0.0; D];
+                for &i in list.of(a) {
+                    let i = i as usize;
+                    if i >= n {
+                        continue;
+                    }
+                    // the ghost's continuity: ∇_g W_gi = f r_gi
+                    let (r_gi, r, _w, f) = pair_geometry::<K, D>(domain, xg, &x[i], h);
+                    let mut u_gi = [0.0; D];
+                    for d in 0..D {
+                        u_gi[d] = ug[d] - u[i][d];
+                    }
+                    drho += m[i] * f * dot(&u_gi, &r_gi);
+                    // force on the ghost = −m_i a_i(from g); r_ig = −r_gi, u_ig = −u_gi
+                    let rho_i = density[i];
+                    let pres = m[i] * m_g * (p[i] / (rho_i * rho_i) + pg_rho2) * f;
+                    let visc =
+                        m[i] * m_g * 4.0 * nu * f * r * r / ((rho_i + rho_g) * (r * r + eta2));
+                    for d in 0..D {
+                        pressure[d] -= pres * r_gi[d];
+                        viscous[d] -= visc * u_gi[d];
+                    }
+                }
+                *arho_g = drho;
+                *fp = pressure;
+                *fv = viscous;
+            });
+        self.counters.pass(&self.search.list);
+        boundary.sum_stage_loads(domain);
+    }
+
     fn update(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, c: f64) {
+        let w = &mut self.walls;
+        for k in 0..w.rho.len() {
+            w.rho[k] = w.rho0[k] + c * w.arho[k];
+        }
         let (x0, u0, r0, ax, au, ar) = (
             &self.x0, &self.u0, &self.rho0, &self.ax, &self.au, &self.arho,
         );
@@ -158,10 +281,31 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Wcsph<K, D> {
     fn initialise(
         &mut self,
         fluid: &mut ParticleSet<D>,
-        _boundary: &mut Boundary<D>,
+        boundary: &mut Boundary<D>,
         domain: &Domain<D>,
     ) -> Result<(), SchemeError> {
         let n = fluid.len();
+        if boundary
+            .bodies()
+            .iter()
+            .any(|b| matches!(b.motion, Motion::Free { .. }))
+        {
+            return Err(SchemeError::FreeBodiesUnsupported(
+                self.parameters.kind.name(),
+            ));
+        }
+        let ng = boundary.ghosts.len();
+        let all = if ng > 0 { n + ng } else { 0 };
+        let w = &mut self.walls;
+        // dynamic boundary particles start at the reference density
+        w.rho = vec![self.parameters.rho0; ng];
+        w.rho0 = w.rho.clone();
+        w.arho = vec![0.0; ng];
+        w.x.resize(all, [0.0; D]);
+        w.u.resize(all, [0.0; D]);
+        w.density.resize(all, 0.0);
+        w.p.resize(all, 0.0);
+        w.m.resize(all, 0.0);
         for v in [&mut self.x0, &mut self.u0, &mut self.ax, &mut self.au] {
             v.resize(n, [0.0; D]);
         }
@@ -170,7 +314,14 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Wcsph<K, D> {
         self.scratch_vectors.reserve(n);
         self.scratch_scalars.reserve(n);
         self.search.invalidate();
-        self.evaluate(fluid, domain)
+        boundary.begin_step();
+        self.evaluate(fluid, boundary, domain, 0.0)?;
+        super::tvf::finish_loads(boundary);
+        Ok(())
+    }
+
+    fn supports_walls(&self) -> bool {
+        true
     }
 
     fn time_step(&self, _fluid: &ParticleSet<D>) -> f64 {
@@ -180,17 +331,23 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Wcsph<K, D> {
     fn step(
         &mut self,
         fluid: &mut ParticleSet<D>,
-        _boundary: &mut Boundary<D>,
+        boundary: &mut Boundary<D>,
         domain: &Domain<D>,
-        _time: f64,
+        time: f64,
         dt: f64,
     ) -> Result<(), SchemeError> {
         self.x0.copy_from_slice(&fluid.position);
         self.u0.copy_from_slice(&fluid.velocity);
         self.rho0.copy_from_slice(&fluid.density);
+        self.walls.rho0.copy_from_slice(&self.walls.rho);
         self.update(fluid, domain, 0.5 * dt);
-        self.evaluate(fluid, domain)?;
+        boundary.begin_step();
+        self.evaluate(fluid, boundary, domain, time + 0.5 * dt)?;
+        super::tvf::finish_loads(boundary);
         self.update(fluid, domain, dt);
+        if !boundary.is_empty() {
+            boundary.place(domain, time + dt);
+        }
         Ok(())
     }
 
