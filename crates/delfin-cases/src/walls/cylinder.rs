@@ -189,22 +189,27 @@ impl Cylinder {
     }
 }
 
-/// `series.csv` of the cylinder: drag and lift coefficients and the position.
+/// `series.csv` of the cylinder: drag and lift coefficients, the drag's pressure and viscous
+/// parts (at the last evaluation of the step) and the position.
 pub struct CylinderMonitor;
 
 impl super::driver::Monitor for CylinderMonitor {
     fn header(&self) -> Vec<String> {
-        ["t", "cd", "cl", "x"].map(String::from).to_vec()
+        ["t", "cd", "cl", "cd_pressure", "cd_viscous", "x"]
+            .map(String::from)
+            .to_vec()
     }
     fn row(&mut self, sim: &Simulation<2>) -> Vec<f64> {
         let (cd, cl) = Cylinder::coefficients(sim);
-        let x = sim
-            .boundary
-            .bodies()
-            .iter()
-            .find(|b| b.name == "cylinder")
-            .map(|b| b.state.centre[0])
-            .unwrap_or(f64::NAN);
-        vec![sim.time(), cd, cl, x]
+        let Some(body) = sim.boundary.bodies().iter().find(|b| b.name == "cylinder") else {
+            return vec![sim.time(), cd, cl, f64::NAN, f64::NAN, f64::NAN];
+        };
+        let g = &sim.boundary.ghosts;
+        let (mut p, mut v) = (0.0, 0.0);
+        for k in body.ghost_range() {
+            p += g.pressure_force[k][0];
+            v += g.viscous_force[k][0];
+        }
+        vec![sim.time(), cd, cl, -2.0 * p, -2.0 * v, body.state.centre[0]]
     }
 }

@@ -157,13 +157,20 @@ fn measure(preset: &Preset, finished: &Finished, dir: &Path) -> Result<Figures, 
                 "cl_amplitude".into(),
                 amplitude(&t, &cl, start).unwrap_or(f64::NAN),
             ));
-            // Strouhal number f D/U (D = U = 1)
+            let cdp = column(&h, &rows, "cd_pressure");
             f.push((
-                "strouhal".into(),
-                dominant_frequency(&t, &cl, start).unwrap_or(f64::NAN),
+                "cd_pressure_mean".into(),
+                window_mean(&t, &cdp, start).unwrap_or(f64::NAN),
             ));
+            // the wake is steady below Re ≈ 47 (Williamson 1996): a wake length there, a
+            // Strouhal number f D/U (D = U = 1) above
             if c.re < 47.0 {
                 f.push(("wake_length".into(), Cylinder::wake_length(sim)));
+            } else {
+                f.push((
+                    "strouhal".into(),
+                    dominant_frequency(&t, &cl, start).unwrap_or(f64::NAN),
+                ));
             }
             f.push(("blockage".into(), 1.0 / c.width));
         }

@@ -1,8 +1,12 @@
 //! Forces of the fluid on the ghosts, pair by pair, so that the loads on a body are minus the
 //! pair forces its ghosts exert on the fluid (equations.md §5):
-//! `F_g = Σ_i m_i [ (F_ig/ρ_i) ∇_i W_ig V_g − K ν (ρ0/ρ_i) π_ig ∇_i W_ig V_g ]`, the pair terms
-//! of δ⁺-SPH's momentum equation (Sun et al. 2017, CMAME 315:25, Eq. 3, with tensile-instability
-//! control as in Sun et al. 2018, AOR 72:60, Eq. 9) evaluated exactly as the rates pass does.
+//! `F_g = Σ_i m_i [ ((p_i + p_g)/ρ_i) ∇_i W_ig V_g − K ν (ρ0/ρ_i) π_ig ∇_i W_ig V_g ]`, the pair
+//! terms of δ⁺-SPH's momentum equation (Sun et al. 2017, CMAME 315:25, Eq. 3) in their symmetric
+//! form. Tensile-instability control (`p_g − p_i` where `p_i < 0`, Sun et al. 2018, AOR 72:60,
+//! Eq. 9) stabilises the fluid particle's own acceleration; applied to the loads it would erase
+//! the suction behind a body (measured: the towed cylinder's pressure drag at Re = 40 drops by
+//! a third), so the loads keep `p_i + p_g`, as equations.md §5 writes them. With TIC off the
+//! loads equal minus the fluid's momentum change exactly.
 
 use super::Ghosts;
 use crate::domain::Domain;
@@ -24,7 +28,6 @@ pub(crate) struct LoadInputs<'a, const D: usize> {
     pub p: &'a [f64],
     pub mass: &'a [f64],
     pub volume: &'a [f64],
-    pub tic: bool,
     /// K ν ρ0 (or α h c0 ρ0).
     pub viscous_coefficient: f64,
 }
@@ -59,8 +62,7 @@ pub(crate) fn ghost_loads<K: Kernel<D>, const D: usize, const VISCOUS: bool>(
                 }
                 // the pair as the rates pass sees it: destination i (fluid), source g
                 let (r_ig, r, _w, f) = pair_geometry::<K, D>(inp.domain, &inp.x[i], xg, inp.h);
-                let p_i = inp.p[i];
-                let p_i_term = if inp.tic && p_i < 0.0 { -p_i } else { p_i };
+                let p_i_term = inp.p[i];
                 let m_over_rho = inp.mass[i] / inp.rho[i];
                 let fv = f * vg;
                 // m_i a_i = −(m_i/ρ_i)(p_g + p̃_i) f V_g r_ig; the force on the ghost is minus it

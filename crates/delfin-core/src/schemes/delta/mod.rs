@@ -301,7 +301,6 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
                 p: src.p,
                 mass: src.mass,
                 volume: &self.volume,
-                tic: prm.tic,
                 viscous_coefficient: kinematic * prm.rho0,
             };
             if diffuse {
