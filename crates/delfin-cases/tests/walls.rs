@@ -362,3 +362,86 @@ fn checkpoint_from_another_version_is_refused() {
     );
     assert!(e.contains(&delfin_cases::checkpoint::program()), "{e}");
 }
+
+/// The reference schemes with PySPH's wall treatments run the cavity and approach Ghia's
+/// profiles as δ⁺-SPH does. Bound: δ⁺-SPH's own RMS at the same size (measured 0.079 / 0.040
+/// for u / v at nx = 20, t = 5; TVF 0.072 / 0.041, EDAC 0.043 / 0.022), with a margin of 1.3.
+#[test]
+fn reference_schemes_with_walls_run_the_cavity() {
+    for scheme in ["tvf", "edac"] {
+        let c = Cavity {
+            nx: 20,
+            tf: 5.0,
+            scheme: scheme.into(),
+            ..Default::default()
+        };
+        let f = run(&Preset::Cavity(c.clone()), &options(scheme, 2));
+        let p = c.profiles(&f.sim).unwrap();
+        assert!(
+            p.u_rms < 0.1 && p.v_rms < 0.052,
+            "{scheme}: {} {}",
+            p.u_rms,
+            p.v_rms
+        );
+    }
+}
+
+/// WCSPH with dynamic boundary particles keeps a tank at rest. Its pressure error near the walls
+/// is larger than with extrapolated ghosts (measured 5.9 % of ρ0 g H and 0.6 % of √(gH) at
+/// nx = 20, t = 1); the bounds are 1.5× those, a regression guard.
+#[test]
+fn wcsph_dynamic_boundaries_hold_a_tank_at_rest() {
+    let h = Hydrostatic {
+        nx: 20,
+        tf: 1.0,
+        scheme: "wcsph".into(),
+        ..Default::default()
+    };
+    let f = run(&Preset::Hydrostatic(h.clone()), &options("wcsph-tank", 2));
+    let (p, u) = h.errors(&f.sim);
+    assert!(p < 0.09 && u < 0.009, "pressure {p}, speed {u}");
+}
+
+/// Free bodies need the δ family's stage coupling; the reference schemes refuse them.
+#[test]
+fn reference_schemes_refuse_free_bodies() {
+    for kind in [SchemeKind::Wcsph, SchemeKind::Tvf, SchemeKind::Edac] {
+        let dx = 1.0 / 16.0;
+        let prm = SchemeParameters::preset(kind, dx, 1.0, 10.0, 0.01, 1.0);
+        let (c, r) = ([0.5, 0.5], 0.15);
+        let fluid = fluid_lattice(
+            [0.0, 0.0],
+            [1.0, 1.0],
+            dx,
+            prm.h(),
+            |_, _| 1.0,
+            |x, y| (x - c[0]).hypot(y - c[1]) >= r,
+        );
+        let mut boundary = Boundary::new();
+        boundary.add_body(
+            "disc",
+            Motion::Free {
+                mass: 1.0,
+                inertia: 1.0,
+                dofs: FreeDofs {
+                    translation: [true, true],
+                    rotation: false,
+                },
+            },
+            Slip::NoSlip,
+            BodyState::at_rest(c),
+            &disc_ghosts(c, r, dx, usize::MAX),
+            fluid.len() as u64,
+        );
+        let domain = Domain::periodic([0.0, 0.0], [1.0, 1.0]);
+        let e = match Simulation::with_boundary(prm, fluid, boundary, domain) {
+            Ok(_) => panic!("{} accepted a free body", kind.name()),
+            Err(e) => e.to_string(),
+        };
+        assert!(
+            e.contains("cannot move free bodies"),
+            "{}: {e}",
+            kind.name()
+        );
+    }
+}
