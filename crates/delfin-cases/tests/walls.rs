@@ -445,3 +445,26 @@ fn reference_schemes_refuse_free_bodies() {
         );
     }
 }
+
+/// The viscous load: in steady Couette flow each plate feels the shear stress ρ ν U/L over its
+/// length. Measured −2.9 %, −3.5 %, −3.8 % at nx = 10, 20, 40: the viscous operator's lattice
+/// sum at h = 2Δx is 4.1 % below ∇²u (computed for Wendland C2, docs/validation.md), so the
+/// bound is 5 %.
+#[test]
+fn couette_plates_feel_the_wall_shear_stress() {
+    let c = Channel {
+        nx: 10,
+        tf: 1.0,
+        output_interval: 0.5,
+        ..Default::default()
+    };
+    let f = run(&Preset::Couette(c.clone()), &options("shear", 2));
+    let lx = f.sim.domain.length()[0];
+    let tau = Channel::RHO0 * c.nu() * Channel::U_MAX / Channel::LENGTH;
+    let bodies = f.sim.boundary.bodies();
+    let (bottom, top) = (bodies[0].loads.force[0], bodies[1].loads.force[0]);
+    for (name, force) in [("bottom", bottom), ("top", -top)] {
+        let ratio = force / (tau * lx);
+        assert!((ratio - 1.0).abs() < 0.05, "{name}: ratio {ratio}");
+    }
+}
