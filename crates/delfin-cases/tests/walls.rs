@@ -468,3 +468,106 @@ fn couette_plates_feel_the_wall_shear_stress() {
         assert!((ratio - 1.0).abs() < 0.05, "{name}: ratio {ratio}");
     }
 }
+
+/// Steady rotation about a fixed centre.
+struct Spinning {
+    centre: [f64; 2],
+    omega: f64,
+}
+
+impl delfin_core::boundary::Kinematics<2> for Spinning {
+    fn state(&self, t: f64) -> BodyState<2> {
+        let mut s = BodyState::at_rest(self.centre);
+        s.angle = self.omega * t;
+        s.omega = self.omega;
+        s
+    }
+}
+
+/// The torque: circular Couette flow between a disc of radius R1 spinning at ω and a fixed
+/// ring of radius R2 gives the disc the torque `−4π μ ω R1² R2²/(R2² − R1²)` (Batchelor 1967,
+/// §4.5). Measured 0.939 of it on the disc and 0.937 on the ring (R1 = 10 Δx): the viscous
+/// operator's 4.1 % lattice bias plus the staircase of the lattice fluid against the ring
+/// ghosts. Bound 8 %.
+#[test]
+fn spinning_disc_feels_the_circular_couette_torque() {
+    let (r1, r2, omega, nu) = (0.25, 0.5, 1.0, 0.1);
+    let dx = 1.0 / 40.0;
+    let c = [0.0, 0.0];
+    let prm = {
+        let mut p = SchemeParameters::preset(
+            SchemeKind::DeltaPlus,
+            dx,
+            1.0,
+            10.0 * omega * r1,
+            nu,
+            omega * r1,
+        );
+        p.viscous_dt_factor = 0.0625;
+        p
+    };
+    let layers = (prm.support() / dx).ceil() as usize;
+    let fluid = fluid_lattice(
+        [-r2, -r2],
+        [r2, r2],
+        dx,
+        prm.h(),
+        |_, _| 1.0,
+        |x, y| {
+            let r = x.hypot(y);
+            r >= r1 && r < r2
+        },
+    );
+    let mut ring = Vec::new();
+    for k in 0..layers {
+        let r = r2 + (k as f64 + 0.5) * dx;
+        let n = (2.0 * std::f64::consts::PI * r / dx).round() as usize;
+        for m in 0..n {
+            let a = 2.0 * std::f64::consts::PI * m as f64 / n as f64;
+            ring.push(delfin_core::GhostPoint {
+                position: [r * a.cos(), r * a.sin()],
+                normal: [-a.cos(), -a.sin()],
+                volume: 2.0 * std::f64::consts::PI * r * dx / n as f64,
+            });
+        }
+    }
+    let disc = disc_ghosts(c, r1, dx, layers);
+    let mut boundary = Boundary::new();
+    let n = fluid.len() as u64;
+    boundary.add_body(
+        "ring",
+        Motion::Fixed,
+        Slip::NoSlip,
+        BodyState::at_rest(c),
+        &ring,
+        n,
+    );
+    boundary.add_body(
+        "disc",
+        Motion::Prescribed(Box::new(Spinning { centre: c, omega })),
+        Slip::NoSlip,
+        BodyState::at_rest(c),
+        &disc,
+        n + ring.len() as u64,
+    );
+    let domain = Domain {
+        lower: [-1.0, -1.0],
+        upper: [1.0, 1.0],
+        periodic: [false, false],
+    };
+    let mut sim = Simulation::with_boundary(prm, fluid, boundary, domain).unwrap();
+    sim.advance_to(2.0, |_| {}).unwrap();
+    let torque = sim.boundary.bodies()[1].loads.torque;
+    let exact = -4.0 * std::f64::consts::PI * nu * omega * r1 * r1 * r2 * r2 / (r2 * r2 - r1 * r1);
+    let ratio = torque / exact;
+    assert!(
+        (ratio - 1.0).abs() < 0.08,
+        "torque {torque}, exact {exact}, ratio {ratio}"
+    );
+    // the ring takes the opposite torque
+    let ring_torque = sim.boundary.bodies()[0].loads.torque;
+    assert!(
+        (ring_torque / exact + 1.0).abs() < 0.08,
+        "ring torque {ring_torque}"
+    );
+}
