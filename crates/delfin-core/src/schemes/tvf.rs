@@ -154,7 +154,22 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         domain: &Domain<D>,
         time: f64,
     ) -> Result<(), SchemeError> {
-        let walls = !boundary.is_empty();
+        // monomorphised on the walls, so that a run without them keeps the plain pair loop
+        if boundary.is_empty() {
+            self.evaluate_with::<false>(fluid, boundary, domain, time)
+        } else {
+            self.evaluate_with::<true>(fluid, boundary, domain, time)
+        }
+    }
+
+    fn evaluate_with<const WALLS: bool>(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        boundary: &mut Boundary<D>,
+        domain: &Domain<D>,
+        time: f64,
+    ) -> Result<(), SchemeError> {
+        let walls = WALLS;
         let n = fluid.len();
         if walls {
             boundary.place(domain, time);
@@ -257,7 +272,7 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
                     // the fluid only
                     let uj = &u[j];
                     let uhj = &uhat[j];
-                    let stress = if j < n { v2 } else { 0.0 };
+                    let stress = if !WALLS || j < n { v2 } else { 0.0 };
                     for a in 0..D {
                         let mut s = 0.0;
                         for b in 0..D {
@@ -270,8 +285,14 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
                     if edac {
                         // the walls enter with their own velocity (PySPH's EDACEquation)
                         let mut u_dot = 0.0;
-                        for k in 0..D {
-                            u_dot += (ui[k] - u_wall[j][k]) * r_ij[k];
+                        if WALLS {
+                            for k in 0..D {
+                                u_dot += (ui[k] - u_wall[j][k]) * r_ij[k];
+                            }
+                        } else {
+                            for k in 0..D {
+                                u_dot += u_ij[k] * r_ij[k];
+                            }
                         }
                         let eta_e = 2.0 * nu_edac * rho_i * rho_j / (rho_i + rho_j);
                         dp += rho_i / rho_j * c2 * m[j] * f * u_dot

@@ -89,6 +89,21 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
         domain: &Domain<D>,
         time: f64,
     ) -> Result<(), SchemeError> {
+        // monomorphised on the walls, so that a run without them keeps the plain pair loop
+        if boundary.is_empty() {
+            self.evaluate_with::<false>(fluid, boundary, domain, time)
+        } else {
+            self.evaluate_with::<true>(fluid, boundary, domain, time)
+        }
+    }
+
+    fn evaluate_with<const WALLS: bool>(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        boundary: &mut Boundary<D>,
+        domain: &Domain<D>,
+        time: f64,
+    ) -> Result<(), SchemeError> {
         let eos = self.eos;
         fluid
             .pressure
@@ -96,7 +111,7 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
             .zip(fluid.density.par_iter())
             .for_each(|(p, &rho)| *p = eos.pressure(rho));
         let n = fluid.len();
-        let has_walls = !boundary.is_empty();
+        let has_walls = WALLS;
         if has_walls {
             boundary.place(domain, time);
             let g = &boundary.ghosts;
@@ -167,7 +182,7 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
                     let pressure = -mj * (pi_rho2 + p[j] / (rho[j] * rho[j])) * f;
                     let viscous = mj * 4.0 * nu * f * r * r / ((rho_i + rho[j]) * (r * r + eta2));
                     // XSPH over the fluid only
-                    let xs = if j < n {
+                    let xs = if !WALLS || j < n {
                         -eps * mj * w / (0.5 * (rho_i + rho[j]))
                     } else {
                         0.0
