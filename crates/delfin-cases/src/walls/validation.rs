@@ -267,6 +267,13 @@ fn write_summary(
         let _ = writeln!(md, " {} |", status.replace('|', "\\|"));
         csv.push('\n');
     }
+    // the finest resolution's figures also under their plain names (e.g. `cd_mean`)
+    if let Some((n, figures, _)) = rows.iter().max_by_key(|r| r.0) {
+        for (name, v) in figures {
+            flat.insert(name.clone(), json!(v));
+        }
+        flat.insert("nx".into(), json!(n));
+    }
     flat.insert(
         "resolutions".into(),
         json!(rows.iter().map(|r| r.0).collect::<Vec<_>>()),
