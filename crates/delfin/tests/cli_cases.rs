@@ -229,3 +229,50 @@ fn resume_continues_from_the_latest_checkpoint() {
     assert_eq!(o.status.code(), Some(1));
     assert!(text(&o.stderr).contains("checksum"), "{}", text(&o.stderr));
 }
+
+#[test]
+fn validate_writes_tables_figures_and_a_flat_validation_json() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("val");
+    let args = [
+        "validate",
+        "couette",
+        "--nx",
+        "10,12",
+        "--set",
+        "tf=0.05",
+        "--set",
+        "output_interval=0.01",
+        "--out",
+        p(&out),
+        "--quiet",
+    ];
+    ok(&run(&args), "validate couette");
+    for f in [
+        "summary.md",
+        "summary.csv",
+        "error.png",
+        "profile.png",
+        "validation.json",
+    ] {
+        assert!(out.join(f).is_file(), "{f}");
+    }
+    let v: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("validation.json")).unwrap()).unwrap();
+    let obj = v.as_object().unwrap();
+    for key in [
+        "u_rms_error_final",
+        "u_rms_error_final_nx10",
+        "u_rms_error_final_nx12",
+        "nu",
+        "length",
+        "u_max",
+    ] {
+        assert!(obj.contains_key(key), "{key} missing from {v}");
+    }
+    assert!(obj.values().all(|x| !x.is_object()), "flat: {v}");
+    input_error(
+        &run(&["validate", "couette", "--nx", "3"]),
+        &["nx", "10 to 400"],
+    );
+}
