@@ -14,13 +14,14 @@
 mod rates;
 mod renormalisation;
 mod shifting;
+mod walls;
 
 pub use rates::{rates, RateInputs, RateOutputs};
 pub use renormalisation::{density_gradient, renormalisation_tensor};
 pub use shifting::{shifts, ShiftInputs};
 
 use super::{Counters, IntegratorKind, Scheme, SchemeError, SchemeParameters, ShiftStatistics};
-use crate::boundary::{extrapolate, ghost_loads, Boundary, ExtrapolationInputs, LoadInputs, Slip};
+use crate::boundary::{ghost_loads, Boundary, LoadInputs, Slip};
 use crate::domain::Domain;
 use crate::eos::EquationOfState;
 use crate::kernel::Kernel;
@@ -29,6 +30,7 @@ use crate::particles::ParticleSet;
 use crate::vector::{norm, Matrix, Vector};
 use rayon::prelude::*;
 use std::marker::PhantomData;
+use walls::{SourceView, Sources};
 
 /// δ-SPH family scheme, monomorphised over kernel `K` and dimension `D`.
 pub struct DeltaSph<K: Kernel<D>, const D: usize> {
@@ -119,79 +121,6 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
 
     fn count_pass(&mut self) {
         self.counters.pass(&self.search.list);
-    }
-
-    /// Places the walls and bodies at `time`, gathers the source arrays (fluid, then ghosts)
-    /// and brings the neighbour lists up to date. Ghost values are those of the last
-    /// extrapolation.
-    fn prepare_sources(
-        &mut self,
-        fluid: &ParticleSet<D>,
-        boundary: &mut Boundary<D>,
-        domain: &Domain<D>,
-        time: f64,
-    ) -> Result<(), SchemeError> {
-        let walls = !boundary.is_empty();
-        if walls {
-            boundary.place(domain, time);
-            let n = fluid.len();
-            let g = &boundary.ghosts;
-            let s = &mut self.sources;
-            s.x[..n].copy_from_slice(&fluid.position);
-            s.x[n..].copy_from_slice(&g.position);
-            s.u[..n].copy_from_slice(&fluid.velocity);
-            s.u[n..].copy_from_slice(&g.velocity);
-            s.rho[..n].copy_from_slice(&fluid.density);
-            s.rho[n..].copy_from_slice(&g.density);
-            s.p[..n].copy_from_slice(&fluid.pressure);
-            s.p[n..].copy_from_slice(&g.pressure);
-            s.mass[..n].copy_from_slice(&fluid.mass);
-            for (k, m) in s.mass[n..].iter_mut().enumerate() {
-                *m = g.mass(k);
-            }
-        }
-        let positions = if walls {
-            &self.sources.x
-        } else {
-            &fluid.position
-        };
-        if self.search.update(positions, domain)? {
-            self.counters.neighbour_builds += 1;
-        }
-        Ok(())
-    }
-
-    /// Extrapolates the ghost values from the fluid and writes them into the source arrays.
-    fn update_ghosts(&mut self, boundary: &mut Boundary<D>, domain: &Domain<D>, n: usize) {
-        let prm = &self.parameters;
-        let s = &mut self.sources;
-        let mut body_force = [0.0; D];
-        body_force.copy_from_slice(&prm.body_force[..D]);
-        let inputs = ExtrapolationInputs {
-            domain,
-            list: &self.search.list,
-            n_fluid: n,
-            h: prm.h(),
-            x: &s.x,
-            u: &s.u,
-            rho: &s.rho,
-            p: &s.p,
-            body_force,
-            rho0: prm.rho0,
-            c0: prm.c0,
-            slip: &self.slip,
-        };
-        extrapolate::<K, D>(&inputs, &mut boundary.ghosts);
-        self.counters.pass(&self.search.list);
-        let g = &boundary.ghosts;
-        s.u[n..].copy_from_slice(&g.velocity);
-        s.rho[n..].copy_from_slice(&g.density);
-        s.p[n..].copy_from_slice(&g.pressure);
-        for (k, m) in s.mass[n..].iter_mut().enumerate() {
-            *m = g.mass(k);
-        }
-        self.volume[n..].copy_from_slice(&g.volume);
-        self.grad_rho[n..].copy_from_slice(&g.density_gradient);
     }
 
     /// One right-hand-side evaluation at the fluid's current state and time `time`. With
@@ -478,38 +407,6 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
                 domain.wrap(x);
             });
         Ok(())
-    }
-}
-
-/// Source arrays (fluid followed by ghosts) for runs with walls.
-#[derive(Debug, Default)]
-struct Sources<const D: usize> {
-    x: Vec<Vector<D>>,
-    u: Vec<Vector<D>>,
-    rho: Vec<f64>,
-    p: Vec<f64>,
-    mass: Vec<f64>,
-}
-
-/// Borrowed source arrays.
-#[derive(Clone, Copy)]
-struct SourceView<'a, const D: usize> {
-    x: &'a [Vector<D>],
-    u: &'a [Vector<D>],
-    rho: &'a [f64],
-    p: &'a [f64],
-    mass: &'a [f64],
-}
-
-impl<const D: usize> Sources<D> {
-    fn view(&self) -> SourceView<'_, D> {
-        SourceView {
-            x: &self.x,
-            u: &self.u,
-            rho: &self.rho,
-            p: &self.p,
-            mass: &self.mass,
-        }
     }
 }
 

@@ -16,8 +16,10 @@
 //! that the viscous term sees (`SetWallVelocity`, `SolidWallNoSlipBC`); the artificial stress
 //! runs over the fluid only.
 
+mod walls;
+
 use super::{pair_geometry, Counters, Scheme, SchemeError, SchemeParameters};
-use crate::boundary::{extrapolate, Boundary, ExtrapolationInputs, Motion, Slip};
+use crate::boundary::{Boundary, Motion, Slip};
 use crate::domain::Domain;
 use crate::eos::EquationOfState;
 use crate::kernel::Kernel;
@@ -26,6 +28,8 @@ use crate::particles::ParticleSet;
 use crate::vector::Vector;
 use rayon::prelude::*;
 use std::marker::PhantomData;
+pub(crate) use walls::finish_loads;
+use walls::WallSources;
 
 /// Which pressure-rate law runs alongside the transport-velocity momentum equation.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -312,131 +316,6 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         Ok(())
     }
 
-    /// Ghost pressure, density and velocity from the fluid (Adami et al. 2012, Eq. 22–23 and
-    /// 27–28), then the source arrays: fluid followed by ghosts.
-    fn update_ghosts(
-        &mut self,
-        fluid: &ParticleSet<D>,
-        boundary: &mut Boundary<D>,
-        domain: &Domain<D>,
-    ) {
-        let n = fluid.len();
-        let prm = &self.parameters;
-        let s = &mut self.sources;
-        s.u[..n].copy_from_slice(&fluid.velocity);
-        s.rho[..n].copy_from_slice(&fluid.density);
-        s.p[..n].copy_from_slice(&fluid.pressure);
-        s.m[..n].copy_from_slice(&fluid.mass);
-        s.sigma[..n].copy_from_slice(&self.sigma);
-        s.uhat[..n].copy_from_slice(&self.uhat);
-        let mut body_force = [0.0; D];
-        body_force.copy_from_slice(&prm.body_force[..D]);
-        let inputs = ExtrapolationInputs {
-            domain,
-            list: &self.search.list,
-            n_fluid: n,
-            h: prm.h(),
-            x: &s.x,
-            u: &s.u,
-            rho: &s.rho,
-            p: &s.p,
-            body_force,
-            rho0: prm.rho0,
-            // ρ0 (p/p0 + 1) with p0 = ρ0 c0² is the linear inverse ρ0 + p/c0²
-            c0: prm.c0,
-            slip: &self.slip,
-        };
-        extrapolate::<K, D>(&inputs, &mut boundary.ghosts);
-        self.counters.pass(&self.search.list);
-        let g = &boundary.ghosts;
-        s.u[n..].copy_from_slice(&g.velocity);
-        s.u_wall[..n].copy_from_slice(&fluid.velocity);
-        s.u_wall[n..].copy_from_slice(&g.wall_velocity);
-        s.p[n..].copy_from_slice(&g.pressure);
-        if self.law == PressureLaw::Edac {
-            // PySPH's EDAC keeps the walls at ρ0 with mass ρ0 V, and sums their inverse
-            // volume over fluid and walls (`VolumeSummation`, self included)
-            let h = prm.h();
-            let w0 = K::value(0.0, h);
-            let list = &self.search.list;
-            let WallSources { x, sigma, .. } = s;
-            let x = &*x;
-            sigma[n..].par_iter_mut().enumerate().for_each(|(k, sg)| {
-                let a = n + k;
-                let mut sum = w0;
-                for &j in list.of(a) {
-                    let (_r, _d, w, _f) = pair_geometry::<K, D>(domain, &x[a], &x[j as usize], h);
-                    sum += w;
-                }
-                *sg = sum;
-            });
-            self.counters.pass(&self.search.list);
-            for k in 0..g.len() {
-                s.rho[n + k] = prm.rho0;
-                s.m[n + k] = prm.rho0 * g.volume[k];
-            }
-        } else {
-            s.rho[n..].copy_from_slice(&g.density);
-            for (k, (sg, mg)) in s.sigma[n..].iter_mut().zip(&mut s.m[n..]).enumerate() {
-                // PySPH's solid `V = 1/volume`
-                *sg = 1.0 / g.volume[k];
-                *mg = g.density[k] * g.volume[k];
-            }
-        }
-    }
-
-    /// Forces of the fluid on the ghosts: minus the pressure and viscous pair forces each ghost
-    /// exerts on its fluid neighbours, as the momentum pass computes them.
-    fn ghost_loads(&mut self, boundary: &mut Boundary<D>, domain: &Domain<D>, n: usize) {
-        let prm = &self.parameters;
-        let h = prm.h();
-        let eta2 = 0.01 * h * h;
-        let nu = prm.nu;
-        let s = &self.sources;
-        let list = &self.search.list;
-        let pmean = &self.pressure_mean;
-        let edac = self.law == PressureLaw::Edac;
-        let g = &mut boundary.ghosts;
-        g.pressure_force
-            .par_iter_mut()
-            .zip(g.viscous_force.par_iter_mut())
-            .enumerate()
-            .for_each(|(k, (fp, fv))| {
-                let a = n + k;
-                let (xg, rho_g, p_g) = (&s.x[a], s.rho[a], s.p[a]);
-                let vg2 = 1.0 / (s.sigma[a] * s.sigma[a]);
-                let mut pressure = [0.0; D];
-                let mut viscous = [0.0; D];
-                for &i in list.of(a) {
-                    let i = i as usize;
-                    if i >= n {
-                        continue;
-                    }
-                    let (r_ig, r, _w, f) = pair_geometry::<K, D>(domain, &s.x[i], xg, h);
-                    let rho_i = s.rho[i];
-                    let v2 = 1.0 / (s.sigma[i] * s.sigma[i]) + vg2;
-                    let p_ref = if edac { pmean[i] } else { 0.0 };
-                    let p_tilde =
-                        (rho_g * (s.p[i] - p_ref) + rho_i * (p_g - p_ref)) / (rho_i + rho_g);
-                    let (eta_i, eta_j) = (nu * rho_i, nu * rho_g);
-                    let eta = if eta_i + eta_j > 0.0 {
-                        2.0 * eta_i * eta_j / (eta_i + eta_j)
-                    } else {
-                        0.0
-                    };
-                    let visc = v2 * eta * f * r * r / (r * r + eta2);
-                    for d in 0..D {
-                        // m_i a_i from g is −p̃ v2 f r_ig + visc u_ig; the ghost takes minus it
-                        pressure[d] += p_tilde * v2 * f * r_ig[d];
-                        viscous[d] -= visc * (s.u[i][d] - s.u[a][d]);
-                    }
-                }
-                *fp = pressure;
-                *fv = viscous;
-            });
-        boundary.sum_stage_loads(domain);
-    }
-
     pub(crate) fn resize(
         &mut self,
         fluid: &ParticleSet<D>,
@@ -619,24 +498,4 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Tvf<K, D> {
     fn bytes_per_particle(&self) -> usize {
         self.work_bytes()
     }
-}
-
-/// Source arrays (fluid followed by ghosts) for runs with walls.
-#[derive(Debug, Default)]
-struct WallSources<const D: usize> {
-    x: Vec<Vector<D>>,
-    u: Vec<Vector<D>>,
-    u_wall: Vec<Vector<D>>,
-    uhat: Vec<Vector<D>>,
-    rho: Vec<f64>,
-    p: Vec<f64>,
-    m: Vec<f64>,
-    sigma: Vec<f64>,
-}
-
-/// The loads of a one-evaluation step are those of its evaluation (no body moves freely).
-pub(crate) fn finish_loads<const D: usize>(boundary: &mut Boundary<D>) {
-    let zero = [0.0; D];
-    boundary.stage(&zero, 0.0, 1.0, true);
-    boundary.finish_step(0.0);
 }
