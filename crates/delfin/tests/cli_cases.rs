@@ -174,7 +174,7 @@ fn bad_input_writes_nothing() {
         &["unknown case `tank`", "cavity"],
     );
     input_error(
-        &run(&["run", "cylinder", "--set", "scheme=edac", "--out", p(&out)]),
+        &run(&["run", "cylinder", "--set", "scheme=sph", "--out", p(&out)]),
         &["scheme", "delta-plus"],
     );
     assert!(!out.exists());
