@@ -33,6 +33,9 @@ pub struct Cylinder {
     pub width: f64,
     /// Sound speed in U.
     pub c0: f64,
+    /// Duration of the smooth start, in D/U (a shorter start sends stronger pressure waves
+    /// through the closed tank).
+    pub ramp: f64,
     /// Scheme.
     pub scheme: String,
 }
@@ -47,6 +50,7 @@ impl Default for Cylinder {
             length: 40.0,
             width: 10.0,
             c0: 10.0,
+            ramp: 1.0,
             scheme: "delta-plus".into(),
         }
     }
@@ -70,6 +74,7 @@ impl Cylinder {
             100.0,
             "5 to 100 (in units of the tow speed)",
         )?;
+        check_range("ramp", self.ramp, 0.0, 50.0, "0 (impulsive) to 50 D/U")?;
         if !(self.length >= self.tf + 2.0 * Self::START && self.length <= 2000.0) {
             return Err(ParameterError {
                 field: "length",
@@ -117,7 +122,7 @@ impl Cylinder {
         let tow = Towed {
             start: centre,
             velocity: [1.0, 0.0],
-            ramp: 1.0,
+            ramp: self.ramp,
         };
         boundary.add_body(
             "cylinder",
