@@ -74,6 +74,12 @@ pub fn amplitude(t: &[f64], y: &[f64], t_start: f64) -> Option<f64> {
 /// lobe rather than on a peak of its own, or the window spans fewer than
 /// [`MIN_PERIODS`] periods of the peak frequency.
 pub fn dominant_frequency(t: &[f64], y: &[f64], t_start: f64) -> Option<f64> {
+    dominant_frequency_below(t, y, t_start, f64::INFINITY)
+}
+
+/// As [`dominant_frequency`], with the peak searched only at frequencies up to `f_max` (to
+/// leave out a known band of noise, such as a tank's acoustic modes).
+pub fn dominant_frequency_below(t: &[f64], y: &[f64], t_start: f64, f_max: f64) -> Option<f64> {
     let (t, y) = window(t, y, t_start, MIN_SAMPLES)?;
     let n = t.len();
     let (t0, duration) = (t[0], t[n - 1] - t[0]);
@@ -128,13 +134,19 @@ pub fn dominant_frequency(t: &[f64], y: &[f64], t_start: f64) -> Option<f64> {
 
     // The largest power above zero frequency, which must be a peak of its own rather than
     // the flank of the zero-frequency lobe.
-    let last = nfft / 2;
+    let df = 1.0 / (nfft as f64 * dt);
+    let last = if f_max.is_finite() {
+        ((f_max / df).floor() as usize).clamp(1, nfft / 2)
+    } else {
+        nfft / 2
+    };
     let k = (1..=last).max_by(|&a, &b| power[a].total_cmp(&power[b]))?;
-    if power[k] <= power[k - 1] {
+    // a peak of its own on both sides, not the edge of the searched band
+    if power[k] <= power[k - 1] || (k < nfft / 2 && power[k] <= power[k + 1]) {
         return None;
     }
     let mut bin = k as f64;
-    if k < last && power[k - 1] > 0.0 && power[k + 1] > 0.0 {
+    if k < nfft / 2 && power[k - 1] > 0.0 && power[k + 1] > 0.0 {
         let (a, b, c) = (power[k - 1].ln(), power[k].ln(), power[k + 1].ln());
         let denom = a - 2.0 * b + c;
         if denom < 0.0 {

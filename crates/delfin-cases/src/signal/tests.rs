@@ -144,3 +144,16 @@ fn mean_and_amplitude_need_two_samples() {
     assert_eq!(amplitude(&t, &y, 2.5), None);
     assert_eq!(amplitude(&t, &y[..2], 0.0), None);
 }
+
+#[test]
+fn a_band_below_leaves_out_stronger_noise_above_it() {
+    let t: Vec<f64> = (0..4000).map(|i| i as f64 * 0.02).collect();
+    let y: Vec<f64> = t
+        .iter()
+        .map(|&t| 0.3 * (2.0 * PI * 0.2 * t).sin() + (2.0 * PI * 1.9 * t).sin())
+        .collect();
+    let all = dominant_frequency(&t, &y, 0.0).unwrap();
+    assert!((all - 1.9).abs() < 0.01, "{all}");
+    let low = dominant_frequency_below(&t, &y, 0.0, 0.5).unwrap();
+    assert!((low - 0.2).abs() < 0.002, "{low}");
+}

@@ -10,7 +10,7 @@ use super::driver::{DriverOptions, Finished};
 use super::presets::Preset;
 use crate::error::CaseError;
 use crate::run::{prepare_output, Progress};
-use crate::signal::{amplitude, dominant_frequency, window_mean};
+use crate::signal::{amplitude, dominant_frequency, dominant_frequency_below, window_mean};
 use figures::figures;
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
@@ -168,8 +168,16 @@ fn measure(preset: &Preset, finished: &Finished, dir: &Path) -> Result<Figures, 
             if c.re < 47.0 {
                 f.push(("wake_length".into(), Cylinder::wake_length(sim)));
             } else {
+                // the spectrum's peak below the tank's first transverse acoustic mode
+                // c0/(2W) (the closed tank rings there; 0.9 of it as the cut-off), and the
+                // global peak for comparison
+                let acoustic = c.c0 / (2.0 * c.width);
                 f.push((
                     "strouhal".into(),
+                    dominant_frequency_below(&t, &cl, start, 0.9 * acoustic).unwrap_or(f64::NAN),
+                ));
+                f.push((
+                    "cl_peak_frequency_all".into(),
                     dominant_frequency(&t, &cl, start).unwrap_or(f64::NAN),
                 ));
             }
