@@ -20,6 +20,7 @@ pub mod mersenne;
 pub mod run;
 pub mod sampling;
 pub mod signal;
+pub mod snapshot;
 pub mod taylor_green;
 pub mod validate;
 pub mod walls;

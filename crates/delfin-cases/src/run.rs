@@ -5,12 +5,11 @@
 //! consistent: CSV rows are flushed whole, snapshots and the `.pvd` index are replaced
 //! atomically, and `run.json` is written at the start (status "running") and rewritten at the end.
 
-use crate::analysis;
 use crate::error::CaseError;
 use crate::taylor_green::{Metrics, TaylorGreen};
 use delfin_core::{SchemeParameters, Simulation};
 use delfin_io::table::CsvAppender;
-use delfin_io::vtk::{Collection, PointData};
+use delfin_io::vtk::Collection;
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -151,7 +150,7 @@ fn run_inner(
         }
         if let Some(c) = collection.as_mut() {
             let name = format!("fluid_{output_index:05}.vtu");
-            write_snapshot(&out.join(&name), sim)?;
+            crate::snapshot::write_fluid(&out.join(&name), sim)?;
             c.add(sim.time(), &name)
                 .map_err(CaseError::io(out.join("fluid.pvd")))?;
         }
@@ -284,26 +283,4 @@ fn write_record(out: &Path, record: &Value) -> Result<(), CaseError> {
     let path = out.join("run.json");
     let text = serde_json::to_string_pretty(record).expect("json");
     delfin_io::atomic_write(&path, text.as_bytes()).map_err(CaseError::io(&path))
-}
-
-fn write_snapshot(path: &Path, sim: &Simulation<2>) -> Result<(), CaseError> {
-    let f = &sim.fluid;
-    let prm = sim.scheme().parameters();
-    let volume: Vec<f64> = f.mass.iter().zip(&f.density).map(|(m, r)| m / r).collect();
-    let vorticity = analysis::vorticity_2d(
-        &sim.domain,
-        &f.position,
-        &f.velocity,
-        &volume,
-        prm.kernel,
-        prm.h(),
-    );
-    let mut data = PointData::new()
-        .vector("velocity", &f.velocity)
-        .scalar("pressure", &f.pressure)
-        .scalar("density", &f.density)
-        .scalar("vorticity", &vorticity);
-    data.ids = Some(("id", &f.id));
-    data.time = Some(sim.time());
-    delfin_io::vtk::write_points(path, &f.position, &data).map_err(CaseError::io(path))
 }

@@ -187,7 +187,7 @@ fn run_inner(
             .map_err(CaseError::io(&series_path))?;
         if options.snapshots {
             let name = format!("fluid_{:05}.vtu", *index);
-            write_fluid(&out.join(&name), sim)?;
+            crate::snapshot::write_fluid(&out.join(&name), sim)?;
             fluid_pvd
                 .add(sim.time(), &name)
                 .map_err(CaseError::io(out.join("fluid.pvd")))?;
@@ -320,28 +320,6 @@ pub(crate) fn write_record(out: &Path, record: &Value) -> Result<(), CaseError> 
     let path = out.join("run.json");
     let text = serde_json::to_string_pretty(record).expect("json");
     delfin_io::atomic_write(&path, text.as_bytes()).map_err(CaseError::io(&path))
-}
-
-fn write_fluid(path: &Path, sim: &Simulation<2>) -> Result<(), CaseError> {
-    let f = &sim.fluid;
-    let prm = sim.scheme().parameters();
-    let volume: Vec<f64> = f.mass.iter().zip(&f.density).map(|(m, r)| m / r).collect();
-    let vorticity = crate::analysis::vorticity_2d(
-        &sim.domain,
-        &f.position,
-        &f.velocity,
-        &volume,
-        prm.kernel,
-        prm.h(),
-    );
-    let mut data = PointData::new()
-        .vector("velocity", &f.velocity)
-        .scalar("pressure", &f.pressure)
-        .scalar("density", &f.density)
-        .scalar("vorticity", &vorticity);
-    data.ids = Some(("id", &f.id));
-    data.time = Some(sim.time());
-    delfin_io::vtk::write_points(path, &f.position, &data).map_err(CaseError::io(path))
 }
 
 fn write_ghosts(path: &Path, sim: &Simulation<2>, body: usize) -> Result<(), CaseError> {

@@ -28,15 +28,7 @@ fn vorticity_picture(
 ) -> Result<(), CaseError> {
     let f = &sim.fluid;
     let prm = sim.scheme().parameters();
-    let volume: Vec<f64> = f.mass.iter().zip(&f.density).map(|(m, r)| m / r).collect();
-    let w = crate::analysis::vorticity_2d(
-        &sim.domain,
-        &f.position,
-        &f.velocity,
-        &volume,
-        prm.kernel,
-        prm.h(),
-    );
+    let w = crate::snapshot::fluid_vorticity(sim);
     let image = delfin_io::plot::FieldImage {
         title,
         x_label: "x".into(),
