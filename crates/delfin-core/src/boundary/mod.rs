@@ -175,6 +175,13 @@ impl<const D: usize> Boundary<D> {
         self.ghosts.is_empty()
     }
 
+    /// True when some body moves freely under the loads.
+    pub fn has_free_bodies(&self) -> bool {
+        self.bodies
+            .iter()
+            .any(|b| matches!(b.motion, Motion::Free { .. }))
+    }
+
     /// The bodies.
     pub fn bodies(&self) -> &[Body<D>] {
         &self.bodies

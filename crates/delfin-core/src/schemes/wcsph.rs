@@ -15,7 +15,7 @@
 //! viscosity of the fluid run over fluid and ghosts; XSPH over the fluid only.
 
 use super::{pair_geometry, Counters, Scheme, SchemeError, SchemeParameters};
-use crate::boundary::{Boundary, Motion};
+use crate::boundary::Boundary;
 use crate::domain::Domain;
 use crate::eos::EquationOfState;
 use crate::kernel::Kernel;
@@ -300,11 +300,7 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Wcsph<K, D> {
         domain: &Domain<D>,
     ) -> Result<(), SchemeError> {
         let n = fluid.len();
-        if boundary
-            .bodies()
-            .iter()
-            .any(|b| matches!(b.motion, Motion::Free { .. }))
-        {
+        if boundary.has_free_bodies() {
             return Err(SchemeError::FreeBodiesUnsupported(
                 self.parameters.kind.name(),
             ));

@@ -30,7 +30,7 @@ use crate::particles::ParticleSet;
 use crate::vector::{norm, Matrix, Vector};
 use rayon::prelude::*;
 use std::marker::PhantomData;
-use walls::{SourceView, Sources};
+use walls::Sources;
 
 /// δ-SPH family scheme, monomorphised over kernel `K` and dimension `D`.
 pub struct DeltaSph<K: Kernel<D>, const D: usize> {
@@ -153,17 +153,7 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         let prm = &self.parameters;
         let h = prm.h();
         let rdgc = diffuse && prm.rdgc;
-        let src = if walls {
-            self.sources.view()
-        } else {
-            SourceView {
-                x: &fluid.position,
-                u: &fluid.velocity,
-                rho: &fluid.density,
-                p: &fluid.pressure,
-                mass: &fluid.mass,
-            }
-        };
+        let src = self.sources.view_or(fluid, walls);
         if rdgc {
             renormalisation_tensor::<K, D>(
                 domain,
@@ -351,17 +341,7 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
     ) -> Result<(), SchemeError> {
         self.prepare_sources(fluid, boundary, domain, time)?;
         let walls = !boundary.is_empty();
-        let src = if walls {
-            self.sources.view()
-        } else {
-            SourceView {
-                x: &fluid.position,
-                u: &fluid.velocity,
-                rho: &fluid.density,
-                p: &fluid.pressure,
-                mass: &fluid.mass,
-            }
-        };
+        let src = self.sources.view_or(fluid, walls);
         let prm = self.parameters;
         let h = prm.h();
         let u_max = fluid.velocity.iter().map(norm).fold(0.0, f64::max);

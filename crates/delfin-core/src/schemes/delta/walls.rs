@@ -110,6 +110,25 @@ pub(super) struct SourceView<'a, const D: usize> {
 }
 
 impl<const D: usize> Sources<D> {
+    /// The gathered sources with walls, the fluid's own arrays without.
+    pub(super) fn view_or<'a>(
+        &'a self,
+        fluid: &'a ParticleSet<D>,
+        walls: bool,
+    ) -> SourceView<'a, D> {
+        if walls {
+            self.view()
+        } else {
+            SourceView {
+                x: &fluid.position,
+                u: &fluid.velocity,
+                rho: &fluid.density,
+                p: &fluid.pressure,
+                mass: &fluid.mass,
+            }
+        }
+    }
+
     pub(super) fn view(&self) -> SourceView<'_, D> {
         SourceView {
             x: &self.x,

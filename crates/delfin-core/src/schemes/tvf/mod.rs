@@ -19,7 +19,7 @@
 mod walls;
 
 use super::{pair_geometry, Counters, Scheme, SchemeError, SchemeParameters};
-use crate::boundary::{Boundary, Motion, Slip};
+use crate::boundary::{Boundary, Slip};
 use crate::domain::Domain;
 use crate::eos::EquationOfState;
 use crate::kernel::Kernel;
@@ -322,11 +322,7 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         boundary: &Boundary<D>,
     ) -> Result<(), SchemeError> {
         let n = fluid.len();
-        if boundary
-            .bodies()
-            .iter()
-            .any(|b| matches!(b.motion, Motion::Free { .. }))
-        {
+        if boundary.has_free_bodies() {
             return Err(SchemeError::FreeBodiesUnsupported(
                 self.parameters.kind.name(),
             ));
