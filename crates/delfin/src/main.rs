@@ -102,6 +102,20 @@ enum ValidateCase {
     Cylinder(walls::ValidateArgs),
 }
 
+impl ValidateCase {
+    /// The preset name and options of a wall-case study.
+    fn wall_case(&self) -> Option<(&'static str, &walls::ValidateArgs)> {
+        match self {
+            ValidateCase::Cavity(v) => Some(("cavity", v)),
+            ValidateCase::Poiseuille(v) => Some(("poiseuille", v)),
+            ValidateCase::Couette(v) => Some(("couette", v)),
+            ValidateCase::Hydrostatic(v) => Some(("hydrostatic", v)),
+            ValidateCase::Cylinder(v) => Some(("cylinder", v)),
+            ValidateCase::TaylorGreen(_) => None,
+        }
+    }
+}
+
 #[derive(Args, Debug)]
 struct ValidateArgs {
     #[command(flatten)]
@@ -376,21 +390,6 @@ fn run(cli: Cli) -> Result<(), Failure> {
         }
         Command::Resume { dir, threads: t } => walls::resume(&dir, threads(t)?, quiet),
         Command::Validate {
-            case: ValidateCase::Cavity(v),
-        } => walls::validate("cavity", &v, quiet),
-        Command::Validate {
-            case: ValidateCase::Poiseuille(v),
-        } => walls::validate("poiseuille", &v, quiet),
-        Command::Validate {
-            case: ValidateCase::Couette(v),
-        } => walls::validate("couette", &v, quiet),
-        Command::Validate {
-            case: ValidateCase::Hydrostatic(v),
-        } => walls::validate("hydrostatic", &v, quiet),
-        Command::Validate {
-            case: ValidateCase::Cylinder(v),
-        } => walls::validate("cylinder", &v, quiet),
-        Command::Validate {
             case: ValidateCase::TaylorGreen(v),
         } => {
             let all: Vec<i64> = v.nx.iter().chain(&v.delta_plus_extra).copied().collect();
@@ -449,6 +448,12 @@ fn run(cli: Cli) -> Result<(), Failure> {
                 );
             }
             Ok(())
+        }
+        Command::Validate { case } => {
+            let (name, v) = case
+                .wall_case()
+                .expect("the Taylor–Green study is matched above");
+            walls::validate(name, v, quiet)
         }
         Command::Bench(b) => {
             let schemes = match &b.schemes {

@@ -35,7 +35,7 @@ pub(crate) struct ExtrapolationInputs<'a, const D: usize> {
     pub slip: &'a [Slip],
 }
 
-/// Fills the ghosts' pressure, density, velocity, density gradient and fluid-neighbour count.
+/// Fills the ghosts' pressure, density, velocity and density gradient.
 pub(crate) fn extrapolate<K: Kernel<D>, const D: usize>(
     inp: &ExtrapolationInputs<D>,
     ghosts: &mut Ghosts<D>,
@@ -50,7 +50,6 @@ pub(crate) fn extrapolate<K: Kernel<D>, const D: usize>(
         density,
         velocity,
         density_gradient,
-        fluid_neighbours,
         ..
     } = ghosts;
     let c2 = inp.c0 * inp.c0;
@@ -58,13 +57,9 @@ pub(crate) fn extrapolate<K: Kernel<D>, const D: usize>(
         .par_iter_mut()
         .zip(density.par_iter_mut())
         .zip(velocity.par_iter_mut())
-        .zip(
-            density_gradient
-                .par_iter_mut()
-                .zip(fluid_neighbours.par_iter_mut()),
-        )
+        .zip(density_gradient.par_iter_mut())
         .enumerate()
-        .for_each(|(g, (((p_g, rho_g), u_g), (grad_g, count)))| {
+        .for_each(|(g, (((p_g, rho_g), u_g), grad_g))| {
             let xg = &position[g];
             let mut f_minus_a = [0.0; D];
             for k in 0..D {
@@ -73,21 +68,18 @@ pub(crate) fn extrapolate<K: Kernel<D>, const D: usize>(
             let mut sum_w = 0.0;
             let mut sum_p = 0.0;
             let mut sum_u = [0.0; D];
-            let mut n = 0u32;
             for &j in inp.list.of(inp.n_fluid + g) {
                 let j = j as usize;
                 if j >= inp.n_fluid {
                     continue;
                 }
                 let (r_gj, _r, w, _f) = pair_geometry::<K, D>(inp.domain, xg, &inp.x[j], inp.h);
-                n += (w > 0.0) as u32;
                 sum_w += w;
                 sum_p += w * (inp.p[j] + inp.rho[j] * dot(&f_minus_a, &r_gj));
                 for k in 0..D {
                     sum_u[k] += w * inp.u[j][k];
                 }
             }
-            *count = n;
             let uw = &wall_velocity[g];
             if sum_w > 0.0 {
                 *p_g = sum_p / sum_w;

@@ -85,7 +85,8 @@ pub struct Body<const D: usize> {
     pub stage_loads: Loads<D>,
     ghosts: Range<usize>,
     saved: BodyState<D>,
-    sum_rates: [f64; 4],
+    /// Weighted sums of dθ/dt and dω/dt over the stages.
+    sum_rates: [f64; 2],
     sum_velocity: Vector<D>,
     sum_acceleration: Vector<D>,
     sum_loads: Loads<D>,
@@ -128,8 +129,6 @@ pub struct Ghosts<const D: usize> {
     pub velocity: Vec<Vector<D>>,
     /// Density gradient consistent with the extrapolation, ρ (f − a_w)/c0².
     pub density_gradient: Vec<Vector<D>>,
-    /// Number of fluid neighbours in the support at the last extrapolation.
-    pub fluid_neighbours: Vec<u32>,
     /// Force on the body from this ghost's pairs: pressure part.
     pub pressure_force: Vec<Vector<D>>,
     /// Force on the body from this ghost's pairs: viscous part.
@@ -230,7 +229,6 @@ impl<const D: usize> Boundary<D> {
             g.density.push(0.0);
             g.velocity.push(z);
             g.density_gradient.push(z);
-            g.fluid_neighbours.push(0);
             g.pressure_force.push(z);
             g.viscous_force.push(z);
         }
@@ -244,7 +242,7 @@ impl<const D: usize> Boundary<D> {
             stage_loads: Loads::zero(),
             ghosts: start..self.ghosts.len(),
             saved: state,
-            sum_rates: [0.0; 4],
+            sum_rates: [0.0; 2],
             sum_velocity: z,
             sum_acceleration: z,
             sum_loads: Loads::zero(),
@@ -329,7 +327,7 @@ impl<const D: usize> Boundary<D> {
             if first {
                 body.sum_velocity = [0.0; D];
                 body.sum_acceleration = [0.0; D];
-                body.sum_rates = [0.0; 4];
+                body.sum_rates = [0.0; 2];
             }
             for k in 0..D {
                 body.sum_velocity[k] += weight * velocity[k];
