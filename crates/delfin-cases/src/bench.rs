@@ -4,7 +4,7 @@
 
 use crate::error::CaseError;
 use crate::taylor_green::TaylorGreen;
-use delfin_core::schemes::SchemeKind;
+use delfin_core::schemes::{Counters, PassTiming, SchemeKind};
 use delfin_core::{ParticleSet, Simulation};
 use serde_json::json;
 use std::path::PathBuf;
@@ -26,7 +26,7 @@ pub struct BenchConfig {
 }
 
 /// One measurement.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone)]
 pub struct BenchResult {
     /// Scheme.
     pub scheme: SchemeKind,
@@ -51,6 +51,42 @@ pub struct BenchResult {
     pub passes_per_step: f64,
     /// Bytes per particle (particle store + scheme work arrays + neighbour lists).
     pub bytes_per_particle: usize,
+    /// Each named pass over the timed steps (neighbour-list builds included, with no pairs).
+    pub passes: [PassTiming; Counters::TIMING_SLOTS],
+}
+
+impl BenchResult {
+    /// The timed passes: name, calls per step, nanoseconds per pair per core (pair passes
+    /// only) and share of the step's wall time.
+    pub fn pass_rows(&self) -> Vec<(&'static str, f64, Option<f64>, f64)> {
+        self.passes
+            .iter()
+            .filter(|t| !t.name.is_empty() && t.calls > 0)
+            .map(|t| {
+                let ns = (t.pair_visits > 0)
+                    .then(|| t.seconds * self.threads as f64 * 1e9 / t.pair_visits as f64);
+                (
+                    t.name,
+                    t.calls as f64 / self.steps as f64,
+                    ns,
+                    t.seconds / self.seconds,
+                )
+            })
+            .collect()
+    }
+}
+
+/// `after − before`, slot by slot by name.
+fn pass_difference(before: &Counters, after: &Counters) -> [PassTiming; Counters::TIMING_SLOTS] {
+    let mut out = after.timings;
+    for t in out.iter_mut().filter(|t| !t.name.is_empty()) {
+        if let Some(b) = before.timing(t.name) {
+            t.calls -= b.calls;
+            t.pair_visits -= b.pair_visits;
+            t.seconds -= b.seconds;
+        }
+    }
+    out
 }
 
 /// Runs one measurement.
@@ -99,6 +135,7 @@ pub fn measure(
             passes_per_step: passes / steps as f64,
             bytes_per_particle: ParticleSet::<2>::bytes_per_particle()
                 + sim.scheme().bytes_per_particle(),
+            passes: pass_difference(&before, &after),
         })
     })
 }
@@ -144,6 +181,28 @@ pub fn run_bench(config: &BenchConfig, quiet: bool) -> Result<Vec<BenchResult>, 
             }
         }
     }
+    if !quiet {
+        println!();
+        println!(
+            "{:>11} {:>5} {:>3} {:>22} {:>10} {:>9} {:>7}",
+            "scheme", "nx", "thr", "pass", "calls/step", "ns/pair", "share"
+        );
+        for r in &results {
+            for (name, calls, ns, share) in r.pass_rows() {
+                let ns = ns.map_or("-".to_string(), |v| format!("{v:.2}"));
+                println!(
+                    "{:>11} {:>5} {:>3} {:>22} {:>10.2} {:>9} {:>6.1}%",
+                    r.scheme.name(),
+                    r.nx,
+                    r.threads,
+                    name,
+                    calls,
+                    ns,
+                    100.0 * share
+                );
+            }
+        }
+    }
     if let Some(out) = &config.out {
         let rows: Vec<_> = results
             .iter()
@@ -161,6 +220,10 @@ pub fn run_bench(config: &BenchConfig, quiet: bool) -> Result<Vec<BenchResult>, 
                     "passes_per_step": r.passes_per_step,
                     "bytes_per_particle": r.bytes_per_particle,
                     "speedup_vs_1_thread": single,
+                    "passes": r.pass_rows().iter().map(|(name, calls, ns, share)| json!({
+                        "name": name, "calls_per_step": calls, "ns_per_pair_per_core": ns,
+                        "share_of_step": share,
+                    })).collect::<Vec<_>>(),
                 })
             })
             .collect();

@@ -1,7 +1,7 @@
 //! Cell-linked-list neighbour search with periodic minimum-image distances.
 //!
-//! Particles are binned into cells at least one search radius wide by a stable counting sort
-//! (O(N)); each destination particle then walks its 3^D surrounding cells in a fixed order and
+//! Particles are binned into cells at least half a search radius wide by a stable counting sort
+//! (O(N)); each destination particle then walks its 5^D surrounding cells in a fixed order and
 //! records the neighbours within the radius into a fixed-stride list. The walk order depends only
 //! on positions, never on the thread count, so sums over the list are bitwise reproducible.
 //!
@@ -67,7 +67,12 @@ impl<const D: usize> Default for CellGrid<D> {
 }
 
 impl<const D: usize> CellGrid<D> {
-    /// Bins `positions` into cells at least `radius` wide.
+    /// Cells per search radius along each axis: a particle's candidates lie in the
+    /// (2 SPLIT + 1)^D cells around its own, which cover (2 + 1/SPLIT)^D radii^D (9 r² in 2D
+    /// for SPLIT = 1, 6.25 r² for 2: a third fewer distance checks, measured faster).
+    pub const SPLIT: usize = 2;
+
+    /// Bins `positions` into cells at least `radius / SPLIT` wide.
     pub fn build(
         &mut self,
         positions: &[Vector<D>],
@@ -94,7 +99,7 @@ impl<const D: usize> CellGrid<D> {
                         radius,
                     });
                 }
-                let n = ((l / radius).floor() as usize).max(1);
+                let n = ((Self::SPLIT as f64 * l / radius).floor() as usize).max(1);
                 self.origin[k] = domain.lower[k];
                 self.cells[k] = n;
                 self.cell_size[k] = l / n as f64;
@@ -103,10 +108,11 @@ impl<const D: usize> CellGrid<D> {
                     lo[k] = 0.0;
                     hi[k] = 0.0;
                 }
-                let n = ((hi[k] - lo[k]) / radius).floor() as usize + 1;
+                let size = radius / Self::SPLIT as f64;
+                let n = ((hi[k] - lo[k]) / size).floor() as usize + 1;
                 self.origin[k] = lo[k];
                 self.cells[k] = n;
-                self.cell_size[k] = radius;
+                self.cell_size[k] = size;
             }
             total *= self.cells[k];
         }
@@ -161,17 +167,21 @@ impl<const D: usize> CellGrid<D> {
         self.cells
     }
 
-    /// Calls `visit(j)` for every particle in the cells around `x`, in a fixed order.
+    /// Calls `visit(run)` for every run of `sorted` covering the cells around `x`, in a fixed
+    /// order (axis 0 fastest). Cells adjacent along axis 0 are contiguous in `sorted`, so a row
+    /// of cells that does not wrap is one run.
     #[inline(always)]
-    fn for_each_candidate(&self, x: &Vector<D>, mut visit: impl FnMut(u32)) {
+    fn for_each_candidate_run(&self, x: &Vector<D>, mut visit: impl FnMut(&[u32])) {
         let centre = self.cell_coords(x);
         // per-axis distinct neighbour cell coordinates
-        let mut axis_cells = [[0usize; 3]; D];
+        const WIDTH: usize = 2 * CellGrid::<1>::SPLIT + 1;
+        let reach = Self::SPLIT as i64;
+        let mut axis_cells = [[0usize; WIDTH]; D];
         let mut axis_count = [0usize; D];
         for k in 0..D {
             let n = self.cells[k];
             let mut m = 0;
-            for o in [-1i64, 0, 1] {
+            for o in -reach..=reach {
                 let c = centre[k] as i64 + o;
                 let c = if self.periodic[k] {
                     c.rem_euclid(n as i64) as usize
@@ -187,21 +197,30 @@ impl<const D: usize> CellGrid<D> {
             }
             axis_count[k] = m;
         }
-        let combos: usize = axis_count.iter().product();
-        for combo in 0..combos {
+        // along axis 0 the cells are consecutive unless the row wraps
+        let row = &axis_cells[0][..axis_count[0]];
+        let consecutive = row.windows(2).all(|w| w[1] == w[0] + 1);
+        let (runs, run_cells) = if consecutive {
+            (1, axis_count[0])
+        } else {
+            (axis_count[0], 1)
+        };
+        let outer: usize = axis_count[1..].iter().product();
+        for combo in 0..outer {
             let mut rest = combo;
             let mut c = [0usize; D];
-            for k in 0..D {
+            for k in 1..D {
                 c[k] = axis_cells[k][rest % axis_count[k]];
                 rest /= axis_count[k];
             }
-            let idx = self.cell_index(&c);
-            let (a, b) = (
-                self.cell_start[idx] as usize,
-                self.cell_start[idx + 1] as usize,
-            );
-            for &j in &self.sorted[a..b] {
-                visit(j);
+            for r in 0..runs {
+                c[0] = axis_cells[0][r];
+                let first = self.cell_index(&c);
+                let (a, b) = (
+                    self.cell_start[first] as usize,
+                    self.cell_start[first + run_cells] as usize,
+                );
+                visit(&self.sorted[a..b]);
             }
         }
     }
@@ -266,37 +285,90 @@ impl NeighbourList {
                 self.index.resize(n * self.stride, 0);
             }
             let stride = self.stride;
+            let period = Period::of(domain);
             let max_count = self.index[..n * stride]
                 .par_chunks_mut(stride)
                 .zip(self.count.par_iter_mut())
                 .enumerate()
                 .map(|(i, (slots, count))| {
-                    let xi = &destinations[i];
+                    let xi = destinations[i];
+                    let me = if same_set { i as u32 } else { u32::MAX };
                     let mut c = 0usize;
-                    grid.for_each_candidate(xi, |j| {
-                        if same_set && j as usize == i {
-                            return;
-                        }
-                        let d = domain.displacement(xi, &sources[j as usize]);
-                        if crate::vector::norm2(&d) < r2 {
-                            if c < stride {
-                                slots[c] = j;
-                            }
-                            c += 1;
-                        }
+                    grid.for_each_candidate_run(&xi, |run| {
+                        c = scan(run, xi, sources, period, r2, me, slots, c);
                     });
                     *count = c.min(stride) as u32;
                     c
                 })
                 .max()
                 .unwrap_or(0);
-            if max_count <= self.stride {
+            // a list that filled its last slot may have had it overwritten by a rejected
+            // candidate, so success needs a free slot left
+            if max_count < self.stride {
                 return;
             }
             // grow with headroom so that a slowly compressing flow does not rebuild often
             self.stride = max_count + max_count / 4 + 1;
         }
     }
+}
+
+/// The box's periodic lengths, by value so that the candidate scan keeps them in registers.
+#[derive(Debug, Clone, Copy)]
+struct Period<const D: usize> {
+    periodic: [bool; D],
+    length: [f64; D],
+}
+
+impl<const D: usize> Period<D> {
+    fn of(domain: &Domain<D>) -> Self {
+        let mut length = [0.0; D];
+        for k in 0..D {
+            length[k] = domain.upper[k] - domain.lower[k];
+        }
+        Period {
+            periodic: domain.periodic,
+            length,
+        }
+    }
+}
+
+/// Appends to `slots` (from `c` on) the candidates of `run` within `r2` of `xi`, other than
+/// `me`, and returns the new count. Branch-free: every candidate is written at the next free
+/// slot and kept only if inside, so a list that reaches its last slot is an overflow (the
+/// caller rebuilds with a larger stride). The minimum image is
+/// [`Domain::displacement`]'s, operation for operation.
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn scan<const D: usize>(
+    run: &[u32],
+    xi: Vector<D>,
+    sources: &[Vector<D>],
+    period: Period<D>,
+    r2: f64,
+    me: u32,
+    slots: &mut [u32],
+    mut c: usize,
+) -> usize {
+    let last = slots.len() - 1;
+    for &j in run {
+        let xj = &sources[j as usize];
+        let mut d2 = 0.0;
+        for k in 0..D {
+            let mut v = xi[k] - xj[k];
+            if period.periodic[k] {
+                let l = period.length[k];
+                let half = 0.5 * l;
+                v -= if v > half { l } else { 0.0 };
+                v += if v < -half { l } else { 0.0 };
+            }
+            d2 += v * v;
+        }
+        let inside = (d2 < r2) & (j != me);
+        slots[c.min(last)] = j;
+        c += inside as usize;
+    }
+    c
 }
 
 /// A neighbour search over one particle set, with a Verlet skin to reuse lists.

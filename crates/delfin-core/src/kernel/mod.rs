@@ -32,6 +32,16 @@ pub trait Kernel<const D: usize>: Copy + Default + Send + Sync + 'static {
     /// Kernel value W(r, h) and radial derivative dW/dr, for r ≥ 0.
     fn value_and_derivative(r: f64, h: f64) -> (f64, f64);
 
+    /// Kernel value W(r, h) and gradient factor F = (dW/dr)/r, so that ∇_i W_ij = F r_ij; for
+    /// r > 0 (at r = 0 the default returns F = 0, a kernel may return its limit instead).
+    /// The pair loops call this; the default divides by r, a kernel whose derivative carries a
+    /// factor r (Wendland C2) overrides it without the division.
+    #[inline(always)]
+    fn value_and_factor(r: f64, h: f64) -> (f64, f64) {
+        let (w, dw) = Self::value_and_derivative(r, h);
+        (w, dw / r.max(f64::MIN_POSITIVE))
+    }
+
     /// Kernel value W(r, h).
     #[inline(always)]
     fn value(r: f64, h: f64) -> f64 {

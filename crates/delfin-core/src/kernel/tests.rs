@@ -129,3 +129,35 @@ fn wendland_check_value() {
     let r = <WendlandC2 as Kernel<2>>::value(1.0, 2.0) / <WendlandC2 as Kernel<2>>::value(0.0, 2.0);
     assert!((r - 0.6328).abs() < 5e-5, "{r}");
 }
+
+fn check_factor<K: Kernel<D>, const D: usize>() {
+    for h in [0.013, 0.5, 1.0, 2.7] {
+        for k in 1..400 {
+            let r = k as f64 * 0.006 * h;
+            let (w, f) = K::value_and_factor(r, h);
+            let (w_ref, dw) = K::value_and_derivative(r, h);
+            let f_ref = dw / r;
+            // q = r (1/h) instead of r/h: the value agrees to round-off, not bit for bit
+            assert!(
+                (w - w_ref).abs() <= 1e-14 * K::sigma(h),
+                "{} value at r = {r}",
+                K::NAME
+            );
+            let scale = K::sigma(h) / (h * h);
+            assert!(
+                (f - f_ref).abs() <= 1e-14 * scale,
+                "{} D = {D}: F = {f} against W'/r = {f_ref} at r = {r}, h = {h}",
+                K::NAME
+            );
+        }
+    }
+}
+
+#[test]
+fn gradient_factor_matches_derivative_over_r() {
+    // the division-free factor of the pair loops against W'(r)/r, to round-off
+    check_factor::<WendlandC2, 2>();
+    check_factor::<WendlandC2, 3>();
+    check_factor::<QuinticSpline, 2>();
+    check_factor::<CubicSpline, 3>();
+}

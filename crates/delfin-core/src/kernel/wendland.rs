@@ -26,4 +26,17 @@ impl<const D: usize> Kernel<D> for WendlandC2 {
         // dW/dq = −5 q σ (1 − q/2)³
         (s * t3 * t * (2.0 * q + 1.0), -5.0 * q * s * t3 / h)
     }
+
+    /// F = (dW/dr)/r = −5 σ (1 − q/2)³ / h², with no division in the pair loop: 1/h and the
+    /// constant −5σ/h² are loop invariants the compiler hoists.
+    #[inline(always)]
+    fn value_and_factor(r: f64, h: f64) -> (f64, f64) {
+        let inv_h = 1.0 / h;
+        let q = r * inv_h;
+        let t = (1.0 - 0.5 * q).max(0.0);
+        let t3 = t * t * t;
+        let s = <Self as Kernel<D>>::sigma(h);
+        let c = -5.0 * s * inv_h * inv_h;
+        (s * t3 * t * (2.0 * q + 1.0), c * t3)
+    }
 }

@@ -90,7 +90,11 @@ fn open_box_3d() {
         periodic: [false; 3],
     };
     check(&x, &d, 0.17);
+    // a periodic box holds its particles: wrap the few that lie just outside it
     let dp = Domain::periodic([0.0; 3], [0.6; 3]);
+    for p in x.iter_mut() {
+        dp.wrap(p);
+    }
     check(&x, &dp, 0.17);
 }
 

@@ -31,13 +31,66 @@ pub struct Counters {
     pub neighbour_builds: u64,
     /// Right-hand-side evaluations.
     pub evaluations: u64,
+    /// Wall time and pair visits of each named pass (and of the neighbour-list builds), in the
+    /// order first seen; unused slots have an empty name.
+    pub timings: [PassTiming; Counters::TIMING_SLOTS],
+}
+
+/// Accumulated wall time of one named pass.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct PassTiming {
+    /// Pass name (empty: unused slot).
+    pub name: &'static str,
+    /// Times the pass ran.
+    pub calls: u64,
+    /// Neighbour-pair visits over those calls (0 for work that is not a pair pass).
+    pub pair_visits: u64,
+    /// Wall seconds over those calls.
+    pub seconds: f64,
 }
 
 impl Counters {
+    /// Number of distinct pass names a scheme can time.
+    pub const TIMING_SLOTS: usize = 8;
+
     /// Records one pair pass over `list`.
     pub(crate) fn pass(&mut self, list: &NeighbourList) {
         self.passes += 1;
         self.pair_visits += list.pairs() as u64;
+    }
+
+    /// Records one pair pass over `list` named `name` that started at `start`.
+    pub(crate) fn timed_pass(
+        &mut self,
+        name: &'static str,
+        list: &NeighbourList,
+        start: std::time::Instant,
+    ) {
+        self.pass(list);
+        self.time(name, list.pairs() as u64, start);
+    }
+
+    /// Adds the wall time since `start` (and `pairs` visits) to the timing named `name`.
+    pub(crate) fn time(&mut self, name: &'static str, pairs: u64, start: std::time::Instant) {
+        let seconds = start.elapsed().as_secs_f64();
+        let slot = self
+            .timings
+            .iter()
+            .position(|t| t.name == name || t.name.is_empty());
+        if let Some(k) = slot {
+            let t = &mut self.timings[k];
+            t.name = name;
+            t.calls += 1;
+            t.pair_visits += pairs;
+            t.seconds += seconds;
+        }
+    }
+
+    /// The timing named `name`, if any.
+    pub fn timing(&self, name: &str) -> Option<&PassTiming> {
+        self.timings
+            .iter()
+            .find(|t| !t.name.is_empty() && t.name == name)
     }
 }
 
@@ -202,8 +255,8 @@ pub(crate) fn pair_geometry<K: Kernel<D>, const D: usize>(
 ) -> (Vector<D>, f64, f64, f64) {
     let r_ij = domain.displacement(xi, xj);
     let r = crate::vector::norm2(&r_ij).sqrt();
-    let (w, dw) = K::value_and_derivative(r, h);
-    (r_ij, r, w, dw / r.max(f64::MIN_POSITIVE))
+    let (w, f) = K::value_and_factor(r, h);
+    (r_ij, r, w, f)
 }
 
 /// Creates the scheme for `parameters`, monomorphised over its kernel.

@@ -134,11 +134,13 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
         } else {
             &fluid.position
         };
+        let start = std::time::Instant::now();
         if self.search.update(positions, domain)? {
             self.counters.neighbour_builds += 1;
+            self.counters.time("neighbour lists", 0, start);
         }
         self.counters.evaluations += 1;
-        self.counters.pass(&self.search.list);
+        let start = std::time::Instant::now();
         let prm = &self.parameters;
         let h = prm.h();
         let eta2 = 0.01 * h * h;
@@ -198,6 +200,7 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
                     ax_i[k] = ui[k] + xsph[k];
                 }
             });
+        self.counters.timed_pass("rates", &self.search.list, start);
         if has_walls {
             self.wall_rates(boundary, domain, n);
         }

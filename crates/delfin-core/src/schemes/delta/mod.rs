@@ -30,6 +30,7 @@ use crate::particles::ParticleSet;
 use crate::vector::{norm, Matrix, Vector};
 use rayon::prelude::*;
 use std::marker::PhantomData;
+use std::time::Instant;
 use walls::Sources;
 
 /// δ-SPH family scheme, monomorphised over kernel `K` and dimension `D`.
@@ -119,8 +120,8 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         s.mass.resize(extra, 0.0);
     }
 
-    fn count_pass(&mut self) {
-        self.counters.pass(&self.search.list);
+    fn count_pass(&mut self, name: &'static str, start: Instant) {
+        self.counters.timed_pass(name, &self.search.list, start);
     }
 
     /// One right-hand-side evaluation at the fluid's current state and time `time`. With
@@ -155,6 +156,7 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         let rdgc = diffuse && prm.rdgc;
         let src = self.sources.view_or(fluid, walls);
         if rdgc {
+            let start = Instant::now();
             renormalisation_tensor::<K, D>(
                 domain,
                 &self.search.list,
@@ -163,6 +165,9 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
                 &self.volume,
                 &mut self.l,
             );
+            self.counters
+                .timed_pass("renormalisation", &self.search.list, start);
+            let start = Instant::now();
             density_gradient::<K, D>(
                 domain,
                 &self.search.list,
@@ -173,6 +178,8 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
                 &self.l,
                 &mut self.grad_rho[..n],
             );
+            self.counters
+                .timed_pass("density gradient", &self.search.list, start);
         }
         let kinematic = if prm.nu > 0.0 {
             2.0 * (D as f64 + 2.0) * prm.nu
@@ -203,10 +210,15 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             diffusive_du: &mut self.diffusive_du,
             diffusive_drho: &mut self.diffusive_drho,
         };
+        let start = Instant::now();
         if diffuse {
             rates::<K, D, true>(&inputs, outputs);
+            self.counters
+                .timed_pass("rates, diffusive", &self.search.list, start);
         } else {
             rates::<K, D, false>(&inputs, outputs);
+            self.counters
+                .timed_pass("rates, frozen", &self.search.list, start);
         }
         if walls {
             let loads = LoadInputs {
@@ -222,19 +234,15 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
                 volume: &self.volume,
                 viscous_coefficient: kinematic * prm.rho0,
             };
+            let start = Instant::now();
             if diffuse {
                 ghost_loads::<K, D, true>(&loads, &mut boundary.ghosts);
             } else {
                 ghost_loads::<K, D, false>(&loads, &mut boundary.ghosts);
             }
             boundary.sum_stage_loads(domain);
-            self.count_pass();
+            self.count_pass("loads", start);
         }
-        if rdgc {
-            self.count_pass();
-            self.count_pass();
-        }
-        self.count_pass();
         Ok(())
     }
 
@@ -359,8 +367,9 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             r: prm.shift_r,
             n: prm.shift_n,
         };
+        let start = Instant::now();
         shifts::<K, D>(&inputs, &mut self.shift);
-        self.count_pass();
+        self.count_pass("shifting", start);
         let inv_dx = 1.0 / prm.dx;
         let clamp = prm.shift_clamp;
         let mut clamped = 0u64;

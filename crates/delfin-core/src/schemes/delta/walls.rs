@@ -44,8 +44,10 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         } else {
             &fluid.position
         };
+        let start = std::time::Instant::now();
         if self.search.update(positions, domain)? {
             self.counters.neighbour_builds += 1;
+            self.counters.time("neighbour lists", 0, start);
         }
         Ok(())
     }
@@ -75,8 +77,10 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             c0: prm.c0,
             slip: &self.slip,
         };
+        let start = std::time::Instant::now();
         extrapolate::<K, D>(&inputs, &mut boundary.ghosts);
-        self.counters.pass(&self.search.list);
+        self.counters
+            .timed_pass("ghost extrapolation", &self.search.list, start);
         let g = &boundary.ghosts;
         s.u[n..].copy_from_slice(&g.velocity);
         s.rho[n..].copy_from_slice(&g.density);

@@ -93,12 +93,13 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         }
     }
 
-    fn count_pass(&mut self) {
-        self.counters.pass(&self.search.list);
+    fn count_pass(&mut self, name: &'static str, start: std::time::Instant) {
+        self.counters.timed_pass(name, &self.search.list, start);
     }
 
     /// Summation density (and, for EDAC, the neighbourhood mean pressure), then pressure.
     fn density_pass(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, walls: bool) {
+        let start = std::time::Instant::now();
         let h = self.parameters.h();
         let w0 = K::value(0.0, h);
         let list = &self.search.list;
@@ -134,7 +135,7 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
                 *s_i = s;
                 *pm_i = psum / count;
             });
-        self.count_pass();
+        self.count_pass("density", start);
         let (sigma, eos) = (&self.sigma, self.eos);
         fluid
             .density
@@ -185,8 +186,10 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         } else {
             &fluid.position
         };
+        let start = std::time::Instant::now();
         if self.search.update(positions, domain)? {
             self.counters.neighbour_builds += 1;
+            self.counters.time("neighbour lists", 0, start);
         }
         self.counters.evaluations += 1;
         let edac = self.law == PressureLaw::Edac;
@@ -205,6 +208,7 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
                 self.update_ghosts(fluid, boundary, domain);
             }
         }
+        let start = std::time::Instant::now();
         let prm = &self.parameters;
         let h = prm.h();
         let eta2 = 0.01 * h * h;
@@ -309,7 +313,7 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
                 }
                 *ap_i = dp;
             });
-        self.count_pass();
+        self.count_pass("rates", start);
         if walls {
             self.ghost_loads(boundary, domain, n);
         }
