@@ -4,8 +4,8 @@
 //! further improvement of the SPH scheme", CMAME 315:25–49; equations.md §2.
 //!
 //! Order of work in one evaluation: place the walls and bodies → pressure from the linear EOS →
-//! neighbours over fluid and ghosts (Verlet skin) → ghost values from the fluid → renormalisation
-//! tensor and density gradient (only when the diffusive terms are evaluated and RDGC is on) →
+//! neighbours over fluid and ghosts (Verlet skin) → ghost values from the fluid → renormalised
+//! density gradient, tensor and gradient in one pass (only when the diffusive terms are evaluated and RDGC is on) →
 //! continuity + momentum → loads on the bodies. After the integration step, particle shifting.
 //!
 //! With walls, the sources of every pass are the fluid followed by the ghosts, gathered into
@@ -17,7 +17,7 @@ mod shifting;
 mod walls;
 
 pub use rates::{rates, RateInputs, RateOutputs};
-pub use renormalisation::{density_gradient, renormalisation_tensor};
+pub use renormalisation::renormalised_density_gradient;
 pub use shifting::{shifts, ShiftInputs};
 
 use super::{Counters, IntegratorKind, Scheme, SchemeError, SchemeParameters, ShiftStatistics};
@@ -27,7 +27,7 @@ use crate::eos::EquationOfState;
 use crate::kernel::Kernel;
 use crate::neighbours::{NeighbourList, NeighbourSearch};
 use crate::particles::ParticleSet;
-use crate::vector::{norm, Matrix, Vector};
+use crate::vector::{norm, Vector};
 use rayon::prelude::*;
 use std::marker::PhantomData;
 use std::time::Instant;
@@ -49,7 +49,6 @@ pub struct DeltaSph<K: Kernel<D>, const D: usize> {
     diffusive_du: Vec<Vector<D>>,
     diffusive_drho: Vec<f64>,
     volume: Vec<f64>,
-    l: Vec<Matrix<D>>,
     grad_rho: Vec<Vector<D>>,
     shift: Vec<Vector<D>>,
     sources: Sources<D>,
@@ -82,7 +81,6 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             diffusive_du: Vec::new(),
             diffusive_drho: Vec::new(),
             volume: Vec::new(),
-            l: Vec::new(),
             grad_rho: Vec::new(),
             shift: Vec::new(),
             sources: Sources::default(),
@@ -108,7 +106,6 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         self.diffusive_du.resize(n, z);
         self.diffusive_drho.resize(n, 0.0);
         self.volume.resize(all, 0.0);
-        self.l.resize(n, crate::vector::identity::<D>());
         self.grad_rho.resize(all, z);
         self.shift.resize(n, z);
         let extra = if n_ghosts > 0 { all } else { 0 };
@@ -157,25 +154,13 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         let src = self.sources.view_or(fluid, walls);
         if rdgc {
             let start = Instant::now();
-            renormalisation_tensor::<K, D>(
+            renormalised_density_gradient::<K, D>(
                 domain,
                 &self.search.list,
                 h,
                 src.x,
                 &self.volume,
-                &mut self.l,
-            );
-            self.counters
-                .timed_pass("renormalisation", &self.search.list, start);
-            let start = Instant::now();
-            density_gradient::<K, D>(
-                domain,
-                &self.search.list,
-                h,
-                src.x,
-                src.mass,
                 src.rho,
-                &self.l,
                 &mut self.grad_rho[..n],
             );
             self.counters
@@ -558,8 +543,7 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D> {
 
     fn bytes_per_particle(&self) -> usize {
         let v = std::mem::size_of::<Vector<D>>();
-        let m = std::mem::size_of::<Matrix<D>>();
-        // x0 u0 sum_x sum_u du diffusive_du grad_rho shift; rho0 sum_rho drho diffusive_drho volume; L;
+        // x0 u0 sum_x sum_u du diffusive_du grad_rho shift; rho0 sum_rho drho diffusive_drho volume;
         // the search's reference positions; the cell arrays (~2 u32); with walls, the source
         // arrays (x u rho p mass)
         let sources = if self.sources.x.is_empty() {
@@ -567,6 +551,6 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D> {
         } else {
             2 * v + 3 * 8
         };
-        8 * v + 5 * 8 + m + v + 8 + sources + self.search.list.bytes_per_particle()
+        8 * v + 5 * 8 + v + 8 + sources + self.search.list.bytes_per_particle()
     }
 }

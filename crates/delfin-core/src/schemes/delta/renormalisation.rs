@@ -9,61 +9,44 @@ use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
 use crate::schemes::pair_geometry;
-use crate::vector::{identity, inverse, mat_vec, Matrix, Vector};
+use crate::vector::{identity, inverse, mat_vec, Vector};
 use rayon::prelude::*;
 
-/// Fills `l` with the renormalisation tensors.
-pub fn renormalisation_tensor<K: Kernel<D>, const D: usize>(
+/// Fills `grad_rho` with ⟨∇ρ⟩_i, accumulating the tensor sum and the raw gradient in one pass
+/// over the pairs (both share the pair's geometry; `L_i` is only ever needed by particle `i`
+/// itself, so it is inverted in registers and never stored).
+pub fn renormalised_density_gradient<K: Kernel<D>, const D: usize>(
     domain: &Domain<D>,
     list: &NeighbourList,
     h: f64,
     x: &[Vector<D>],
     volume: &[f64],
-    l: &mut [Matrix<D>],
-) {
-    l.par_iter_mut().enumerate().for_each(|(i, l_i)| {
-        let xi = &x[i];
-        let mut b = [[0.0; D]; D];
-        for &j in list.of(i) {
-            let j = j as usize;
-            let (r_ij, _r, _w, f) = pair_geometry::<K, D>(domain, xi, &x[j], h);
-            let vj = volume[j];
-            // (r_j − r_i) ⊗ ∇_i W_ij V_j = −r_ij ⊗ (f r_ij) V_j
-            let s = -f * vj;
-            for a in 0..D {
-                for c in 0..D {
-                    b[a][c] += s * r_ij[a] * r_ij[c];
-                }
-            }
-        }
-        *l_i = inverse(&b).unwrap_or_else(identity::<D>);
-    });
-}
-
-/// Fills `grad_rho` with ⟨∇ρ⟩_i.
-#[allow(clippy::too_many_arguments)]
-pub fn density_gradient<K: Kernel<D>, const D: usize>(
-    domain: &Domain<D>,
-    list: &NeighbourList,
-    h: f64,
-    x: &[Vector<D>],
-    mass: &[f64],
     rho: &[f64],
-    l: &[Matrix<D>],
     grad_rho: &mut [Vector<D>],
 ) {
     grad_rho.par_iter_mut().enumerate().for_each(|(i, g_i)| {
         let xi = &x[i];
         let rho_i = rho[i];
+        let mut b = [[0.0; D]; D];
         let mut g = [0.0; D];
         for &j in list.of(i) {
             let j = j as usize;
             let (r_ij, _r, _w, f) = pair_geometry::<K, D>(domain, xi, &x[j], h);
-            let s = (rho[j] - rho_i) * mass[j] / rho[j] * f;
+            let fv = f * volume[j];
+            // (r_j − r_i) ⊗ ∇_i W_ij V_j = −r_ij ⊗ (f r_ij) V_j
+            let s = -fv;
+            for a in 0..D {
+                for c in 0..D {
+                    b[a][c] += s * r_ij[a] * r_ij[c];
+                }
+            }
+            // (ρ_j − ρ_i) ∇_i W_ij V_j
+            let t = (rho[j] - rho_i) * fv;
             for k in 0..D {
-                g[k] += s * r_ij[k];
+                g[k] += t * r_ij[k];
             }
         }
-        *g_i = mat_vec(&l[i], &g);
+        let l = inverse(&b).unwrap_or_else(identity::<D>);
+        *g_i = mat_vec(&l, &g);
     });
 }
