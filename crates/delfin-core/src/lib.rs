@@ -18,6 +18,7 @@ pub mod boundary;
 pub mod domain;
 pub mod eos;
 pub mod kernel;
+pub mod lanes;
 pub mod neighbours;
 pub mod particles;
 pub mod schemes;

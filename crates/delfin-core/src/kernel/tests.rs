@@ -161,3 +161,35 @@ fn gradient_factor_matches_derivative_over_r() {
     check_factor::<QuinticSpline, 2>();
     check_factor::<CubicSpline, 3>();
 }
+
+fn check_factor_lanes<K: Kernel<D>, const D: usize>() {
+    for h in [0.013, 1.0, 2.7] {
+        for k in 0..400 {
+            let (a, b) = (k as f64 * 0.006 * h, (400 - k) as f64 * 0.0061 * h);
+            let (w, f) = K::value_and_factor_x2(crate::lanes::F64x2::new(a, b), h);
+            for (lane, r) in [(0, a), (1, b)] {
+                let (ws, fs) = K::value_and_factor(r, h);
+                assert_eq!(
+                    w.to_array()[lane].to_bits(),
+                    ws.to_bits(),
+                    "{} W at {r}",
+                    K::NAME
+                );
+                assert_eq!(
+                    f.to_array()[lane].to_bits(),
+                    fs.to_bits(),
+                    "{} F at {r}",
+                    K::NAME
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn gradient_factor_lanes_match_scalar_bits() {
+    check_factor_lanes::<WendlandC2, 2>();
+    check_factor_lanes::<WendlandC2, 3>();
+    check_factor_lanes::<QuinticSpline, 2>();
+    check_factor_lanes::<CubicSpline, 2>();
+}

@@ -9,12 +9,14 @@
 //!   (Sun et al. 2018, AOR 72:60, Eq. 9); `π_ij = u_ji·r_ji / |r_ji|²`, `K = 2(d + 2)`.
 //!
 //! The diffusive terms (δ-term and viscosity) go to separate outputs so that RK4 can freeze them.
+//! Neighbours are taken two at a time in lanes ([`crate::lanes`]).
 
 use crate::domain::Domain;
 use crate::kernel::Kernel;
+use crate::lanes::F64x2;
 use crate::neighbours::NeighbourList;
-use crate::schemes::pair_geometry;
-use crate::vector::{dot, Vector};
+use crate::schemes::{for_each_neighbour_pair, pair_geometry_x2, Image};
+use crate::vector::Vector;
 use rayon::prelude::*;
 
 /// Inputs of the rates pass.
@@ -72,6 +74,9 @@ pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool>(
         diffusive_du,
         diffusive_drho,
     } = out;
+    let image = Image::of(inp.domain);
+    // the padding lane's distance: beyond the support, inside any periodic box
+    let far = 2.0 * K::SUPPORT * inp.h;
     du.par_iter_mut()
         .zip(drho.par_iter_mut())
         .zip(
@@ -82,52 +87,68 @@ pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool>(
         .enumerate()
         .for_each(|(i, ((du_i, drho_i), (ddu_i, ddrho_i)))| {
             let xi = &inp.x[i];
-            let ui = &inp.u[i];
-            let rho_i = inp.rho[i];
+            let rho_i = F64x2::splat(inp.rho[i]);
             let p_i = inp.p[i];
-            let gi = &inp.grad_rho[i];
+            let mut ui = [F64x2::splat(0.0); D];
+            let mut gi = [F64x2::splat(0.0); D];
+            for k in 0..D {
+                ui[k] = F64x2::splat(inp.u[i][k]);
+                gi[k] = F64x2::splat(inp.grad_rho[i][k]);
+            }
             // TIC sign of p_i, hoisted out of the pair loop
-            let p_i_term = if inp.tic && p_i < 0.0 { -p_i } else { p_i };
-            let mut divergence = 0.0;
-            let mut pressure = [0.0; D];
-            let mut diffusion = 0.0;
-            let mut viscous = [0.0; D];
-            for &j in inp.list.of(i) {
-                let j = j as usize;
-                let (r_ij, r, _w, f) = pair_geometry::<K, D>(inp.domain, xi, &inp.x[j], inp.h);
-                let vj = inp.volume[j];
-                let uj = &inp.u[j];
-                let mut u_ji = [0.0; D];
+            let p_i_term = F64x2::splat(if inp.tic && p_i < 0.0 { -p_i } else { p_i });
+            let z = F64x2::splat(0.0);
+            let mut divergence = z;
+            let mut pressure = [z; D];
+            let mut diffusion = z;
+            let mut viscous = [z; D];
+            for_each_neighbour_pair(inp.list.of(i), |a, b, pad| {
+                let (r_ij, r2, _w, f) = pair_geometry_x2::<K, D>(
+                    &image,
+                    xi,
+                    &inp.x[a],
+                    &inp.x[b],
+                    inp.h,
+                    pad.then_some(far),
+                );
+                let fv = f * F64x2::new(inp.volume[a], inp.volume[b]);
+                // u_ji·r_ij
+                let mut u_dot_r = z;
                 for k in 0..D {
-                    u_ji[k] = uj[k] - ui[k];
+                    let u_ji = F64x2::new(inp.u[a][k], inp.u[b][k]) - ui[k];
+                    u_dot_r = u_dot_r + u_ji * r_ij[k];
                 }
-                let fv = f * vj;
-                let u_ji_dot_r_ij = dot(&u_ji, &r_ij);
-                divergence += fv * u_ji_dot_r_ij;
-                let pf = (inp.p[j] + p_i_term) * fv;
+                divergence = divergence + fv * u_dot_r;
+                let pf = (F64x2::new(inp.p[a], inp.p[b]) + p_i_term) * fv;
                 for k in 0..D {
-                    pressure[k] += pf * r_ij[k];
+                    pressure[k] = pressure[k] + pf * r_ij[k];
                 }
                 if DIFFUSE {
-                    let mut psi = 2.0 * (inp.rho[j] - rho_i);
+                    let rho_j = F64x2::new(inp.rho[a], inp.rho[b]);
+                    let mut psi = F64x2::splat(2.0) * (rho_j - rho_i);
                     if inp.rdgc {
-                        let gj = &inp.grad_rho[j];
-                        let mut s = 0.0;
-                        for k in 0..D {
-                            s += (gi[k] + gj[k]) * r_ij[k];
-                        }
                         // −(⟨∇ρ⟩_i + ⟨∇ρ⟩_j)·r_ji = +(…)·r_ij
-                        psi += s;
+                        let mut s = z;
+                        for k in 0..D {
+                            let gj = F64x2::new(inp.grad_rho[a][k], inp.grad_rho[b][k]);
+                            s = s + (gi[k] + gj) * r_ij[k];
+                        }
+                        psi = psi + s;
                     }
                     // (r_ji·∇_i W_ij)/r² = −f
-                    diffusion -= psi * fv;
+                    diffusion = diffusion - psi * fv;
                     // π_ij ∇_i W_ij V_j with π_ij = u_ji·r_ji/r² = −u_ji·r_ij/r²
-                    let pv = -u_ji_dot_r_ij / (r * r) * fv;
+                    let pv = -u_dot_r / r2 * fv;
                     for k in 0..D {
-                        viscous[k] += pv * r_ij[k];
+                        viscous[k] = viscous[k] + pv * r_ij[k];
                     }
                 }
-            }
+            });
+            let rho_i = inp.rho[i];
+            let divergence = divergence.sum();
+            let diffusion = diffusion.sum();
+            let pressure = pressure.map(F64x2::sum);
+            let viscous = viscous.map(F64x2::sum);
             *drho_i = -rho_i * divergence;
             let inv_rho = 1.0 / rho_i;
             for k in 0..D {

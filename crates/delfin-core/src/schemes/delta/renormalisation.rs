@@ -7,8 +7,9 @@
 
 use crate::domain::Domain;
 use crate::kernel::Kernel;
+use crate::lanes::F64x2;
 use crate::neighbours::NeighbourList;
-use crate::schemes::pair_geometry;
+use crate::schemes::{for_each_neighbour_pair, pair_geometry_x2, Image};
 use crate::vector::{identity, inverse, mat_vec, Vector};
 use rayon::prelude::*;
 
@@ -24,28 +25,33 @@ pub fn renormalised_density_gradient<K: Kernel<D>, const D: usize>(
     rho: &[f64],
     grad_rho: &mut [Vector<D>],
 ) {
+    let image = Image::of(domain);
+    let far = 2.0 * K::SUPPORT * h;
     grad_rho.par_iter_mut().enumerate().for_each(|(i, g_i)| {
         let xi = &x[i];
-        let rho_i = rho[i];
-        let mut b = [[0.0; D]; D];
-        let mut g = [0.0; D];
-        for &j in list.of(i) {
-            let j = j as usize;
-            let (r_ij, _r, _w, f) = pair_geometry::<K, D>(domain, xi, &x[j], h);
-            let fv = f * volume[j];
+        let rho_i = F64x2::splat(rho[i]);
+        let z = F64x2::splat(0.0);
+        let mut b = [[z; D]; D];
+        let mut g = [z; D];
+        for_each_neighbour_pair(list.of(i), |ja, jb, pad| {
+            let (r_ij, _r2, _w, f) =
+                pair_geometry_x2::<K, D>(&image, xi, &x[ja], &x[jb], h, pad.then_some(far));
+            let fv = f * F64x2::new(volume[ja], volume[jb]);
             // (r_j − r_i) ⊗ ∇_i W_ij V_j = −r_ij ⊗ (f r_ij) V_j
             let s = -fv;
             for a in 0..D {
                 for c in 0..D {
-                    b[a][c] += s * r_ij[a] * r_ij[c];
+                    b[a][c] = b[a][c] + s * r_ij[a] * r_ij[c];
                 }
             }
             // (ρ_j − ρ_i) ∇_i W_ij V_j
-            let t = (rho[j] - rho_i) * fv;
+            let t = (F64x2::new(rho[ja], rho[jb]) - rho_i) * fv;
             for k in 0..D {
-                g[k] += t * r_ij[k];
+                g[k] = g[k] + t * r_ij[k];
             }
-        }
+        });
+        let b = b.map(|row| row.map(F64x2::sum));
+        let g = g.map(F64x2::sum);
         let l = inverse(&b).unwrap_or_else(identity::<D>);
         *g_i = mat_vec(&l, &g);
     });

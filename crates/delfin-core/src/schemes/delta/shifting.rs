@@ -7,8 +7,9 @@
 
 use crate::domain::Domain;
 use crate::kernel::Kernel;
+use crate::lanes::F64x2;
 use crate::neighbours::NeighbourList;
-use crate::schemes::pair_geometry;
+use crate::schemes::{for_each_neighbour_pair, pair_geometry_x2, Image};
 use crate::vector::Vector;
 use rayon::prelude::*;
 
@@ -38,22 +39,40 @@ pub struct ShiftInputs<'a, const D: usize> {
 
 /// Computes the shifts δr_i.
 pub fn shifts<K: Kernel<D>, const D: usize>(inp: &ShiftInputs<D>, shift: &mut [Vector<D>]) {
+    let image = Image::of(inp.domain);
+    let far = 2.0 * K::SUPPORT * inp.h;
+    let (inverse_w_dx, r) = (F64x2::splat(inp.inverse_w_dx), F64x2::splat(inp.r));
     shift.par_iter_mut().enumerate().for_each(|(i, s_i)| {
         let xi = &inp.x[i];
-        let rho_i = inp.rho[i];
-        let mut s = [0.0; D];
-        for &j in inp.list.of(i) {
-            let j = j as usize;
-            let (r_ij, _r, w, f) = pair_geometry::<K, D>(inp.domain, xi, &inp.x[j], inp.h);
-            let ratio = w * inp.inverse_w_dx;
-            let weight = (1.0 + inp.r * integer_power(ratio, inp.n)) * f * inp.mass[j]
-                / (rho_i + inp.rho[j]);
+        let rho_i = F64x2::splat(inp.rho[i]);
+        let mut s = [F64x2::splat(0.0); D];
+        for_each_neighbour_pair(inp.list.of(i), |a, b, pad| {
+            let (r_ij, _r2, w, f) = pair_geometry_x2::<K, D>(
+                &image,
+                xi,
+                &inp.x[a],
+                &inp.x[b],
+                inp.h,
+                pad.then_some(far),
+            );
+            let ratio = w * inverse_w_dx;
+            // n = 4 (the default) as two squarings, the same operations as integer_power
+            let power = if inp.n == 4 {
+                let r2 = ratio * ratio;
+                r2 * r2
+            } else {
+                let [p0, p1] = ratio.to_array();
+                F64x2::new(integer_power(p0, inp.n), integer_power(p1, inp.n))
+            };
+            let mass = F64x2::new(inp.mass[a], inp.mass[b]);
+            let rho_sum = rho_i + F64x2::new(inp.rho[a], inp.rho[b]);
+            let weight = (F64x2::splat(1.0) + r * power) * f * mass / rho_sum;
             for k in 0..D {
-                s[k] += weight * r_ij[k];
+                s[k] = s[k] + weight * r_ij[k];
             }
-        }
+        });
         for k in 0..D {
-            s_i[k] = -inp.prefactor * s[k];
+            s_i[k] = -inp.prefactor * s[k].sum();
         }
     });
 }
