@@ -31,4 +31,11 @@ for c in 1.0 1.5 2.0 2.5; do
   $delfin --quiet taylor-green --scheme delta-plus --nx 50 --perturb 0.2 --tf 5 --cfl $c \
     --no-snapshots --out "$out/cfl$c" || echo "cfl $c: run stopped (see $out/cfl$c/run.json)"
 done
+# The time-step finding of docs/validation-taylor-green.md §2: δ⁺-SPH at smaller acoustic CFL.
+for c in 0.25 0.5 0.75; do
+  for p in 0 0.2; do
+    $delfin --quiet taylor-green --scheme delta-plus --nx 50 --perturb $p --cfl $c --tf 2 \
+      --no-snapshots --out "$out/dtstudy-cfl$c-p$p"
+  done
+done
 echo "results in $out"

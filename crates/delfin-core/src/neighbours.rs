@@ -307,8 +307,10 @@ impl NeighbourList {
             if max_count < self.stride {
                 return;
             }
-            // grow with headroom so that a slowly compressing flow does not rebuild often
-            self.stride = max_count + max_count / 4 + 1;
+            // grow with an eighth of headroom, so that a slowly compressing flow does not
+            // overflow often (each overflow repeats one build), while the list, the largest
+            // per-particle array, stays close to its fill
+            self.stride = max_count + max_count / 8 + 2;
         }
     }
 }
