@@ -14,11 +14,15 @@
 //! with the fluid's steps; their pressure follows from the Tait EOS. Continuity, momentum and
 //! viscosity of the fluid run over fluid and ghosts; XSPH over the fluid only.
 
-use super::{pair_geometry, Counters, Scheme, SchemeError, SchemeParameters};
+use super::{
+    for_each_neighbour_pair, pair_geometry, pair_geometry_x2, Counters, Image, Scheme, SchemeError,
+    SchemeParameters,
+};
 use crate::boundary::Boundary;
 use crate::domain::Domain;
 use crate::eos::EquationOfState;
 use crate::kernel::Kernel;
+use crate::lanes::F64x2;
 use crate::neighbours::{NeighbourList, NeighbourSearch};
 use crate::particles::ParticleSet;
 use crate::vector::{dot, Vector};
@@ -160,6 +164,8 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
                 &fluid.mass,
             )
         };
+        let image = Image::of(domain);
+        let far = 2.0 * K::SUPPORT * h;
         self.ax
             .par_iter_mut()
             .zip(self.au.par_iter_mut())
@@ -167,37 +173,52 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
             .enumerate()
             .for_each(|(i, ((ax_i, au_i), arho_i))| {
                 let (xi, ui, rho_i, p_i) = (&x[i], &u[i], rho[i], p[i]);
-                let pi_rho2 = p_i / (rho_i * rho_i);
-                let mut acc = g;
-                let mut drho = 0.0;
-                let mut xsph = [0.0; D];
-                for &j in list.of(i) {
-                    let j = j as usize;
-                    let (r_ij, r, w, f) = pair_geometry::<K, D>(domain, xi, &x[j], h);
-                    let mut u_ij = [0.0; D];
-                    for k in 0..D {
-                        u_ij[k] = ui[k] - u[j][k];
-                    }
-                    let mj = m[j];
-                    // ∇_i W_ij = f r_ij
-                    drho += mj * f * dot(&u_ij, &r_ij);
-                    let pressure = -mj * (pi_rho2 + p[j] / (rho[j] * rho[j])) * f;
-                    let viscous = mj * 4.0 * nu * f * r * r / ((rho_i + rho[j]) * (r * r + eta2));
-                    // XSPH over the fluid only
-                    let xs = if !WALLS || j < n {
-                        -eps * mj * w / (0.5 * (rho_i + rho[j]))
-                    } else {
-                        0.0
-                    };
-                    for k in 0..D {
-                        acc[k] += pressure * r_ij[k] + viscous * u_ij[k];
-                        xsph[k] += xs * u_ij[k];
-                    }
-                }
-                *arho_i = drho;
-                *au_i = acc;
+                let pi_rho2 = F64x2::splat(p_i / (rho_i * rho_i));
+                let rho_i = F64x2::splat(rho_i);
+                let z = F64x2::splat(0.0);
+                // the body force rides in lane 0, the sum of the pair terms in both
+                let mut acc = [z; D];
                 for k in 0..D {
-                    ax_i[k] = ui[k] + xsph[k];
+                    acc[k] = F64x2::new(g[k], 0.0);
+                }
+                let mut drho = z;
+                let mut xsph = [z; D];
+                let (four_nu, eta2, minus_eps) = (
+                    F64x2::splat(4.0 * nu),
+                    F64x2::splat(eta2),
+                    F64x2::splat(-eps),
+                );
+                for_each_neighbour_pair(list.of(i), |a, b, pad| {
+                    let (r_ij, r2, w, f) =
+                        pair_geometry_x2::<K, D>(&image, xi, &x[a], &x[b], h, pad.then_some(far));
+                    let mut u_ij = [z; D];
+                    let mut u_dot_r = z;
+                    for k in 0..D {
+                        u_ij[k] = F64x2::splat(ui[k]) - F64x2::new(u[a][k], u[b][k]);
+                        u_dot_r = u_dot_r + u_ij[k] * r_ij[k];
+                    }
+                    let mj = F64x2::new(m[a], m[b]);
+                    let rho_j = F64x2::new(rho[a], rho[b]);
+                    // ∇_i W_ij = f r_ij
+                    drho = drho + mj * f * u_dot_r;
+                    let pj_rho2 = F64x2::new(p[a], p[b]) / (rho_j * rho_j);
+                    let pressure = -mj * (pi_rho2 + pj_rho2) * f;
+                    let viscous = mj * four_nu * f * r2 / ((rho_i + rho_j) * (r2 + eta2));
+                    let mut xs = minus_eps * mj * w / (F64x2::splat(0.5) * (rho_i + rho_j));
+                    if WALLS {
+                        // XSPH over the fluid only
+                        let keep = |j: usize| if j < n { 1.0 } else { 0.0 };
+                        xs = xs * F64x2::new(keep(a), keep(b));
+                    }
+                    for k in 0..D {
+                        acc[k] = acc[k] + (pressure * r_ij[k] + viscous * u_ij[k]);
+                        xsph[k] = xsph[k] + xs * u_ij[k];
+                    }
+                });
+                *arho_i = drho.sum();
+                for k in 0..D {
+                    au_i[k] = acc[k].sum();
+                    ax_i[k] = ui[k] + xsph[k].sum();
                 }
             });
         self.counters.timed_pass("rates", &self.search.list, start);

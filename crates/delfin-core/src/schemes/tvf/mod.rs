@@ -18,11 +18,15 @@
 
 mod walls;
 
-use super::{pair_geometry, Counters, Scheme, SchemeError, SchemeParameters};
+use super::{
+    for_each_neighbour_pair, pair_geometry_x2, Counters, Image, Scheme, SchemeError,
+    SchemeParameters,
+};
 use crate::boundary::{Boundary, Slip};
 use crate::domain::Domain;
 use crate::eos::EquationOfState;
 use crate::kernel::Kernel;
+use crate::lanes::F64x2;
 use crate::neighbours::{NeighbourList, NeighbourSearch};
 use crate::particles::ParticleSet;
 use crate::vector::Vector;
@@ -115,25 +119,35 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         };
         let edac = self.law == PressureLaw::Edac;
         let support2 = (K::SUPPORT * h) * (K::SUPPORT * h);
+        let image = Image::of(domain);
+        let far = 2.0 * K::SUPPORT * h;
+        let (support2, one) = (F64x2::splat(support2), F64x2::splat(1.0));
         self.sigma
             .par_iter_mut()
             .zip(self.pressure_mean.par_iter_mut())
             .enumerate()
             .for_each(|(i, (s_i, pm_i))| {
-                let mut s = w0;
-                let mut psum = p[i];
-                let mut count = 1.0;
-                for &j in list.of(i) {
-                    let j = j as usize;
-                    let (_r_ij, r, w, _f) = pair_geometry::<K, D>(domain, &x[i], &x[j], h);
-                    s += w;
-                    if edac && r * r < support2 {
-                        psum += p[j];
-                        count += 1.0;
+                // the self terms ride in lane 0
+                let mut s = F64x2::new(w0, 0.0);
+                let mut psum = F64x2::new(p[i], 0.0);
+                let mut count = F64x2::new(1.0, 0.0);
+                for_each_neighbour_pair(list.of(i), |a, b, pad| {
+                    let (_r_ij, r2, w, _f) = pair_geometry_x2::<K, D>(
+                        &image,
+                        &x[i],
+                        &x[a],
+                        &x[b],
+                        h,
+                        pad.then_some(far),
+                    );
+                    s = s + w;
+                    if edac {
+                        psum = psum + r2.where_less(support2, F64x2::new(p[a], p[b]));
+                        count = count + r2.where_less(support2, one);
                     }
-                }
-                *s_i = s;
-                *pm_i = psum / count;
+                });
+                *s_i = s.sum();
+                *pm_i = psum.sum() / count.sum();
             });
         self.count_pass("density", start);
         let (sigma, eos) = (&self.sigma, self.eos);
@@ -235,83 +249,105 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
             )
         };
         let pmean = &self.pressure_mean;
+        let image = Image::of(domain);
+        let far = 2.0 * K::SUPPORT * h;
+        let z = F64x2::splat(0.0);
+        let (one, two, half) = (F64x2::splat(1.0), F64x2::splat(2.0), F64x2::splat(0.5));
+        let (nu2, eta2, c2, pb) = (
+            F64x2::splat(nu),
+            F64x2::splat(eta2),
+            F64x2::splat(c2),
+            F64x2::splat(pb),
+        );
+        let two_nu_edac = F64x2::splat(2.0 * nu_edac);
         self.au
             .par_iter_mut()
             .zip(self.auhat.par_iter_mut())
             .zip(self.ap.par_iter_mut())
             .enumerate()
             .for_each(|(i, ((au_i, auhat_i), ap_i))| {
-                let (xi, ui, rho_i, p_i) = (&x[i], &u[i], rho[i], p[i]);
+                let (xi, ui) = (&x[i], &u[i]);
                 let inv_m = 1.0 / m[i];
-                let vi2 = 1.0 / (sigma[i] * sigma[i]);
-                let p_ref = if edac { pmean[i] } else { 0.0 };
-                let mut a_i = [[0.0; D]; D];
+                let vi2 = F64x2::splat(1.0 / (sigma[i] * sigma[i]));
+                let p_ref = F64x2::splat(if edac { pmean[i] } else { 0.0 });
+                let mut a_i = [[z; D]; D];
                 for a in 0..D {
                     for b in 0..D {
-                        a_i[a][b] = rho_i * ui[a] * (uhat[i][b] - ui[b]);
+                        a_i[a][b] = F64x2::splat(rho[i] * ui[a] * (uhat[i][b] - ui[b]));
                     }
                 }
-                let eta_i = nu * rho_i;
-                let mut acc = [0.0; D];
-                let mut acc_hat = [0.0; D];
-                let mut dp = 0.0;
-                for &j in list.of(i) {
-                    let j = j as usize;
-                    let (r_ij, r, _w, f) = pair_geometry::<K, D>(domain, xi, &x[j], h);
-                    let rho_j = rho[j];
-                    let v2 = vi2 + 1.0 / (sigma[j] * sigma[j]);
-                    let p_tilde =
-                        (rho_j * (p_i - p_ref) + rho_i * (p[j] - p_ref)) / (rho_i + rho_j);
-                    let mut u_ij = [0.0; D];
+                let mut u_i = [z; D];
+                for k in 0..D {
+                    u_i[k] = F64x2::splat(ui[k]);
+                }
+                let (rho_i, p_i) = (F64x2::splat(rho[i]), F64x2::splat(p[i]));
+                let inv_m2 = F64x2::splat(inv_m);
+                let eta_i = nu2 * rho_i;
+                let mut acc = [z; D];
+                let mut acc_hat = [z; D];
+                let mut dp = z;
+                for_each_neighbour_pair(list.of(i), |ja, jb, pad| {
+                    let (r_ij, r2, _w, f) =
+                        pair_geometry_x2::<K, D>(&image, xi, &x[ja], &x[jb], h, pad.then_some(far));
+                    let lanes = |v: &[f64]| F64x2::new(v[ja], v[jb]);
+                    let (rho_j, p_j, s_j) = (lanes(rho), lanes(p), lanes(sigma));
+                    let v2 = vi2 + one / (s_j * s_j);
+                    let p_tilde = (rho_j * (p_i - p_ref) + rho_i * (p_j - p_ref)) / (rho_i + rho_j);
+                    let mut u_ij = [z; D];
+                    let mut u_j = [z; D];
+                    let mut uhat_j = [z; D];
                     for k in 0..D {
-                        u_ij[k] = ui[k] - u[j][k];
+                        u_j[k] = F64x2::new(u[ja][k], u[jb][k]);
+                        uhat_j[k] = F64x2::new(uhat[ja][k], uhat[jb][k]);
+                        u_ij[k] = u_i[k] - u_j[k];
                     }
-                    let eta_j = nu * rho_j;
-                    let eta_ij = if eta_i + eta_j > 0.0 {
-                        2.0 * eta_i * eta_j / (eta_i + eta_j)
-                    } else {
-                        0.0
-                    };
-                    let x_dot_grad = f * r * r;
-                    let visc = v2 * eta_ij * x_dot_grad / (r * r + eta2);
+                    let eta_j = nu2 * rho_j;
+                    let eta_sum = eta_i + eta_j;
+                    // 2 η_i η_j/(η_i + η_j), zero where both vanish
+                    let eta_ij = eta_sum.where_greater(z, two * eta_i * eta_j / eta_sum);
+                    let x_dot_grad = f * r2;
+                    let visc = v2 * eta_ij * x_dot_grad / (r2 + eta2);
                     let pres = -p_tilde * v2 * f;
                     let back = -pb * v2 * f;
                     // artificial stress ½(A_i + A_j)·∇W, A_j = ρ_j u_j ⊗ (ũ_j − u_j), over
                     // the fluid only
-                    let uj = &u[j];
-                    let uhj = &uhat[j];
-                    let stress = if !WALLS || j < n { v2 } else { 0.0 };
+                    let stress = if WALLS {
+                        let keep = |j: usize| if j < n { 1.0 } else { 0.0 };
+                        v2 * F64x2::new(keep(ja), keep(jb))
+                    } else {
+                        v2
+                    };
                     for a in 0..D {
-                        let mut s = 0.0;
+                        let mut s = z;
                         for b in 0..D {
-                            let a_j = rho_j * uj[a] * (uhj[b] - uj[b]);
-                            s += 0.5 * (a_i[a][b] + a_j) * f * r_ij[b];
+                            let a_j = rho_j * u_j[a] * (uhat_j[b] - u_j[b]);
+                            s = s + half * (a_i[a][b] + a_j) * f * r_ij[b];
                         }
-                        acc[a] += pres * r_ij[a] + visc * u_ij[a] + stress * s;
-                        acc_hat[a] += back * r_ij[a];
+                        acc[a] = acc[a] + (pres * r_ij[a] + visc * u_ij[a] + stress * s);
+                        acc_hat[a] = acc_hat[a] + back * r_ij[a];
                     }
                     if edac {
                         // the walls enter with their own velocity (PySPH's EDACEquation)
-                        let mut u_dot = 0.0;
-                        if WALLS {
-                            for k in 0..D {
-                                u_dot += (ui[k] - u_wall[j][k]) * r_ij[k];
-                            }
-                        } else {
-                            for k in 0..D {
-                                u_dot += u_ij[k] * r_ij[k];
-                            }
+                        let mut u_dot = z;
+                        for k in 0..D {
+                            let d = if WALLS {
+                                u_i[k] - F64x2::new(u_wall[ja][k], u_wall[jb][k])
+                            } else {
+                                u_ij[k]
+                            };
+                            u_dot = u_dot + d * r_ij[k];
                         }
-                        let eta_e = 2.0 * nu_edac * rho_i * rho_j / (rho_i + rho_j);
-                        dp += rho_i / rho_j * c2 * m[j] * f * u_dot
-                            + inv_m * v2 * eta_e * x_dot_grad / (r * r + eta2) * (p_i - p[j]);
+                        let eta_e = two_nu_edac * rho_i * rho_j / (rho_i + rho_j);
+                        dp = dp
+                            + (rho_i / rho_j * c2 * lanes(m) * f * u_dot
+                                + inv_m2 * v2 * eta_e * x_dot_grad / (r2 + eta2) * (p_i - p_j));
                     }
-                }
+                });
                 for k in 0..D {
-                    au_i[k] = inv_m * acc[k] + g[k];
-                    auhat_i[k] = inv_m * acc_hat[k];
+                    au_i[k] = inv_m * acc[k].sum() + g[k];
+                    auhat_i[k] = inv_m * acc_hat[k].sum();
                 }
-                *ap_i = dp;
+                *ap_i = dp.sum();
             });
         self.count_pass("rates", start);
         if walls {
