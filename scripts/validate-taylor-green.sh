@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reproduces every number in docs/validation-taylor-green.md (about 15 minutes on 2 cores).
+# Reproduces every number in docs/validation-taylor-green.md (about 10 minutes on 2 cores).
 # Usage: scripts/validate-taylor-green.sh [OUT_DIR]   (default out/validation)
 set -euo pipefail
 cd "$(dirname "$0")/.."
