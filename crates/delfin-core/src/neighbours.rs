@@ -315,7 +315,9 @@ impl NeighbourList {
     }
 }
 
-/// The box's periodic lengths, by value so that the candidate scan keeps them in registers.
+/// The box's periodic lengths, by value so that the candidate scan keeps them in registers
+/// (calling [`Domain::displacement`] in the scan instead measured 10 % slower builds and 5 % more
+/// instructions for a δ⁺ run).
 #[derive(Debug, Clone, Copy)]
 struct Period<const D: usize> {
     periodic: [bool; D],

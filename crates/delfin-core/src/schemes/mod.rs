@@ -67,13 +67,20 @@ impl Counters {
         list: &NeighbourList,
         start: std::time::Instant,
     ) {
-        self.pass(list);
-        self.time(name, list.pairs() as u64, start);
+        let seconds = start.elapsed().as_secs_f64();
+        let pairs = list.pairs() as u64;
+        self.passes += 1;
+        self.pair_visits += pairs;
+        self.add_time(name, pairs, seconds);
     }
 
-    /// Adds the wall time since `start` (and `pairs` visits) to the timing named `name`.
-    pub(crate) fn time(&mut self, name: &'static str, pairs: u64, start: std::time::Instant) {
-        let seconds = start.elapsed().as_secs_f64();
+    /// Adds the wall time since `start` to the timing named `name` (work that is not a pair
+    /// pass).
+    pub(crate) fn time(&mut self, name: &'static str, start: std::time::Instant) {
+        self.add_time(name, 0, start.elapsed().as_secs_f64());
+    }
+
+    fn add_time(&mut self, name: &'static str, pairs: u64, seconds: f64) {
         let slot = self
             .timings
             .iter()

@@ -141,7 +141,7 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
         let start = std::time::Instant::now();
         if self.search.update(positions, domain)? {
             self.counters.neighbour_builds += 1;
-            self.counters.time("neighbour lists", 0, start);
+            self.counters.time("neighbour lists", start);
         }
         self.counters.evaluations += 1;
         let start = std::time::Instant::now();

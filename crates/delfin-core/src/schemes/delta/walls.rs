@@ -47,7 +47,7 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         let start = std::time::Instant::now();
         if self.search.update(positions, domain)? {
             self.counters.neighbour_builds += 1;
-            self.counters.time("neighbour lists", 0, start);
+            self.counters.time("neighbour lists", start);
         }
         Ok(())
     }
