@@ -790,6 +790,22 @@ fn bench_writes_json_results() {
         let x = json_f64(r, key);
         assert!(x.is_finite() && x > 0.0, "bench.json {key} = {x}");
     }
+    // EDAC's step is one summation-density pass and one rates pass, each timed by name
+    let passes = r
+        .get("passes")
+        .and_then(Value::as_array)
+        .unwrap_or_else(|| panic!("bench.json has no passes array: {r}"));
+    for name in ["density", "rates"] {
+        let p = passes
+            .iter()
+            .find(|p| p.get("name").and_then(Value::as_str) == Some(name))
+            .unwrap_or_else(|| panic!("no pass {name} in {passes:?}"));
+        assert_eq!(json_f64(p, "calls_per_step"), 1.0, "{name}: {p}");
+        let ns = json_f64(p, "ns_per_pair_per_core");
+        assert!(ns.is_finite() && ns > 0.0, "{name}: ns per pair {ns}");
+        let share = json_f64(p, "share_of_step");
+        assert!(share > 0.0 && share <= 1.0, "{name}: share {share}");
+    }
 }
 
 #[test]
