@@ -1,6 +1,7 @@
 //! Checkpoints of a run with walls and bodies, for an exact restart: the fluid's arrays in
-//! their current order, the clock, every body's state and step loads, the scheme's carried
-//! state (time-step bound, shift statistics) and the resolved case file. The file format
+//! their current order, the clock, every body's state, step loads and impulse since the last
+//! output, the scheme's carried state (time-step bound, shift statistics) and the resolved
+//! case file. The file format
 //! (`delfin_io::checkpoint`) is versioned and checksummed, and written atomically.
 //!
 //! At every checkpoint the neighbour lists are invalidated, in the running simulation as in a
@@ -88,6 +89,13 @@ pub fn write(
         bodies.push(b.loads.torque);
     }
     c.put_f64("bodies", &bodies);
+    let mut impulses = Vec::new();
+    for b in sim.boundary.bodies() {
+        impulses.extend_from_slice(&b.impulse.force);
+        impulses.push(b.impulse.torque);
+        impulses.push(b.impulse_duration);
+    }
+    c.put_f64("impulses", &impulses);
     c.put_f64("scheme", &state);
     c.write(path)
         .map_err(|e| CaseError::Checkpoint(e.to_string()))?;
@@ -96,6 +104,8 @@ pub fn write(
 }
 
 const BODY_VALUES: usize = 12;
+/// Per body: impulse (force, torque) and the time it was summed over.
+const IMPULSE_VALUES: usize = 4;
 
 /// The resolved case file, checkpoint interval and snapshot switch stored in a checkpoint.
 pub fn run_settings(path: &Path) -> Result<(String, Option<f64>, bool), CaseError> {
@@ -172,6 +182,22 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
             torque: v[11],
         };
         sim.boundary.restore_state(k, state, loads);
+    }
+    let impulses = c.f64s("impulses").map_err(err)?;
+    if impulses.len() != IMPULSE_VALUES * sim.boundary.bodies().len() {
+        return Err(CaseError::Checkpoint(format!(
+            "{}: holds {} impulse values, the case has {} bodies",
+            path.display(),
+            impulses.len(),
+            sim.boundary.bodies().len()
+        )));
+    }
+    for (k, v) in impulses.chunks_exact(IMPULSE_VALUES).enumerate() {
+        let impulse = Loads {
+            force: [v[0], v[1]],
+            torque: v[2],
+        };
+        sim.boundary.restore_impulse(k, impulse, v[3]);
     }
     let state = c.f64s("scheme").map_err(err)?;
     if !sim.scheme_mut().restore_restart_state(state) {

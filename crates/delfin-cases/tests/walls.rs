@@ -243,6 +243,66 @@ fn towed_cylinder_feels_drag() {
     assert!(cl.abs() < 0.1, "Cl {cl}");
 }
 
+/// `bodies.csv` carries each body's mean loads over the output interval, not a sample: the
+/// rows' loads times their intervals add up to the impulse of every step's loads, summed by
+/// hand over the same steps (to round-off; the CSV holds shortest round-trip decimals).
+#[test]
+fn bodies_csv_holds_the_loads_averaged_over_each_interval() {
+    let c = Cylinder {
+        nx: 6,
+        tf: 2.0,
+        output_interval: 0.5,
+        length: 12.0,
+        width: 6.0,
+        ..Default::default()
+    };
+    let o = options("interval-loads", 2);
+    run(&Preset::Cylinder(c.clone()), &o);
+    let text = std::fs::read_to_string(o.out.join("bodies.csv")).unwrap();
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .filter(|r: &Vec<f64>| r[1] == 1.0)
+        .collect();
+    assert_eq!(rows.len(), 5, "rows at t = 0, 0.5, ..., 2");
+    let setup = Preset::Cylinder(c.clone()).setup().unwrap();
+    let mut sim =
+        Simulation::with_boundary(setup.parameters, setup.fluid, setup.boundary, setup.domain)
+            .unwrap();
+    let (mut impulse, mut samples, mut steps) = ([0.0f64; 2], Vec::new(), 0);
+    while c.tf - sim.time() > 1e-12 * c.tf {
+        let dt = sim.step(c.tf - sim.time()).unwrap();
+        let loads = sim.boundary.bodies()[1].loads;
+        for (i, f) in impulse.iter_mut().zip(loads.force) {
+            *i += dt * f;
+        }
+        samples.push(loads.force[0]);
+        steps += 1;
+    }
+    assert!(
+        steps > 3 * rows.len(),
+        "{steps} steps: intervals must span several"
+    );
+    let mut from_csv = [0.0f64; 2];
+    for w in rows.windows(2) {
+        for k in 0..2 {
+            from_csv[k] += (w[1][0] - w[0][0]) * w[1][8 + k];
+        }
+    }
+    let scale = impulse[0].abs();
+    for k in 0..2 {
+        assert!(
+            (from_csv[k] - impulse[k]).abs() < 1e-9 * scale,
+            "component {k}: {} from bodies.csv, {} summed",
+            from_csv[k],
+            impulse[k]
+        );
+    }
+    // and it is not the last step's sample
+    assert_ne!(rows.last().unwrap()[8], *samples.last().unwrap());
+}
+
 fn fluid_bits(sim: &Simulation<2>) -> Vec<u64> {
     let f = &sim.fluid;
     let mut v: Vec<u64> = Vec::new();
@@ -256,6 +316,8 @@ fn fluid_bits(sim: &Simulation<2>) -> Vec<u64> {
         v.extend(b.state.centre.iter().map(|x| x.to_bits()));
         v.extend(b.state.velocity.iter().map(|x| x.to_bits()));
         v.extend(b.loads.force.iter().map(|x| x.to_bits()));
+        v.extend(b.impulse.force.iter().map(|x| x.to_bits()));
+        v.push(b.impulse_duration.to_bits());
     }
     v
 }

@@ -164,6 +164,7 @@ impl<const D: usize> Simulation<D> {
         )?;
         self.time += dt;
         self.steps += 1;
+        self.boundary.accumulate_impulse(dt);
         self.check()?;
         if self.resort_interval > 0 && self.steps.is_multiple_of(self.resort_interval) {
             self.resort()?;

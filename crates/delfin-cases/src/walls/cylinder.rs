@@ -148,16 +148,18 @@ impl Cylinder {
         })
     }
 
-    /// Drag and lift coefficients from the step loads: `Cd = −2F_x/(ρU²D)` (the tow is in +x),
+    /// Drag and lift coefficients from the loads averaged since the last output
+    /// ([`delfin_core::Boundary::interval_loads`]): `Cd = −2F_x/(ρU²D)` (the tow is in +x),
     /// `Cl = 2F_y/(ρU²D)`.
     pub fn coefficients(sim: &Simulation<2>) -> (f64, f64) {
-        let body = sim
+        let index = sim
             .boundary
             .bodies()
             .iter()
-            .find(|b| b.name == "cylinder")
+            .position(|b| b.name == "cylinder")
             .expect("cylinder");
-        (-2.0 * body.loads.force[0], 2.0 * body.loads.force[1])
+        let loads = sim.boundary.interval_loads(index);
+        (-2.0 * loads.force[0], 2.0 * loads.force[1])
     }
 
     /// Length of the recirculation bubble behind the cylinder, in D from its rear surface: the
@@ -194,8 +196,8 @@ impl Cylinder {
     }
 }
 
-/// `series.csv` of the cylinder: drag and lift coefficients, the drag's pressure and viscous
-/// parts (at the last evaluation of the step) and the position.
+/// `series.csv` of the cylinder: drag and lift coefficients (averaged since the last output),
+/// the drag's pressure and viscous parts (at the last evaluation of the step) and the position.
 pub struct CylinderMonitor;
 
 impl super::driver::Monitor for CylinderMonitor {

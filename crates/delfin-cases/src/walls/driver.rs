@@ -2,8 +2,10 @@
 //! - `case.toml`, the resolved case file (re-runnable with `delfin run DIR/case.toml`);
 //! - `run.json`, the program version, status, sizes, counters and the case's summary;
 //! - `bodies.csv`, `t,body,x,y,angle,u,v,omega,fx,fy,torque`, one row per body per output time
-//!   (`body` is the index into `run.json`'s `bodies`; loads are the stage-weighted mean over
-//!   the last step, the loads that drove the body through it);
+//!   (`body` is the index into `run.json`'s `bodies`; the loads are the impulse since the
+//!   previous output over the time since it, so that the sampled series carries the mean of
+//!   every step's loads and does not alias the acoustic band; the first row has the initial
+//!   loads);
 //! - `series.csv`, the case's own monitor (errors against the exact solution, coefficients);
 //! - ParaView output for every particle set: `fluid.pvd` and one `<body>.pvd` per wall or body;
 //! - `checkpoint.bin` every `checkpoint_every` (written atomically), from which
@@ -164,7 +166,7 @@ fn run_inner(
         sim.refresh_pressure();
         for (b, body) in sim.boundary.bodies().iter().enumerate() {
             let s = &body.state;
-            let l = &body.loads;
+            let l = &sim.boundary.interval_loads(b);
             let row = [
                 sim.time(),
                 b as f64,
@@ -185,6 +187,7 @@ fn run_inner(
         series_csv
             .append_row(&monitor.row(sim))
             .map_err(CaseError::io(&series_path))?;
+        sim.boundary.reset_impulses();
         if options.snapshots {
             let name = format!("fluid_{:05}.vtu", *index);
             crate::snapshot::write_fluid(&out.join(&name), sim)?;

@@ -210,11 +210,17 @@ impl Hydrostatic {
         ((sum / n.max(1) as f64).sqrt(), u_max / self.u_ref())
     }
 
-    /// Buoyancy ratio F_y / (ρ0 g A) of the disc, from the latest step loads.
+    /// Buoyancy ratio F_y / (ρ0 g A) of the disc, from its loads averaged since the last
+    /// output ([`delfin_core::Boundary::interval_loads`]).
     pub fn buoyancy_ratio(&self, sim: &Simulation<2>) -> Option<f64> {
-        let disc = sim.boundary.bodies().iter().find(|b| b.name == "disc")?;
+        let disc = sim
+            .boundary
+            .bodies()
+            .iter()
+            .position(|b| b.name == "disc")?;
         let area = std::f64::consts::PI * self.disc_radius * self.disc_radius;
-        Some(disc.loads.force[1] / (Self::RHO0 * self.gravity * area))
+        let loads = sim.boundary.interval_loads(disc);
+        Some(loads.force[1] / (Self::RHO0 * self.gravity * area))
     }
 }
 

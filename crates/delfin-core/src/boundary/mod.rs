@@ -83,6 +83,11 @@ pub struct Body<const D: usize> {
     pub loads: Loads<D>,
     /// Loads at the latest evaluation.
     pub stage_loads: Loads<D>,
+    /// Impulse since the last [`Boundary::reset_impulses`]: the step loads times the step,
+    /// summed step by step (angular impulse in `torque`).
+    pub impulse: Loads<D>,
+    /// Time over which [`Body::impulse`] was summed.
+    pub impulse_duration: f64,
     ghosts: Range<usize>,
     saved: BodyState<D>,
     /// Weighted sums of dθ/dt and dω/dt over the stages.
@@ -240,6 +245,8 @@ impl<const D: usize> Boundary<D> {
             state,
             loads: Loads::zero(),
             stage_loads: Loads::zero(),
+            impulse: Loads::zero(),
+            impulse_duration: 0.0,
             ghosts: start..self.ghosts.len(),
             saved: state,
             sum_rates: [0.0; 2],
@@ -372,6 +379,47 @@ impl<const D: usize> Boundary<D> {
             loads.torque /= w;
             body.loads = loads;
         }
+    }
+
+    /// Adds each body's step loads times `dt` to its impulse (after every step).
+    pub(crate) fn accumulate_impulse(&mut self, dt: f64) {
+        for body in &mut self.bodies {
+            for k in 0..D {
+                body.impulse.force[k] += dt * body.loads.force[k];
+            }
+            body.impulse.torque += dt * body.loads.torque;
+            body.impulse_duration += dt;
+        }
+    }
+
+    /// The mean loads on `body` since the last [`Boundary::reset_impulses`]: its impulse over
+    /// the time it was summed, or the step loads where no step was taken since.
+    pub fn interval_loads(&self, body: usize) -> Loads<D> {
+        let b = &self.bodies[body];
+        if b.impulse_duration <= 0.0 {
+            return b.loads;
+        }
+        let mut loads = b.impulse;
+        for k in 0..D {
+            loads.force[k] /= b.impulse_duration;
+        }
+        loads.torque /= b.impulse_duration;
+        loads
+    }
+
+    /// Starts a new averaging interval for every body.
+    pub fn reset_impulses(&mut self) {
+        for body in &mut self.bodies {
+            body.impulse = Loads::zero();
+            body.impulse_duration = 0.0;
+        }
+    }
+
+    /// Sets a body's impulse and its duration (for restarts).
+    pub fn restore_impulse(&mut self, body: usize, impulse: Loads<D>, duration: f64) {
+        let b = &mut self.bodies[body];
+        b.impulse = impulse;
+        b.impulse_duration = duration;
     }
 
     /// Sets a body's saved and current state (for restarts).
