@@ -1,5 +1,5 @@
 //! Time-series analysis of a force history (e.g. the lift and drag on a cylinder): windowed
-//! mean, amplitude and dominant frequency.
+//! mean, amplitude (half the range, or from the RMS) and dominant frequency.
 //!
 //! The mean is the trapezoidal time average over the window, valid for non-uniform sampling.
 //! The dominant frequency is the peak of the Hann-windowed power spectrum (Hann window
@@ -59,6 +59,19 @@ pub fn amplitude(t: &[f64], y: &[f64], t_start: f64) -> Option<f64> {
     let max = y.iter().copied().fold(f64::NEG_INFINITY, f64::max);
     let min = y.iter().copied().fold(f64::INFINITY, f64::min);
     Some(0.5 * (max - min))
+}
+
+/// √2 times the trapezoidal time RMS of `y` about its window mean, over the samples with
+/// `t ≥ t_start`: the amplitude of the sinusoid with the same mean square. A noise burst moves
+/// it by its share of the window's energy, where it moves [`amplitude`] by its peak.
+///
+/// `None` under the same conditions as [`window_mean`].
+pub fn rms_amplitude(t: &[f64], y: &[f64], t_start: f64) -> Option<f64> {
+    let mean = window_mean(t, y, t_start)?;
+    let (t, y) = window(t, y, t_start, 2)?;
+    let square: Vec<f64> = y.iter().map(|v| (v - mean) * (v - mean)).collect();
+    let mean_square = window_mean(t, &square, t[0])?;
+    Some((2.0 * mean_square).sqrt())
 }
 
 /// Dominant frequency (in inverse units of `t`) of `y` over the samples with `t ≥ t_start`.

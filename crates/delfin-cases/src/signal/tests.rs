@@ -119,9 +119,25 @@ fn mean_and_amplitude_of_a_sine_plus_constant() {
     assert!((mean - 1.5).abs() < 1e-4, "{mean}");
     let amp = amplitude(&t, &y, 0.0).unwrap();
     assert!((amp - 0.8).abs() < 1e-4, "{amp}");
+    let amp = rms_amplitude(&t, &y, 0.0).unwrap();
+    assert!((amp - 0.8).abs() < 1e-3, "{amp}");
     // The window [1/f, 5/f] is four whole periods too.
     let mean = window_mean(&t, &y, 1.0 / f).unwrap();
     assert!((mean - 1.5).abs() < 1e-3, "{mean}");
+}
+
+/// One spike of 10× the amplitude doubles the half-range but moves the RMS amplitude by its
+/// share of the energy only.
+#[test]
+fn rms_amplitude_shrugs_off_a_spike() {
+    let f = 0.2;
+    let t: Vec<f64> = (0..2001).map(|i| i as f64 * 0.05).collect();
+    let mut y: Vec<f64> = t.iter().map(|&t| 0.3 * (2.0 * PI * f * t).sin()).collect();
+    y[1000] = 3.0;
+    let half_range = amplitude(&t, &y, 0.0).unwrap();
+    let rms = rms_amplitude(&t, &y, 0.0).unwrap();
+    assert!(half_range > 1.5, "{half_range}");
+    assert!((rms - 0.3).abs() < 0.02, "{rms}");
 }
 
 #[test]

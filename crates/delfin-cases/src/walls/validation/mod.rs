@@ -10,7 +10,9 @@ use super::driver::{DriverOptions, Finished};
 use super::presets::Preset;
 use crate::error::CaseError;
 use crate::run::{prepare_output, Progress};
-use crate::signal::{amplitude, dominant_frequency, dominant_frequency_below, window_mean};
+use crate::signal::{
+    amplitude, dominant_frequency, dominant_frequency_below, rms_amplitude, window_mean,
+};
 use figures::figures;
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
@@ -157,6 +159,10 @@ fn measure(preset: &Preset, finished: &Finished, dir: &Path) -> Result<Figures, 
             f.push((
                 "cl_amplitude".into(),
                 amplitude(&t, &cl, start).unwrap_or(f64::NAN),
+            ));
+            f.push((
+                "cl_rms_amplitude".into(),
+                rms_amplitude(&t, &cl, start).unwrap_or(f64::NAN),
             ));
             let cdp = column(&h, &rows, "cd_pressure");
             f.push((
