@@ -53,6 +53,41 @@ fn hydrostatic_tank_stays_at_rest() {
     assert!(u < 0.01, "speed {u}");
 }
 
+/// δ⁺-SPH keeps a free surface: near it the shift runs along the surface only (λ-based
+/// detection, equations.md §2). Without that correction, at nx = 20 and t = 2, the top
+/// particles rose by 1.2 Δx and the pressure RMS was 1.3 %; with it, 0.06 Δx and 0.30 %.
+/// Bounds: the 1 % of `hydrostatic_tank_stays_at_rest`, and a quarter of Δx for the rise.
+#[test]
+fn delta_plus_keeps_a_free_surface_at_rest() {
+    let h = Hydrostatic {
+        nx: 20,
+        tf: 2.0,
+        scheme: "delta-plus".into(),
+        ..Default::default()
+    };
+    let top = |sim: &Simulation<2>| {
+        sim.fluid
+            .position
+            .iter()
+            .map(|x| x[1])
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    let setup = h.setup().unwrap();
+    let start = setup
+        .fluid
+        .position
+        .iter()
+        .map(|x| x[1])
+        .fold(f64::NEG_INFINITY, f64::max);
+    let dx = h.depth / h.nx as f64;
+    let f = run(&Preset::Hydrostatic(h.clone()), &options("free-surface", 2));
+    let (p, u) = h.errors(&f.sim);
+    let rise = (top(&f.sim) - start) / dx;
+    assert!(p < 0.01, "pressure RMS {p}");
+    assert!(u < 0.01, "speed {u}");
+    assert!(rise.abs() < 0.25, "top particle moved {rise} Δx");
+}
+
 /// A fixed submerged disc feels the buoyancy ρ0 g A (Archimedes). Measured ratios at t = 2:
 /// 1.04, 0.97, 0.997 at nx = 20, 30, 40 (disc radius 3, 4.5, 6 Δx). Bound 2 % at nx = 40, the
 /// pressure-error level above.

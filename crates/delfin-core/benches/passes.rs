@@ -85,6 +85,7 @@ fn passes(c: &mut Criterion) {
                     &l.volume,
                     &l.rho,
                     &mut grad,
+                    None,
                 )
             })
         });
@@ -101,6 +102,7 @@ fn passes(c: &mut Criterion) {
             grad_rho: &l.grad,
             rdgc: true,
             tic: true,
+            lambda: None,
             delta_coefficient: 0.1 * l.h * 10.0,
             viscous_coefficient: 8.0 * 0.01,
             body_force: [0.0; 2],
@@ -136,6 +138,7 @@ fn passes(c: &mut Criterion) {
             x: &l.x,
             rho: &l.rho,
             mass: &l.mass,
+            volume: &l.volume,
             prefactor: 1e-3,
             inverse_w_dx: 1.0,
             r: 0.2,

@@ -84,6 +84,42 @@ pub fn identity<const D: usize>() -> Matrix<D> {
     m
 }
 
+/// Smallest eigenvalue of a symmetric D×D matrix (D ≤ 3; only the upper triangle is read).
+/// D = 2 by the closed form `(a + d)/2 − √(((a − d)/2)² + b²)`; D = 3 by the trigonometric
+/// form of the cubic's roots (Smith 1961, CACM 4:168).
+pub fn smallest_eigenvalue_symmetric<const D: usize>(m: &Matrix<D>) -> f64 {
+    match D {
+        1 => m[0][0],
+        2 => {
+            let mean = 0.5 * (m[0][0] + m[1][1]);
+            let half = 0.5 * (m[0][0] - m[1][1]);
+            mean - half.hypot(m[0][1])
+        }
+        3 => {
+            let off = m[0][1] * m[0][1] + m[0][2] * m[0][2] + m[1][2] * m[1][2];
+            let q = (m[0][0] + m[1][1] + m[2][2]) / 3.0;
+            if off == 0.0 {
+                return m[0][0].min(m[1][1]).min(m[2][2]);
+            }
+            let d = [m[0][0] - q, m[1][1] - q, m[2][2] - q];
+            let p = ((d[0] * d[0] + d[1] * d[1] + d[2] * d[2] + 2.0 * off) / 6.0).sqrt();
+            // det((m − qI)/p) / 2
+            let b = [
+                [d[0] / p, m[0][1] / p, m[0][2] / p],
+                [m[0][1] / p, d[1] / p, m[1][2] / p],
+                [m[0][2] / p, m[1][2] / p, d[2] / p],
+            ];
+            let det = b[0][0] * (b[1][1] * b[2][2] - b[1][2] * b[2][1])
+                - b[0][1] * (b[1][0] * b[2][2] - b[1][2] * b[2][0])
+                + b[0][2] * (b[1][0] * b[2][1] - b[1][1] * b[2][0]);
+            let phi = (0.5 * det).clamp(-1.0, 1.0).acos() / 3.0;
+            // the smallest of q + 2p cos(φ + 2πk/3)
+            q + 2.0 * p * (phi + 2.0 * std::f64::consts::PI / 3.0).cos()
+        }
+        _ => panic!("smallest_eigenvalue_symmetric: D = {D} is not supported"),
+    }
+}
+
 /// Inverse of a small matrix by Gauss–Jordan elimination with partial pivoting.
 ///
 /// Returns `None` when the matrix is singular (a pivot below `1e-300` in magnitude), which
@@ -194,6 +230,34 @@ pub fn smallest_eigenvalue<const D: usize>(m: &Matrix<D>) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn smallest_eigenvalues_of_symmetric_matrices() {
+        assert_eq!(smallest_eigenvalue_symmetric(&[[0.7]]), 0.7);
+        // [[2, 1], [1, 2]]: eigenvalues 1 and 3
+        let m2 = [[2.0, 1.0], [1.0, 2.0]];
+        assert!((smallest_eigenvalue_symmetric(&m2) - 1.0).abs() < 1e-14);
+        assert!((smallest_eigenvalue_symmetric(&[[0.3, 0.0], [0.0, 0.9]]) - 0.3).abs() < 1e-15);
+        // [[2, -1, 0], [-1, 2, -1], [0, -1, 2]]: eigenvalues 2 − √2, 2, 2 + √2
+        let m3 = [[2.0, -1.0, 0.0], [-1.0, 2.0, -1.0], [0.0, -1.0, 2.0]];
+        let l = smallest_eigenvalue_symmetric(&m3);
+        assert!((l - (2.0 - 2f64.sqrt())).abs() < 1e-13, "{l}");
+        assert_eq!(
+            smallest_eigenvalue_symmetric(&[[1.0, 0.0, 0.0], [0.0, 0.4, 0.0], [0.0, 0.0, 2.0]]),
+            0.4
+        );
+        // a rotated diag(0.5, 1, 1.5): the eigenvalues do not change
+        let (c, s) = (0.6f64, 0.8f64);
+        let r = [[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]];
+        let d = [0.5, 1.0, 1.5];
+        let mut m = [[0.0; 3]; 3];
+        for a in 0..3 {
+            for b in 0..3 {
+                m[a][b] = (0..3).map(|k| r[a][k] * d[k] * r[b][k]).sum();
+            }
+        }
+        assert!((smallest_eigenvalue_symmetric(&m) - 0.5).abs() < 1e-13);
+    }
 
     #[test]
     fn inverse_2d_and_3d() {

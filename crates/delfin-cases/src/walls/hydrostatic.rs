@@ -3,9 +3,9 @@
 //!
 //! Exact solution: `u = 0`, `p = ρ0 g (H − y)`; the pressure at the walls comes from the ghost
 //! extrapolation with the body force (Adami, Hu & Adams 2012, JCP 231:7057, §4.1 runs the same
-//! test). The free surface needs no shifting, so the preset scheme is δ-SPH without the
-//! particle shifting technique (`delta-sph`; the free-surface form of the PST is not yet
-//! implemented).
+//! test). The preset scheme is δ-SPH without particle shifting (`delta-sph`): fluid at rest
+//! needs none. δ⁺-SPH (`--set scheme=delta-plus`) runs it with the free-surface form of the
+//! shifting (shifts along the surface only, `delfin_core::schemes::delta::surface`).
 
 use super::geometry::{disc_ghosts, fluid_lattice, wall_ghosts, Side};
 use super::{check_positive, check_range, ghost_layers, wall_parameters, wall_scheme, Setup};
@@ -118,6 +118,9 @@ impl Hydrostatic {
         let nu = self.u_ref() * self.depth / self.re;
         let mut prm = wall_parameters(kind, dx, Self::RHO0, c0, nu, self.u_ref());
         prm.body_force = [0.0, -self.gravity, 0.0];
+        // the tank's top is a free surface (the δ family shifts along it and turns TIC off
+        // next to it)
+        prm.free_surface = true;
         let (lo, hi) = ([0.0, 0.0], [self.width, self.depth]);
         let centre = [0.5 * self.width, 0.5 * self.depth];
         let r = self.disc_radius;

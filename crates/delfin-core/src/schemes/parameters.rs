@@ -150,6 +150,11 @@ pub struct SchemeParameters {
     pub artificial_alpha: f64,
     /// Apply the particle shifting technique after every step.
     pub shifting: bool,
+    /// The flow has a free surface: the δ family detects it by λ (the smallest eigenvalue of
+    /// the renormalisation tensor's inverse), shifts along it only and turns
+    /// tensile-instability control off next to it (equations.md §2). Off for flows without
+    /// one, whose results it leaves unchanged.
+    pub free_surface: bool,
     /// PST prefactor on m_j/(ρ_i + ρ_j): 1 or 2 (equations.md §2, ambiguity settled in docs).
     pub shift_factor: f64,
     /// PST anti-clustering coefficient R (Monaghan 2000: 0.2).
@@ -203,6 +208,7 @@ impl SchemeParameters {
             frozen_diffusion: true,
             artificial_alpha: 0.01,
             shifting: true,
+            free_surface: false,
             shift_factor: 2.0,
             shift_r: 0.2,
             shift_n: 4,

@@ -6,7 +6,8 @@
 //! Order of work in one evaluation: place the walls and bodies → pressure from the linear EOS →
 //! neighbours over fluid and ghosts (Verlet skin) → ghost values from the fluid → renormalised
 //! density gradient, tensor and gradient in one pass (only when the diffusive terms are evaluated and RDGC is on) →
-//! continuity + momentum → loads on the bodies. After the integration step, particle shifting.
+//! continuity + momentum → loads on the bodies. After the integration step, particle shifting
+//! (with a free surface, along it only: `surface.rs`).
 //!
 //! With walls, the sources of every pass are the fluid followed by the ghosts, gathered into
 //! source arrays before each evaluation; without walls the passes read the fluid's own arrays.
@@ -14,11 +15,12 @@
 mod rates;
 mod renormalisation;
 mod shifting;
+pub mod surface;
 mod walls;
 
 pub use rates::{rates, RateInputs, RateOutputs};
 pub use renormalisation::renormalised_density_gradient;
-pub use shifting::{shifts, ShiftInputs};
+pub use shifting::{shifts, shifts_and_lambda, ShiftInputs};
 
 use super::{Counters, IntegratorKind, Scheme, SchemeError, SchemeParameters, ShiftStatistics};
 use crate::boundary::{ghost_loads, Boundary, LoadInputs, Slip};
@@ -51,6 +53,8 @@ pub struct DeltaSph<K: Kernel<D>, const D: usize> {
     volume: Vec<f64>,
     grad_rho: Vec<Vector<D>>,
     shift: Vec<Vector<D>>,
+    /// λ of the fluid, then 1 for the ghosts (only with a free surface).
+    lambda: Vec<f64>,
     sources: Sources<D>,
     slip: Vec<Slip>,
     statistics: ShiftStatistics,
@@ -83,6 +87,7 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             volume: Vec::new(),
             grad_rho: Vec::new(),
             shift: Vec::new(),
+            lambda: Vec::new(),
             sources: Sources::default(),
             slip: Vec::new(),
             statistics: ShiftStatistics::default(),
@@ -108,6 +113,10 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         self.volume.resize(all, 0.0);
         self.grad_rho.resize(all, z);
         self.shift.resize(n, z);
+        self.lambda.clear();
+        if self.parameters.free_surface {
+            self.lambda.resize(all, 1.0);
+        }
         let extra = if n_ghosts > 0 { all } else { 0 };
         let s = &mut self.sources;
         s.x.resize(extra, z);
@@ -151,8 +160,9 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         let prm = &self.parameters;
         let h = prm.h();
         let rdgc = diffuse && prm.rdgc;
+        let surface = prm.free_surface;
         let src = self.sources.view_or(fluid, walls);
-        if rdgc {
+        if rdgc || (diffuse && surface) {
             let start = Instant::now();
             renormalised_density_gradient::<K, D>(
                 domain,
@@ -162,6 +172,7 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
                 &self.volume,
                 src.rho,
                 &mut self.grad_rho[..n],
+                surface.then(|| &mut self.lambda[..n]),
             );
             self.counters
                 .timed_pass("density gradient", &self.search.list, start);
@@ -185,6 +196,7 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             grad_rho: &self.grad_rho,
             rdgc,
             tic: prm.tic,
+            lambda: surface.then(|| &self.lambda[..n]),
             delta_coefficient: prm.delta * h * prm.c0,
             viscous_coefficient: kinematic * prm.rho0,
             body_force,
@@ -347,13 +359,28 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             x: src.x,
             rho: src.rho,
             mass: src.mass,
+            volume: &self.volume,
             prefactor: cfl_ma * (2.0 * h) * (2.0 * h) * prm.shift_factor,
             inverse_w_dx: 1.0 / w_dx,
             r: prm.shift_r,
             n: prm.shift_n,
         };
         let start = Instant::now();
-        shifts::<K, D>(&inputs, &mut self.shift);
+        if prm.free_surface {
+            let n = fluid.len();
+            shifts_and_lambda::<K, D>(&inputs, &mut self.shift, &mut self.lambda[..n]);
+            let surface = surface::SurfaceInputs {
+                domain,
+                list: &self.search.list,
+                h,
+                x: src.x,
+                volume: &self.volume,
+                lambda: &self.lambda,
+            };
+            surface::correct_near_surface::<K, D>(&surface, &mut self.shift);
+        } else {
+            shifts::<K, D>(&inputs, &mut self.shift);
+        }
         self.count_pass("shifting", start);
         let inv_dx = 1.0 / prm.dx;
         let clamp = prm.shift_clamp;
@@ -545,12 +572,13 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D> {
         let v = std::mem::size_of::<Vector<D>>();
         // x0 u0 sum_x sum_u du diffusive_du grad_rho shift; rho0 sum_rho drho diffusive_drho volume;
         // the search's reference positions; the cell arrays (~2 u32); with walls, the source
-        // arrays (x u rho p mass)
+        // arrays (x u rho p mass); with a free surface, λ
         let sources = if self.sources.x.is_empty() {
             0
         } else {
             2 * v + 3 * 8
         };
-        8 * v + 5 * 8 + v + 8 + sources + self.search.list.bytes_per_particle()
+        let surface = if self.lambda.is_empty() { 0 } else { 8 };
+        8 * v + 5 * 8 + v + 8 + sources + surface + self.search.list.bytes_per_particle()
     }
 }

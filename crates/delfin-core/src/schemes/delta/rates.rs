@@ -5,8 +5,8 @@
 //!   with `ψ_ij = 2(ρ_j − ρ_i) − (⟨∇ρ⟩_i + ⟨∇ρ⟩_j)·r_ji` (Antuono et al. 2010; without RDGC the
 //!   gradient term is dropped);
 //! - momentum `Du_i/Dt = −(1/ρ_i) Σ_j F_ij ∇_i W_ij V_j + K ν (ρ0/ρ_i) Σ_j π_ij ∇_i W_ij V_j + f`,
-//!   `F_ij = p_j + p_i` unless tensile-instability control is on and `p_i < 0`, then `p_j − p_i`
-//!   (Sun et al. 2018, AOR 72:60, Eq. 9); `π_ij = u_ji·r_ji / |r_ji|²`, `K = 2(d + 2)`.
+//!   `F_ij = p_j + p_i` unless tensile-instability control is on, `p_i < 0` and i is not in a
+//!   free-surface region, then `p_j − p_i` (Sun et al. 2018, AOR 72:60, Eq. 9); `π_ij = u_ji·r_ji / |r_ji|²`, `K = 2(d + 2)`.
 //!
 //! The diffusive terms (δ-term and viscosity) go to separate outputs so that RK4 can freeze them.
 //! Neighbours are taken two at a time in lanes ([`crate::lanes`]).
@@ -43,6 +43,9 @@ pub struct RateInputs<'a, const D: usize> {
     pub rdgc: bool,
     /// Tensile-instability control.
     pub tic: bool,
+    /// The free-surface indicator λ of the fluid particles, where the flow has a free surface:
+    /// TIC is off where `λ_i ≤ INTERIOR_LAMBDA` (equations.md §2).
+    pub lambda: Option<&'a [f64]>,
     /// δ h c0.
     pub delta_coefficient: f64,
     /// K ν ρ0 (or α h c0 ρ0 for inviscid runs).
@@ -96,7 +99,12 @@ pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool>(
                 gi[k] = F64x2::splat(inp.grad_rho[i][k]);
             }
             // TIC sign of p_i, hoisted out of the pair loop
-            let p_i_term = F64x2::splat(if inp.tic && p_i < 0.0 { -p_i } else { p_i });
+            // (off in the free-surface region, λ_i ≤ INTERIOR_LAMBDA, where there is one)
+            let surface = inp
+                .lambda
+                .is_some_and(|l| l[i] <= super::surface::INTERIOR_LAMBDA);
+            let tic = inp.tic && !surface;
+            let p_i_term = F64x2::splat(if tic && p_i < 0.0 { -p_i } else { p_i });
             let z = F64x2::splat(0.0);
             let mut divergence = z;
             let mut pressure = [z; D];

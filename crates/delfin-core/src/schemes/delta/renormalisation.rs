@@ -10,12 +10,15 @@ use crate::kernel::Kernel;
 use crate::lanes::F64x2;
 use crate::neighbours::NeighbourList;
 use crate::schemes::{for_each_neighbour_pair, pair_geometry_x2, Image};
-use crate::vector::{identity, inverse, mat_vec, Vector};
+use crate::vector::{identity, inverse, mat_vec, smallest_eigenvalue_symmetric, Matrix, Vector};
 use rayon::prelude::*;
 
 /// Fills `grad_rho` with ⟨∇ρ⟩_i, accumulating the tensor sum and the raw gradient in one pass
 /// over the pairs (both share the pair's geometry; `L_i` is only ever needed by particle `i`
-/// itself, so it is inverted in registers and never stored).
+/// itself, so it is inverted in registers and never stored). With `lambda`, also the smallest
+/// eigenvalue λ_i of `L_i⁻¹` (the free-surface indicator of equations.md §2; ~1 inside the
+/// fluid).
+#[allow(clippy::too_many_arguments)]
 pub fn renormalised_density_gradient<K: Kernel<D>, const D: usize>(
     domain: &Domain<D>,
     list: &NeighbourList,
@@ -24,35 +27,74 @@ pub fn renormalised_density_gradient<K: Kernel<D>, const D: usize>(
     volume: &[f64],
     rho: &[f64],
     grad_rho: &mut [Vector<D>],
+    lambda: Option<&mut [f64]>,
 ) {
     let image = Image::of(domain);
+    let a = PassArrays {
+        list,
+        h,
+        x,
+        volume,
+        rho,
+    };
+    match lambda {
+        None => grad_rho
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(i, g_i)| *g_i = gradient_of::<K, D>(&a, &image, i).0),
+        Some(lambda) => grad_rho
+            .par_iter_mut()
+            .zip(lambda.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, (g_i, l_i))| {
+                let (g, b) = gradient_of::<K, D>(&a, &image, i);
+                *g_i = g;
+                *l_i = smallest_eigenvalue_symmetric(&b);
+            }),
+    }
+}
+
+struct PassArrays<'a, const D: usize> {
+    list: &'a NeighbourList,
+    h: f64,
+    x: &'a [Vector<D>],
+    volume: &'a [f64],
+    rho: &'a [f64],
+}
+
+/// ⟨∇ρ⟩_i and `L_i⁻¹` of particle `i`.
+#[inline(always)]
+fn gradient_of<K: Kernel<D>, const D: usize>(
+    a: &PassArrays<D>,
+    image: &Image<D>,
+    i: usize,
+) -> (Vector<D>, Matrix<D>) {
+    let (x, volume, rho, h) = (a.x, a.volume, a.rho, a.h);
     let far = 2.0 * K::SUPPORT * h;
-    grad_rho.par_iter_mut().enumerate().for_each(|(i, g_i)| {
-        let xi = &x[i];
-        let rho_i = F64x2::splat(rho[i]);
-        let z = F64x2::splat(0.0);
-        let mut b = [[z; D]; D];
-        let mut g = [z; D];
-        for_each_neighbour_pair(list.of(i), |ja, jb, pad| {
-            let (r_ij, _r2, _w, f) =
-                pair_geometry_x2::<K, D>(&image, xi, &x[ja], &x[jb], h, pad.then_some(far));
-            let fv = f * F64x2::new(volume[ja], volume[jb]);
-            // (r_j − r_i) ⊗ ∇_i W_ij V_j = −r_ij ⊗ (f r_ij) V_j
-            let s = -fv;
-            for a in 0..D {
-                for c in 0..D {
-                    b[a][c] = b[a][c] + s * r_ij[a] * r_ij[c];
-                }
+    let xi = &x[i];
+    let rho_i = F64x2::splat(rho[i]);
+    let z = F64x2::splat(0.0);
+    let mut b = [[z; D]; D];
+    let mut g = [z; D];
+    for_each_neighbour_pair(a.list.of(i), |ja, jb, pad| {
+        let (r_ij, _r2, _w, f) =
+            pair_geometry_x2::<K, D>(image, xi, &x[ja], &x[jb], h, pad.then_some(far));
+        let fv = f * F64x2::new(volume[ja], volume[jb]);
+        // (r_j − r_i) ⊗ ∇_i W_ij V_j = −r_ij ⊗ (f r_ij) V_j
+        let s = -fv;
+        for p in 0..D {
+            for c in 0..D {
+                b[p][c] = b[p][c] + s * r_ij[p] * r_ij[c];
             }
-            // (ρ_j − ρ_i) ∇_i W_ij V_j
-            let t = (F64x2::new(rho[ja], rho[jb]) - rho_i) * fv;
-            for k in 0..D {
-                g[k] = g[k] + t * r_ij[k];
-            }
-        });
-        let b = b.map(|row| row.map(F64x2::sum));
-        let g = g.map(F64x2::sum);
-        let l = inverse(&b).unwrap_or_else(identity::<D>);
-        *g_i = mat_vec(&l, &g);
+        }
+        // (ρ_j − ρ_i) ∇_i W_ij V_j
+        let t = (F64x2::new(rho[ja], rho[jb]) - rho_i) * fv;
+        for k in 0..D {
+            g[k] = g[k] + t * r_ij[k];
+        }
     });
+    let b = b.map(|row| row.map(F64x2::sum));
+    let g = g.map(F64x2::sum);
+    let l = inverse(&b).unwrap_or_else(identity::<D>);
+    (mat_vec(&l, &g), b)
 }

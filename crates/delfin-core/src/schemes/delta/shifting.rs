@@ -10,7 +10,7 @@ use crate::kernel::Kernel;
 use crate::lanes::F64x2;
 use crate::neighbours::NeighbourList;
 use crate::schemes::{for_each_neighbour_pair, pair_geometry_x2, Image};
-use crate::vector::Vector;
+use crate::vector::{smallest_eigenvalue_symmetric, Matrix, Vector};
 use rayon::prelude::*;
 
 /// Inputs of the shifting pass.
@@ -27,6 +27,8 @@ pub struct ShiftInputs<'a, const D: usize> {
     pub rho: &'a [f64],
     /// Masses.
     pub mass: &'a [f64],
+    /// Volumes V = m/ρ (read only by [`shifts_and_lambda`]).
+    pub volume: &'a [f64],
     /// The whole prefactor `CFL·Ma·(2h)²·φ`.
     pub prefactor: f64,
     /// 1 / W(Δx).
@@ -40,41 +42,77 @@ pub struct ShiftInputs<'a, const D: usize> {
 /// Computes the shifts δr_i.
 pub fn shifts<K: Kernel<D>, const D: usize>(inp: &ShiftInputs<D>, shift: &mut [Vector<D>]) {
     let image = Image::of(inp.domain);
+    shift.par_iter_mut().enumerate().for_each(|(i, s_i)| {
+        *s_i = shift_of::<K, D, false>(inp, &image, i).0;
+    });
+}
+
+/// Computes the shifts δr_i and, from the same pairs, the smallest eigenvalue λ_i of
+/// `L_i⁻¹ = Σ_j (r_j − r_i) ⊗ ∇_i W_ij V_j` (the free-surface indicator, equations.md §2).
+pub fn shifts_and_lambda<K: Kernel<D>, const D: usize>(
+    inp: &ShiftInputs<D>,
+    shift: &mut [Vector<D>],
+    lambda: &mut [f64],
+) {
+    let image = Image::of(inp.domain);
+    shift
+        .par_iter_mut()
+        .zip(lambda.par_iter_mut())
+        .enumerate()
+        .for_each(|(i, (s_i, l_i))| {
+            let (s, m) = shift_of::<K, D, true>(inp, &image, i);
+            *s_i = s;
+            *l_i = smallest_eigenvalue_symmetric(&m);
+        });
+}
+
+/// The shift of particle `i` and, when `TENSOR`, its tensor `L_i⁻¹` (zero otherwise).
+#[inline(always)]
+fn shift_of<K: Kernel<D>, const D: usize, const TENSOR: bool>(
+    inp: &ShiftInputs<D>,
+    image: &Image<D>,
+    i: usize,
+) -> (Vector<D>, Matrix<D>) {
     let far = 2.0 * K::SUPPORT * inp.h;
     let (inverse_w_dx, r) = (F64x2::splat(inp.inverse_w_dx), F64x2::splat(inp.r));
-    shift.par_iter_mut().enumerate().for_each(|(i, s_i)| {
-        let xi = &inp.x[i];
-        let rho_i = F64x2::splat(inp.rho[i]);
-        let mut s = [F64x2::splat(0.0); D];
-        for_each_neighbour_pair(inp.list.of(i), |a, b, pad| {
-            let (r_ij, _r2, w, f) = pair_geometry_x2::<K, D>(
-                &image,
-                xi,
-                &inp.x[a],
-                &inp.x[b],
-                inp.h,
-                pad.then_some(far),
-            );
-            let ratio = w * inverse_w_dx;
-            // n = 4 (the default) as two squarings, the same operations as integer_power
-            let power = if inp.n == 4 {
-                let r2 = ratio * ratio;
-                r2 * r2
-            } else {
-                let [p0, p1] = ratio.to_array();
-                F64x2::new(integer_power(p0, inp.n), integer_power(p1, inp.n))
-            };
-            let mass = F64x2::new(inp.mass[a], inp.mass[b]);
-            let rho_sum = rho_i + F64x2::new(inp.rho[a], inp.rho[b]);
-            let weight = (F64x2::splat(1.0) + r * power) * f * mass / rho_sum;
-            for k in 0..D {
-                s[k] = s[k] + weight * r_ij[k];
-            }
-        });
+    let xi = &inp.x[i];
+    let rho_i = F64x2::splat(inp.rho[i]);
+    let z = F64x2::splat(0.0);
+    let mut s = [z; D];
+    let mut m = [[z; D]; D];
+    for_each_neighbour_pair(inp.list.of(i), |a, b, pad| {
+        let (r_ij, _r2, w, f) =
+            pair_geometry_x2::<K, D>(image, xi, &inp.x[a], &inp.x[b], inp.h, pad.then_some(far));
+        let ratio = w * inverse_w_dx;
+        // n = 4 (the default) as two squarings, the same operations as integer_power
+        let power = if inp.n == 4 {
+            let r2 = ratio * ratio;
+            r2 * r2
+        } else {
+            let [p0, p1] = ratio.to_array();
+            F64x2::new(integer_power(p0, inp.n), integer_power(p1, inp.n))
+        };
+        let mass = F64x2::new(inp.mass[a], inp.mass[b]);
+        let rho_sum = rho_i + F64x2::new(inp.rho[a], inp.rho[b]);
+        let weight = (F64x2::splat(1.0) + r * power) * f * mass / rho_sum;
         for k in 0..D {
-            s_i[k] = -inp.prefactor * s[k].sum();
+            s[k] = s[k] + weight * r_ij[k];
+        }
+        if TENSOR {
+            // (r_j − r_i) ⊗ ∇_i W_ij V_j = −r_ij ⊗ (f r_ij) V_j
+            let fv = -(f * F64x2::new(inp.volume[a], inp.volume[b]));
+            for p in 0..D {
+                for q in 0..D {
+                    m[p][q] = m[p][q] + fv * r_ij[p] * r_ij[q];
+                }
+            }
         }
     });
+    let mut out = [0.0; D];
+    for k in 0..D {
+        out[k] = -inp.prefactor * s[k].sum();
+    }
+    (out, m.map(|row| row.map(F64x2::sum)))
 }
 
 /// `x^n` by repeated squaring, inlined in the pair loop. The same sequence of multiplications as
