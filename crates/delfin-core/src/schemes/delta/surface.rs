@@ -100,3 +100,112 @@ pub fn surface_normal<K: Kernel<D>, const D: usize>(
     }
     Some(n)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kernel::WendlandC2;
+    use crate::neighbours::NeighbourSearch;
+    use crate::schemes::delta::renormalised_density_gradient;
+
+    /// A slab of 12 rows, periodic in x, with free surfaces above and below (h = 2Δx).
+    /// Measured on the unperturbed lattice: λ = 0.50 on the top row, 0.70 on the next, 0.94 on
+    /// the third and 0.999 inside, so the rows next to each surface shift along it only.
+    #[test]
+    fn slab_surfaces_are_detected_and_shifts_run_along_them() {
+        let (nx, ny, dx) = (16, 12, 1.0 / 16.0);
+        let h = 2.0 * dx;
+        let mut x = Vec::new();
+        for j in 0..ny {
+            for i in 0..nx {
+                x.push([(i as f64 + 0.5) * dx, (j as f64 + 0.5) * dx]);
+            }
+        }
+        let domain = Domain {
+            lower: [0.0, -1.0],
+            upper: [1.0, 2.0],
+            periodic: [true, false],
+        };
+        let mut search = NeighbourSearch::new(2.0 * h, 0.15 * 2.0 * h);
+        search.update(&x, &domain).expect("box");
+        let n = x.len();
+        let volume = vec![dx * dx; n];
+        let rho = vec![1.0; n];
+        let mut grad = vec![[0.0; 2]; n];
+        let mut lambda = vec![0.0; n];
+        renormalised_density_gradient::<WendlandC2, 2>(
+            &domain,
+            &search.list,
+            h,
+            &x,
+            &volume,
+            &rho,
+            &mut grad,
+            Some(&mut lambda),
+        );
+        let row = |j: usize| lambda[j * nx + 3];
+        assert!(
+            (row(ny - 1) - 0.4996).abs() < 1e-3,
+            "top row λ {}",
+            row(ny - 1)
+        );
+        assert!(
+            (row(0) - row(ny - 1)).abs() < 1e-12,
+            "the slab is symmetric"
+        );
+        assert!(
+            (row(ny - 2) - 0.7001).abs() < 1e-3,
+            "second row λ {}",
+            row(ny - 2)
+        );
+        assert!(row(ny - 3) > INTERIOR_LAMBDA, "third row λ {}", row(ny - 3));
+        assert!(
+            (row(ny / 2) - 0.9992).abs() < 1e-3,
+            "interior λ {}",
+            row(ny / 2)
+        );
+        let inp = SurfaceInputs {
+            domain: &domain,
+            list: &search.list,
+            h,
+            x: &x,
+            volume: &volume,
+            lambda: &lambda,
+        };
+        let top = surface_normal::<WendlandC2, 2>(&inp, (ny - 1) * nx + 3).unwrap();
+        let bottom = surface_normal::<WendlandC2, 2>(&inp, 3).unwrap();
+        assert!(
+            top[0].abs() < 1e-12 && (top[1] - 1.0).abs() < 1e-12,
+            "{top:?}"
+        );
+        assert!(
+            bottom[0].abs() < 1e-12 && (bottom[1] + 1.0).abs() < 1e-12,
+            "{bottom:?}"
+        );
+        // a diagonal shift everywhere: along the surface next to it, whole inside
+        let mut shift = vec![[0.01, 0.02]; n];
+        correct_near_surface::<WendlandC2, 2>(&inp, &mut shift);
+        for j in 0..ny {
+            let s = shift[j * nx + 3];
+            if j < 2 || j >= ny - 2 {
+                assert_eq!(s[1], 0.0, "row {j}: no shift across the surface");
+                assert!(
+                    (s[0] - 0.01).abs() < 1e-15,
+                    "row {j}: the shift along it stays"
+                );
+            } else {
+                assert_eq!(s, [0.01, 0.02], "row {j}");
+            }
+        }
+        // an exposed particle (λ < 0.4) does not shift
+        let mut lonely = lambda.clone();
+        lonely[5] = 0.3;
+        let inp = SurfaceInputs {
+            lambda: &lonely,
+            ..inp
+        };
+        let mut shift = vec![[0.01, 0.02]; n];
+        correct_near_surface::<WendlandC2, 2>(&inp, &mut shift);
+        assert_eq!(shift[5], [0.0, 0.0]);
+    }
+}
