@@ -6,7 +6,8 @@
 //!   gradient term is dropped);
 //! - momentum `Du_i/Dt = −(1/ρ_i) Σ_j F_ij ∇_i W_ij V_j + K ν (ρ0/ρ_i) Σ_j π_ij ∇_i W_ij V_j + f`,
 //!   `F_ij = p_j + p_i` unless tensile-instability control is on, `p_i < 0` and i is not in a
-//!   free-surface region, then `p_j − p_i` (Sun et al. 2018, AOR 72:60, Eq. 9); `π_ij = u_ji·r_ji / |r_ji|²`, `K = 2(d + 2)`.
+//!   free-surface region, then `p_j − p_i` (Sun et al. 2018, AOR 72:60, Eq. 9);
+//!   `π_ij = u_ji·r_ji / |r_ji|²`, `K = 2(d + 2)`.
 //!
 //! The diffusive terms (δ-term and viscosity) go to separate outputs so that RK4 can freeze them.
 //! Neighbours are taken two at a time in lanes ([`crate::lanes`]).
