@@ -123,6 +123,28 @@ pub fn run_settings(path: &Path) -> Result<(String, Option<f64>, bool), CaseErro
     Ok((text, every, s[1] != 0.0))
 }
 
+/// Section `name` of `c`, checked to hold `width` values for each of `count` bodies.
+fn per_body<'a>(
+    path: &Path,
+    c: &'a Checkpoint,
+    name: &str,
+    width: usize,
+    count: usize,
+) -> Result<&'a [f64], CaseError> {
+    let values = c
+        .f64s(name)
+        .map_err(|e| CaseError::Checkpoint(e.to_string()))?;
+    if values.len() != width * count {
+        return Err(CaseError::Checkpoint(format!(
+            "{}: section `{name}` holds {} values, the case's {count} bodies need {}",
+            path.display(),
+            values.len(),
+            width * count
+        )));
+    }
+    Ok(values)
+}
+
 /// Restores `sim` (built from the same case) from the checkpoint at `path`; returns its time.
 pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
     let err = |e: delfin_io::checkpoint::CheckpointError| CaseError::Checkpoint(e.to_string());
@@ -159,15 +181,8 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
             path.display()
         )));
     }
-    let bodies = c.f64s("bodies").map_err(err)?;
-    if bodies.len() != BODY_VALUES * sim.boundary.bodies().len() {
-        return Err(CaseError::Checkpoint(format!(
-            "{}: holds {} body values, the case has {} bodies",
-            path.display(),
-            bodies.len(),
-            sim.boundary.bodies().len()
-        )));
-    }
+    let count = sim.boundary.bodies().len();
+    let bodies = per_body(path, &c, "bodies", BODY_VALUES, count)?;
     for (k, v) in bodies.chunks_exact(BODY_VALUES).enumerate() {
         let state = BodyState {
             centre: [v[0], v[1]],
@@ -183,15 +198,7 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
         };
         sim.boundary.restore_state(k, state, loads);
     }
-    let impulses = c.f64s("impulses").map_err(err)?;
-    if impulses.len() != IMPULSE_VALUES * sim.boundary.bodies().len() {
-        return Err(CaseError::Checkpoint(format!(
-            "{}: holds {} impulse values, the case has {} bodies",
-            path.display(),
-            impulses.len(),
-            sim.boundary.bodies().len()
-        )));
-    }
+    let impulses = per_body(path, &c, "impulses", IMPULSE_VALUES, count)?;
     for (k, v) in impulses.chunks_exact(IMPULSE_VALUES).enumerate() {
         let impulse = Loads {
             force: [v[0], v[1]],
