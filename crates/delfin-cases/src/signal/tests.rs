@@ -127,7 +127,9 @@ fn mean_and_amplitude_of_a_sine_plus_constant() {
 }
 
 /// One spike of 10× the amplitude doubles the half-range but moves the RMS amplitude by its
-/// share of the energy only.
+/// share of the energy only. Expected: mean square 0.3²/2 = 0.045 plus the spike's
+/// 3² × 0.05/100 ≈ 0.0045, so √(2 × 0.0495) ≈ 0.315; the bound 0.02 allows that 0.015 with
+/// room for the trapezoidal weights. The half-range is (3 + 0.3)/2 = 1.65.
 #[test]
 fn rms_amplitude_shrugs_off_a_spike() {
     let f = 0.2;
