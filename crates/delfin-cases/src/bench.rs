@@ -4,8 +4,9 @@
 
 use crate::error::CaseError;
 use crate::taylor_green::TaylorGreen;
-use delfin_core::schemes::{Counters, PassTiming, SchemeKind};
-use delfin_core::{ParticleSet, Simulation};
+use delfin_core::counters::{Counters, PassTiming};
+use delfin_core::schemes::SchemeKind;
+use delfin_core::Simulation;
 use serde_json::json;
 use std::path::PathBuf;
 use std::time::Instant;
@@ -113,13 +114,13 @@ pub fn measure(
             sim.step(f64::INFINITY)?;
         }
         let steps = ((work / particles as f64).ceil() as u64).max(3);
-        let before = sim.scheme().counters();
+        let before = *sim.counters();
         let start = Instant::now();
         for _ in 0..steps {
             sim.step(f64::INFINITY)?;
         }
         let seconds = start.elapsed().as_secs_f64();
-        let after = sim.scheme().counters();
+        let after = *sim.counters();
         let pairs = (after.pair_visits - before.pair_visits) as f64;
         let passes = (after.passes - before.passes) as f64;
         Ok(BenchResult {
@@ -131,10 +132,9 @@ pub fn measure(
             seconds,
             particle_steps_per_second: particles as f64 * steps as f64 / seconds,
             ns_per_pair: seconds * threads as f64 * 1e9 / pairs,
-            neighbours_per_particle: sim.scheme().neighbours().pairs() as f64 / particles as f64,
+            neighbours_per_particle: sim.neighbours().pairs() as f64 / particles as f64,
             passes_per_step: passes / steps as f64,
-            bytes_per_particle: ParticleSet::<2>::bytes_per_particle()
-                + sim.scheme().bytes_per_particle(),
+            bytes_per_particle: sim.bytes_per_particle().round() as usize,
             passes: pass_difference(&before, &after),
         })
     })

@@ -99,7 +99,7 @@ pub fn write(
     c.put_f64("scheme", &state);
     c.write(path)
         .map_err(|e| CaseError::Checkpoint(e.to_string()))?;
-    sim.scheme_mut().invalidate_neighbours();
+    sim.invalidate_neighbours();
     Ok(())
 }
 
@@ -214,7 +214,7 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
         )));
     }
     sim.set_clock(time, steps);
-    sim.scheme_mut().invalidate_neighbours();
+    sim.invalidate_neighbours();
     let domain = sim.domain;
     sim.boundary.place(&domain, time);
     Ok(time)

@@ -185,7 +185,7 @@ fn run_inner(
     }
     progress.finish();
     let wall = started.elapsed().as_secs_f64();
-    let counters = sim.scheme().counters();
+    let counters = *sim.counters();
     let obj = record.as_object_mut().expect("object");
     obj.insert(
         "status".into(),

@@ -15,11 +15,16 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod boundary;
+pub mod context;
+pub mod counters;
 pub mod domain;
 pub mod eos;
+mod footprint;
+pub mod integrator;
 pub mod kernel;
 pub mod lanes;
 pub mod neighbours;
+pub mod pairs;
 pub mod particles;
 pub mod schemes;
 pub mod simulation;

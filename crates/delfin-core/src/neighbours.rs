@@ -167,6 +167,12 @@ impl<const D: usize> CellGrid<D> {
         self.cells
     }
 
+    /// Bytes held, measured from the capacities of the arrays.
+    pub fn bytes(&self) -> usize {
+        use crate::footprint::bytes;
+        bytes(&self.cell_start) + bytes(&self.sorted) + bytes(&self.cell_of) + bytes(&self.fill)
+    }
+
     /// Calls `visit(run)` for every run of `sorted` covering the cells around `x`, in a fixed
     /// order (axis 0 fastest). Cells adjacent along axis 0 are contiguous in `sorted`, so a row
     /// of cells that does not wrap is one run.
@@ -258,9 +264,9 @@ impl NeighbourList {
         self.count.iter().map(|&c| c as usize).sum()
     }
 
-    /// Bytes held per particle.
-    pub fn bytes_per_particle(&self) -> usize {
-        4 * self.stride + 4
+    /// Bytes held, measured from the capacities of the arrays.
+    pub fn bytes(&self) -> usize {
+        crate::footprint::bytes(&self.count) + crate::footprint::bytes(&self.index)
     }
 
     /// Fills the lists of `destinations` with the `sources` within `radius`, using `grid` (built
@@ -407,6 +413,11 @@ impl<const D: usize> NeighbourSearch<D> {
     /// Number of list builds so far.
     pub fn builds(&self) -> u64 {
         self.builds
+    }
+
+    /// Bytes held by the grid, the lists and the reference positions (from capacities).
+    pub fn bytes(&self) -> usize {
+        self.grid.bytes() + self.list.bytes() + crate::footprint::bytes(&self.reference)
     }
 
     /// Forces a rebuild at the next [`update`](Self::update).

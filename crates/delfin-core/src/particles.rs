@@ -94,9 +94,16 @@ impl<const D: usize> ParticleSet<D> {
         gather(&mut self.id, order, &mut scratch.ids);
     }
 
-    /// Bytes held per particle by the fields of the set.
-    pub fn bytes_per_particle() -> usize {
-        2 * std::mem::size_of::<Vector<D>>() + 5 * 8
+    /// Bytes held by the fields of the set, measured from their capacities.
+    pub fn bytes(&self) -> usize {
+        use crate::footprint::bytes;
+        bytes(&self.position)
+            + bytes(&self.velocity)
+            + bytes(&self.density)
+            + bytes(&self.pressure)
+            + bytes(&self.mass)
+            + bytes(&self.smoothing_length)
+            + bytes(&self.id)
     }
 
     /// Total mass.

@@ -2,11 +2,13 @@
 //! periodic spatial re-sorting. Cases never write their own time loop.
 
 use crate::boundary::Boundary;
+use crate::context::Evaluation;
+use crate::counters::Counters;
 use crate::domain::Domain;
-use crate::neighbours::CellGrid;
+use crate::neighbours::{CellGrid, NeighbourList};
 use crate::particles::ParticleSet;
 use crate::particles::ReorderScratch;
-use crate::schemes::{build, Scheme, SchemeError, SchemeParameters};
+use crate::schemes::{build, Scheme, SchemeError, SchemeKind, SchemeParameters};
 
 /// Why a run stopped.
 #[derive(Debug, Clone, PartialEq)]
@@ -65,10 +67,15 @@ impl From<SchemeError> for StepError {
 /// order of ρ0 c0², far beyond any weakly compressible flow: the run has failed. Where ρ is a
 /// summation density (TVF, EDAC) it only weights the pairs, and two particles passing close by
 /// can transiently double it, so the band is wider.
-pub fn default_density_band(kind: crate::SchemeKind) -> (f64, f64) {
+pub fn default_density_band(kind: SchemeKind) -> (f64, f64) {
     match kind {
-        crate::SchemeKind::Tvf | crate::SchemeKind::Edac => (0.1, 10.0),
-        _ => (0.5, 2.0),
+        SchemeKind::Tvf | SchemeKind::Edac => (0.1, 10.0),
+        SchemeKind::DeltaPlus
+        | SchemeKind::DeltaSph
+        | SchemeKind::Iteration1
+        | SchemeKind::Iteration2
+        | SchemeKind::Iteration3
+        | SchemeKind::Wcsph => (0.5, 2.0),
     }
 }
 
@@ -81,6 +88,7 @@ pub struct Simulation<const D: usize> {
     /// Walls and bodies.
     pub boundary: Boundary<D>,
     scheme: Box<dyn Scheme<D>>,
+    context: Evaluation<D>,
     time: f64,
     steps: u64,
     /// Re-sort particles along the cell order every this many steps (0: never).
@@ -108,17 +116,14 @@ impl<const D: usize> Simulation<D> {
         boundary: Boundary<D>,
         domain: Domain<D>,
     ) -> Result<Self, StepError> {
-        let scheme = build::<D>(parameters);
-        if !boundary.is_empty() && !scheme.supports_walls() {
-            return Err(StepError::Scheme(SchemeError::WallsUnsupported(
-                parameters.kind.name(),
-            )));
-        }
+        let scheme = build::<D>(parameters)?;
+        let support = parameters.support();
         let mut sim = Simulation {
             fluid,
             domain,
             boundary,
             scheme,
+            context: Evaluation::new(support, parameters.skin * support),
             time: 0.0,
             steps: 0,
             resort_interval: 50,
@@ -126,10 +131,25 @@ impl<const D: usize> Simulation<D> {
             grid: CellGrid::default(),
             scratch: ReorderScratch::default(),
         };
-        sim.scheme
-            .initialise(&mut sim.fluid, &mut sim.boundary, &sim.domain)?;
+        sim.resize()?;
+        sim.scheme.initialise(
+            &mut sim.fluid,
+            &mut sim.boundary,
+            &sim.domain,
+            &mut sim.context,
+        )?;
         sim.check()?;
         Ok(sim)
+    }
+
+    /// Sizes the context's and the scheme's arrays for the current particle counts. Call it
+    /// after inserting or removing particles; a step that does not change the counts never
+    /// calls it, so it allocates nothing.
+    pub fn resize(&mut self) -> Result<(), StepError> {
+        let (n, ghosts) = (self.fluid.len(), self.boundary.ghosts.len());
+        self.context.resize(n, ghosts);
+        self.scheme.resize(n, &self.boundary)?;
+        Ok(())
     }
 
     /// Current time.
@@ -159,6 +179,7 @@ impl<const D: usize> Simulation<D> {
             &mut self.fluid,
             &mut self.boundary,
             &self.domain,
+            &mut self.context,
             self.time,
             dt,
         )?;
@@ -192,6 +213,30 @@ impl<const D: usize> Simulation<D> {
         self.scheme.as_mut()
     }
 
+    /// The work counters of every evaluation so far.
+    pub fn counters(&self) -> &Counters {
+        self.context.counters()
+    }
+
+    /// The current neighbour lists (fluid, then ghosts).
+    pub fn neighbours(&self) -> &NeighbourList {
+        self.context.list()
+    }
+
+    /// Forces the neighbour lists to be rebuilt at the next evaluation. A run does this at
+    /// every checkpoint, so that a resumed run (which starts with fresh lists) visits the
+    /// neighbours in the same order as the uninterrupted one.
+    pub fn invalidate_neighbours(&mut self) {
+        self.context.invalidate();
+    }
+
+    /// Bytes held per fluid particle by the particle set, the context and the scheme, measured
+    /// from the capacities of their arrays.
+    pub fn bytes_per_particle(&self) -> f64 {
+        let total = self.fluid.bytes() + self.context.bytes() + self.scheme.bytes();
+        total as f64 / self.fluid.len().max(1) as f64
+    }
+
     /// Sets the clock (for restarts).
     pub fn set_clock(&mut self, time: f64, steps: u64) {
         self.time = time;
@@ -218,6 +263,7 @@ impl<const D: usize> Simulation<D> {
         let order = self.grid.ordering();
         self.fluid.reorder(order, &mut self.scratch);
         self.scheme.reorder(order);
+        self.context.invalidate();
         Ok(())
     }
 

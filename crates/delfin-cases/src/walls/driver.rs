@@ -249,7 +249,7 @@ fn run_inner(
     }
     progress.finish();
     let wall = started.elapsed().as_secs_f64();
-    let counters = sim.scheme().counters();
+    let counters = *sim.counters();
     let status = if failure.is_some() {
         "unstable"
     } else if stopped {

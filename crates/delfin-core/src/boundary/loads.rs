@@ -26,7 +26,7 @@ use super::Ghosts;
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
-use crate::schemes::pair_geometry;
+use crate::pairs::pair_geometry;
 use crate::vector::{dot, Vector};
 use rayon::prelude::*;
 

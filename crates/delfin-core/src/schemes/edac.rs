@@ -12,20 +12,19 @@
 //! evaluate, then correct `u = u⁰ + Δt a; ũ = u + Δt â; r = r⁰ + Δt ũ; p = p⁰ + Δt ṗ`.
 
 use super::tvf::{PressureLaw, Tvf};
-use super::{Counters, Scheme, SchemeError, SchemeParameters};
+use super::{Scheme, SchemeError, SchemeParameters, ShiftStatistics};
 use crate::boundary::Boundary;
+use crate::context::Evaluation;
 use crate::domain::Domain;
+use crate::integrator::Stages;
 use crate::kernel::Kernel;
-use crate::neighbours::NeighbourList;
 use crate::particles::ParticleSet;
-use crate::vector::Vector;
 
 /// EDAC scheme.
 pub struct Edac<K: Kernel<D>, const D: usize> {
     core: Tvf<K, D>,
-    x0: Vec<Vector<D>>,
-    u0: Vec<Vector<D>>,
-    p0: Vec<f64>,
+    /// The state at the start of the step: positions, velocities and pressures.
+    stages: Stages<D>,
 }
 
 impl<K: Kernel<D>, const D: usize> Edac<K, D> {
@@ -33,9 +32,7 @@ impl<K: Kernel<D>, const D: usize> Edac<K, D> {
     pub fn new(parameters: SchemeParameters) -> Self {
         Edac {
             core: Tvf::with_law(parameters, PressureLaw::Edac),
-            x0: Vec::new(),
-            u0: Vec::new(),
-            p0: Vec::new(),
+            stages: Stages::default(),
         }
     }
 }
@@ -45,24 +42,23 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Edac<K, D> {
         &self.core.parameters
     }
 
+    fn resize(&mut self, n_fluid: usize, boundary: &Boundary<D>) -> Result<(), SchemeError> {
+        self.core.resize_arrays(n_fluid, boundary)?;
+        self.stages.resize(n_fluid, false);
+        Ok(())
+    }
+
     fn initialise(
         &mut self,
         fluid: &mut ParticleSet<D>,
         boundary: &mut Boundary<D>,
         domain: &Domain<D>,
+        context: &mut Evaluation<D>,
     ) -> Result<(), SchemeError> {
-        self.core.resize(fluid, boundary)?;
-        self.x0.resize(fluid.len(), [0.0; D]);
-        self.u0.resize(fluid.len(), [0.0; D]);
-        self.p0.resize(fluid.len(), 0.0);
         boundary.begin_step();
-        self.core.evaluate(fluid, boundary, domain, 0.0)?;
+        self.core.evaluate(fluid, boundary, domain, context, 0.0)?;
         super::tvf::finish_loads(boundary);
         Ok(())
-    }
-
-    fn supports_walls(&self) -> bool {
-        true
     }
 
     fn time_step(&self, _fluid: &ParticleSet<D>) -> f64 {
@@ -74,20 +70,20 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Edac<K, D> {
         fluid: &mut ParticleSet<D>,
         boundary: &mut Boundary<D>,
         domain: &Domain<D>,
+        context: &mut Evaluation<D>,
         time: f64,
         dt: f64,
     ) -> Result<(), SchemeError> {
-        self.x0.copy_from_slice(&fluid.position);
-        self.u0.copy_from_slice(&fluid.velocity);
-        self.p0.copy_from_slice(&fluid.pressure);
+        self.stages
+            .save(&fluid.position, &fluid.velocity, &fluid.pressure);
         self.core
-            .midpoint_update(fluid, domain, (&self.x0, &self.u0, &self.p0), 0.5 * dt);
+            .midpoint_update(fluid, domain, self.stages.saved(), 0.5 * dt);
         boundary.begin_step();
         self.core
-            .evaluate(fluid, boundary, domain, time + 0.5 * dt)?;
+            .evaluate(fluid, boundary, domain, context, time + 0.5 * dt)?;
         super::tvf::finish_loads(boundary);
         self.core
-            .midpoint_update(fluid, domain, (&self.x0, &self.u0, &self.p0), dt);
+            .midpoint_update(fluid, domain, self.stages.saved(), dt);
         Ok(())
     }
 
@@ -95,15 +91,19 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Edac<K, D> {
         self.core.reorder_arrays(order);
     }
 
-    fn counters(&self) -> Counters {
-        self.core.counters
+    fn restart_state(&self) -> Option<Vec<f64>> {
+        None
     }
 
-    fn neighbours(&self) -> &NeighbourList {
-        &self.core.search.list
+    fn restore_restart_state(&mut self, _state: &[f64]) -> bool {
+        false
     }
 
-    fn bytes_per_particle(&self) -> usize {
-        self.core.work_bytes()
+    fn shift_statistics(&self) -> Option<&ShiftStatistics> {
+        None
+    }
+
+    fn bytes(&self) -> usize {
+        self.core.work_bytes() + self.stages.bytes()
     }
 }

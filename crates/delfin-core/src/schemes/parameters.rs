@@ -74,7 +74,14 @@ impl SchemeKind {
 
     /// True for the δ-SPH family.
     pub fn is_delta_family(self) -> bool {
-        !matches!(self, SchemeKind::Wcsph | SchemeKind::Tvf | SchemeKind::Edac)
+        match self {
+            SchemeKind::DeltaPlus
+            | SchemeKind::DeltaSph
+            | SchemeKind::Iteration1
+            | SchemeKind::Iteration2
+            | SchemeKind::Iteration3 => true,
+            SchemeKind::Wcsph | SchemeKind::Tvf | SchemeKind::Edac => false,
+        }
     }
 }
 
@@ -315,7 +322,11 @@ impl SchemeParameters {
                 b: 1.0,
             }),
             SchemeKind::Edac => None,
-            _ => Some(EquationOfState::Linear {
+            SchemeKind::DeltaPlus
+            | SchemeKind::DeltaSph
+            | SchemeKind::Iteration1
+            | SchemeKind::Iteration2
+            | SchemeKind::Iteration3 => Some(EquationOfState::Linear {
                 rho0: self.rho0,
                 c0: self.c0,
             }),

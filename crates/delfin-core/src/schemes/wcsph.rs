@@ -14,17 +14,17 @@
 //! with the fluid's steps; their pressure follows from the Tait EOS. Continuity, momentum and
 //! viscosity of the fluid run over fluid and ghosts; XSPH over the fluid only.
 
-use super::{
-    for_each_neighbour_pair, pair_geometry, pair_geometry_x2, Counters, Image, Scheme, SchemeError,
-    SchemeParameters,
-};
+use super::{Scheme, SchemeError, SchemeParameters, ShiftStatistics};
 use crate::boundary::Boundary;
+use crate::context::Evaluation;
 use crate::domain::Domain;
 use crate::eos::EquationOfState;
+use crate::footprint::bytes;
+use crate::integrator::{StageRates, StageTarget, Stages};
 use crate::kernel::Kernel;
 use crate::lanes::F64x2;
-use crate::neighbours::{NeighbourList, NeighbourSearch};
-use crate::particles::ParticleSet;
+use crate::pairs::{for_each_neighbour_pair, pair_geometry, pair_geometry_x2, Image};
+use crate::particles::{gather, ParticleSet};
 use crate::vector::{dot, Vector};
 use rayon::prelude::*;
 use std::marker::PhantomData;
@@ -33,37 +33,28 @@ use std::marker::PhantomData;
 pub struct Wcsph<K: Kernel<D>, const D: usize> {
     parameters: SchemeParameters,
     eos: EquationOfState,
-    search: NeighbourSearch<D>,
-    x0: Vec<Vector<D>>,
-    u0: Vec<Vector<D>>,
-    rho0: Vec<f64>,
+    stages: Stages<D>,
     ax: Vec<Vector<D>>,
     au: Vec<Vector<D>>,
     arho: Vec<f64>,
     scratch_vectors: Vec<Vector<D>>,
     scratch_scalars: Vec<f64>,
-    walls: DynamicWalls<D>,
-    counters: Counters,
+    walls: DynamicWalls,
     _kernel: PhantomData<K>,
 }
 
-/// Dynamic boundary particles: the ghosts' density state and the fluid-then-ghost sources.
+/// Dynamic boundary particles: the ghosts' density state, its value at the start of the step
+/// and its rate.
 #[derive(Debug, Default)]
-struct DynamicWalls<const D: usize> {
+struct DynamicWalls {
     rho: Vec<f64>,
     rho0: Vec<f64>,
     arho: Vec<f64>,
-    x: Vec<Vector<D>>,
-    u: Vec<Vector<D>>,
-    density: Vec<f64>,
-    p: Vec<f64>,
-    m: Vec<f64>,
 }
 
 impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
     /// A scheme with the given parameters.
     pub fn new(parameters: SchemeParameters) -> Self {
-        let support = K::SUPPORT * parameters.h();
         Wcsph {
             parameters,
             eos: EquationOfState::Tait {
@@ -71,17 +62,13 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
                 c0: parameters.c0,
                 gamma: parameters.gamma,
             },
-            search: NeighbourSearch::new(support, parameters.skin * support),
-            x0: Vec::new(),
-            u0: Vec::new(),
-            rho0: Vec::new(),
+            stages: Stages::default(),
             ax: Vec::new(),
             au: Vec::new(),
             arho: Vec::new(),
             scratch_vectors: Vec::new(),
             scratch_scalars: Vec::new(),
             walls: DynamicWalls::default(),
-            counters: Counters::default(),
             _kernel: PhantomData,
         }
     }
@@ -91,13 +78,14 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
         fluid: &mut ParticleSet<D>,
         boundary: &mut Boundary<D>,
         domain: &Domain<D>,
+        context: &mut Evaluation<D>,
         time: f64,
     ) -> Result<(), SchemeError> {
         // monomorphised on the walls, so that a run without them keeps the plain pair loop
-        if boundary.is_empty() {
-            self.evaluate_with::<false>(fluid, boundary, domain, time)
+        if context.has_ghosts() {
+            self.evaluate_with::<true>(fluid, boundary, domain, context, time)
         } else {
-            self.evaluate_with::<true>(fluid, boundary, domain, time)
+            self.evaluate_with::<false>(fluid, boundary, domain, context, time)
         }
     }
 
@@ -106,6 +94,7 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
         fluid: &mut ParticleSet<D>,
         boundary: &mut Boundary<D>,
         domain: &Domain<D>,
+        context: &mut Evaluation<D>,
         time: f64,
     ) -> Result<(), SchemeError> {
         let eos = self.eos;
@@ -116,34 +105,21 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
             .for_each(|(p, &rho)| *p = eos.pressure(rho));
         let n = fluid.len();
         let has_walls = WALLS;
+        context.prepare(fluid, boundary, domain, time)?;
         if has_walls {
-            boundary.place(domain, time);
+            // the ghosts carry the wall velocity and their own (dynamic) density
+            context.gather_fluid(fluid);
             let g = &boundary.ghosts;
-            let w = &mut self.walls;
-            w.x[..n].copy_from_slice(&fluid.position);
-            w.x[n..].copy_from_slice(&g.position);
-            w.u[..n].copy_from_slice(&fluid.velocity);
-            w.u[n..].copy_from_slice(&g.wall_velocity);
-            w.density[..n].copy_from_slice(&fluid.density);
-            w.density[n..].copy_from_slice(&w.rho);
-            w.p[..n].copy_from_slice(&fluid.pressure);
-            w.m[..n].copy_from_slice(&fluid.mass);
+            let w = &self.walls;
+            let s = &mut context.sources;
+            s.u[n..].copy_from_slice(&g.wall_velocity);
+            s.rho[n..].copy_from_slice(&w.rho);
             for k in 0..g.len() {
-                w.p[n + k] = eos.pressure(w.rho[k]);
-                w.m[n + k] = self.parameters.rho0 * g.volume[k];
+                s.p[n + k] = eos.pressure(w.rho[k]);
+                s.mass[n + k] = self.parameters.rho0 * g.volume[k];
             }
         }
-        let positions = if has_walls {
-            &self.walls.x
-        } else {
-            &fluid.position
-        };
-        let start = std::time::Instant::now();
-        if self.search.update(positions, domain)? {
-            self.counters.neighbour_builds += 1;
-            self.counters.time("neighbour lists", start);
-        }
-        self.counters.evaluations += 1;
+        context.count_evaluation();
         let start = std::time::Instant::now();
         let prm = &self.parameters;
         let h = prm.h();
@@ -151,19 +127,9 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
         let (nu, eps) = (prm.nu, prm.xsph_eps);
         let mut g = [0.0; D];
         g.copy_from_slice(&prm.body_force[..D]);
-        let list = &self.search.list;
-        let (x, u, rho, p, m) = if has_walls {
-            let w = &self.walls;
-            (&w.x, &w.u, &w.density, &w.p, &w.m)
-        } else {
-            (
-                &fluid.position,
-                &fluid.velocity,
-                &fluid.density,
-                &fluid.pressure,
-                &fluid.mass,
-            )
-        };
+        let list = context.list();
+        let src = context.view(fluid);
+        let (x, u, rho, p, m) = (src.x, src.u, src.rho, src.p, src.mass);
         let image = Image::of(domain);
         let far = 2.0 * K::SUPPORT * h;
         self.ax
@@ -221,30 +187,30 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
                     ax_i[k] = ui[k] + xsph[k].sum();
                 }
             });
-        self.counters.timed_pass("rates", &self.search.list, start);
+        context.count_pass("rates", start);
         if has_walls {
-            self.wall_rates(boundary, domain, n);
+            self.wall_rates(boundary, domain, context);
         }
         Ok(())
     }
 
     /// The ghosts' continuity rates and the loads: minus the pressure and viscous pair
     /// forces each ghost exerts on its fluid neighbours.
-    fn wall_rates(&mut self, boundary: &mut Boundary<D>, domain: &Domain<D>, n: usize) {
+    fn wall_rates(
+        &mut self,
+        boundary: &mut Boundary<D>,
+        domain: &Domain<D>,
+        context: &mut Evaluation<D>,
+    ) {
         let prm = &self.parameters;
+        let n = context.n_fluid();
         let h = prm.h();
         let eta2 = 0.01 * h * h;
         let nu = prm.nu;
-        let list = &self.search.list;
-        let DynamicWalls {
-            arho,
-            x,
-            u,
-            density,
-            p,
-            m,
-            ..
-        } = &mut self.walls;
+        let list = context.list();
+        let s = &context.sources;
+        let (x, u, density, p, m) = (&s.x, &s.u, &s.rho, &s.p, &s.mass);
+        let arho = &mut self.walls.arho;
         let g = &mut boundary.ghosts;
         arho.par_iter_mut()
             .zip(g.pressure_force.par_iter_mut())
@@ -283,32 +249,30 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
                 *fp = pressure;
                 *fv = viscous;
             });
-        self.counters.pass(&self.search.list);
+        context.count_untimed_pass();
         boundary.sum_stage_loads(domain);
     }
 
+    /// `y = y⁰ + c k` for the fluid (positions moving with the XSPH velocity) and the ghosts'
+    /// densities.
     fn update(&mut self, fluid: &mut ParticleSet<D>, domain: &Domain<D>, c: f64) {
         let w = &mut self.walls;
         for k in 0..w.rho.len() {
             w.rho[k] = w.rho0[k] + c * w.arho[k];
         }
-        let (x0, u0, r0, ax, au, ar) = (
-            &self.x0, &self.u0, &self.rho0, &self.ax, &self.au, &self.arho,
-        );
-        fluid
-            .position
-            .par_iter_mut()
-            .zip(fluid.velocity.par_iter_mut())
-            .zip(fluid.density.par_iter_mut())
-            .enumerate()
-            .for_each(|(i, ((x, u), rho))| {
-                for k in 0..D {
-                    x[k] = x0[i][k] + c * ax[i][k];
-                    u[k] = u0[i][k] + c * au[i][k];
-                }
-                *rho = r0[i] + c * ar[i];
-                domain.wrap(x);
-            });
+        let target = StageTarget {
+            x: &mut fluid.position,
+            u: &mut fluid.velocity,
+            s: &mut fluid.density,
+        };
+        let rates = StageRates {
+            position: Some(&self.ax),
+            velocity: &self.au,
+            velocity_part: None,
+            scalar: &self.arho,
+            scalar_part: None,
+        };
+        self.stages.set(target, &rates, c, domain);
     }
 }
 
@@ -317,46 +281,38 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Wcsph<K, D> {
         &self.parameters
     }
 
-    fn initialise(
-        &mut self,
-        fluid: &mut ParticleSet<D>,
-        boundary: &mut Boundary<D>,
-        domain: &Domain<D>,
-    ) -> Result<(), SchemeError> {
-        let n = fluid.len();
+    fn resize(&mut self, n: usize, boundary: &Boundary<D>) -> Result<(), SchemeError> {
         if boundary.has_free_bodies() {
             return Err(SchemeError::FreeBodiesUnsupported(
                 self.parameters.kind.name(),
             ));
         }
         let ng = boundary.ghosts.len();
-        let all = if ng > 0 { n + ng } else { 0 };
         let w = &mut self.walls;
         // dynamic boundary particles start at the reference density
-        w.rho = vec![self.parameters.rho0; ng];
-        w.rho0 = w.rho.clone();
-        w.arho = vec![0.0; ng];
-        w.x.resize(all, [0.0; D]);
-        w.u.resize(all, [0.0; D]);
-        w.density.resize(all, 0.0);
-        w.p.resize(all, 0.0);
-        w.m.resize(all, 0.0);
-        for v in [&mut self.x0, &mut self.u0, &mut self.ax, &mut self.au] {
-            v.resize(n, [0.0; D]);
-        }
-        self.rho0.resize(n, 0.0);
+        w.rho.resize(ng, self.parameters.rho0);
+        w.rho0.resize(ng, self.parameters.rho0);
+        w.arho.resize(ng, 0.0);
+        self.stages.resize(n, false);
+        self.ax.resize(n, [0.0; D]);
+        self.au.resize(n, [0.0; D]);
         self.arho.resize(n, 0.0);
         self.scratch_vectors.reserve(n);
         self.scratch_scalars.reserve(n);
-        self.search.invalidate();
-        boundary.begin_step();
-        self.evaluate(fluid, boundary, domain, 0.0)?;
-        super::tvf::finish_loads(boundary);
         Ok(())
     }
 
-    fn supports_walls(&self) -> bool {
-        true
+    fn initialise(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        boundary: &mut Boundary<D>,
+        domain: &Domain<D>,
+        context: &mut Evaluation<D>,
+    ) -> Result<(), SchemeError> {
+        boundary.begin_step();
+        self.evaluate(fluid, boundary, domain, context, 0.0)?;
+        super::tvf::finish_loads(boundary);
+        Ok(())
     }
 
     fn time_step(&self, _fluid: &ParticleSet<D>) -> f64 {
@@ -368,16 +324,16 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Wcsph<K, D> {
         fluid: &mut ParticleSet<D>,
         boundary: &mut Boundary<D>,
         domain: &Domain<D>,
+        context: &mut Evaluation<D>,
         time: f64,
         dt: f64,
     ) -> Result<(), SchemeError> {
-        self.x0.copy_from_slice(&fluid.position);
-        self.u0.copy_from_slice(&fluid.velocity);
-        self.rho0.copy_from_slice(&fluid.density);
+        self.stages
+            .save(&fluid.position, &fluid.velocity, &fluid.density);
         self.walls.rho0.copy_from_slice(&self.walls.rho);
         self.update(fluid, domain, 0.5 * dt);
         boundary.begin_step();
-        self.evaluate(fluid, boundary, domain, time + 0.5 * dt)?;
+        self.evaluate(fluid, boundary, domain, context, time + 0.5 * dt)?;
         super::tvf::finish_loads(boundary);
         self.update(fluid, domain, dt);
         if !boundary.is_empty() {
@@ -387,25 +343,33 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Wcsph<K, D> {
     }
 
     fn reorder(&mut self, order: &[u32]) {
-        super::gather(&mut self.ax, order, &mut self.scratch_vectors);
-        super::gather(&mut self.au, order, &mut self.scratch_vectors);
-        super::gather(&mut self.arho, order, &mut self.scratch_scalars);
-        self.search.invalidate();
+        gather(&mut self.ax, order, &mut self.scratch_vectors);
+        gather(&mut self.au, order, &mut self.scratch_vectors);
+        gather(&mut self.arho, order, &mut self.scratch_scalars);
     }
 
-    fn counters(&self) -> Counters {
-        self.counters
+    fn restart_state(&self) -> Option<Vec<f64>> {
+        None
     }
 
-    fn neighbours(&self) -> &NeighbourList {
-        &self.search.list
+    fn restore_restart_state(&mut self, _state: &[f64]) -> bool {
+        false
     }
 
-    fn bytes_per_particle(&self) -> usize {
-        5 * std::mem::size_of::<Vector<D>>()
-            + 2 * 8
-            + std::mem::size_of::<Vector<D>>()
-            + 8
-            + self.search.list.bytes_per_particle()
+    fn shift_statistics(&self) -> Option<&ShiftStatistics> {
+        None
+    }
+
+    fn bytes(&self) -> usize {
+        let w = &self.walls;
+        self.stages.bytes()
+            + bytes(&self.ax)
+            + bytes(&self.au)
+            + bytes(&self.arho)
+            + bytes(&self.scratch_vectors)
+            + bytes(&self.scratch_scalars)
+            + bytes(&w.rho)
+            + bytes(&w.rho0)
+            + bytes(&w.arho)
     }
 }

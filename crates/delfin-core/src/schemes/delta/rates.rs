@@ -16,7 +16,7 @@ use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::lanes::F64x2;
 use crate::neighbours::NeighbourList;
-use crate::schemes::{for_each_neighbour_pair, pair_geometry_x2, Image};
+use crate::pairs::{for_each_neighbour_pair, pair_geometry_x2, Image};
 use crate::vector::Vector;
 use rayon::prelude::*;
 

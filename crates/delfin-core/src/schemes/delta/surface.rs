@@ -15,7 +15,7 @@
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
-use crate::schemes::pair_geometry;
+use crate::pairs::pair_geometry;
 use crate::vector::{dot, identity, inverse, mat_vec, norm, Vector};
 use rayon::prelude::*;
 

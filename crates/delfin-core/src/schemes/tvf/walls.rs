@@ -4,10 +4,11 @@
 
 use super::{PressureLaw, Tvf};
 use crate::boundary::{extrapolate, Boundary, ExtrapolationInputs};
+use crate::context::Evaluation;
 use crate::domain::Domain;
 use crate::kernel::Kernel;
+use crate::pairs::pair_geometry;
 use crate::particles::ParticleSet;
-use crate::schemes::pair_geometry;
 use crate::vector::Vector;
 use rayon::prelude::*;
 
@@ -19,21 +20,20 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         fluid: &ParticleSet<D>,
         boundary: &mut Boundary<D>,
         domain: &Domain<D>,
+        context: &mut Evaluation<D>,
     ) {
         let n = fluid.len();
         let prm = &self.parameters;
-        let s = &mut self.sources;
-        s.u[..n].copy_from_slice(&fluid.velocity);
-        s.rho[..n].copy_from_slice(&fluid.density);
-        s.p[..n].copy_from_slice(&fluid.pressure);
-        s.m[..n].copy_from_slice(&fluid.mass);
-        s.sigma[..n].copy_from_slice(&self.sigma);
-        s.uhat[..n].copy_from_slice(&self.uhat);
+        context.gather_fluid(fluid);
+        let e = &mut self.extra;
+        e.sigma[..n].copy_from_slice(&self.sigma);
+        e.uhat[..n].copy_from_slice(&self.uhat);
         let mut body_force = [0.0; D];
         body_force.copy_from_slice(&prm.body_force[..D]);
+        let s = &context.sources;
         let inputs = ExtrapolationInputs {
             domain,
-            list: &self.search.list,
+            list: context.list(),
             n_fluid: n,
             h: prm.h(),
             x: &s.x,
@@ -47,21 +47,21 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
             slip: &self.slip,
         };
         extrapolate::<K, D>(&inputs, &mut boundary.ghosts);
-        self.counters.pass(&self.search.list);
+        context.count_untimed_pass();
         let g = &boundary.ghosts;
+        let s = &mut context.sources;
         s.u[n..].copy_from_slice(&g.velocity);
-        s.u_wall[..n].copy_from_slice(&fluid.velocity);
-        s.u_wall[n..].copy_from_slice(&g.wall_velocity);
+        e.u_wall[..n].copy_from_slice(&fluid.velocity);
+        e.u_wall[n..].copy_from_slice(&g.wall_velocity);
         s.p[n..].copy_from_slice(&g.pressure);
         if self.law == PressureLaw::Edac {
             // PySPH's EDAC keeps the walls at ρ0 with mass ρ0 V, and sums their inverse
             // volume over fluid and walls (`VolumeSummation`, self included)
             let h = prm.h();
             let w0 = K::value(0.0, h);
-            let list = &self.search.list;
-            let WallSources { x, sigma, .. } = s;
-            let x = &*x;
-            sigma[n..].par_iter_mut().enumerate().for_each(|(k, sg)| {
+            let list = context.list();
+            let x = &context.sources.x;
+            e.sigma[n..].par_iter_mut().enumerate().for_each(|(k, sg)| {
                 let a = n + k;
                 let mut sum = w0;
                 for &j in list.of(a) {
@@ -70,14 +70,15 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
                 }
                 *sg = sum;
             });
-            self.counters.pass(&self.search.list);
+            context.count_untimed_pass();
+            let s = &mut context.sources;
             for k in 0..g.len() {
                 s.rho[n + k] = prm.rho0;
-                s.m[n + k] = prm.rho0 * g.volume[k];
+                s.mass[n + k] = prm.rho0 * g.volume[k];
             }
         } else {
             s.rho[n..].copy_from_slice(&g.density);
-            for (k, (sg, mg)) in s.sigma[n..].iter_mut().zip(&mut s.m[n..]).enumerate() {
+            for (k, (sg, mg)) in e.sigma[n..].iter_mut().zip(&mut s.mass[n..]).enumerate() {
                 // PySPH's solid `V = 1/volume`
                 *sg = 1.0 / g.volume[k];
                 *mg = g.density[k] * g.volume[k];
@@ -87,13 +88,21 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
 
     /// Forces of the fluid on the ghosts: minus the pressure and viscous pair forces each ghost
     /// exerts on its fluid neighbours, as the momentum pass computes them.
-    pub(super) fn ghost_loads(&mut self, boundary: &mut Boundary<D>, domain: &Domain<D>, n: usize) {
+    pub(super) fn ghost_loads(
+        &mut self,
+        fluid: &ParticleSet<D>,
+        boundary: &mut Boundary<D>,
+        domain: &Domain<D>,
+        context: &Evaluation<D>,
+    ) {
+        let n = fluid.len();
         let prm = &self.parameters;
         let h = prm.h();
         let eta2 = 0.01 * h * h;
         let nu = prm.nu;
-        let s = &self.sources;
-        let list = &self.search.list;
+        let s = &context.sources;
+        let sigma = &self.extra.sigma;
+        let list = context.list();
         let pmean = &self.pressure_mean;
         let edac = self.law == PressureLaw::Edac;
         let g = &mut boundary.ghosts;
@@ -104,7 +113,7 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
             .for_each(|(k, (fp, fv))| {
                 let a = n + k;
                 let (xg, rho_g, p_g) = (&s.x[a], s.rho[a], s.p[a]);
-                let vg2 = 1.0 / (s.sigma[a] * s.sigma[a]);
+                let vg2 = 1.0 / (sigma[a] * sigma[a]);
                 let mut pressure = [0.0; D];
                 let mut viscous = [0.0; D];
                 for &i in list.of(a) {
@@ -114,7 +123,7 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
                     }
                     let (r_ig, r, _w, f) = pair_geometry::<K, D>(domain, &s.x[i], xg, h);
                     let rho_i = s.rho[i];
-                    let v2 = 1.0 / (s.sigma[i] * s.sigma[i]) + vg2;
+                    let v2 = 1.0 / (sigma[i] * sigma[i]) + vg2;
                     let p_ref = if edac { pmean[i] } else { 0.0 };
                     let p_tilde =
                         (rho_g * (s.p[i] - p_ref) + rho_i * (p_g - p_ref)) / (rho_i + rho_g);
@@ -138,16 +147,15 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
     }
 }
 
-/// Source arrays (fluid followed by ghosts) for runs with walls.
+/// The TVF-specific source arrays (fluid followed by ghosts) for runs with walls, beside the
+/// context's positions, velocities, densities, pressures and masses.
 #[derive(Debug, Default)]
 pub(super) struct WallSources<const D: usize> {
-    pub(super) x: Vec<Vector<D>>,
-    pub(super) u: Vec<Vector<D>>,
+    /// The velocity the EDAC pressure rate sees: the fluid's, then the walls' own.
     pub(super) u_wall: Vec<Vector<D>>,
+    /// Transport velocities ũ.
     pub(super) uhat: Vec<Vector<D>>,
-    pub(super) rho: Vec<f64>,
-    pub(super) p: Vec<f64>,
-    pub(super) m: Vec<f64>,
+    /// Number densities σ (the ghosts': PySPH's `1/V`, or EDAC's sums).
     pub(super) sigma: Vec<f64>,
 }
 

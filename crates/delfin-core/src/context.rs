@@ -1,0 +1,218 @@
+//! The evaluation context: what every right-hand side needs besides its physics, kept once and
+//! owned by [`crate::Simulation`].
+//!
+//! - the neighbour search over fluid and ghosts (Verlet skin, one list for every pass);
+//! - the source arrays of the pair passes: the fluid followed by the ghosts of every wall and
+//!   body, gathered before each evaluation, so that the pair loops have no wall branches (without
+//!   ghosts the passes read the fluid's own arrays and nothing is copied);
+//! - the pass counters.
+//!
+//! The order of work in one evaluation is the same for every scheme and begins here
+//! ([`Evaluation::prepare`]): place the walls and bodies at the evaluation time → gather the
+//! positions → bring the neighbour lists up to date. The scheme then fills the values and runs
+//! its passes (see each scheme's module header).
+
+use crate::boundary::{Boundary, Ghosts};
+use crate::counters::Counters;
+use crate::domain::Domain;
+use crate::neighbours::{BoxTooSmall, NeighbourList, NeighbourSearch};
+use crate::particles::ParticleSet;
+use crate::vector::Vector;
+use std::time::Instant;
+
+/// Source arrays of the pair passes: the fluid followed by the ghosts.
+#[derive(Debug, Default)]
+pub struct Sources<const D: usize> {
+    /// Positions.
+    pub x: Vec<Vector<D>>,
+    /// Velocities (the ghosts': as the scheme's wall treatment sets them).
+    pub u: Vec<Vector<D>>,
+    /// Densities.
+    pub rho: Vec<f64>,
+    /// Pressures.
+    pub p: Vec<f64>,
+    /// Masses.
+    pub mass: Vec<f64>,
+}
+
+/// Borrowed source arrays: the gathered ones with ghosts, the fluid's own without.
+#[derive(Clone, Copy)]
+pub struct SourceView<'a, const D: usize> {
+    /// Positions.
+    pub x: &'a [Vector<D>],
+    /// Velocities.
+    pub u: &'a [Vector<D>],
+    /// Densities.
+    pub rho: &'a [f64],
+    /// Pressures.
+    pub p: &'a [f64],
+    /// Masses.
+    pub mass: &'a [f64],
+}
+
+/// The neighbour search, source arrays and counters shared by every scheme.
+#[derive(Debug, Default)]
+pub struct Evaluation<const D: usize> {
+    search: NeighbourSearch<D>,
+    /// The source arrays (empty without ghosts).
+    pub sources: Sources<D>,
+    counters: Counters,
+    n_fluid: usize,
+    n_ghosts: usize,
+}
+
+impl<const D: usize> Evaluation<D> {
+    /// A context whose lists reach `support` with a Verlet `skin`.
+    pub fn new(support: f64, skin: f64) -> Self {
+        Evaluation {
+            search: NeighbourSearch::new(support, skin),
+            ..Default::default()
+        }
+    }
+
+    /// Sizes the source arrays for `n_fluid` fluid particles and `n_ghosts` ghosts and forces a
+    /// neighbour rebuild. Allocates nothing when the sizes are those of the last call.
+    pub fn resize(&mut self, n_fluid: usize, n_ghosts: usize) {
+        let all = if n_ghosts > 0 { n_fluid + n_ghosts } else { 0 };
+        let z = [0.0; D];
+        let s = &mut self.sources;
+        s.x.resize(all, z);
+        s.u.resize(all, z);
+        s.rho.resize(all, 0.0);
+        s.p.resize(all, 0.0);
+        s.mass.resize(all, 0.0);
+        self.n_fluid = n_fluid;
+        self.n_ghosts = n_ghosts;
+        self.search.invalidate();
+    }
+
+    /// Number of fluid particles: sources `0..n_fluid` are the fluid, the rest ghosts.
+    pub fn n_fluid(&self) -> usize {
+        self.n_fluid
+    }
+
+    /// True when the run has ghosts (and the passes read the gathered sources).
+    pub fn has_ghosts(&self) -> bool {
+        self.n_ghosts > 0
+    }
+
+    /// The first steps of every evaluation: places the walls and bodies at `time`, gathers the
+    /// positions (fluid, then ghosts) and brings the neighbour lists up to date.
+    pub fn prepare(
+        &mut self,
+        fluid: &ParticleSet<D>,
+        boundary: &mut Boundary<D>,
+        domain: &Domain<D>,
+        time: f64,
+    ) -> Result<(), BoxTooSmall> {
+        if self.has_ghosts() {
+            boundary.place(domain, time);
+            let n = self.n_fluid;
+            self.sources.x[..n].copy_from_slice(&fluid.position);
+            self.sources.x[n..].copy_from_slice(&boundary.ghosts.position);
+        }
+        let positions = if self.has_ghosts() {
+            &self.sources.x
+        } else {
+            &fluid.position
+        };
+        let start = Instant::now();
+        if self.search.update(positions, domain)? {
+            self.counters.neighbour_builds += 1;
+            self.counters.time("neighbour lists", start);
+        }
+        Ok(())
+    }
+
+    /// Copies the fluid's velocity, density, pressure and mass into the sources (with ghosts).
+    pub fn gather_fluid(&mut self, fluid: &ParticleSet<D>) {
+        if self.has_ghosts() {
+            let n = self.n_fluid;
+            let s = &mut self.sources;
+            s.u[..n].copy_from_slice(&fluid.velocity);
+            s.rho[..n].copy_from_slice(&fluid.density);
+            s.p[..n].copy_from_slice(&fluid.pressure);
+            s.mass[..n].copy_from_slice(&fluid.mass);
+        }
+    }
+
+    /// Copies the ghosts' extrapolated velocity, density, pressure and mass `ρ_g V_g` into the
+    /// sources.
+    pub fn gather_ghosts(&mut self, ghosts: &Ghosts<D>) {
+        if self.has_ghosts() {
+            let n = self.n_fluid;
+            let s = &mut self.sources;
+            s.u[n..].copy_from_slice(&ghosts.velocity);
+            s.rho[n..].copy_from_slice(&ghosts.density);
+            s.p[n..].copy_from_slice(&ghosts.pressure);
+            for (k, m) in s.mass[n..].iter_mut().enumerate() {
+                *m = ghosts.mass(k);
+            }
+        }
+    }
+
+    /// The sources the passes read: the gathered arrays with ghosts, the fluid's without.
+    pub fn view<'a>(&'a self, fluid: &'a ParticleSet<D>) -> SourceView<'a, D> {
+        if self.has_ghosts() {
+            let s = &self.sources;
+            SourceView {
+                x: &s.x,
+                u: &s.u,
+                rho: &s.rho,
+                p: &s.p,
+                mass: &s.mass,
+            }
+        } else {
+            SourceView {
+                x: &fluid.position,
+                u: &fluid.velocity,
+                rho: &fluid.density,
+                p: &fluid.pressure,
+                mass: &fluid.mass,
+            }
+        }
+    }
+
+    /// The current neighbour lists (radius `support + skin`), one row per source.
+    pub fn list(&self) -> &NeighbourList {
+        &self.search.list
+    }
+
+    /// Forces the lists to be rebuilt at the next evaluation. The simulation does this after a
+    /// re-sort and at every checkpoint, so that a resumed run (which starts with fresh lists)
+    /// visits the neighbours in the same order as the uninterrupted one.
+    pub fn invalidate(&mut self) {
+        self.search.invalidate();
+    }
+
+    /// The work counters.
+    pub fn counters(&self) -> &Counters {
+        &self.counters
+    }
+
+    /// Counts one evaluation of a right-hand side.
+    pub(crate) fn count_evaluation(&mut self) {
+        self.counters.evaluations += 1;
+    }
+
+    /// Records one pair pass over the current lists named `name` that started at `start`.
+    pub(crate) fn count_pass(&mut self, name: &'static str, start: Instant) {
+        self.counters.timed_pass(name, &self.search.list, start);
+    }
+
+    /// Records one pair pass over the current lists without timing it.
+    pub(crate) fn count_untimed_pass(&mut self) {
+        self.counters.pass(&self.search.list);
+    }
+
+    /// Bytes held, measured from the capacities of every array.
+    pub fn bytes(&self) -> usize {
+        let s = &self.sources;
+        crate::footprint::bytes(&s.x)
+            + crate::footprint::bytes(&s.u)
+            + crate::footprint::bytes(&s.rho)
+            + crate::footprint::bytes(&s.p)
+            + crate::footprint::bytes(&s.mass)
+            + self.search.bytes()
+    }
+}

@@ -1,0 +1,98 @@
+//! Pair geometry shared by every pass over the neighbours (the schemes' and the walls'):
+//! the separation `r_ij` under the box's minimum image, the kernel value `W_ij` and the
+//! gradient factor `F` with `∇_i W_ij = F r_ij`, one pair at a time or two in lanes.
+
+use crate::domain::Domain;
+use crate::kernel::Kernel;
+use crate::lanes::F64x2;
+use crate::vector::Vector;
+
+/// Geometry of one pair: `r_ij`, `r`, `W_ij` and `W'(r)/r` (so that `∇_i W_ij = f r_ij`).
+#[inline(always)]
+pub(crate) fn pair_geometry<K: Kernel<D>, const D: usize>(
+    domain: &Domain<D>,
+    xi: &Vector<D>,
+    xj: &Vector<D>,
+    h: f64,
+) -> (Vector<D>, f64, f64, f64) {
+    let r_ij = domain.displacement(xi, xj);
+    let r = crate::vector::norm2(&r_ij).sqrt();
+    let (w, f) = K::value_and_factor(r, h);
+    (r_ij, r, w, f)
+}
+
+/// The box's minimum-image constants in lanes, by value so the pair loops keep them in
+/// registers.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Image<const D: usize> {
+    periodic: [bool; D],
+    length: [F64x2; D],
+    half: [F64x2; D],
+    minus_half: [F64x2; D],
+}
+
+impl<const D: usize> Image<D> {
+    pub(crate) fn of(domain: &Domain<D>) -> Self {
+        let z = F64x2::splat(0.0);
+        let mut image = Image {
+            periodic: domain.periodic,
+            length: [z; D],
+            half: [z; D],
+            minus_half: [z; D],
+        };
+        for k in 0..D {
+            let l = domain.upper[k] - domain.lower[k];
+            let half = 0.5 * l;
+            image.length[k] = F64x2::splat(l);
+            image.half[k] = F64x2::splat(half);
+            image.minus_half[k] = F64x2::splat(-half);
+        }
+        image
+    }
+}
+
+/// Geometry of two pairs `(i, a)` and `(i, b)` in lanes: `r_ij` per axis, `r²`, `W` and `F`,
+/// each lane the bits [`pair_geometry`] gives. With `pad`, lane 1 is padding: its `r_ij` is
+/// set to `far` along axis 0 (beyond the support, so `W = F = 0`) and every term of that lane
+/// is an exact zero.
+#[inline(always)]
+#[allow(clippy::type_complexity)]
+pub(crate) fn pair_geometry_x2<K: Kernel<D>, const D: usize>(
+    image: &Image<D>,
+    xi: &Vector<D>,
+    xa: &Vector<D>,
+    xb: &Vector<D>,
+    h: f64,
+    pad: Option<f64>,
+) -> ([F64x2; D], F64x2, F64x2, F64x2) {
+    let mut r_ij = [F64x2::splat(0.0); D];
+    let mut r2 = F64x2::splat(0.0);
+    for k in 0..D {
+        let mut v = F64x2::splat(xi[k]) - F64x2::new(xa[k], xb[k]);
+        if image.periodic[k] {
+            // Domain::displacement's two selects, lane by lane
+            v = v - v.where_greater(image.half[k], image.length[k]);
+            v = v + v.where_less(image.minus_half[k], image.length[k]);
+        }
+        if let Some(far) = pad {
+            v = F64x2::new(v.to_array()[0], if k == 0 { far } else { 0.0 });
+        }
+        r_ij[k] = v;
+        r2 = r2 + v * v;
+    }
+    let (w, f) = K::value_and_factor_x2(r2.sqrt(), h);
+    (r_ij, r2, w, f)
+}
+
+/// Calls `visit(a, b, pad)` for the neighbours of one particle two at a time, in list order;
+/// an odd last neighbour comes as `(a, a, true)` (lane 1 is padding).
+#[inline(always)]
+pub(crate) fn for_each_neighbour_pair(list: &[u32], mut visit: impl FnMut(usize, usize, bool)) {
+    let mut chunks = list.chunks_exact(2);
+    for c in &mut chunks {
+        visit(c[0] as usize, c[1] as usize, false);
+    }
+    if let [a] = chunks.remainder() {
+        visit(*a as usize, *a as usize, true);
+    }
+}

@@ -1,0 +1,137 @@
+//! One right-hand-side evaluation of the δ family, in the order the module header gives.
+
+use super::rates::{rates, RateInputs, RateOutputs};
+use super::renormalisation::renormalised_density_gradient;
+use super::DeltaSph;
+use crate::boundary::{ghost_loads, Boundary, LoadInputs};
+use crate::context::Evaluation;
+use crate::domain::Domain;
+use crate::kernel::Kernel;
+use crate::particles::ParticleSet;
+use crate::schemes::SchemeError;
+use rayon::prelude::*;
+use std::time::Instant;
+
+impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
+    /// One right-hand-side evaluation at the fluid's current state and time `time`. With
+    /// `diffuse`, the diffusive terms are recomputed; otherwise the stored (frozen) ones are kept.
+    pub(super) fn evaluate(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        boundary: &mut Boundary<D>,
+        domain: &Domain<D>,
+        context: &mut Evaluation<D>,
+        time: f64,
+        diffuse: bool,
+    ) -> Result<(), SchemeError> {
+        context.count_evaluation();
+        let n = fluid.len();
+        let eos = self.eos;
+        fluid
+            .pressure
+            .par_iter_mut()
+            .zip(self.volume[..n].par_iter_mut())
+            .zip(fluid.density.par_iter().zip(fluid.mass.par_iter()))
+            .for_each(|((p, v), (&rho, &m))| {
+                *p = eos.pressure(rho);
+                *v = m / rho;
+            });
+        context.prepare(fluid, boundary, domain, time)?;
+        context.gather_fluid(fluid);
+        let walls = context.has_ghosts();
+        if walls {
+            self.update_ghosts(boundary, domain, context);
+        }
+        let prm = &self.parameters;
+        let h = prm.h();
+        let rdgc = diffuse && prm.rdgc;
+        let surface = prm.free_surface;
+        let src = context.view(fluid);
+        let list = context.list();
+        if rdgc || (diffuse && surface) {
+            let start = Instant::now();
+            renormalised_density_gradient::<K, D>(
+                domain,
+                list,
+                h,
+                src.x,
+                &self.volume,
+                src.rho,
+                &mut self.grad_rho[..n],
+                surface.then(|| &mut self.lambda[..n]),
+            );
+            context.count_pass("density gradient", start);
+        }
+        let src = context.view(fluid);
+        let list = context.list();
+        let kinematic = if prm.nu > 0.0 {
+            2.0 * (D as f64 + 2.0) * prm.nu
+        } else {
+            prm.artificial_alpha * h * prm.c0
+        };
+        let mut body_force = [0.0; D];
+        body_force.copy_from_slice(&prm.body_force[..D]);
+        let inputs = RateInputs {
+            domain,
+            list,
+            h,
+            x: src.x,
+            u: src.u,
+            rho: src.rho,
+            p: src.p,
+            volume: &self.volume,
+            grad_rho: &self.grad_rho,
+            rdgc,
+            tic: prm.tic,
+            lambda: surface.then(|| &self.lambda[..n]),
+            delta_coefficient: prm.delta * h * prm.c0,
+            viscous_coefficient: kinematic * prm.rho0,
+            body_force,
+        };
+        let outputs = RateOutputs {
+            du: &mut self.du,
+            drho: &mut self.drho,
+            diffusive_du: &mut self.diffusive_du,
+            diffusive_drho: &mut self.diffusive_drho,
+        };
+        let start = Instant::now();
+        if diffuse {
+            rates::<K, D, true>(&inputs, outputs);
+            context.count_pass("rates, diffusive", start);
+        } else {
+            rates::<K, D, false>(&inputs, outputs);
+            context.count_pass("rates, frozen", start);
+        }
+        if walls {
+            boundary.update_load_references(prm.tic);
+            let src = context.view(fluid);
+            let loads = LoadInputs {
+                domain,
+                list: context.list(),
+                n_fluid: n,
+                h,
+                x: src.x,
+                u: src.u,
+                rho: src.rho,
+                p: src.p,
+                mass: src.mass,
+                volume: &self.volume,
+                viscous_coefficient: kinematic * prm.rho0,
+            };
+            let start = Instant::now();
+            let Boundary {
+                ghosts,
+                load_reference,
+                ..
+            } = boundary;
+            if diffuse {
+                ghost_loads::<K, D, true>(&loads, load_reference, ghosts);
+            } else {
+                ghost_loads::<K, D, false>(&loads, load_reference, ghosts);
+            }
+            boundary.sum_stage_loads(domain);
+            context.count_pass("loads", start);
+        }
+        Ok(())
+    }
+}
