@@ -153,13 +153,7 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
     let steps = c.u64s("steps").map_err(err)?[0];
     let position = unflat::<2>(c.f64s("position").map_err(err)?, "position")?;
     let n = position.len();
-    if n != sim.fluid.len() {
-        return Err(CaseError::Checkpoint(format!(
-            "{}: holds {n} fluid particles but the case builds {}; was the case file changed?",
-            path.display(),
-            sim.fluid.len()
-        )));
-    }
+    // the count may differ from the one the case builds (particles inserted or removed)
     let f = &mut sim.fluid;
     f.position = position;
     f.velocity = unflat::<2>(c.f64s("velocity").map_err(err)?, "velocity")?;
@@ -173,6 +167,7 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
         f.density.len(),
         f.pressure.len(),
         f.mass.len(),
+        f.smoothing_length.len(),
         f.id.len(),
     ];
     if lengths.iter().any(|&l| l != n) {
@@ -181,6 +176,9 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
             path.display()
         )));
     }
+    // size the work arrays for the checkpoint's particles and their smoothing lengths
+    sim.resize()
+        .map_err(|e| CaseError::Checkpoint(format!("{}: {e}", path.display())))?;
     let count = sim.boundary.bodies().len();
     let bodies = per_body(path, &c, "bodies", BODY_VALUES, count)?;
     for (k, v) in bodies.chunks_exact(BODY_VALUES).enumerate() {

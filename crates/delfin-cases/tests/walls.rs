@@ -180,7 +180,7 @@ fn free_body_and_fluid_conserve_momentum() {
         },
         Slip::NoSlip,
         state,
-        &disc_ghosts(c, r, dx, usize::MAX),
+        &disc_ghosts(c, r, dx, prm.h(), usize::MAX),
         fluid.len() as u64,
     );
     let domain = Domain::periodic([0.0, 0.0], [1.0, 1.0]);
@@ -525,7 +525,7 @@ fn reference_schemes_refuse_free_bodies() {
             },
             Slip::NoSlip,
             BodyState::at_rest(c),
-            &disc_ghosts(c, r, dx, usize::MAX),
+            &disc_ghosts(c, r, dx, prm.h(), usize::MAX),
             fluid.len() as u64,
         );
         let domain = Domain::periodic([0.0, 0.0], [1.0, 1.0]);
@@ -623,10 +623,11 @@ fn spinning_disc_feels_the_circular_couette_torque() {
                 position: [r * a.cos(), r * a.sin()],
                 normal: [-a.cos(), -a.sin()],
                 volume: 2.0 * std::f64::consts::PI * r * dx / n as f64,
+                smoothing_length: prm.h(),
             });
         }
     }
-    let disc = disc_ghosts(c, r1, dx, layers);
+    let disc = disc_ghosts(c, r1, dx, prm.h(), layers);
     let mut boundary = Boundary::new();
     let n = fluid.len() as u64;
     boundary.add_body(
@@ -698,7 +699,7 @@ fn a_closed_body_in_a_uniform_pressure_feels_no_load() {
             Motion::Fixed,
             Slip::NoSlip,
             BodyState::at_rest(c),
-            &disc_ghosts(c, r, dx, usize::MAX),
+            &disc_ghosts(c, r, dx, prm.h(), usize::MAX),
             fluid.len() as u64,
         );
         boundary.set_closed(disc, closed);

@@ -1,18 +1,21 @@
 //! Cost of the δ⁺-SPH pair passes and of the neighbour-list build on a perturbed periodic
 //! lattice of 100 × 100 particles (h = 2Δx, Wendland C2, about 50 neighbours in the support),
 //! one thread. Criterion reports the time per pass; divide by the printed pair count for the
-//! cost per pair.
+//! cost per pair. The rates pass runs twice: with uniform smoothing lengths and with the same
+//! lengths stored per particle (the path adaptive refinement takes; same bits, other cost).
 use criterion::{criterion_group, criterion_main, Criterion};
 use delfin_core::neighbours::NeighbourSearch;
 use delfin_core::schemes::delta::{
-    rates, renormalised_density_gradient, shifts, RateInputs, RateOutputs, ShiftInputs,
+    rates, renormalised_density_gradient, shifts, RateInputs, RateOutputs, ShiftInputs, Viscosity,
 };
+use delfin_core::smoothing::{PerParticle, Uniform};
 use delfin_core::{Domain, WendlandC2};
 
 struct Lattice {
     domain: Domain<2>,
     search: NeighbourSearch<2>,
     h: f64,
+    dx: f64,
     x: Vec<[f64; 2]>,
     u: Vec<[f64; 2]>,
     rho: Vec<f64>,
@@ -49,6 +52,7 @@ fn lattice(nx: usize) -> Lattice {
         domain,
         search,
         h,
+        dx,
         x,
         u,
         rho,
@@ -66,6 +70,13 @@ fn passes(c: &mut Criterion) {
         .build_global();
     let mut l = lattice(100);
     let n = l.x.len();
+    let uniform = Uniform { h: l.h, dx: l.dx };
+    let every_h = vec![l.h; n];
+    let per_particle = PerParticle {
+        h: &every_h,
+        hdx: 2.0,
+        largest: l.h,
+    };
     println!("{} particles, {} listed pairs", n, l.search.list.pairs());
     {
         c.bench_function("neighbour_list_build_nx100", |b| {
@@ -77,10 +88,10 @@ fn passes(c: &mut Criterion) {
         let mut grad = l.grad.clone();
         c.bench_function("renormalised_density_gradient_nx100", |b| {
             b.iter(|| {
-                renormalised_density_gradient::<WendlandC2, 2>(
+                renormalised_density_gradient::<WendlandC2, 2, Uniform>(
                     &l.domain,
                     &l.search.list,
-                    l.h,
+                    uniform,
                     &l.x,
                     &l.volume,
                     &l.rho,
@@ -93,7 +104,7 @@ fn passes(c: &mut Criterion) {
         let inputs = RateInputs {
             domain: &l.domain,
             list: &l.search.list,
-            h: l.h,
+            lengths: uniform,
             x: &l.x,
             u: &l.u,
             rho: &l.rho,
@@ -103,9 +114,31 @@ fn passes(c: &mut Criterion) {
             rdgc: true,
             tic: true,
             lambda: None,
-            delta_coefficient: 0.1 * l.h * 10.0,
-            viscous_coefficient: 8.0 * 0.01,
+            delta: 0.1,
+            c0: 10.0,
+            viscosity: Viscosity::Physical {
+                k_nu: 8.0 * 0.01,
+                rho0: 1.0,
+            },
             body_force: [0.0; 2],
+        };
+        let per_particle_inputs = RateInputs {
+            domain: inputs.domain,
+            list: inputs.list,
+            lengths: per_particle,
+            x: inputs.x,
+            u: inputs.u,
+            rho: inputs.rho,
+            p: inputs.p,
+            volume: inputs.volume,
+            grad_rho: inputs.grad_rho,
+            rdgc: inputs.rdgc,
+            tic: inputs.tic,
+            lambda: inputs.lambda,
+            delta: inputs.delta,
+            c0: inputs.c0,
+            viscosity: inputs.viscosity,
+            body_force: inputs.body_force,
         };
         let (mut du, mut drho) = (vec![[0.0; 2]; n], vec![0.0; n]);
         let (mut ddu, mut ddrho) = (vec![[0.0; 2]; n], vec![0.0; n]);
@@ -117,7 +150,18 @@ fn passes(c: &mut Criterion) {
                     diffusive_du: &mut ddu,
                     diffusive_drho: &mut ddrho,
                 };
-                rates::<WendlandC2, 2, true>(&inputs, out)
+                rates::<WendlandC2, 2, true, Uniform>(&inputs, out)
+            })
+        });
+        c.bench_function("rates_diffusive_per_particle_h_nx100", |b| {
+            b.iter(|| {
+                let out = RateOutputs {
+                    du: &mut du,
+                    drho: &mut drho,
+                    diffusive_du: &mut ddu,
+                    diffusive_drho: &mut ddrho,
+                };
+                rates::<WendlandC2, 2, true, PerParticle>(&per_particle_inputs, out)
             })
         });
         c.bench_function("rates_frozen_nx100", |b| {
@@ -128,25 +172,25 @@ fn passes(c: &mut Criterion) {
                     diffusive_du: &mut ddu,
                     diffusive_drho: &mut ddrho,
                 };
-                rates::<WendlandC2, 2, false>(&inputs, out)
+                rates::<WendlandC2, 2, false, Uniform>(&inputs, out)
             })
         });
         let shift_inputs = ShiftInputs {
             domain: &l.domain,
             list: &l.search.list,
-            h: l.h,
+            lengths: uniform,
             x: &l.x,
             rho: &l.rho,
             mass: &l.mass,
             volume: &l.volume,
-            prefactor: 1e-3,
-            inverse_w_dx: 1.0,
+            dt_u_max: 1e-4,
+            factor: 2.0,
             r: 0.2,
             n: 4,
         };
         let mut shift = vec![[0.0; 2]; n];
         c.bench_function("shifting_nx100", |b| {
-            b.iter(|| shifts::<WendlandC2, 2>(&shift_inputs, &mut shift))
+            b.iter(|| shifts::<WendlandC2, 2, Uniform>(&shift_inputs, &mut shift))
         });
     }
 }

@@ -17,6 +17,8 @@ use crate::counters::Counters;
 use crate::domain::Domain;
 use crate::neighbours::{BoxTooSmall, NeighbourList, NeighbourSearch};
 use crate::particles::ParticleSet;
+use crate::schemes::SchemeParameters;
+use crate::smoothing::{LengthsRef, SmoothingLengths};
 use crate::vector::Vector;
 use std::time::Instant;
 
@@ -50,29 +52,47 @@ pub struct SourceView<'a, const D: usize> {
     pub mass: &'a [f64],
 }
 
-/// The neighbour search, source arrays and counters shared by every scheme.
-#[derive(Debug, Default)]
+/// The neighbour search, source arrays, smoothing lengths and counters shared by every scheme.
+#[derive(Debug)]
 pub struct Evaluation<const D: usize> {
     search: NeighbourSearch<D>,
     /// The source arrays (empty without ghosts).
     pub sources: Sources<D>,
+    lengths: SmoothingLengths,
     counters: Counters,
     n_fluid: usize,
     n_ghosts: usize,
+    /// The kernel's support in smoothing lengths.
+    support_factor: f64,
+    /// The Verlet skin as a fraction of the support.
+    skin_fraction: f64,
+    /// The scheme's nominal smoothing length and spacing.
+    nominal: (f64, f64),
 }
 
 impl<const D: usize> Evaluation<D> {
-    /// A context whose lists reach `support` with a Verlet `skin`.
-    pub fn new(support: f64, skin: f64) -> Self {
+    /// A context for a scheme with `parameters` (kernel, nominal h and Δx, Verlet skin); it is
+    /// sized for its particles by [`resize`](Self::resize).
+    pub fn new(parameters: &SchemeParameters) -> Self {
         Evaluation {
-            search: NeighbourSearch::new(support, skin),
-            ..Default::default()
+            search: NeighbourSearch::default(),
+            sources: Sources::default(),
+            lengths: SmoothingLengths::default(),
+            counters: Counters::default(),
+            n_fluid: 0,
+            n_ghosts: 0,
+            support_factor: parameters.kernel.support(),
+            skin_fraction: parameters.skin,
+            nominal: (parameters.h(), parameters.dx),
         }
     }
 
-    /// Sizes the source arrays for `n_fluid` fluid particles and `n_ghosts` ghosts and forces a
-    /// neighbour rebuild. Allocates nothing when the sizes are those of the last call.
-    pub fn resize(&mut self, n_fluid: usize, n_ghosts: usize) {
+    /// Sizes the source arrays for the fluid and the ghosts, gathers their smoothing lengths
+    /// (the neighbour radius covers the largest) and forces a neighbour rebuild. Allocates
+    /// nothing when the sizes are those of the last call and the lengths are uniform.
+    pub fn resize(&mut self, fluid: &ParticleSet<D>, ghosts: &Ghosts<D>) {
+        let (n_fluid, n_ghosts) = (fluid.len(), ghosts.len());
+        self.gather_lengths(fluid, ghosts);
         let all = if n_ghosts > 0 { n_fluid + n_ghosts } else { 0 };
         let z = [0.0; D];
         let s = &mut self.sources;
@@ -84,6 +104,41 @@ impl<const D: usize> Evaluation<D> {
         self.n_fluid = n_fluid;
         self.n_ghosts = n_ghosts;
         self.search.invalidate();
+    }
+
+    /// Gathers the smoothing lengths of the fluid (in its current order) and the ghosts, and
+    /// sets the neighbour radius to the support of the largest.
+    pub fn gather_lengths(&mut self, fluid: &ParticleSet<D>, ghosts: &Ghosts<D>) {
+        let (h, dx) = self.nominal;
+        self.lengths
+            .gather(&fluid.smoothing_length, &ghosts.smoothing_length, h, dx);
+        let support = self.support_factor * self.lengths.largest();
+        self.search
+            .set_radius(support, self.skin_fraction * support);
+    }
+
+    /// The smoothing lengths.
+    pub fn lengths(&self) -> &SmoothingLengths {
+        &self.lengths
+    }
+
+    /// The smoothing lengths, mutable (to choose their storage; gather them again after).
+    pub fn lengths_mut(&mut self) -> &mut SmoothingLengths {
+        &mut self.lengths
+    }
+
+    /// Calls `f` with the context and the lengths the passes read. The lengths are moved out of
+    /// the context for the call (without allocating), so that `f` may use the context mutably.
+    pub(crate) fn with_lengths<R>(&mut self, f: impl FnOnce(&mut Self, LengthsRef<'_>) -> R) -> R {
+        let lengths = std::mem::take(&mut self.lengths);
+        let result = f(self, lengths.get());
+        self.lengths = lengths;
+        result
+    }
+
+    /// The neighbour lists' interaction radius (the kernel support of the largest length).
+    pub fn support(&self) -> f64 {
+        self.search.support()
     }
 
     /// Number of fluid particles: sources `0..n_fluid` are the fluid, the rest ghosts.
@@ -214,5 +269,6 @@ impl<const D: usize> Evaluation<D> {
             + crate::footprint::bytes(&s.p)
             + crate::footprint::bytes(&s.mass)
             + self.search.bytes()
+            + self.lengths.bytes()
     }
 }

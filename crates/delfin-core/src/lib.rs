@@ -28,6 +28,7 @@ pub mod pairs;
 pub mod particles;
 pub mod schemes;
 pub mod simulation;
+pub mod smoothing;
 pub mod vector;
 
 pub use boundary::{Body, BodyState, Boundary, GhostPoint, Loads, Motion, Slip};

@@ -410,6 +410,20 @@ impl<const D: usize> NeighbourSearch<D> {
         self.support + self.skin
     }
 
+    /// The interaction radius.
+    pub fn support(&self) -> f64 {
+        self.support
+    }
+
+    /// Sets the interaction radius and the skin; a change forces a rebuild.
+    pub fn set_radius(&mut self, support: f64, skin: f64) {
+        if support.to_bits() != self.support.to_bits() || skin.to_bits() != self.skin.to_bits() {
+            self.support = support;
+            self.skin = skin;
+            self.built = false;
+        }
+    }
+
     /// Number of list builds so far.
     pub fn builds(&self) -> u64 {
         self.builds

@@ -5,6 +5,7 @@
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::lanes::F64x2;
+use crate::smoothing::Lengths;
 use crate::vector::Vector;
 
 /// Geometry of one pair: `r_ij`, `r`, `W_ij` and `W'(r)/r` (so that `∇_i W_ij = f r_ij`).
@@ -51,18 +52,18 @@ impl<const D: usize> Image<D> {
     }
 }
 
-/// Geometry of two pairs `(i, a)` and `(i, b)` in lanes: `r_ij` per axis, `r²`, `W` and `F`,
-/// each lane the bits [`pair_geometry`] gives. With `pad`, lane 1 is padding: its `r_ij` is
-/// set to `far` along axis 0 (beyond the support, so `W = F = 0`) and every term of that lane
-/// is an exact zero.
+/// Geometry of two pairs `(i, a)` and `(i, b)` in lanes: `r_ij` per axis, `r²`, `W` and `F`
+/// with the pairs' smoothing lengths `h` ([`Lengths::pair_lanes`]), each lane the bits
+/// [`pair_geometry`] gives. With `pad`, lane 1 is padding: its `r_ij` is set to `far` along
+/// axis 0 (beyond the support, so `W = F = 0`) and every term of that lane is an exact zero.
 #[inline(always)]
 #[allow(clippy::type_complexity)]
-pub(crate) fn pair_geometry_x2<K: Kernel<D>, const D: usize>(
+pub(crate) fn pair_geometry_x2<K: Kernel<D>, const D: usize, L: Lengths>(
     image: &Image<D>,
     xi: &Vector<D>,
     xa: &Vector<D>,
     xb: &Vector<D>,
-    h: f64,
+    h: L::Pair,
     pad: Option<f64>,
 ) -> ([F64x2; D], F64x2, F64x2, F64x2) {
     let mut r_ij = [F64x2::splat(0.0); D];
@@ -80,8 +81,15 @@ pub(crate) fn pair_geometry_x2<K: Kernel<D>, const D: usize>(
         r_ij[k] = v;
         r2 = r2 + v * v;
     }
-    let (w, f) = K::value_and_factor_x2(r2.sqrt(), h);
+    let (w, f) = L::kernel::<K, D>(r2.sqrt(), h);
     (r_ij, r2, w, f)
+}
+
+/// The padding lane's distance for lengths up to `largest`: beyond the support, inside any
+/// periodic box the neighbour search accepts.
+#[inline(always)]
+pub(crate) fn padding_distance<K: Kernel<D>, const D: usize>(largest: f64) -> f64 {
+    2.0 * K::SUPPORT * largest
 }
 
 /// Calls `visit(a, b, pad)` for the neighbours of one particle two at a time, in list order;

@@ -117,13 +117,12 @@ impl<const D: usize> Simulation<D> {
         domain: Domain<D>,
     ) -> Result<Self, StepError> {
         let scheme = build::<D>(parameters)?;
-        let support = parameters.support();
         let mut sim = Simulation {
             fluid,
             domain,
             boundary,
             scheme,
-            context: Evaluation::new(support, parameters.skin * support),
+            context: Evaluation::new(&parameters),
             time: 0.0,
             steps: 0,
             resort_interval: 50,
@@ -142,13 +141,12 @@ impl<const D: usize> Simulation<D> {
         Ok(sim)
     }
 
-    /// Sizes the context's and the scheme's arrays for the current particle counts. Call it
-    /// after inserting or removing particles; a step that does not change the counts never
-    /// calls it, so it allocates nothing.
+    /// Sizes the context's and the scheme's arrays for the current particles and gathers their
+    /// smoothing lengths. Call it after inserting or removing particles or changing their
+    /// smoothing lengths; a step never calls it, so a step allocates nothing.
     pub fn resize(&mut self) -> Result<(), StepError> {
-        let (n, ghosts) = (self.fluid.len(), self.boundary.ghosts.len());
-        self.context.resize(n, ghosts);
-        self.scheme.resize(n, &self.boundary)?;
+        self.context.resize(&self.fluid, &self.boundary.ghosts);
+        self.scheme.resize(self.fluid.len(), &self.boundary)?;
         Ok(())
     }
 
@@ -169,12 +167,12 @@ impl<const D: usize> Simulation<D> {
 
     /// The time step the scheme would take now.
     pub fn time_step(&self) -> f64 {
-        self.scheme.time_step(&self.fluid)
+        self.scheme.time_step(self.context.lengths().smallest())
     }
 
     /// Takes one step of at most `max_dt`; returns the step taken.
     pub fn step(&mut self, max_dt: f64) -> Result<f64, StepError> {
-        let dt = self.scheme.time_step(&self.fluid).min(max_dt);
+        let dt = self.time_step().min(max_dt);
         self.scheme.step(
             &mut self.fluid,
             &mut self.boundary,
@@ -211,6 +209,20 @@ impl<const D: usize> Simulation<D> {
     /// The scheme, mutable (for restarts).
     pub fn scheme_mut(&mut self) -> &mut dyn Scheme<D> {
         self.scheme.as_mut()
+    }
+
+    /// Reads the smoothing lengths per particle even when they are all equal (the path that
+    /// adaptive refinement takes), from the next step on. Both paths give the same bits; this is
+    /// how the tests check it.
+    pub fn store_lengths_per_particle(&mut self, on: bool) {
+        self.context.lengths_mut().set_always_per_particle(on);
+        self.context
+            .gather_lengths(&self.fluid, &self.boundary.ghosts);
+    }
+
+    /// The smoothing lengths of the fluid and the ghosts, as the passes read them.
+    pub fn lengths(&self) -> &crate::smoothing::SmoothingLengths {
+        self.context.lengths()
     }
 
     /// The work counters of every evaluation so far.
@@ -256,7 +268,7 @@ impl<const D: usize> Simulation<D> {
 
     /// Re-orders the particles along the cell order of the neighbour grid, for cache locality.
     pub fn resort(&mut self) -> Result<(), StepError> {
-        let radius = self.scheme.parameters().support();
+        let radius = self.context.support();
         self.grid
             .build(&self.fluid.position, &self.domain, radius)
             .map_err(|e| StepError::Scheme(SchemeError::Box(e)))?;
@@ -264,6 +276,10 @@ impl<const D: usize> Simulation<D> {
         self.fluid.reorder(order, &mut self.scratch);
         self.scheme.reorder(order);
         self.context.invalidate();
+        if !self.context.lengths().is_uniform() {
+            self.context
+                .gather_lengths(&self.fluid, &self.boundary.ghosts);
+        }
         Ok(())
     }
 

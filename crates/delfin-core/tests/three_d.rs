@@ -5,7 +5,7 @@
 use delfin_core::schemes::SchemeKind;
 use delfin_core::{Domain, ParticleSet, SchemeParameters, Simulation};
 
-fn lattice(n: usize, velocity: [f64; 3]) -> ParticleSet<3> {
+fn lattice(n: usize, velocity: [f64; 3], h: f64) -> ParticleSet<3> {
     let dx = 1.0 / n as f64;
     let mut set = ParticleSet::with_capacity(n * n * n);
     for k in 0..n {
@@ -22,7 +22,7 @@ fn lattice(n: usize, velocity: [f64; 3]) -> ParticleSet<3> {
                     1.0,
                     0.0,
                     dx * dx * dx,
-                    2.0 * dx,
+                    h,
                     (k * n * n + j * n + i) as u64,
                 );
             }
@@ -38,7 +38,7 @@ fn lattice_at_rest_and_in_translation_stays_so_in_3d() {
     for kind in SchemeKind::ALL {
         for velocity in [[0.0; 3], [0.3, -0.2, 0.1]] {
             let prm = SchemeParameters::preset(kind, dx, 1.0, 10.0, 0.01, 1.0);
-            let fluid = lattice(n, velocity);
+            let fluid = lattice(n, velocity, prm.h());
             let mut sim =
                 Simulation::new(prm, fluid, Domain::periodic([0.0; 3], [1.0; 3])).unwrap();
             for _ in 0..3 {

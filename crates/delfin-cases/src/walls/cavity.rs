@@ -81,10 +81,10 @@ impl Cavity {
         let (lo, hi) = ([0.0, 0.0], [1.0, 1.0]);
         let fluid = fluid_lattice(lo, hi, dx, prm.h(), |_, _| 1.0, |_, _| true);
         let layers = ghost_layers(&prm);
-        let mut walls = wall_ghosts(lo, hi, dx, layers, Side::Bottom, true);
-        walls.extend(wall_ghosts(lo, hi, dx, layers, Side::Left, false));
-        walls.extend(wall_ghosts(lo, hi, dx, layers, Side::Right, false));
-        let lid = wall_ghosts(lo, hi, dx, layers, Side::Top, true);
+        let mut walls = wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Bottom, true);
+        walls.extend(wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Left, false));
+        walls.extend(wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Right, false));
+        let lid = wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Top, true);
         let mut boundary = Boundary::new();
         let id = fluid.len() as u64;
         boundary.add_body(

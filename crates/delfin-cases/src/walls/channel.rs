@@ -115,8 +115,8 @@ impl Channel {
         let fluid = fluid_lattice(lo, hi, dx, prm.h(), |_, _| Self::RHO0, |_, _| true);
         let mut boundary = Boundary::new();
         let mut id = fluid.len() as u64;
-        let bottom = wall_ghosts(lo, hi, dx, layers, Side::Bottom, false);
-        let top = wall_ghosts(lo, hi, dx, layers, Side::Top, false);
+        let bottom = wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Bottom, false);
+        let top = wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Top, false);
         boundary.add_body(
             "bottom",
             Motion::Fixed,

@@ -104,11 +104,11 @@ impl Cylinder {
             |x, y| (x - centre[0]).hypot(y - centre[1]) >= radius,
         );
         let layers = ghost_layers(&prm);
-        let mut tank = wall_ghosts(lo, hi, dx, layers, Side::Bottom, true);
-        tank.extend(wall_ghosts(lo, hi, dx, layers, Side::Top, true));
-        tank.extend(wall_ghosts(lo, hi, dx, layers, Side::Left, false));
-        tank.extend(wall_ghosts(lo, hi, dx, layers, Side::Right, false));
-        let disc = disc_ghosts(centre, radius, dx, layers);
+        let mut tank = wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Bottom, true);
+        tank.extend(wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Top, true));
+        tank.extend(wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Left, false));
+        tank.extend(wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Right, false));
+        let disc = disc_ghosts(centre, radius, dx, prm.h(), layers);
         let mut boundary = Boundary::new();
         let id = fluid.len() as u64;
         boundary.add_body(

@@ -49,13 +49,15 @@ pub enum Side {
     Right,
 }
 
-/// Ghost layers behind one side of the fluid box `[lower, upper]`, `layers` deep. With
-/// `corners`, a bottom or top wall extends `layers` spacings beyond both ends, so that it also
-/// fills the corners of a closed container; left and right walls never do.
+/// Ghost layers behind one side of the fluid box `[lower, upper]`, `layers` deep, with
+/// smoothing length `h`. With `corners`, a bottom or top wall extends `layers` spacings beyond
+/// both ends, so that it also fills the corners of a closed container; left and right walls
+/// never do.
 pub fn wall_ghosts(
     lower: [f64; 2],
     upper: [f64; 2],
     dx: f64,
+    h: f64,
     layers: usize,
     side: Side,
     corners: bool,
@@ -73,6 +75,7 @@ pub fn wall_ghosts(
             ],
             normal,
             volume: dx * dx,
+            smoothing_length: h,
         });
     };
     match side {
@@ -110,8 +113,15 @@ pub fn wall_ghosts(
 
 /// Ghosts filling a disc of radius `radius` about `centre` on concentric rings at radii
 /// `R − (k + ½)Δx`, `layers` deep (or to the centre), each ring with spacing close to Δx and the
-/// ring's area shared equally among its points; normals point radially outward.
-pub fn disc_ghosts(centre: [f64; 2], radius: f64, dx: f64, layers: usize) -> Vec<GhostPoint<2>> {
+/// ring's area shared equally among its points, smoothing length `h`; normals point radially
+/// outward.
+pub fn disc_ghosts(
+    centre: [f64; 2],
+    radius: f64,
+    dx: f64,
+    h: f64,
+    layers: usize,
+) -> Vec<GhostPoint<2>> {
     let mut points = Vec::new();
     let two_pi = 2.0 * std::f64::consts::PI;
     for k in 0..layers {
@@ -124,6 +134,7 @@ pub fn disc_ghosts(centre: [f64; 2], radius: f64, dx: f64, layers: usize) -> Vec
                     position: centre,
                     normal: [1.0, 0.0],
                     volume: remaining,
+                    smoothing_length: h,
                 });
             }
             break;
@@ -137,6 +148,7 @@ pub fn disc_ghosts(centre: [f64; 2], radius: f64, dx: f64, layers: usize) -> Vec
                 position: [centre[0] + r * c, centre[1] + r * s],
                 normal: [c, s],
                 volume: ring_area / n as f64,
+                smoothing_length: h,
             });
         }
     }
@@ -160,7 +172,7 @@ mod tests {
             (Side::Right, false),
         ] {
             all.extend(
-                wall_ghosts(lo, hi, dx, 3, side, corners)
+                wall_ghosts(lo, hi, dx, 2.0 * dx, 3, side, corners)
                     .iter()
                     .map(|g| g.position),
             );
@@ -175,7 +187,7 @@ mod tests {
     #[test]
     fn disc_ghosts_carry_the_disc_area() {
         let (r, dx) = (0.5, 0.05);
-        let g = disc_ghosts([0.0, 0.0], r, dx, 100);
+        let g = disc_ghosts([0.0, 0.0], r, dx, 2.0 * dx, 100);
         let area: f64 = g.iter().map(|p| p.volume).sum();
         let exact = std::f64::consts::PI * r * r;
         assert!((area - exact).abs() < 1e-3 * exact, "{area} {exact}");

@@ -135,11 +135,27 @@ impl Hydrostatic {
             *p = eos.pressure(rho);
         }
         let layers = ghost_layers(&prm);
-        let mut walls = wall_ghosts(lo, hi, dx, layers, Side::Bottom, true);
+        let mut walls = wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Bottom, true);
         // side walls rise a support above the surface
         let tall = [hi[0], hi[1] + layers as f64 * dx];
-        walls.extend(wall_ghosts(lo, tall, dx, layers, Side::Left, false));
-        walls.extend(wall_ghosts(lo, tall, dx, layers, Side::Right, false));
+        walls.extend(wall_ghosts(
+            lo,
+            tall,
+            dx,
+            prm.h(),
+            layers,
+            Side::Left,
+            false,
+        ));
+        walls.extend(wall_ghosts(
+            lo,
+            tall,
+            dx,
+            prm.h(),
+            layers,
+            Side::Right,
+            false,
+        ));
         let mut boundary = Boundary::new();
         let mut next_id = fluid.len() as u64;
         boundary.add_body(
@@ -152,7 +168,7 @@ impl Hydrostatic {
         );
         next_id += walls.len() as u64;
         if r > 0.0 {
-            let disc = disc_ghosts(centre, r, dx, usize::MAX);
+            let disc = disc_ghosts(centre, r, dx, prm.h(), usize::MAX);
             let area = std::f64::consts::PI * r * r;
             let mass = self.disc_density * Self::RHO0 * area;
             let motion = if self.disc_free {

@@ -14,16 +14,17 @@ use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
 use crate::pairs::pair_geometry;
+use crate::smoothing::Lengths;
 use crate::vector::{dot, Vector};
 use rayon::prelude::*;
 
 /// Inputs of the extrapolation pass. Ghost `g` is row `n_fluid + g` of `list`, whose sources
 /// are the fluid (indices below `n_fluid`) followed by the ghosts.
-pub(crate) struct ExtrapolationInputs<'a, const D: usize> {
+pub(crate) struct ExtrapolationInputs<'a, const D: usize, L> {
     pub domain: &'a Domain<D>,
     pub list: &'a NeighbourList,
     pub n_fluid: usize,
-    pub h: f64,
+    pub lengths: L,
     pub x: &'a [Vector<D>],
     pub u: &'a [Vector<D>],
     pub rho: &'a [f64],
@@ -36,8 +37,8 @@ pub(crate) struct ExtrapolationInputs<'a, const D: usize> {
 }
 
 /// Fills the ghosts' pressure, density, velocity, density gradient and fluid support.
-pub(crate) fn extrapolate<K: Kernel<D>, const D: usize>(
-    inp: &ExtrapolationInputs<D>,
+pub(crate) fn extrapolate<K: Kernel<D>, const D: usize, L: Lengths>(
+    inp: &ExtrapolationInputs<D, L>,
     ghosts: &mut Ghosts<D>,
 ) {
     let Ghosts {
@@ -75,7 +76,8 @@ pub(crate) fn extrapolate<K: Kernel<D>, const D: usize>(
                 if j >= inp.n_fluid {
                     continue;
                 }
-                let (r_gj, _r, w, _f) = pair_geometry::<K, D>(inp.domain, xg, &inp.x[j], inp.h);
+                let h = inp.lengths.pair(inp.n_fluid + g, j);
+                let (r_gj, _r, w, _f) = pair_geometry::<K, D>(inp.domain, xg, &inp.x[j], h);
                 sum_w += w;
                 sum_p += w * (inp.p[j] + inp.rho[j] * dot(&f_minus_a, &r_gj));
                 for k in 0..D {

@@ -27,29 +27,30 @@ use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
 use crate::pairs::pair_geometry;
+use crate::smoothing::Lengths;
 use crate::vector::{dot, Vector};
 use rayon::prelude::*;
 
 /// Inputs of the loads pass (the same arrays the rates pass reads, fluid then ghosts).
-pub(crate) struct LoadInputs<'a, const D: usize> {
+pub(crate) struct LoadInputs<'a, const D: usize, L> {
     pub domain: &'a Domain<D>,
     pub list: &'a NeighbourList,
     pub n_fluid: usize,
-    pub h: f64,
+    pub lengths: L,
     pub x: &'a [Vector<D>],
     pub u: &'a [Vector<D>],
     pub rho: &'a [f64],
     pub p: &'a [f64],
     pub mass: &'a [f64],
     pub volume: &'a [f64],
-    /// K ν ρ0 (or α h c0 ρ0).
-    pub viscous_coefficient: f64,
+    /// K ν ρ0 (or α h c0 ρ0, at the fluid particle's h).
+    pub viscosity: crate::schemes::delta::Viscosity,
 }
 
 /// Fills the ghosts' pressure forces and, when `VISCOUS`, their viscous forces; `reference`
 /// holds, per body, the pressure removed from each of its pairs (0 for none).
-pub(crate) fn ghost_loads<K: Kernel<D>, const D: usize, const VISCOUS: bool>(
-    inp: &LoadInputs<D>,
+pub(crate) fn ghost_loads<K: Kernel<D>, const D: usize, const VISCOUS: bool, L: Lengths>(
+    inp: &LoadInputs<D, L>,
     reference: &[f64],
     ghosts: &mut Ghosts<D>,
 ) {
@@ -79,7 +80,8 @@ pub(crate) fn ghost_loads<K: Kernel<D>, const D: usize, const VISCOUS: bool>(
                     continue;
                 }
                 // the pair as the rates pass sees it: destination i (fluid), source g
-                let (r_ig, r, _w, f) = pair_geometry::<K, D>(inp.domain, &inp.x[i], xg, inp.h);
+                let h = inp.lengths.pair(i, a);
+                let (r_ig, r, _w, f) = pair_geometry::<K, D>(inp.domain, &inp.x[i], xg, h);
                 let p_i_term = inp.p[i] - p_ref2;
                 let m_over_rho = inp.mass[i] / inp.rho[i];
                 let fv = f * vg;
@@ -101,8 +103,12 @@ pub(crate) fn ghost_loads<K: Kernel<D>, const D: usize, const VISCOUS: bool>(
             }
             *fp = pressure;
             if VISCOUS {
+                // the coefficient outside the ghost's sum: exact for a physical viscosity; the
+                // artificial one takes the ghost's h (equal to its fluid neighbours' but
+                // where the resolution changes at the wall)
+                let c = inp.viscosity.coefficient(inp.lengths.of(a));
                 for k in 0..D {
-                    viscous[k] *= inp.viscous_coefficient;
+                    viscous[k] *= c;
                 }
                 *fv_out = viscous;
             }

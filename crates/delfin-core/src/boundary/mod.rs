@@ -44,6 +44,8 @@ pub struct GhostPoint<const D: usize> {
     pub normal: Vector<D>,
     /// Volume the ghost stands for (Δx^D on a lattice).
     pub volume: f64,
+    /// Smoothing length (that of the fluid next to the wall).
+    pub smoothing_length: f64,
 }
 
 /// Force and torque (about the body's reference point, z component) on a body.
@@ -123,6 +125,8 @@ pub struct Ghosts<const D: usize> {
     pub body: Vec<u32>,
     /// Volume.
     pub volume: Vec<f64>,
+    /// Smoothing length.
+    pub smoothing_length: Vec<f64>,
     /// Stable identifiers (continuing after the fluid's).
     pub id: Vec<u64>,
     /// Current position.
@@ -238,6 +242,7 @@ impl<const D: usize> Boundary<D> {
             g.reference_normal.push(inverse.rotate(&p.normal));
             g.body.push(index as u32);
             g.volume.push(p.volume);
+            g.smoothing_length.push(p.smoothing_length);
             g.id.push(first_id + k as u64);
             g.position.push(p.position);
             g.normal.push(p.normal);

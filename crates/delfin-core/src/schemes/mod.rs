@@ -131,8 +131,8 @@ pub trait Scheme<const D: usize>: Send {
         context: &mut Evaluation<D>,
     ) -> Result<(), SchemeError>;
 
-    /// The stable time step for the current state.
-    fn time_step(&self, fluid: &ParticleSet<D>) -> f64;
+    /// The stable time step for the current state, where `h` is the smallest smoothing length.
+    fn time_step(&self, h: f64) -> f64;
 
     /// Advances the fluid (and the walls and bodies) from `time` by `dt`.
     fn step(

@@ -296,10 +296,9 @@ impl SchemeParameters {
         self.kernel.support() * self.h()
     }
 
-    /// The fixed PySPH time step `min(0.25 h/(c0 + U), 0.125 h²/ν)` of the reference schemes and
-    /// the Euler-integrated seed iterations.
-    pub fn pysph_time_step(&self) -> f64 {
-        let h = self.h();
+    /// The fixed PySPH time step `min(0.25 h/(c0 + U), 0.125 h²/ν)` of the reference schemes
+    /// at smoothing length `h` (the smallest of a run's).
+    pub fn pysph_time_step(&self, h: f64) -> f64 {
         let mut dt = 0.25 * h / (self.c0 + self.u_ref);
         if self.nu > 0.0 {
             dt = dt.min(0.125 * h * h / self.nu);

@@ -23,8 +23,11 @@ use crate::footprint::bytes;
 use crate::integrator::{StageRates, StageTarget, Stages};
 use crate::kernel::Kernel;
 use crate::lanes::F64x2;
-use crate::pairs::{for_each_neighbour_pair, pair_geometry, pair_geometry_x2, Image};
+use crate::pairs::{
+    for_each_neighbour_pair, padding_distance, pair_geometry, pair_geometry_x2, Image,
+};
 use crate::particles::{gather, ParticleSet};
+use crate::smoothing::{Lengths, LengthsRef};
 use crate::vector::{dot, Vector};
 use rayon::prelude::*;
 use std::marker::PhantomData;
@@ -82,19 +85,30 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
         time: f64,
     ) -> Result<(), SchemeError> {
         // monomorphised on the walls, so that a run without them keeps the plain pair loop
-        if context.has_ghosts() {
-            self.evaluate_with::<true>(fluid, boundary, domain, context, time)
-        } else {
-            self.evaluate_with::<false>(fluid, boundary, domain, context, time)
-        }
+        let walls = context.has_ghosts();
+        context.with_lengths(|context, lengths| match (walls, lengths) {
+            (true, LengthsRef::Uniform(l)) => {
+                self.evaluate_with::<true, _>(fluid, boundary, domain, context, l, time)
+            }
+            (true, LengthsRef::PerParticle(l)) => {
+                self.evaluate_with::<true, _>(fluid, boundary, domain, context, l, time)
+            }
+            (false, LengthsRef::Uniform(l)) => {
+                self.evaluate_with::<false, _>(fluid, boundary, domain, context, l, time)
+            }
+            (false, LengthsRef::PerParticle(l)) => {
+                self.evaluate_with::<false, _>(fluid, boundary, domain, context, l, time)
+            }
+        })
     }
 
-    fn evaluate_with<const WALLS: bool>(
+    fn evaluate_with<const WALLS: bool, L: Lengths>(
         &mut self,
         fluid: &mut ParticleSet<D>,
         boundary: &mut Boundary<D>,
         domain: &Domain<D>,
         context: &mut Evaluation<D>,
+        lengths: L,
         time: f64,
     ) -> Result<(), SchemeError> {
         let eos = self.eos;
@@ -122,8 +136,6 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
         context.count_evaluation();
         let start = std::time::Instant::now();
         let prm = &self.parameters;
-        let h = prm.h();
-        let eta2 = 0.01 * h * h;
         let (nu, eps) = (prm.nu, prm.xsph_eps);
         let mut g = [0.0; D];
         g.copy_from_slice(&prm.body_force[..D]);
@@ -131,7 +143,7 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
         let src = context.view(fluid);
         let (x, u, rho, p, m) = (src.x, src.u, src.rho, src.p, src.mass);
         let image = Image::of(domain);
-        let far = 2.0 * K::SUPPORT * h;
+        let far = padding_distance::<K, D>(lengths.largest());
         self.ax
             .par_iter_mut()
             .zip(self.au.par_iter_mut())
@@ -139,6 +151,7 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
             .enumerate()
             .for_each(|(i, ((ax_i, au_i), arho_i))| {
                 let (xi, ui, rho_i, p_i) = (&x[i], &u[i], rho[i], p[i]);
+                let h_i = lengths.of(i);
                 let pi_rho2 = F64x2::splat(p_i / (rho_i * rho_i));
                 let rho_i = F64x2::splat(rho_i);
                 let z = F64x2::splat(0.0);
@@ -149,14 +162,23 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
                 }
                 let mut drho = z;
                 let mut xsph = [z; D];
-                let (four_nu, eta2, minus_eps) = (
+                let (four_nu, hundredth, minus_eps) = (
                     F64x2::splat(4.0 * nu),
-                    F64x2::splat(eta2),
+                    F64x2::splat(0.01),
                     F64x2::splat(-eps),
                 );
                 for_each_neighbour_pair(list.of(i), |a, b, pad| {
-                    let (r_ij, r2, w, f) =
-                        pair_geometry_x2::<K, D>(&image, xi, &x[a], &x[b], h, pad.then_some(far));
+                    let h = lengths.pair_lanes(h_i, a, b);
+                    let (r_ij, r2, w, f) = pair_geometry_x2::<K, D, L>(
+                        &image,
+                        xi,
+                        &x[a],
+                        &x[b],
+                        h,
+                        pad.then_some(far),
+                    );
+                    let h = L::lanes(h);
+                    let eta2 = hundredth * h * h;
                     let mut u_ij = [z; D];
                     let mut u_dot_r = z;
                     for k in 0..D {
@@ -189,23 +211,22 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
             });
         context.count_pass("rates", start);
         if has_walls {
-            self.wall_rates(boundary, domain, context);
+            self.wall_rates(boundary, domain, context, lengths);
         }
         Ok(())
     }
 
     /// The ghosts' continuity rates and the loads: minus the pressure and viscous pair
     /// forces each ghost exerts on its fluid neighbours.
-    fn wall_rates(
+    fn wall_rates<L: Lengths>(
         &mut self,
         boundary: &mut Boundary<D>,
         domain: &Domain<D>,
         context: &mut Evaluation<D>,
+        lengths: L,
     ) {
         let prm = &self.parameters;
         let n = context.n_fluid();
-        let h = prm.h();
-        let eta2 = 0.01 * h * h;
         let nu = prm.nu;
         let list = context.list();
         let s = &context.sources;
@@ -229,6 +250,8 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
                         continue;
                     }
                     // the ghost's continuity: ∇_g W_gi = f r_gi
+                    let h = lengths.pair(a, i);
+                    let eta2 = 0.01 * h * h;
                     let (r_gi, r, _w, f) = pair_geometry::<K, D>(domain, xg, &x[i], h);
                     let mut u_gi = [0.0; D];
                     for d in 0..D {
@@ -315,8 +338,8 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Wcsph<K, D> {
         Ok(())
     }
 
-    fn time_step(&self, _fluid: &ParticleSet<D>) -> f64 {
-        self.parameters.pysph_time_step()
+    fn time_step(&self, h: f64) -> f64 {
+        self.parameters.pysph_time_step(h)
     }
 
     fn step(

@@ -1,6 +1,6 @@
 //! One right-hand-side evaluation of the δ family, in the order the module header gives.
 
-use super::rates::{rates, RateInputs, RateOutputs};
+use super::rates::{rates, RateInputs, RateOutputs, Viscosity};
 use super::renormalisation::renormalised_density_gradient;
 use super::DeltaSph;
 use crate::boundary::{ghost_loads, Boundary, LoadInputs};
@@ -9,6 +9,7 @@ use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::particles::ParticleSet;
 use crate::schemes::SchemeError;
+use crate::smoothing::{Lengths, LengthsRef};
 use rayon::prelude::*;
 use std::time::Instant;
 
@@ -21,6 +22,44 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         boundary: &mut Boundary<D>,
         domain: &Domain<D>,
         context: &mut Evaluation<D>,
+        time: f64,
+        diffuse: bool,
+    ) -> Result<(), SchemeError> {
+        context.with_lengths(|context, lengths| match lengths {
+            LengthsRef::Uniform(l) => {
+                self.evaluate_with(fluid, boundary, domain, context, l, time, diffuse)
+            }
+            LengthsRef::PerParticle(l) => {
+                self.evaluate_with(fluid, boundary, domain, context, l, time, diffuse)
+            }
+        })
+    }
+
+    /// The viscous coefficient of the pair terms (equations.md §2).
+    pub(super) fn viscosity(&self) -> Viscosity {
+        let prm = &self.parameters;
+        if prm.nu > 0.0 {
+            Viscosity::Physical {
+                k_nu: 2.0 * (D as f64 + 2.0) * prm.nu,
+                rho0: prm.rho0,
+            }
+        } else {
+            Viscosity::Artificial {
+                alpha: prm.artificial_alpha,
+                c0: prm.c0,
+                rho0: prm.rho0,
+            }
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn evaluate_with<L: Lengths>(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        boundary: &mut Boundary<D>,
+        domain: &Domain<D>,
+        context: &mut Evaluation<D>,
+        lengths: L,
         time: f64,
         diffuse: bool,
     ) -> Result<(), SchemeError> {
@@ -40,20 +79,20 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         context.gather_fluid(fluid);
         let walls = context.has_ghosts();
         if walls {
-            self.update_ghosts(boundary, domain, context);
+            self.update_ghosts(boundary, domain, context, lengths);
         }
+        let viscosity = self.viscosity();
         let prm = &self.parameters;
-        let h = prm.h();
         let rdgc = diffuse && prm.rdgc;
         let surface = prm.free_surface;
         let src = context.view(fluid);
         let list = context.list();
         if rdgc || (diffuse && surface) {
             let start = Instant::now();
-            renormalised_density_gradient::<K, D>(
+            renormalised_density_gradient::<K, D, L>(
                 domain,
                 list,
-                h,
+                lengths,
                 src.x,
                 &self.volume,
                 src.rho,
@@ -64,17 +103,12 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         }
         let src = context.view(fluid);
         let list = context.list();
-        let kinematic = if prm.nu > 0.0 {
-            2.0 * (D as f64 + 2.0) * prm.nu
-        } else {
-            prm.artificial_alpha * h * prm.c0
-        };
         let mut body_force = [0.0; D];
         body_force.copy_from_slice(&prm.body_force[..D]);
         let inputs = RateInputs {
             domain,
             list,
-            h,
+            lengths,
             x: src.x,
             u: src.u,
             rho: src.rho,
@@ -84,8 +118,9 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             rdgc,
             tic: prm.tic,
             lambda: surface.then(|| &self.lambda[..n]),
-            delta_coefficient: prm.delta * h * prm.c0,
-            viscous_coefficient: kinematic * prm.rho0,
+            delta: prm.delta,
+            c0: prm.c0,
+            viscosity,
             body_force,
         };
         let outputs = RateOutputs {
@@ -96,10 +131,10 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         };
         let start = Instant::now();
         if diffuse {
-            rates::<K, D, true>(&inputs, outputs);
+            rates::<K, D, true, L>(&inputs, outputs);
             context.count_pass("rates, diffusive", start);
         } else {
-            rates::<K, D, false>(&inputs, outputs);
+            rates::<K, D, false, L>(&inputs, outputs);
             context.count_pass("rates, frozen", start);
         }
         if walls {
@@ -109,14 +144,14 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
                 domain,
                 list: context.list(),
                 n_fluid: n,
-                h,
+                lengths,
                 x: src.x,
                 u: src.u,
                 rho: src.rho,
                 p: src.p,
                 mass: src.mass,
                 volume: &self.volume,
-                viscous_coefficient: kinematic * prm.rho0,
+                viscosity,
             };
             let start = Instant::now();
             let Boundary {
@@ -125,9 +160,9 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
                 ..
             } = boundary;
             if diffuse {
-                ghost_loads::<K, D, true>(&loads, load_reference, ghosts);
+                ghost_loads::<K, D, true, L>(&loads, load_reference, ghosts);
             } else {
-                ghost_loads::<K, D, false>(&loads, load_reference, ghosts);
+                ghost_loads::<K, D, false, L>(&loads, load_reference, ghosts);
             }
             boundary.sum_stage_loads(domain);
             context.count_pass("loads", start);

@@ -21,7 +21,7 @@ mod shifting;
 pub mod surface;
 mod walls;
 
-pub use rates::{rates, RateInputs, RateOutputs};
+pub use rates::{rates, RateInputs, RateOutputs, Viscosity};
 pub use renormalisation::renormalised_density_gradient;
 pub use shifting::{shifts, shifts_and_lambda, ShiftInputs};
 
@@ -166,16 +166,15 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D> {
             context.prepare(fluid, boundary, domain, 0.0)?;
             context.gather_fluid(fluid);
             context.gather_ghosts(&boundary.ghosts);
-            self.update_ghosts(boundary, domain, context);
+            self.update_ghosts_now(boundary, domain, context);
         }
         self.evaluate(fluid, boundary, domain, context, 0.0, true)?;
         self.record_max_acceleration();
         Ok(())
     }
 
-    fn time_step(&self, _fluid: &ParticleSet<D>) -> f64 {
+    fn time_step(&self, h: f64) -> f64 {
         let prm = &self.parameters;
-        let h = prm.h();
         let mut dt = prm.cfl * h / prm.c0;
         if prm.nu > 0.0 {
             dt = dt.min(prm.viscous_dt_factor * h * h / prm.nu);

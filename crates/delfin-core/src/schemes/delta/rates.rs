@@ -10,24 +10,60 @@
 //!   `π_ij = u_ji·r_ji / |r_ji|²`, `K = 2(d + 2)`.
 //!
 //! The diffusive terms (δ-term and viscosity) go to separate outputs so that RK4 can freeze them.
-//! Neighbours are taken two at a time in lanes ([`crate::lanes`]).
+//! Neighbours are taken two at a time in lanes ([`crate::lanes`]). The kernel takes each pair's
+//! `h_ij`; the δ-term's `δ h c0` and the artificial viscosity's `α h c0` take `h_i`
+//! (`smoothing.rs`).
 
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::lanes::F64x2;
 use crate::neighbours::NeighbourList;
-use crate::pairs::{for_each_neighbour_pair, pair_geometry_x2, Image};
+use crate::pairs::{for_each_neighbour_pair, padding_distance, pair_geometry_x2, Image};
+use crate::smoothing::Lengths;
 use crate::vector::Vector;
 use rayon::prelude::*;
 
+/// The viscous term's coefficient `K ν ρ0`, or for inviscid runs the artificial viscosity's
+/// `α h c0 ρ0` (Sun et al. 2017 §2.2), at a particle's smoothing length.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Viscosity {
+    /// `K ν ρ0` with `K = 2(d + 2)`.
+    Physical {
+        /// `K ν`.
+        k_nu: f64,
+        /// ρ0.
+        rho0: f64,
+    },
+    /// `α h c0 ρ0`.
+    Artificial {
+        /// α.
+        alpha: f64,
+        /// c0.
+        c0: f64,
+        /// ρ0.
+        rho0: f64,
+    },
+}
+
+impl Viscosity {
+    /// The coefficient at smoothing length `h`.
+    #[inline(always)]
+    pub fn coefficient(&self, h: f64) -> f64 {
+        match *self {
+            Viscosity::Physical { k_nu, rho0 } => k_nu * rho0,
+            Viscosity::Artificial { alpha, c0, rho0 } => alpha * h * c0 * rho0,
+        }
+    }
+}
+
 /// Inputs of the rates pass.
-pub struct RateInputs<'a, const D: usize> {
+pub struct RateInputs<'a, const D: usize, L> {
     /// Box.
     pub domain: &'a Domain<D>,
     /// Neighbour lists.
     pub list: &'a NeighbourList,
-    /// Smoothing length.
-    pub h: f64,
+    /// Smoothing lengths.
+    pub lengths: L,
     /// Positions.
     pub x: &'a [Vector<D>],
     /// Velocities.
@@ -47,10 +83,12 @@ pub struct RateInputs<'a, const D: usize> {
     /// The free-surface indicator λ of the fluid particles, where the flow has a free surface:
     /// TIC is off where `λ_i ≤ INTERIOR_LAMBDA` (equations.md §2).
     pub lambda: Option<&'a [f64]>,
-    /// δ h c0.
-    pub delta_coefficient: f64,
-    /// K ν ρ0 (or α h c0 ρ0 for inviscid runs).
-    pub viscous_coefficient: f64,
+    /// δ of the δ-term.
+    pub delta: f64,
+    /// The speed of sound c0.
+    pub c0: f64,
+    /// The viscous coefficient.
+    pub viscosity: Viscosity,
     /// Body force.
     pub body_force: Vector<D>,
 }
@@ -68,8 +106,8 @@ pub struct RateOutputs<'a, const D: usize> {
 }
 
 /// Evaluates the rates; with `DIFFUSE = false` the diffusive outputs are left untouched.
-pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool>(
-    inp: &RateInputs<D>,
+pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool, L: Lengths>(
+    inp: &RateInputs<D, L>,
     out: RateOutputs<D>,
 ) {
     let RateOutputs {
@@ -79,8 +117,8 @@ pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool>(
         diffusive_drho,
     } = out;
     let image = Image::of(inp.domain);
-    // the padding lane's distance: beyond the support, inside any periodic box
-    let far = 2.0 * K::SUPPORT * inp.h;
+    let lengths = inp.lengths;
+    let far = padding_distance::<K, D>(lengths.largest());
     du.par_iter_mut()
         .zip(drho.par_iter_mut())
         .zip(
@@ -91,6 +129,7 @@ pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool>(
         .enumerate()
         .for_each(|(i, ((du_i, drho_i), (ddu_i, ddrho_i)))| {
             let xi = &inp.x[i];
+            let h_i = lengths.of(i);
             let rho_i = F64x2::splat(inp.rho[i]);
             let p_i = inp.p[i];
             let mut ui = [F64x2::splat(0.0); D];
@@ -112,12 +151,12 @@ pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool>(
             let mut diffusion = z;
             let mut viscous = [z; D];
             for_each_neighbour_pair(inp.list.of(i), |a, b, pad| {
-                let (r_ij, r2, _w, f) = pair_geometry_x2::<K, D>(
+                let (r_ij, r2, _w, f) = pair_geometry_x2::<K, D, L>(
                     &image,
                     xi,
                     &inp.x[a],
                     &inp.x[b],
-                    inp.h,
+                    lengths.pair_lanes(h_i, a, b),
                     pad.then_some(far),
                 );
                 let fv = f * F64x2::new(inp.volume[a], inp.volume[b]);
@@ -164,8 +203,8 @@ pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool>(
                 du_i[k] = -inv_rho * pressure[k] + inp.body_force[k];
             }
             if DIFFUSE {
-                *ddrho_i = inp.delta_coefficient * diffusion;
-                let c = inp.viscous_coefficient * inv_rho;
+                *ddrho_i = inp.delta * h_i * inp.c0 * diffusion;
+                let c = inp.viscosity.coefficient(h_i) * inv_rho;
                 for k in 0..D {
                     ddu_i[k] = c * viscous[k];
                 }

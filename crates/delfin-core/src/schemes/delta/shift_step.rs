@@ -10,6 +10,7 @@ use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::particles::ParticleSet;
 use crate::schemes::SchemeError;
+use crate::smoothing::{Lengths, LengthsRef};
 use crate::vector::norm;
 use rayon::prelude::*;
 use std::time::Instant;
@@ -29,57 +30,73 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
         // the ghosts keep the values of the last extrapolation
         context.gather_fluid(fluid);
         context.gather_ghosts(&boundary.ghosts);
+        context.with_lengths(|context, lengths| match lengths {
+            LengthsRef::Uniform(l) => self.shift_with(fluid, domain, context, l, dt),
+            LengthsRef::PerParticle(l) => self.shift_with(fluid, domain, context, l, dt),
+        });
+        Ok(())
+    }
+
+    fn shift_with<L: Lengths>(
+        &mut self,
+        fluid: &mut ParticleSet<D>,
+        domain: &Domain<D>,
+        context: &mut Evaluation<D>,
+        lengths: L,
+        dt: f64,
+    ) {
         let src = context.view(fluid);
         let list = context.list();
         let prm = self.parameters;
-        let h = prm.h();
         let u_max = fluid.velocity.iter().map(norm).fold(0.0, f64::max);
-        let cfl_ma = dt * u_max / h;
-        let w_dx = K::value(prm.dx, h);
         let inputs = ShiftInputs {
             domain,
             list,
-            h,
+            lengths,
             x: src.x,
             rho: src.rho,
             mass: src.mass,
             volume: &self.volume,
-            prefactor: cfl_ma * (2.0 * h) * (2.0 * h) * prm.shift_factor,
-            inverse_w_dx: 1.0 / w_dx,
+            dt_u_max: dt * u_max,
+            factor: prm.shift_factor,
             r: prm.shift_r,
             n: prm.shift_n,
         };
         let start = Instant::now();
         if prm.free_surface {
             let n = fluid.len();
-            shifts_and_lambda::<K, D>(&inputs, &mut self.shift, &mut self.lambda[..n]);
+            shifts_and_lambda::<K, D, L>(&inputs, &mut self.shift, &mut self.lambda[..n]);
             let surface = surface::SurfaceInputs {
                 domain,
                 list,
-                h,
+                lengths,
                 x: src.x,
                 volume: &self.volume,
                 lambda: &self.lambda,
             };
-            surface::correct_near_surface::<K, D>(&surface, &mut self.shift);
+            surface::correct_near_surface::<K, D, L>(&surface, &mut self.shift);
         } else {
-            shifts::<K, D>(&inputs, &mut self.shift);
+            shifts::<K, D, L>(&inputs, &mut self.shift);
         }
         context.count_pass("shifting", start);
-        let inv_dx = 1.0 / prm.dx;
+        // |δr|/Δx at each particle's own spacing
         let clamp = prm.shift_clamp;
         let mut clamped = 0u64;
-        for s in self.shift.iter_mut() {
+        for (i, s) in self.shift.iter_mut().enumerate() {
             if let Some(c) = clamp {
-                if norm(s) * inv_dx > c {
+                if norm(s) * (1.0 / lengths.spacing(i)) > c {
                     *s = [0.0; D];
                     clamped += 1;
                 }
             }
         }
         self.statistics.clamped += clamped;
-        self.statistics
-            .record_step(self.shift.iter().map(|s| norm(s) * inv_dx));
+        self.statistics.record_step(
+            self.shift
+                .iter()
+                .enumerate()
+                .map(|(i, s)| norm(s) * (1.0 / lengths.spacing(i))),
+        );
         let shift = &self.shift;
         fluid
             .position
@@ -91,6 +108,5 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
                 }
                 domain.wrap(x);
             });
-        Ok(())
     }
 }

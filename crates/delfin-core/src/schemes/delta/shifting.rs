@@ -4,23 +4,26 @@
 //! Monaghan 2000): `δr_i = −CFL·Ma·(2h)² Σ_j [1 + R (W_ij/W(Δx))ⁿ] ∇_i W_ij · φ m_j/(ρ_i + ρ_j)`
 //! with `CFL·Ma = Δt U_max / h`, R = 0.2, n = 4, and φ the prefactor (1 or 2) whose
 //! transcription is ambiguous (equations.md §2). Applied after each step to positions only.
+//! The kernel takes each pair's `h_ij`; `h` and `Δx` outside the sum are the particle's own
+//! (`smoothing.rs`).
 
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::lanes::F64x2;
 use crate::neighbours::NeighbourList;
-use crate::pairs::{for_each_neighbour_pair, pair_geometry_x2, Image};
+use crate::pairs::{for_each_neighbour_pair, padding_distance, pair_geometry_x2, Image};
+use crate::smoothing::Lengths;
 use crate::vector::{smallest_eigenvalue_symmetric, Matrix, Vector};
 use rayon::prelude::*;
 
 /// Inputs of the shifting pass.
-pub struct ShiftInputs<'a, const D: usize> {
+pub struct ShiftInputs<'a, const D: usize, L> {
     /// Box.
     pub domain: &'a Domain<D>,
     /// Neighbour lists.
     pub list: &'a NeighbourList,
-    /// Smoothing length.
-    pub h: f64,
+    /// Smoothing lengths.
+    pub lengths: L,
     /// Positions.
     pub x: &'a [Vector<D>],
     /// Densities.
@@ -29,10 +32,10 @@ pub struct ShiftInputs<'a, const D: usize> {
     pub mass: &'a [f64],
     /// Volumes V = m/ρ (read only by [`shifts_and_lambda`]).
     pub volume: &'a [f64],
-    /// The whole prefactor `CFL·Ma·(2h)²·φ`.
-    pub prefactor: f64,
-    /// 1 / W(Δx).
-    pub inverse_w_dx: f64,
+    /// `Δt U_max`, so that `CFL·Ma = Δt U_max / h_i`.
+    pub dt_u_max: f64,
+    /// The prefactor φ.
+    pub factor: f64,
     /// R.
     pub r: f64,
     /// n.
@@ -40,17 +43,20 @@ pub struct ShiftInputs<'a, const D: usize> {
 }
 
 /// Computes the shifts δr_i.
-pub fn shifts<K: Kernel<D>, const D: usize>(inp: &ShiftInputs<D>, shift: &mut [Vector<D>]) {
+pub fn shifts<K: Kernel<D>, const D: usize, L: Lengths>(
+    inp: &ShiftInputs<D, L>,
+    shift: &mut [Vector<D>],
+) {
     let image = Image::of(inp.domain);
     shift.par_iter_mut().enumerate().for_each(|(i, s_i)| {
-        *s_i = shift_of::<K, D, false>(inp, &image, i).0;
+        *s_i = shift_of::<K, D, false, L>(inp, &image, i).0;
     });
 }
 
 /// Computes the shifts δr_i and, from the same pairs, the smallest eigenvalue λ_i of
 /// `L_i⁻¹ = Σ_j (r_j − r_i) ⊗ ∇_i W_ij V_j` (the free-surface indicator, equations.md §2).
-pub fn shifts_and_lambda<K: Kernel<D>, const D: usize>(
-    inp: &ShiftInputs<D>,
+pub fn shifts_and_lambda<K: Kernel<D>, const D: usize, L: Lengths>(
+    inp: &ShiftInputs<D, L>,
     shift: &mut [Vector<D>],
     lambda: &mut [f64],
 ) {
@@ -60,7 +66,7 @@ pub fn shifts_and_lambda<K: Kernel<D>, const D: usize>(
         .zip(lambda.par_iter_mut())
         .enumerate()
         .for_each(|(i, (s_i, l_i))| {
-            let (s, m) = shift_of::<K, D, true>(inp, &image, i);
+            let (s, m) = shift_of::<K, D, true, L>(inp, &image, i);
             *s_i = s;
             *l_i = smallest_eigenvalue_symmetric(&m);
         });
@@ -68,21 +74,28 @@ pub fn shifts_and_lambda<K: Kernel<D>, const D: usize>(
 
 /// The shift of particle `i` and, when `TENSOR`, its tensor `L_i⁻¹` (zero otherwise).
 #[inline(always)]
-fn shift_of<K: Kernel<D>, const D: usize, const TENSOR: bool>(
-    inp: &ShiftInputs<D>,
+fn shift_of<K: Kernel<D>, const D: usize, const TENSOR: bool, L: Lengths>(
+    inp: &ShiftInputs<D, L>,
     image: &Image<D>,
     i: usize,
 ) -> (Vector<D>, Matrix<D>) {
-    let far = 2.0 * K::SUPPORT * inp.h;
-    let (inverse_w_dx, r) = (F64x2::splat(inp.inverse_w_dx), F64x2::splat(inp.r));
+    let lengths = inp.lengths;
+    let far = padding_distance::<K, D>(lengths.largest());
+    let h_i = lengths.of(i);
+    // CFL·Ma·(2h)²·φ and 1/W(Δx) at the particle's own h and Δx
+    let cfl_ma = inp.dt_u_max / h_i;
+    let prefactor = cfl_ma * (2.0 * h_i) * (2.0 * h_i) * inp.factor;
+    let inverse_w_dx = 1.0 / K::value(lengths.spacing(i), h_i);
+    let (inverse_w_dx, r) = (F64x2::splat(inverse_w_dx), F64x2::splat(inp.r));
     let xi = &inp.x[i];
     let rho_i = F64x2::splat(inp.rho[i]);
     let z = F64x2::splat(0.0);
     let mut s = [z; D];
     let mut m = [[z; D]; D];
     for_each_neighbour_pair(inp.list.of(i), |a, b, pad| {
+        let h = lengths.pair_lanes(h_i, a, b);
         let (r_ij, _r2, w, f) =
-            pair_geometry_x2::<K, D>(image, xi, &inp.x[a], &inp.x[b], inp.h, pad.then_some(far));
+            pair_geometry_x2::<K, D, L>(image, xi, &inp.x[a], &inp.x[b], h, pad.then_some(far));
         let ratio = w * inverse_w_dx;
         // n = 4 (the default) as two squarings, the same operations as integer_power
         let power = if inp.n == 4 {
@@ -110,7 +123,7 @@ fn shift_of<K: Kernel<D>, const D: usize, const TENSOR: bool>(
     });
     let mut out = [0.0; D];
     for k in 0..D {
-        out[k] = -inp.prefactor * s[k].sum();
+        out[k] = -prefactor * s[k].sum();
     }
     (out, m.map(|row| row.map(F64x2::sum)))
 }

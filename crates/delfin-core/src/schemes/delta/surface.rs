@@ -16,6 +16,7 @@ use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
 use crate::pairs::pair_geometry;
+use crate::smoothing::Lengths;
 use crate::vector::{dot, identity, inverse, mat_vec, norm, Vector};
 use rayon::prelude::*;
 
@@ -27,13 +28,13 @@ pub const SURFACE_LAMBDA: f64 = 0.4;
 pub const INTERIOR_LAMBDA: f64 = 0.75;
 
 /// Inputs of the free-surface correction: the sources of the shifting pass.
-pub struct SurfaceInputs<'a, const D: usize> {
+pub struct SurfaceInputs<'a, const D: usize, L> {
     /// Box.
     pub domain: &'a Domain<D>,
     /// Neighbour lists.
     pub list: &'a NeighbourList,
-    /// Smoothing length.
-    pub h: f64,
+    /// Smoothing lengths.
+    pub lengths: L,
     /// Positions (fluid, then ghosts).
     pub x: &'a [Vector<D>],
     /// Volumes V = m/ρ (fluid, then ghosts).
@@ -43,8 +44,8 @@ pub struct SurfaceInputs<'a, const D: usize> {
 }
 
 /// Applies the free-surface rules to the fluid's shifts `shift` (one per fluid particle).
-pub fn correct_near_surface<K: Kernel<D>, const D: usize>(
-    inp: &SurfaceInputs<D>,
+pub fn correct_near_surface<K: Kernel<D>, const D: usize, L: Lengths>(
+    inp: &SurfaceInputs<D, L>,
     shift: &mut [Vector<D>],
 ) {
     shift.par_iter_mut().enumerate().for_each(|(i, s)| {
@@ -56,7 +57,7 @@ pub fn correct_near_surface<K: Kernel<D>, const D: usize>(
             *s = [0.0; D];
             return;
         }
-        let Some(n) = surface_normal::<K, D>(inp, i) else {
+        let Some(n) = surface_normal::<K, D, L>(inp, i) else {
             return;
         };
         let along = dot(s, &n);
@@ -68,8 +69,8 @@ pub fn correct_near_surface<K: Kernel<D>, const D: usize>(
 
 /// `−⟨∇λ⟩_i / |⟨∇λ⟩_i|` (outward: λ falls towards the surface), or `None` where the gradient
 /// vanishes.
-pub fn surface_normal<K: Kernel<D>, const D: usize>(
-    inp: &SurfaceInputs<D>,
+pub fn surface_normal<K: Kernel<D>, const D: usize, L: Lengths>(
+    inp: &SurfaceInputs<D, L>,
     i: usize,
 ) -> Option<Vector<D>> {
     let xi = &inp.x[i];
@@ -78,7 +79,8 @@ pub fn surface_normal<K: Kernel<D>, const D: usize>(
     let mut g = [0.0; D];
     for &j in inp.list.of(i) {
         let j = j as usize;
-        let (r_ij, _r, _w, f) = pair_geometry::<K, D>(inp.domain, xi, &inp.x[j], inp.h);
+        let h = inp.lengths.pair(i, j);
+        let (r_ij, _r, _w, f) = pair_geometry::<K, D>(inp.domain, xi, &inp.x[j], h);
         let fv = f * inp.volume[j];
         let t = (inp.lambda[j] - l_i) * fv;
         for a in 0..D {
@@ -107,6 +109,7 @@ mod tests {
     use crate::kernel::WendlandC2;
     use crate::neighbours::NeighbourSearch;
     use crate::schemes::delta::renormalised_density_gradient;
+    use crate::smoothing::Uniform;
 
     /// A slab of 12 rows, periodic in x, with free surfaces above and below (h = 2Δx).
     /// Measured on the unperturbed lattice: λ = 0.50 on the top row, 0.70 on the next, 0.94 on
@@ -133,10 +136,11 @@ mod tests {
         let rho = vec![1.0; n];
         let mut grad = vec![[0.0; 2]; n];
         let mut lambda = vec![0.0; n];
-        renormalised_density_gradient::<WendlandC2, 2>(
+        let lengths = Uniform { h, dx };
+        renormalised_density_gradient::<WendlandC2, 2, Uniform>(
             &domain,
             &search.list,
-            h,
+            lengths,
             &x,
             &volume,
             &rho,
@@ -167,13 +171,13 @@ mod tests {
         let inp = SurfaceInputs {
             domain: &domain,
             list: &search.list,
-            h,
+            lengths,
             x: &x,
             volume: &volume,
             lambda: &lambda,
         };
-        let top = surface_normal::<WendlandC2, 2>(&inp, (ny - 1) * nx + 3).unwrap();
-        let bottom = surface_normal::<WendlandC2, 2>(&inp, 3).unwrap();
+        let top = surface_normal::<WendlandC2, 2, Uniform>(&inp, (ny - 1) * nx + 3).unwrap();
+        let bottom = surface_normal::<WendlandC2, 2, Uniform>(&inp, 3).unwrap();
         assert!(
             top[0].abs() < 1e-12 && (top[1] - 1.0).abs() < 1e-12,
             "{top:?}"
@@ -184,7 +188,7 @@ mod tests {
         );
         // a diagonal shift everywhere: along the surface next to it, whole inside
         let mut shift = vec![[0.01, 0.02]; n];
-        correct_near_surface::<WendlandC2, 2>(&inp, &mut shift);
+        correct_near_surface::<WendlandC2, 2, Uniform>(&inp, &mut shift);
         for j in 0..ny {
             let s = shift[j * nx + 3];
             if j < 2 || j >= ny - 2 {
@@ -205,7 +209,7 @@ mod tests {
             ..inp
         };
         let mut shift = vec![[0.01, 0.02]; n];
-        correct_near_surface::<WendlandC2, 2>(&inp, &mut shift);
+        correct_near_surface::<WendlandC2, 2, Uniform>(&inp, &mut shift);
         assert_eq!(shift[5], [0.0, 0.0]);
     }
 }

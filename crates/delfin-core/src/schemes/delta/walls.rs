@@ -6,15 +6,17 @@ use crate::boundary::{extrapolate, Boundary, ExtrapolationInputs};
 use crate::context::Evaluation;
 use crate::domain::Domain;
 use crate::kernel::Kernel;
+use crate::smoothing::{Lengths, LengthsRef};
 
 impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
     /// Extrapolates the ghost values from the fluid in the sources and writes them into the
     /// sources, the volumes and the density gradients.
-    pub(super) fn update_ghosts(
+    pub(super) fn update_ghosts<L: Lengths>(
         &mut self,
         boundary: &mut Boundary<D>,
         domain: &Domain<D>,
         context: &mut Evaluation<D>,
+        lengths: L,
     ) {
         let prm = &self.parameters;
         let n = context.n_fluid();
@@ -25,7 +27,7 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             domain,
             list: context.list(),
             n_fluid: n,
-            h: prm.h(),
+            lengths,
             x: &s.x,
             u: &s.u,
             rho: &s.rho,
@@ -36,11 +38,24 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
             slip: &self.slip,
         };
         let start = std::time::Instant::now();
-        extrapolate::<K, D>(&inputs, &mut boundary.ghosts);
+        extrapolate::<K, D, L>(&inputs, &mut boundary.ghosts);
         context.count_pass("ghost extrapolation", start);
         let g = &boundary.ghosts;
         context.gather_ghosts(g);
         self.volume[n..].copy_from_slice(&g.volume);
         self.grad_rho[n..].copy_from_slice(&g.density_gradient);
+    }
+
+    /// [`update_ghosts`](Self::update_ghosts) with the context's lengths.
+    pub(super) fn update_ghosts_now(
+        &mut self,
+        boundary: &mut Boundary<D>,
+        domain: &Domain<D>,
+        context: &mut Evaluation<D>,
+    ) {
+        context.with_lengths(|context, lengths| match lengths {
+            LengthsRef::Uniform(l) => self.update_ghosts(boundary, domain, context, l),
+            LengthsRef::PerParticle(l) => self.update_ghosts(boundary, domain, context, l),
+        })
     }
 }

@@ -233,8 +233,8 @@ impl<K: Kernel<D>, const D: usize> Scheme<D> for Tvf<K, D> {
         Ok(())
     }
 
-    fn time_step(&self, _fluid: &ParticleSet<D>) -> f64 {
-        self.parameters.pysph_time_step()
+    fn time_step(&self, h: f64) -> f64 {
+        self.parameters.pysph_time_step(h)
     }
 
     fn step(

@@ -8,41 +8,43 @@ use crate::context::Evaluation;
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::lanes::F64x2;
-use crate::pairs::{for_each_neighbour_pair, pair_geometry_x2, Image};
+use crate::pairs::{for_each_neighbour_pair, padding_distance, pair_geometry_x2, Image};
 use crate::particles::ParticleSet;
 use crate::schemes::SchemeError;
+use crate::smoothing::{Lengths, LengthsRef};
 use rayon::prelude::*;
 
 impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
     /// Summation density (and, for EDAC, the neighbourhood mean pressure), then pressure.
-    fn density_pass(
+    fn density_pass<L: Lengths>(
         &mut self,
         fluid: &mut ParticleSet<D>,
         domain: &Domain<D>,
         context: &mut Evaluation<D>,
+        lengths: L,
     ) {
         let start = std::time::Instant::now();
-        let h = self.parameters.h();
-        let w0 = K::value(0.0, h);
         let list = context.list();
         let src = context.view(fluid);
         let (x, p) = (src.x, src.p);
         let edac = self.law == PressureLaw::Edac;
-        let support2 = (K::SUPPORT * h) * (K::SUPPORT * h);
         let image = Image::of(domain);
-        let far = 2.0 * K::SUPPORT * h;
-        let (support2, one) = (F64x2::splat(support2), F64x2::splat(1.0));
+        let far = padding_distance::<K, D>(lengths.largest());
+        let (support, one) = (F64x2::splat(K::SUPPORT), F64x2::splat(1.0));
         self.sigma
             .par_iter_mut()
             .zip(self.pressure_mean.par_iter_mut())
             .enumerate()
             .for_each(|(i, (s_i, pm_i))| {
+                let h_i = lengths.of(i);
+                let w0 = K::value(0.0, h_i);
                 // the self terms ride in lane 0
                 let mut s = F64x2::new(w0, 0.0);
                 let mut psum = F64x2::new(p[i], 0.0);
                 let mut count = F64x2::new(1.0, 0.0);
                 for_each_neighbour_pair(list.of(i), |a, b, pad| {
-                    let (_r_ij, r2, w, _f) = pair_geometry_x2::<K, D>(
+                    let h = lengths.pair_lanes(h_i, a, b);
+                    let (_r_ij, r2, w, _f) = pair_geometry_x2::<K, D, L>(
                         &image,
                         &x[i],
                         &x[a],
@@ -52,6 +54,8 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
                     );
                     s = s + w;
                     if edac {
+                        let reach = support * L::lanes(h);
+                        let support2 = reach * reach;
                         psum = psum + r2.where_less(support2, F64x2::new(p[a], p[b]));
                         count = count + r2.where_less(support2, one);
                     }
@@ -85,19 +89,30 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         time: f64,
     ) -> Result<(), SchemeError> {
         // monomorphised on the walls, so that a run without them keeps the plain pair loop
-        if context.has_ghosts() {
-            self.evaluate_with::<true>(fluid, boundary, domain, context, time)
-        } else {
-            self.evaluate_with::<false>(fluid, boundary, domain, context, time)
-        }
+        let walls = context.has_ghosts();
+        context.with_lengths(|context, lengths| match (walls, lengths) {
+            (true, LengthsRef::Uniform(l)) => {
+                self.evaluate_with::<true, _>(fluid, boundary, domain, context, l, time)
+            }
+            (true, LengthsRef::PerParticle(l)) => {
+                self.evaluate_with::<true, _>(fluid, boundary, domain, context, l, time)
+            }
+            (false, LengthsRef::Uniform(l)) => {
+                self.evaluate_with::<false, _>(fluid, boundary, domain, context, l, time)
+            }
+            (false, LengthsRef::PerParticle(l)) => {
+                self.evaluate_with::<false, _>(fluid, boundary, domain, context, l, time)
+            }
+        })
     }
 
-    fn evaluate_with<const WALLS: bool>(
+    fn evaluate_with<const WALLS: bool, L: Lengths>(
         &mut self,
         fluid: &mut ParticleSet<D>,
         boundary: &mut Boundary<D>,
         domain: &Domain<D>,
         context: &mut Evaluation<D>,
+        lengths: L,
         time: f64,
     ) -> Result<(), SchemeError> {
         let walls = WALLS;
@@ -108,25 +123,23 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         if walls && edac {
             // PySPH's EDAC: the wall pressure first, then the fluid's mean pressure over fluid
             // and walls
-            self.update_ghosts(fluid, boundary, domain, context);
+            self.update_ghosts(fluid, boundary, domain, context, lengths);
         }
-        self.density_pass(fluid, domain, context);
+        self.density_pass(fluid, domain, context, lengths);
         if walls {
             if edac {
                 context.sources.rho[..n].copy_from_slice(&fluid.density);
                 self.extra.sigma[..n].copy_from_slice(&self.sigma);
             } else {
-                self.update_ghosts(fluid, boundary, domain, context);
+                self.update_ghosts(fluid, boundary, domain, context, lengths);
             }
         }
         let start = std::time::Instant::now();
         let prm = &self.parameters;
-        let h = prm.h();
-        let eta2 = 0.01 * h * h;
         let nu = prm.nu;
         let c2 = prm.c0 * prm.c0;
         let pb = prm.pb_factor * prm.rho0 * c2;
-        let nu_edac = prm.edac_alpha * h * prm.c0 / 8.0;
+        let (edac_alpha, c0) = (prm.edac_alpha, prm.c0);
         let mut g = [0.0; D];
         g.copy_from_slice(&prm.body_force[..D]);
         let list = context.list();
@@ -140,16 +153,11 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         };
         let pmean = &self.pressure_mean;
         let image = Image::of(domain);
-        let far = 2.0 * K::SUPPORT * h;
+        let far = padding_distance::<K, D>(lengths.largest());
         let z = F64x2::splat(0.0);
         let (one, two, half) = (F64x2::splat(1.0), F64x2::splat(2.0), F64x2::splat(0.5));
-        let (nu2, eta2, c2, pb) = (
-            F64x2::splat(nu),
-            F64x2::splat(eta2),
-            F64x2::splat(c2),
-            F64x2::splat(pb),
-        );
-        let two_nu_edac = F64x2::splat(2.0 * nu_edac);
+        let (nu2, c2, pb) = (F64x2::splat(nu), F64x2::splat(c2), F64x2::splat(pb));
+        let hundredth = F64x2::splat(0.01);
         self.au
             .par_iter_mut()
             .zip(self.auhat.par_iter_mut())
@@ -157,6 +165,10 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
             .enumerate()
             .for_each(|(i, ((au_i, auhat_i), ap_i))| {
                 let (xi, ui) = (&x[i], &u[i]);
+                let h_i = lengths.of(i);
+                // ν_e = α_e h c0 / 8 at the particle's own h
+                let nu_edac = edac_alpha * h_i * c0 / 8.0;
+                let two_nu_edac = F64x2::splat(2.0 * nu_edac);
                 let inv_m = 1.0 / m[i];
                 let vi2 = F64x2::splat(1.0 / (sigma[i] * sigma[i]));
                 let p_ref = F64x2::splat(if edac { pmean[i] } else { 0.0 });
@@ -177,8 +189,17 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
                 let mut acc_hat = [z; D];
                 let mut dp = z;
                 for_each_neighbour_pair(list.of(i), |ja, jb, pad| {
-                    let (r_ij, r2, _w, f) =
-                        pair_geometry_x2::<K, D>(&image, xi, &x[ja], &x[jb], h, pad.then_some(far));
+                    let h = lengths.pair_lanes(h_i, ja, jb);
+                    let (r_ij, r2, _w, f) = pair_geometry_x2::<K, D, L>(
+                        &image,
+                        xi,
+                        &x[ja],
+                        &x[jb],
+                        h,
+                        pad.then_some(far),
+                    );
+                    let h = L::lanes(h);
+                    let eta2 = hundredth * h * h;
                     let lanes = |v: &[f64]| F64x2::new(v[ja], v[jb]);
                     let (rho_j, p_j, s_j) = (lanes(rho), lanes(p), lanes(sigma));
                     let v2 = vi2 + one / (s_j * s_j);
@@ -241,7 +262,7 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
             });
         context.count_pass("rates", start);
         if walls {
-            self.ghost_loads(fluid, boundary, domain, context);
+            self.ghost_loads(fluid, boundary, domain, context, lengths);
         }
         Ok(())
     }

@@ -9,18 +9,20 @@ use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::pairs::pair_geometry;
 use crate::particles::ParticleSet;
+use crate::smoothing::Lengths;
 use crate::vector::Vector;
 use rayon::prelude::*;
 
 impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
     /// Ghost pressure, density and velocity from the fluid (Adami et al. 2012, Eq. 22–23 and
     /// 27–28), then the source arrays: fluid followed by ghosts.
-    pub(super) fn update_ghosts(
+    pub(super) fn update_ghosts<L: Lengths>(
         &mut self,
         fluid: &ParticleSet<D>,
         boundary: &mut Boundary<D>,
         domain: &Domain<D>,
         context: &mut Evaluation<D>,
+        lengths: L,
     ) {
         let n = fluid.len();
         let prm = &self.parameters;
@@ -35,7 +37,7 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
             domain,
             list: context.list(),
             n_fluid: n,
-            h: prm.h(),
+            lengths,
             x: &s.x,
             u: &s.u,
             rho: &s.rho,
@@ -46,7 +48,7 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
             c0: prm.c0,
             slip: &self.slip,
         };
-        extrapolate::<K, D>(&inputs, &mut boundary.ghosts);
+        extrapolate::<K, D, L>(&inputs, &mut boundary.ghosts);
         context.count_untimed_pass();
         let g = &boundary.ghosts;
         let s = &mut context.sources;
@@ -57,15 +59,15 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
         if self.law == PressureLaw::Edac {
             // PySPH's EDAC keeps the walls at ρ0 with mass ρ0 V, and sums their inverse
             // volume over fluid and walls (`VolumeSummation`, self included)
-            let h = prm.h();
-            let w0 = K::value(0.0, h);
             let list = context.list();
             let x = &context.sources.x;
             e.sigma[n..].par_iter_mut().enumerate().for_each(|(k, sg)| {
                 let a = n + k;
-                let mut sum = w0;
+                let mut sum = K::value(0.0, lengths.of(a));
                 for &j in list.of(a) {
-                    let (_r, _d, w, _f) = pair_geometry::<K, D>(domain, &x[a], &x[j as usize], h);
+                    let j = j as usize;
+                    let h = lengths.pair(a, j);
+                    let (_r, _d, w, _f) = pair_geometry::<K, D>(domain, &x[a], &x[j], h);
                     sum += w;
                 }
                 *sg = sum;
@@ -88,17 +90,16 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
 
     /// Forces of the fluid on the ghosts: minus the pressure and viscous pair forces each ghost
     /// exerts on its fluid neighbours, as the momentum pass computes them.
-    pub(super) fn ghost_loads(
+    pub(super) fn ghost_loads<L: Lengths>(
         &mut self,
         fluid: &ParticleSet<D>,
         boundary: &mut Boundary<D>,
         domain: &Domain<D>,
         context: &Evaluation<D>,
+        lengths: L,
     ) {
         let n = fluid.len();
         let prm = &self.parameters;
-        let h = prm.h();
-        let eta2 = 0.01 * h * h;
         let nu = prm.nu;
         let s = &context.sources;
         let sigma = &self.extra.sigma;
@@ -121,6 +122,8 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
                     if i >= n {
                         continue;
                     }
+                    let h = lengths.pair(i, a);
+                    let eta2 = 0.01 * h * h;
                     let (r_ig, r, _w, f) = pair_geometry::<K, D>(domain, &s.x[i], xg, h);
                     let rho_i = s.rho[i];
                     let v2 = 1.0 / (sigma[i] * sigma[i]) + vg2;
