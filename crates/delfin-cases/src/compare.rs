@@ -6,7 +6,7 @@ use crate::error::CaseError;
 use crate::run::{run_taylor_green, Progress, RunOptions, RunSummary};
 use crate::taylor_green::{Metrics, TaylorGreen};
 use delfin_core::schemes::SchemeKind;
-use delfin_io::plot::{bar_chart, line_chart, Chart, LineStyle, Series};
+use delfin_plot::{bar_chart, line_chart, Chart, LineStyle, Series};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -73,7 +73,7 @@ fn title(case: &TaylorGreen, what: &str) -> String {
     )
 }
 
-fn plot_error(path: &Path, e: delfin_io::plot::PlotError) -> CaseError {
+fn plot_error(path: &Path, e: delfin_plot::PlotError) -> CaseError {
     CaseError::Plot {
         path: path.to_path_buf(),
         message: e.to_string(),

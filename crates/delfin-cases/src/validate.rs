@@ -7,7 +7,7 @@ use crate::error::CaseError;
 use crate::run::{run_taylor_green, Progress, RunOptions, RunSummary};
 use crate::taylor_green::TaylorGreen;
 use delfin_core::schemes::SchemeKind;
-use delfin_io::plot::{line_chart, Chart, LineStyle, Series};
+use delfin_plot::{line_chart, Chart, LineStyle, Series};
 use serde_json::json;
 use std::fmt::Write as _;
 use std::path::Path;

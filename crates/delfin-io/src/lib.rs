@@ -6,8 +6,6 @@
 //! * [`atomic_write`] — write to a temporary file in the same directory, then rename.
 //! * [`vtk`] — ParaView XML point clouds (`.vtu`, raw appended binary) and
 //!   time-series collections (`.pvd`).
-//! * [`plot`] — PNG line and bar charts and particle field pictures with an
-//!   embedded DejaVu Sans font.
 //! * [`table`] — CSV tables, written at once ([`table::write_csv`]) or grown row by
 //!   row during a run ([`table::CsvAppender`]).
 //! * [`checkpoint`] — checksummed binary checkpoint files for exact restart
@@ -17,7 +15,6 @@
 mod atomic;
 pub mod checkpoint;
 mod num;
-pub mod plot;
 pub mod table;
 pub mod vtk;
 

@@ -7,7 +7,7 @@ use super::super::driver::Finished;
 use super::super::presets::Preset;
 use super::{column, read_csv};
 use crate::error::CaseError;
-use delfin_io::plot::{line_chart, Chart, LineStyle, Series};
+use delfin_plot::{line_chart, Chart, LineStyle, Series};
 use std::path::{Path, PathBuf};
 
 fn plot(path: &Path, chart: &Chart, series: &[Series]) -> Result<(), CaseError> {
@@ -29,7 +29,7 @@ fn vorticity_picture(
     let f = &sim.fluid;
     let prm = sim.scheme().parameters();
     let w = crate::snapshot::fluid_vorticity(sim);
-    let image = delfin_io::plot::FieldImage {
+    let image = delfin_plot::FieldImage {
         title,
         x_label: "x".into(),
         y_label: "y".into(),
@@ -41,7 +41,7 @@ fn vorticity_picture(
         range: None,
         outlines,
     };
-    delfin_io::plot::field_image(path, &image).map_err(|e| CaseError::Plot {
+    delfin_plot::field_image(path, &image).map_err(|e| CaseError::Plot {
         path: path.to_path_buf(),
         message: e.to_string(),
     })

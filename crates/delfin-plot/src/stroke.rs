@@ -5,8 +5,8 @@
 //! each segment as its own quadrilateral with a round cap at every vertex has
 //! no such problem.
 
-use super::render::Area;
-use super::PlotError;
+use crate::render::Area;
+use crate::PlotError;
 use plotters::prelude::*;
 
 /// Draws the polyline through the pixel points `pts` with stroke `width`

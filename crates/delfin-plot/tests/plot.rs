@@ -2,7 +2,7 @@
 //!
 //! Set `DELFIN_IO_PREVIEW_DIR` to also keep the figures there for viewing.
 
-use delfin_io::plot::{bar_chart, line_chart, Chart, LineStyle, Series, HEIGHT, WIDTH};
+use delfin_plot::{bar_chart, line_chart, Chart, LineStyle, Series, HEIGHT, WIDTH};
 use std::collections::HashSet;
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};

@@ -1,8 +1,8 @@
 //! The common frame of every chart: title, axes, grid, tick labels.
 
-use super::axis::Axis;
-use super::render::{font, px, Area, INK};
-use super::{Chart, PlotError, WIDTH};
+use crate::axis::Axis;
+use crate::render::{font, px, Area, INK};
+use crate::{Chart, PlotError, WIDTH};
 use plotters::coord::ranged1d::Ranged;
 use plotters::prelude::*;
 

@@ -1,13 +1,13 @@
 //! Shared drawing machinery: embedded font, palette, supersampled PNG output.
 
-use super::{PlotError, HEIGHT, WIDTH};
-use crate::atomic_write;
+use crate::{PlotError, HEIGHT, WIDTH};
+use delfin_io::atomic_write;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::sync::OnceLock;
 
 /// DejaVu Sans (Bitstream Vera licence, see `assets/DejaVu-LICENSE.txt`).
-static FONT_BYTES: &[u8] = include_bytes!("../../assets/DejaVuSans.ttf");
+static FONT_BYTES: &[u8] = include_bytes!("../assets/DejaVuSans.ttf");
 /// The family name under which the embedded font is registered with plotters.
 const FONT_NAME: &str = "delfin-dejavu-sans";
 

@@ -1,11 +1,11 @@
 //! Field pictures: one value per particle, rasterised on the pixel grid of a
 //! window with equal scaling in x and y, a diverging colour map and a colour bar.
 
-use super::axis::Axis;
-use super::frame::TICK_PT;
-use super::render::{font, px, render_png, Area, INK};
-use super::stroke::stroke;
-use super::{PlotError, HEIGHT, WIDTH};
+use crate::axis::Axis;
+use crate::frame::TICK_PT;
+use crate::render::{font, px, render_png, Area, INK};
+use crate::stroke::stroke;
+use crate::{PlotError, HEIGHT, WIDTH};
 use plotters::coord::ranged1d::Ranged;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
@@ -65,7 +65,7 @@ const SPLAT: f64 = 0.75;
 /// or the given range is not increasing.
 ///
 /// ```no_run
-/// use delfin_io::plot::{field_image, FieldImage};
+/// use delfin_plot::{field_image, FieldImage};
 /// use std::path::Path;
 ///
 /// let positions = [[0.25, 0.25], [0.75, 0.25], [0.25, 0.75], [0.75, 0.75]];
@@ -80,7 +80,7 @@ const SPLAT: f64 = 0.75;
 ///     ..Default::default()
 /// };
 /// field_image(Path::new("vorticity.png"), &image)?;
-/// # Ok::<(), delfin_io::plot::PlotError>(())
+/// # Ok::<(), delfin_plot::PlotError>(())
 /// ```
 pub fn field_image(path: &Path, image: &FieldImage) -> Result<(), PlotError> {
     let bad = |m: &str| Err(PlotError::Input(m.to_owned()));

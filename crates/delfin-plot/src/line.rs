@@ -1,11 +1,11 @@
 //! Line charts.
 
-use super::axis::Axis;
-use super::frame::{self, Ctx};
-use super::layout::{decimate, legend_corner, linear_range, log_range};
-use super::render::{colour, font, px, render_png, Area, INK};
-use super::stroke::stroke;
-use super::{Chart, LineStyle, PlotError, Series};
+use crate::axis::Axis;
+use crate::frame::{self, Ctx};
+use crate::layout::{decimate, legend_corner, linear_range, log_range};
+use crate::render::{colour, font, px, render_png, Area, INK};
+use crate::stroke::stroke;
+use crate::{Chart, LineStyle, PlotError, Series};
 use plotters::chart::SeriesAnno;
 use plotters::element::DashedPathElement;
 use plotters::prelude::*;

@@ -3,7 +3,7 @@
 //!
 //! Set `DELFIN_IO_PREVIEW_DIR` to also keep the figures there for viewing.
 
-use delfin_io::plot::{field_image, FieldImage, PlotError, HEIGHT, WIDTH};
+use delfin_plot::{field_image, FieldImage, PlotError, HEIGHT, WIDTH};
 use std::path::{Path, PathBuf};
 
 /// Decodes a PNG, checks its size and returns its RGB pixels.

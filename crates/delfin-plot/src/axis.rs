@@ -1,7 +1,7 @@
 //! A plotters axis (linear or logarithmic) with our own tick placement and
 //! labels: "nice" 1-2-5 steps on linear axes, powers of ten on log axes.
 
-use super::format::{log_tick, LinearTicks};
+use crate::format::{log_tick, LinearTicks};
 use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, Ranged, ValueFormatter};
 use std::ops::Range;
 

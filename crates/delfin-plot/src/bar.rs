@@ -1,11 +1,11 @@
 //! Bar charts.
 
-use super::axis::Axis;
-use super::format::value_label;
-use super::frame::{self, Ctx, TICK_PT};
-use super::layout::log_range;
-use super::render::{colour, font, px, render_png, Area, INK};
-use super::{Chart, PlotError};
+use crate::axis::Axis;
+use crate::format::value_label;
+use crate::frame::{self, Ctx, TICK_PT};
+use crate::layout::log_range;
+use crate::render::{colour, font, px, render_png, Area, INK};
+use crate::{Chart, PlotError};
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 use std::path::Path;

@@ -1,13 +1,14 @@
-//! PNG figures: line charts (solution curves, convergence plots), bar
-//! charts (timings, error summaries) and field pictures of particle data
-//! (vorticity, pressure).
+//! PNG figures for the delfin SPH solver: line charts (solution curves,
+//! convergence plots), bar charts (timings, error summaries) and field pictures
+//! of particle data (vorticity, pressure).
 //!
 //! Figures are 1200 × 800 px, drawn with plotters at twice that resolution and
 //! averaged down (smooth, anti-aliased lines), with an embedded DejaVu Sans
-//! font so that no system fonts are needed. Files are written atomically.
+//! font (`assets/`, with its licence) so that no system fonts are needed.
+//! Files are written atomically ([`delfin_io::atomic_write`]).
 //!
 //! ```no_run
-//! use delfin_io::plot::{line_chart, Chart, LineStyle, Series};
+//! use delfin_plot::{line_chart, Chart, LineStyle, Series};
 //! use std::path::Path;
 //!
 //! let chart = Chart {
@@ -19,8 +20,9 @@
 //! let sim = Series::new("δ⁺-SPH", vec![(0.0, 2.0), (1.0, 2.6), (2.0, 3.7)], LineStyle::Solid);
 //! let exp = Series::new("experiment", vec![(0.5, 2.2), (1.5, 3.1)], LineStyle::Markers);
 //! line_chart(Path::new("front.png"), &chart, &[sim, exp])?;
-//! # Ok::<(), delfin_io::plot::PlotError>(())
+//! # Ok::<(), delfin_plot::PlotError>(())
 //! ```
+#![warn(missing_docs)]
 
 mod axis;
 mod bar;

@@ -1,13 +1,13 @@
 //! Writes a small demo of every output kind into a directory:
-//! `cargo run -p delfin-io --example io_demo -- OUT_DIR`.
+//! `cargo run -p delfin-plot --example io_demo -- OUT_DIR`.
 //!
 //! OUT_DIR gets a 2-D particle series (`particles2d.pvd` + `.vtu`s), a 3-D
 //! snapshot (`cube.vtu`), an energy time series (`energy.csv`) and a chart
 //! of it (`energy.png`).
 
-use delfin_io::plot::{line_chart, Chart, LineStyle, Series};
 use delfin_io::table::CsvAppender;
 use delfin_io::vtk::{write_points, Collection, PointData};
+use delfin_plot::{line_chart, Chart, LineStyle, Series};
 use std::path::PathBuf;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
