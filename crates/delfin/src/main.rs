@@ -5,7 +5,6 @@
 mod progress;
 mod walls;
 
-use anyhow::Result;
 use clap::{Args, Parser, Subcommand};
 use delfin_cases::compare::compare_taylor_green;
 use delfin_cases::run::{run_taylor_green, RunOptions};
