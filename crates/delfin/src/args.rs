@@ -1,0 +1,254 @@
+//! The command line as clap types: the commands, their options and defaults.
+
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+
+/// `delfin [--quiet] [COMMAND]`.
+#[derive(Parser, Debug)]
+#[command(name = "delfin", version, about = "δ⁺-SPH solver for fluids and swimming bodies", long_about = None)]
+pub struct Cli {
+    /// Print nothing but errors.
+    #[arg(long, global = true)]
+    pub quiet: bool,
+    /// The command (none: `compare taylor-green`).
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+impl Cli {
+    /// The command to run: the one given or, with none, the main job: `compare taylor-green`
+    /// on its defaults.
+    pub fn command_or_default(self) -> Command {
+        match self.command {
+            Some(c) => c,
+            None => Cli::parse_from(["delfin", "compare", "taylor-green"])
+                .command
+                .expect("subcommand"),
+        }
+    }
+}
+
+/// The commands.
+#[derive(Subcommand, Debug)]
+pub enum Command {
+    /// Run the 2D Taylor–Green vortex with one scheme.
+    TaylorGreen(TaylorGreenArgs),
+    /// Run several schemes on one case and draw the comparison figures.
+    Compare {
+        /// The case to compare the schemes on.
+        #[command(subcommand)]
+        case: CompareCase,
+    },
+    /// Measure particle-steps per second and nanoseconds per neighbour pair.
+    Bench(BenchArgs),
+    /// Run a validation study and record its tables and figures.
+    Validate {
+        /// The study.
+        #[command(subcommand)]
+        case: ValidateCase,
+    },
+    /// List the schemes.
+    Schemes,
+    /// Run a preset (cavity, poiseuille, couette, hydrostatic, cylinder) or a case file.
+    Run(RunArgs),
+    /// Check a case file (and --set values) without running it.
+    Check {
+        /// The case file.
+        file: PathBuf,
+        /// Override a parameter: key=value (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
+    },
+    /// List the presets with one-line descriptions.
+    Presets,
+    /// Continue a run from the latest checkpoint in its directory.
+    Resume {
+        /// The run directory.
+        dir: PathBuf,
+        /// Worker threads (default: all cores; results do not depend on it).
+        #[arg(long, allow_negative_numbers = true)]
+        threads: Option<usize>,
+    },
+}
+
+/// Options of `run`.
+#[derive(Args, Debug)]
+pub struct RunArgs {
+    /// A preset name (see `delfin presets`) or a case file ending in .toml.
+    pub case: String,
+    /// Override a parameter: key=value (repeatable), e.g. --set re=1000 --set nx=100.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub sets: Vec<String>,
+    /// Output directory (default: out/<case>).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Worker threads (default: all cores; results do not depend on it).
+    #[arg(long, allow_negative_numbers = true)]
+    pub threads: Option<usize>,
+    /// Write a checkpoint every this much simulated time.
+    #[arg(long, allow_negative_numbers = true)]
+    pub checkpoint_every: Option<f64>,
+    /// Do not write ParaView snapshots.
+    #[arg(long)]
+    pub no_snapshots: bool,
+}
+
+/// The studies of `validate`.
+#[derive(Subcommand, Debug)]
+pub enum ValidateCase {
+    /// Convergence of the Taylor–Green vortex with resolution.
+    TaylorGreen(ValidateArgs),
+    /// Lid-driven cavity against Ghia et al. 1982, at several resolutions.
+    Cavity(WallValidateArgs),
+    /// Poiseuille start-up flow against the series solution, at several resolutions.
+    Poiseuille(WallValidateArgs),
+    /// Couette start-up flow against the series solution, at several resolutions.
+    Couette(WallValidateArgs),
+    /// Hydrostatic tank (pressure, rest, buoyancy), at several resolutions.
+    Hydrostatic(WallValidateArgs),
+    /// Towed cylinder: Cd, Cl amplitude, Strouhal number, wake length.
+    Cylinder(WallValidateArgs),
+}
+
+/// Options of `validate taylor-green`.
+#[derive(Args, Debug)]
+pub struct ValidateArgs {
+    /// Perturbation, Reynolds number, final time.
+    #[command(flatten)]
+    pub flow: FlowArgs,
+    /// Comma-separated schemes (default: delta-plus, delta-sph, wcsph, tvf, edac).
+    #[arg(long, value_delimiter = ',')]
+    pub schemes: Option<Vec<String>>,
+    /// Comma-separated resolutions.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "25,50,100",
+        allow_negative_numbers = true
+    )]
+    pub nx: Vec<i64>,
+    /// Extra resolutions for delta-plus only (e.g. 200).
+    #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
+    pub delta_plus_extra: Vec<i64>,
+    /// Worker threads (default: all cores).
+    #[arg(long, allow_negative_numbers = true)]
+    pub threads: Option<usize>,
+    /// Output directory.
+    #[arg(long, default_value = "out/validate-taylor-green")]
+    pub out: PathBuf,
+}
+
+/// Options of `validate <case>`.
+#[derive(Args, Debug)]
+pub struct WallValidateArgs {
+    /// Override a parameter: key=value (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub sets: Vec<String>,
+    /// Comma-separated resolutions (particles across the reference length; default per case).
+    #[arg(long, value_delimiter = ',')]
+    pub nx: Option<Vec<usize>>,
+    /// Output directory (default: out/validate-<case>).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Worker threads (default: all cores).
+    #[arg(long, allow_negative_numbers = true)]
+    pub threads: Option<usize>,
+}
+
+/// The cases of `compare`.
+#[derive(Subcommand, Debug)]
+pub enum CompareCase {
+    /// The Taylor–Green vortex.
+    TaylorGreen(CompareArgs),
+}
+
+/// The flow parameters shared by every Taylor–Green command.
+#[derive(Args, Debug, Clone)]
+pub struct FlowArgs {
+    /// Initial random perturbation as a fraction of Δx, in [0, 1).
+    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    pub perturb: f64,
+    /// Reynolds number.
+    #[arg(long, default_value_t = 100.0, allow_negative_numbers = true)]
+    pub re: f64,
+    /// Final time (errors are reported there).
+    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
+    pub tf: f64,
+}
+
+/// The Taylor–Green case of one run: resolution, flow, outputs, threads.
+#[derive(Args, Debug, Clone)]
+pub struct CaseArgs {
+    /// Particles along each side.
+    #[arg(long, default_value_t = 50, allow_negative_numbers = true)]
+    pub nx: i64,
+    /// Perturbation, Reynolds number, final time.
+    #[command(flatten)]
+    pub flow: FlowArgs,
+    /// Time between outputs.
+    #[arg(long, default_value_t = 0.04, allow_negative_numbers = true)]
+    pub output_interval: f64,
+    /// Worker threads (default: all cores).
+    #[arg(long, allow_negative_numbers = true)]
+    pub threads: Option<usize>,
+}
+
+/// Options of `taylor-green`.
+#[derive(Args, Debug)]
+pub struct TaylorGreenArgs {
+    /// Scheme (delta-plus, delta-sph, iteration1, iteration2, iteration3, wcsph, tvf, edac).
+    #[arg(long, default_value = "delta-plus")]
+    pub scheme: String,
+    /// The case: resolution, flow, outputs, threads.
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Output directory.
+    #[arg(long, default_value = "out/taylor-green-run")]
+    pub out: PathBuf,
+    /// Do not write ParaView snapshots.
+    #[arg(long)]
+    pub no_snapshots: bool,
+    /// PST prefactor on m_j/(ρ_i + ρ_j): 1 or 2.
+    #[arg(long, allow_negative_numbers = true)]
+    pub shift_factor: Option<f64>,
+    /// Acoustic CFL number of the δ family.
+    #[arg(long, allow_negative_numbers = true)]
+    pub cfl: Option<f64>,
+    /// Freeze the diffusive terms over the RK4 stages (true/false).
+    #[arg(long)]
+    pub frozen_diffusion: Option<bool>,
+}
+
+/// Options of `compare taylor-green`.
+#[derive(Args, Debug)]
+pub struct CompareArgs {
+    /// The case: resolution, flow, outputs, threads.
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Output directory.
+    #[arg(long, default_value = "out/taylor-green")]
+    pub out: PathBuf,
+    /// Comma-separated schemes (default: all).
+    #[arg(long, value_delimiter = ',')]
+    pub schemes: Option<Vec<String>>,
+}
+
+/// Options of `bench`.
+#[derive(Args, Debug)]
+pub struct BenchArgs {
+    /// Comma-separated schemes (default: delta-plus, wcsph, tvf, edac).
+    #[arg(long, value_delimiter = ',')]
+    pub schemes: Option<Vec<String>>,
+    /// Comma-separated resolutions.
+    #[arg(long, value_delimiter = ',', default_value = "100,200")]
+    pub nx: Vec<usize>,
+    /// Comma-separated thread counts.
+    #[arg(long, value_delimiter = ',', default_value = "1,2")]
+    pub threads: Vec<usize>,
+    /// Particle-steps per measurement.
+    #[arg(long, default_value_t = 4.0e6, allow_negative_numbers = true)]
+    pub work: f64,
+    /// Where to write the JSON results.
+    #[arg(long, default_value = "bench.json")]
+    pub out: PathBuf,
+}

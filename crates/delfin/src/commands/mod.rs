@@ -1,0 +1,82 @@
+//! One file per command, and what several of them share: the Taylor–Green case from its
+//! options, and resolving and running a wall-case preset.
+
+pub mod bench;
+pub mod check;
+pub mod compare;
+pub mod presets;
+pub mod resume;
+pub mod run;
+pub mod schemes;
+pub mod taylor_green;
+pub mod validate;
+
+use crate::args::CaseArgs;
+use crate::checks;
+use crate::failure::Failure;
+use crate::progress::Bar;
+use delfin_cases::case_file::CaseInput;
+use delfin_cases::taylor_green::TaylorGreen;
+use delfin_cases::walls::driver::DriverOptions;
+use delfin_cases::walls::presets::{names, Preset};
+use delfin_cases::CaseError;
+use std::path::Path;
+
+/// The Taylor–Green case of `taylor-green` and `compare taylor-green`, validated.
+fn taylor_green_case(args: &CaseArgs) -> Result<TaylorGreen, Failure> {
+    let case = TaylorGreen {
+        nx: checks::nx(args.nx)?,
+        perturb: args.flow.perturb,
+        re: args.flow.re,
+        tf: args.flow.tf,
+        output_interval: args.output_interval,
+        ..Default::default()
+    };
+    case.validate()
+        .map_err(|e| Failure::from(CaseError::from(e)))?;
+    Ok(case)
+}
+
+/// Reads a preset name or a case file, applies the sets, and validates.
+fn resolve_preset(case: &str, sets: &[String]) -> Result<Preset, Failure> {
+    let mut input = if case.ends_with(".toml") || Path::new(case).is_file() {
+        CaseInput::from_file(Path::new(case), &names()).map_err(Failure::input)?
+    } else if names().contains(&case) {
+        CaseInput::from_preset(case)
+    } else {
+        return Err(Failure::Input(format!(
+            "unknown case `{case}` (allowed: {}, or a case file ending in .toml)",
+            names().join(", ")
+        )));
+    };
+    input.apply_sets(sets).map_err(Failure::input)?;
+    Preset::from_input(&input).map_err(Failure::input)
+}
+
+/// Runs (or with `resume`, continues) a wall case and reports where it ended.
+fn run_preset(
+    preset: &Preset,
+    options: &DriverOptions,
+    resume: bool,
+    quiet: bool,
+) -> Result<(), Failure> {
+    let mut bar = Bar::new(quiet);
+    let finished = preset
+        .run(options, resume, &mut bar)
+        .map_err(Failure::from_case_keys)?;
+    if let Some(f) = finished.failure {
+        return Err(Failure::Run(f));
+    }
+    if !quiet {
+        println!(
+            "{}: t = {:.6} after {} steps, {} particles + {} ghosts; output in {}",
+            preset.name(),
+            finished.sim.time(),
+            finished.sim.steps(),
+            finished.sim.fluid.len(),
+            finished.sim.boundary.ghosts.len(),
+            options.out.display()
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,101 @@
+//! `delfin validate CASE`: a validation study over resolutions, with its tables and figures:
+//! the Taylor–Green convergence study, or a wall case against its reference.
+
+use super::resolve_preset;
+use crate::args::{ValidateArgs, ValidateCase, WallValidateArgs};
+use crate::checks;
+use crate::failure::Failure;
+use crate::progress::Bar;
+use delfin_cases::taylor_green::TaylorGreen;
+use delfin_cases::CaseError;
+use delfin_core::schemes::SchemeKind;
+use std::path::PathBuf;
+
+/// The schemes of the Taylor–Green study when `--schemes` is not given.
+const DEFAULT_SCHEMES: [SchemeKind; 5] = [
+    SchemeKind::DeltaPlus,
+    SchemeKind::DeltaSph,
+    SchemeKind::Wcsph,
+    SchemeKind::Tvf,
+    SchemeKind::Edac,
+];
+
+/// Runs the study `case` names.
+pub fn run(case: &ValidateCase, quiet: bool) -> Result<(), Failure> {
+    let (name, args) = match case {
+        ValidateCase::TaylorGreen(v) => return taylor_green(v, quiet),
+        ValidateCase::Cavity(v) => ("cavity", v),
+        ValidateCase::Poiseuille(v) => ("poiseuille", v),
+        ValidateCase::Couette(v) => ("couette", v),
+        ValidateCase::Hydrostatic(v) => ("hydrostatic", v),
+        ValidateCase::Cylinder(v) => ("cylinder", v),
+    };
+    wall_case(name, args, quiet)
+}
+
+/// The Taylor–Green convergence study; prints its table.
+fn taylor_green(v: &ValidateArgs, quiet: bool) -> Result<(), Failure> {
+    let all: Vec<i64> = v.nx.iter().chain(&v.delta_plus_extra).copied().collect();
+    checks::nx_list(&all, false)?;
+    let base = TaylorGreen {
+        nx: v.nx[0] as usize,
+        perturb: v.flow.perturb,
+        re: v.flow.re,
+        tf: v.flow.tf,
+        ..Default::default()
+    };
+    base.validate()
+        .map_err(|e| Failure::from(CaseError::from(e)))?;
+    let schemes = checks::schemes(v.schemes.as_deref(), &DEFAULT_SCHEMES)?;
+    let plan: Vec<(SchemeKind, Vec<usize>)> = schemes
+        .into_iter()
+        .map(|k| {
+            let mut n: Vec<usize> = v.nx.iter().map(|&x| x as usize).collect();
+            if k == SchemeKind::DeltaPlus {
+                n.extend(v.delta_plus_extra.iter().map(|&x| x as usize));
+            }
+            (k, n)
+        })
+        .collect();
+    let mut bar = Bar::new(quiet);
+    let rows = delfin_cases::validate::convergence_study(
+        &base,
+        &plan,
+        &v.out,
+        checks::threads(v.threads)?,
+        &mut bar,
+    )?;
+    if !quiet {
+        let md = std::fs::read_to_string(v.out.join("convergence.md")).unwrap_or_default();
+        println!("{md}");
+        println!(
+            "{} runs; tables and figure in {}",
+            rows.len(),
+            v.out.display()
+        );
+    }
+    Ok(())
+}
+
+/// The study of the wall-case preset `case`; prints its report.
+fn wall_case(case: &str, args: &WallValidateArgs, quiet: bool) -> Result<(), Failure> {
+    let preset = resolve_preset(case, &args.sets)?;
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from(format!("out/validate-{case}")));
+    let threads = checks::threads(args.threads)?;
+    let mut bar = Bar::new(quiet);
+    let report = delfin_cases::walls::validation::validate(
+        &preset,
+        args.nx.as_deref(),
+        &out,
+        threads,
+        &mut bar,
+    )
+    .map_err(Failure::from_case_keys)?;
+    if !quiet {
+        println!("{report}");
+    }
+    Ok(())
+}

@@ -1,0 +1,63 @@
+//! Why a command failed, and the exit code that says so: input errors exit with 2, run
+//! failures with 1.
+
+use delfin_cases::CaseError;
+use std::fmt::Display;
+use std::process::ExitCode;
+
+/// A command's failure; `main` prints its message after `error: ` and exits with its code.
+#[derive(Debug)]
+pub enum Failure {
+    /// Bad input: nothing was run or written; exit code 2.
+    Input(String),
+    /// The run itself failed (an instability, a write error); exit code 1.
+    Run(String),
+}
+
+impl Failure {
+    /// Bad input described by any error's text.
+    pub fn input(e: impl Display) -> Self {
+        Failure::Input(e.to_string())
+    }
+
+    /// The failure for a case error of a wall case, whose parameters are named as case-file
+    /// keys (`invalid nx = …`), where [`From<CaseError>`] names them as options (`--nx`).
+    pub fn from_case_keys(e: CaseError) -> Self {
+        Self::from_case(e, "")
+    }
+
+    /// Parameter and output-directory errors are bad input, the rest run failures;
+    /// `prefix` goes before a parameter's name.
+    fn from_case(e: CaseError, prefix: &str) -> Self {
+        match e {
+            CaseError::Parameter(p) => Failure::Input(format!(
+                "invalid {prefix}{} = {}: allowed {}",
+                p.field, p.value, p.allowed
+            )),
+            CaseError::Output { .. } => Failure::Input(format!("--out: {e}")),
+            other => Failure::Run(other.to_string()),
+        }
+    }
+
+    /// The message, printed after `error: `.
+    pub fn message(&self) -> &str {
+        match self {
+            Failure::Input(m) | Failure::Run(m) => m,
+        }
+    }
+
+    /// The exit code: 2 for bad input, 1 for a failed run.
+    pub fn exit_code(&self) -> ExitCode {
+        match self {
+            Failure::Input(_) => ExitCode::from(2),
+            Failure::Run(_) => ExitCode::from(1),
+        }
+    }
+}
+
+/// A case error of a Taylor–Green command: parameters are named as options (`--nx`).
+impl From<CaseError> for Failure {
+    fn from(e: CaseError) -> Self {
+        Self::from_case(e, "--")
+    }
+}
