@@ -1,0 +1,123 @@
+//! Command-line tests of `delfin bench`: its JSON results, and the bad input it refuses before
+//! measuring.
+
+mod common;
+
+use common::*;
+use serde_json::Value;
+
+#[test]
+fn bench_refuses_bad_parameters_without_writing() {
+    let tmp = tempdir();
+    let out = tmp.path().join("bench.json");
+    let base = |extra: &[&str]| {
+        let mut args: Vec<String> = ["bench", "--schemes", "edac", "--nx", "16", "--work", "1000"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        let mut i = 0;
+        while i < extra.len() {
+            // Replace a base option that `extra` sets.
+            if let Some(at) = args.iter().position(|a| a == extra[i]) {
+                args.drain(at..at + 2);
+            }
+            i += 2;
+        }
+        args.extend(extra.iter().map(|s| s.to_string()));
+        args.push("--out".into());
+        args.push(path_arg(&out));
+        args
+    };
+    assert_input_error(&base(&["--threads", "0"]), &out, &["--threads"]);
+    assert_input_error(&base(&["--nx", "3"]), &out, &["--nx"]);
+    assert_input_error(&base(&["--work", "0"]), &out, &["--work"]);
+    assert_input_error(&base(&["--schemes", "nosuch"]), &out, &["nosuch"]);
+}
+
+#[test]
+fn bench_writes_json_results() {
+    let tmp = tempdir();
+    let out = tmp.path().join("bench.json");
+    let o = run(&[
+        "bench",
+        "--schemes",
+        "edac",
+        "--nx",
+        "16",
+        "--threads",
+        "1",
+        "--work",
+        "20000",
+        "--out",
+        &path_arg(&out),
+    ]);
+    assert_success(&o, "bench");
+    let doc = read_json(&out);
+    let results = doc
+        .get("results")
+        .and_then(Value::as_array)
+        .unwrap_or_else(|| panic!("bench.json has no results array: {doc}"));
+    assert_eq!(results.len(), 1, "bench.json results: {results:?}");
+    let r = &results[0];
+    assert_eq!(json_str(r, "scheme"), "edac");
+    assert_eq!(json_u64(r, "nx"), 16);
+    assert_eq!(json_u64(r, "threads"), 1);
+    for key in [
+        "particle_steps_per_second",
+        "ns_per_pair_per_core",
+        "neighbours_per_particle",
+        "bytes_per_particle",
+    ] {
+        let x = json_f64(r, key);
+        assert!(x.is_finite() && x > 0.0, "bench.json {key} = {x}");
+    }
+    // EDAC's step is one summation-density pass and one rates pass, each timed by name
+    let passes = r
+        .get("passes")
+        .and_then(Value::as_array)
+        .unwrap_or_else(|| panic!("bench.json has no passes array: {r}"));
+    for name in ["density", "rates"] {
+        let p = passes
+            .iter()
+            .find(|p| p.get("name").and_then(Value::as_str) == Some(name))
+            .unwrap_or_else(|| panic!("no pass {name} in {passes:?}"));
+        assert_eq!(json_f64(p, "calls_per_step"), 1.0, "{name}: {p}");
+        let ns = json_f64(p, "ns_per_pair_per_core");
+        assert!(ns.is_finite() && ns > 0.0, "{name}: ns per pair {ns}");
+        let share = json_f64(p, "share_of_step");
+        assert!(share > 0.0 && share <= 1.0, "{name}: share {share}");
+    }
+}
+
+// ---- Regression tests for defects found and fixed. ----
+
+#[test]
+fn bench_checks_its_output_path_before_measuring() {
+    let tmp = tempdir();
+    let out = tmp.path().join("missing").join("bench.json");
+    let o = run(&[
+        "bench",
+        "--schemes",
+        "edac",
+        "--nx",
+        "16",
+        "--threads",
+        "1",
+        "--work",
+        "1000",
+        "--out",
+        &path_arg(&out),
+    ]);
+    // Either it creates the directory (as taylor-green does) or refuses up front as bad
+    // input, before printing any measurement.
+    if o.status.success() {
+        assert!(out.is_file(), "bench succeeded without writing {out:?}");
+    } else {
+        assert_eq!(o.status.code(), Some(2), "stderr:\n{}", stderr(&o));
+        assert!(
+            stdout(&o).is_empty(),
+            "measured before refusing: {}",
+            stdout(&o)
+        );
+    }
+}
