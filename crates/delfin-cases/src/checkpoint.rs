@@ -80,9 +80,9 @@ pub fn write(
     for b in sim.boundary.bodies() {
         let s = &b.state;
         bodies.extend_from_slice(&s.centre);
-        bodies.push(s.angle);
+        bodies.push(s.orientation);
         bodies.extend_from_slice(&s.velocity);
-        bodies.push(s.omega);
+        bodies.push(s.angular_velocity);
         bodies.extend_from_slice(&s.acceleration);
         bodies.push(s.angular_acceleration);
         bodies.extend_from_slice(&b.loads.force);
@@ -184,9 +184,9 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
     for (k, v) in bodies.chunks_exact(BODY_VALUES).enumerate() {
         let state = BodyState {
             centre: [v[0], v[1]],
-            angle: v[2],
+            orientation: v[2],
             velocity: [v[3], v[4]],
-            omega: v[5],
+            angular_velocity: v[5],
             acceleration: [v[6], v[7]],
             angular_acceleration: v[8],
         };

@@ -11,7 +11,7 @@ use delfin_cases::walls::hydrostatic::Hydrostatic;
 use delfin_cases::walls::presets::Preset;
 use delfin_core::boundary::FreeDofs;
 use delfin_core::{
-    BodyState, Boundary, Domain, Motion, SchemeKind, SchemeParameters, Simulation, Slip,
+    BodyState, Boundary, Domain, RigidMotion, SchemeKind, SchemeParameters, Simulation, Slip,
 };
 use std::path::PathBuf;
 
@@ -167,10 +167,10 @@ fn free_body_and_fluid_conserve_momentum() {
     let mass = std::f64::consts::PI * r * r;
     let mut state = BodyState::at_rest(c);
     state.velocity = [0.2, 0.1];
-    state.omega = 0.5;
+    state.angular_velocity = 0.5;
     boundary.add_body(
         "disc",
-        Motion::Free {
+        RigidMotion::Free {
             mass,
             inertia: 0.5 * mass * r * r,
             dofs: FreeDofs {
@@ -515,7 +515,7 @@ fn reference_schemes_refuse_free_bodies() {
         let mut boundary = Boundary::new();
         boundary.add_body(
             "disc",
-            Motion::Free {
+            RigidMotion::Free {
                 mass: 1.0,
                 inertia: 1.0,
                 dofs: FreeDofs {
@@ -573,8 +573,8 @@ struct Spinning {
 impl delfin_core::boundary::Kinematics<2> for Spinning {
     fn state(&self, t: f64) -> BodyState<2> {
         let mut s = BodyState::at_rest(self.centre);
-        s.angle = self.omega * t;
-        s.omega = self.omega;
+        s.orientation = self.omega * t;
+        s.angular_velocity = self.omega;
         s
     }
 }
@@ -632,7 +632,7 @@ fn spinning_disc_feels_the_circular_couette_torque() {
     let n = fluid.len() as u64;
     boundary.add_body(
         "ring",
-        Motion::Fixed,
+        RigidMotion::Fixed,
         Slip::NoSlip,
         BodyState::at_rest(c),
         &ring,
@@ -640,7 +640,7 @@ fn spinning_disc_feels_the_circular_couette_torque() {
     );
     boundary.add_body(
         "disc",
-        Motion::Prescribed(Box::new(Spinning { centre: c, omega })),
+        RigidMotion::Prescribed(Box::new(Spinning { centre: c, omega })),
         Slip::NoSlip,
         BodyState::at_rest(c),
         &disc,
@@ -696,7 +696,7 @@ fn a_closed_body_in_a_uniform_pressure_feels_no_load() {
         let mut boundary = Boundary::new();
         let disc = boundary.add_body(
             "disc",
-            Motion::Fixed,
+            RigidMotion::Fixed,
             Slip::NoSlip,
             BodyState::at_rest(c),
             &disc_ghosts(c, r, dx, prm.h(), usize::MAX),

@@ -14,6 +14,7 @@
 
 use crate::boundary::{Boundary, Ghosts};
 use crate::counters::Counters;
+use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::neighbours::{BoxTooSmall, NeighbourList, NeighbourSearch};
 use crate::particles::ParticleSet;
@@ -159,7 +160,10 @@ impl<const D: usize> Evaluation<D> {
         boundary: &mut Boundary<D>,
         domain: &Domain<D>,
         time: f64,
-    ) -> Result<(), BoxTooSmall> {
+    ) -> Result<(), BoxTooSmall>
+    where
+        Dim<D>: Rotations<D>,
+    {
         if self.has_ghosts() {
             boundary.place(domain, time);
             let n = self.n_fluid;

@@ -17,6 +17,7 @@
 pub mod boundary;
 pub mod context;
 pub mod counters;
+pub mod dimension;
 pub mod domain;
 pub mod eos;
 mod footprint;
@@ -31,7 +32,8 @@ pub mod simulation;
 pub mod smoothing;
 pub mod vector;
 
-pub use boundary::{Body, BodyState, Boundary, GhostPoint, Loads, Motion, Slip};
+pub use boundary::{Body, BodyState, Boundary, GhostPoint, Loads, RigidMotion, Shape, Slip};
+pub use dimension::{Dim, Rotations};
 pub use domain::Domain;
 pub use kernel::{CubicSpline, Kernel, KernelKind, QuinticSpline, WendlandC2};
 pub use neighbours::NeighbourList;

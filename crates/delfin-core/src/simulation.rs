@@ -4,6 +4,7 @@
 use crate::boundary::Boundary;
 use crate::context::Evaluation;
 use crate::counters::Counters;
+use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::neighbours::{CellGrid, NeighbourList};
 use crate::particles::ParticleSet;
@@ -80,7 +81,10 @@ pub fn default_density_band(kind: SchemeKind) -> (f64, f64) {
 }
 
 /// A running simulation of one fluid.
-pub struct Simulation<const D: usize> {
+pub struct Simulation<const D: usize>
+where
+    Dim<D>: Rotations<D>,
+{
     /// The fluid particles.
     pub fluid: ParticleSet<D>,
     /// The box.
@@ -99,7 +103,10 @@ pub struct Simulation<const D: usize> {
     scratch: ReorderScratch<D>,
 }
 
-impl<const D: usize> Simulation<D> {
+impl<const D: usize> Simulation<D>
+where
+    Dim<D>: Rotations<D>,
+{
     /// Builds the scheme for `parameters` and performs its initial evaluation.
     pub fn new(
         parameters: SchemeParameters,

@@ -7,7 +7,7 @@ use super::{check_positive, check_range, ghost_layers, wall_parameters, wall_sch
 use crate::ghia::{ghia, GhiaProfile};
 use crate::sampling::{rms_difference, shepard_sample};
 use crate::ParameterError;
-use delfin_core::{BodyState, Boundary, Domain, Motion, Simulation, Slip};
+use delfin_core::{BodyState, Boundary, Domain, RigidMotion, Simulation, Slip};
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the cavity (non-dimensional: L = U = ρ0 = 1).
@@ -89,7 +89,7 @@ impl Cavity {
         let id = fluid.len() as u64;
         boundary.add_body(
             "walls",
-            Motion::Fixed,
+            RigidMotion::Fixed,
             Slip::NoSlip,
             BodyState::at_rest([0.5, 0.5]),
             &walls,
@@ -97,7 +97,7 @@ impl Cavity {
         );
         let l = boundary.add_body(
             "lid",
-            Motion::Fixed,
+            RigidMotion::Fixed,
             Slip::NoSlip,
             BodyState::at_rest([0.5, 1.0]),
             &lid,

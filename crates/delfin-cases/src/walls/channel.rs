@@ -8,7 +8,7 @@ use super::geometry::{fluid_lattice, wall_ghosts, Side};
 use super::{check_positive, check_range, ghost_layers, wall_parameters, wall_scheme, Setup};
 use crate::channel_flow::{couette_velocity, poiseuille_velocity, DEFAULT_TERMS};
 use crate::ParameterError;
-use delfin_core::{BodyState, Boundary, Domain, Motion, Simulation, Slip};
+use delfin_core::{BodyState, Boundary, Domain, RigidMotion, Simulation, Slip};
 use serde::{Deserialize, Serialize};
 
 /// Which channel flow.
@@ -119,7 +119,7 @@ impl Channel {
         let top = wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Top, false);
         boundary.add_body(
             "bottom",
-            Motion::Fixed,
+            RigidMotion::Fixed,
             Slip::NoSlip,
             BodyState::at_rest([0.0, 0.0]),
             &bottom,
@@ -128,7 +128,7 @@ impl Channel {
         id += bottom.len() as u64;
         let t = boundary.add_body(
             "top",
-            Motion::Fixed,
+            RigidMotion::Fixed,
             Slip::NoSlip,
             BodyState::at_rest([0.0, l]),
             &top,

@@ -12,7 +12,7 @@ use super::{check_positive, check_range, ghost_layers, wall_parameters, wall_sch
 use crate::sampling::shepard_sample;
 use crate::ParameterError;
 use delfin_core::boundary::Towed;
-use delfin_core::{BodyState, Boundary, Domain, Motion, Simulation, Slip};
+use delfin_core::{BodyState, Boundary, Domain, RigidMotion, Simulation, Slip};
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the towed cylinder (non-dimensional: D = U = ρ0 = 1).
@@ -113,7 +113,7 @@ impl Cylinder {
         let id = fluid.len() as u64;
         boundary.add_body(
             "tank",
-            Motion::Fixed,
+            RigidMotion::Fixed,
             Slip::FreeSlip,
             BodyState::at_rest([0.0, 0.0]),
             &tank,
@@ -126,7 +126,7 @@ impl Cylinder {
         };
         let cylinder = boundary.add_body(
             "cylinder",
-            Motion::Prescribed(Box::new(tow)),
+            RigidMotion::Prescribed(Box::new(tow)),
             Slip::NoSlip,
             BodyState::at_rest(centre),
             &disc,

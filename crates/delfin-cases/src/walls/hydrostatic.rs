@@ -11,7 +11,7 @@ use super::geometry::{disc_ghosts, fluid_lattice, wall_ghosts, Side};
 use super::{check_positive, check_range, ghost_layers, wall_parameters, wall_scheme, Setup};
 use crate::ParameterError;
 use delfin_core::boundary::FreeDofs;
-use delfin_core::{BodyState, Boundary, Domain, Motion, Simulation, Slip};
+use delfin_core::{BodyState, Boundary, Domain, RigidMotion, Simulation, Slip};
 use serde::{Deserialize, Serialize};
 
 /// Parameters of the hydrostatic tank (SI units).
@@ -160,7 +160,7 @@ impl Hydrostatic {
         let mut next_id = fluid.len() as u64;
         boundary.add_body(
             "tank",
-            Motion::Fixed,
+            RigidMotion::Fixed,
             Slip::NoSlip,
             BodyState::at_rest([0.0, 0.0]),
             &walls,
@@ -172,7 +172,7 @@ impl Hydrostatic {
             let area = std::f64::consts::PI * r * r;
             let mass = self.disc_density * Self::RHO0 * area;
             let motion = if self.disc_free {
-                Motion::Free {
+                RigidMotion::Free {
                     mass,
                     inertia: 0.5 * mass * r * r,
                     dofs: FreeDofs {
@@ -181,7 +181,7 @@ impl Hydrostatic {
                     },
                 }
             } else {
-                Motion::Fixed
+                RigidMotion::Fixed
             };
             let disc = boundary.add_body(
                 "disc",

@@ -1,73 +1,75 @@
-//! Rigid motion of walls and bodies: the body state, prescribed kinematics and the free
-//! rigid-body equations `M dV_c/dt = M f + F`, `I dω/dt = T` (equations.md §5).
-//!
-//! Rotation is planar (about the z axis, the yaw of a 2D body); in 3D the same single angle
-//! rotates the x–y components.
+//! Rigid motion of walls and bodies: the body state, prescribed kinematics, and what moves a
+//! free body (its mass, inertia and free degrees of freedom) under `M dV_c/dt = M f + F`,
+//! `d(I ω)/dt = T` (equations.md §5). A body's shape (rigid or deforming) is separate
+//! (`deformation.rs`).
 
+use crate::dimension::{Angular, Dim, Inertia, Orientation, RotationLocks, Rotations};
 use crate::vector::Vector;
 
-/// Position, orientation and their rates for one body.
+/// Position, orientation and their rates for one body: the body frame's origin (its reference
+/// point) and rotation.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct BodyState<const D: usize> {
-    /// Reference point (centre of rotation, centre of mass for free bodies).
+pub struct BodyState<const D: usize>
+where
+    Dim<D>: Rotations<D>,
+{
+    /// Reference point (centre of rotation; the centre of mass of a rigid free body).
     pub centre: Vector<D>,
-    /// Rotation angle about z, radians, counter-clockwise.
-    pub angle: f64,
+    /// Rotation from the body frame to the world frame (2D: the angle about z, radians,
+    /// counter-clockwise).
+    pub orientation: Orientation<D>,
     /// Velocity of the reference point.
     pub velocity: Vector<D>,
-    /// Angular velocity about z.
-    pub omega: f64,
+    /// Angular velocity.
+    pub angular_velocity: Angular<D>,
     /// Acceleration of the reference point.
     pub acceleration: Vector<D>,
-    /// Angular acceleration about z.
-    pub angular_acceleration: f64,
+    /// Angular acceleration.
+    pub angular_acceleration: Angular<D>,
 }
 
-impl<const D: usize> BodyState<D> {
-    /// A body at rest at `centre`.
+impl<const D: usize> BodyState<D>
+where
+    Dim<D>: Rotations<D>,
+{
+    /// A body at rest at `centre`, unrotated.
     pub fn at_rest(centre: Vector<D>) -> Self {
         BodyState {
             centre,
-            angle: 0.0,
+            orientation: Dim::<D>::identity(),
             velocity: [0.0; D],
-            omega: 0.0,
+            angular_velocity: Dim::<D>::zero(),
             acceleration: [0.0; D],
-            angular_acceleration: 0.0,
+            angular_acceleration: Dim::<D>::zero(),
         }
     }
 
-    /// Rotates a body-frame offset by the current angle.
+    /// Rotates a body-frame offset into the world frame.
     #[inline]
     pub fn rotate(&self, offset: &Vector<D>) -> Vector<D> {
-        let mut r = *offset;
-        if D >= 2 && self.angle != 0.0 {
-            let (s, c) = self.angle.sin_cos();
-            r[0] = c * offset[0] - s * offset[1];
-            r[1] = s * offset[0] + c * offset[1];
-        }
-        r
+        Dim::<D>::rotate(&self.orientation, offset)
     }
 
     /// Velocity and acceleration of the body point at lever arm `arm` (world frame) from the
-    /// reference point: `V + ω × r` and `A + α × r − ω² r`.
+    /// reference point: `V + ω × r` and `A + α × r + ω × (ω × r)`.
     #[inline]
     pub fn point_motion(&self, arm: &Vector<D>) -> (Vector<D>, Vector<D>) {
-        let mut u = self.velocity;
-        let mut a = self.acceleration;
-        if D >= 2 {
-            let (w, alpha) = (self.omega, self.angular_acceleration);
-            u[0] -= w * arm[1];
-            u[1] += w * arm[0];
-            a[0] += -alpha * arm[1] - w * w * arm[0];
-            a[1] += alpha * arm[0] - w * w * arm[1];
-        }
-        (u, a)
+        Dim::<D>::point_motion(
+            &self.velocity,
+            &self.angular_velocity,
+            &self.acceleration,
+            &self.angular_acceleration,
+            arm,
+        )
     }
 }
 
-/// A prescribed rigid motion: the body's state at time t.
-pub trait Kinematics<const D: usize>: Send + Sync {
-    /// State (position, angle, velocities, accelerations) at time `t`.
+/// A prescribed rigid motion: the body state at time t.
+pub trait Kinematics<const D: usize>: Send + Sync
+where
+    Dim<D>: Rotations<D>,
+{
+    /// State (position, orientation, velocities, accelerations) at time `t`.
     fn state(&self, t: f64) -> BodyState<D>;
 }
 
@@ -83,7 +85,10 @@ pub struct Towed<const D: usize> {
     pub ramp: f64,
 }
 
-impl<const D: usize> Kinematics<D> for Towed<D> {
+impl<const D: usize> Kinematics<D> for Towed<D>
+where
+    Dim<D>: Rotations<D>,
+{
     fn state(&self, t: f64) -> BodyState<D> {
         let two_pi = 2.0 * std::f64::consts::PI;
         // s(t): fraction of the final speed; d(t): distance in units of the final speed.
@@ -110,17 +115,23 @@ impl<const D: usize> Kinematics<D> for Towed<D> {
     }
 }
 
-/// Which rigid degrees of freedom of a free body move.
+/// Which rigid degrees of freedom of a free body move; the locked ones keep their rates.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct FreeDofs<const D: usize> {
+pub struct FreeDofs<const D: usize>
+where
+    Dim<D>: Rotations<D>,
+{
     /// Translation per axis (surge, sway, heave).
     pub translation: [bool; D],
-    /// Rotation about z (yaw).
-    pub rotation: bool,
+    /// Rotation (2D: yaw; 3D: about each axis).
+    pub rotation: RotationLocks<D>,
 }
 
-/// How a wall or body moves.
-pub enum Motion<const D: usize> {
+/// How a wall or body moves as a rigid frame (its shape may deform within that frame).
+pub enum RigidMotion<const D: usize>
+where
+    Dim<D>: Rotations<D>,
+{
     /// Does not move (its surface may still slide, see [`super::Body::surface_velocity`]).
     Fixed,
     /// Moves as prescribed.
@@ -129,25 +140,30 @@ pub enum Motion<const D: usize> {
     Free {
         /// Mass M.
         mass: f64,
-        /// Moment of inertia about z through the centre, I.
-        inertia: f64,
-        /// The free degrees of freedom; the others stay at their initial rates.
+        /// Moment of inertia about the reference point of a rigid shape. A deforming shape
+        /// takes its centre of mass and inertia from its mass points at every instant
+        /// ([`super::Shape::Deforming`]); this is their value in the reference configuration.
+        inertia: Inertia<D>,
+        /// The free degrees of freedom.
         dofs: FreeDofs<D>,
     },
 }
 
-impl<const D: usize> std::fmt::Debug for Motion<D> {
+impl<const D: usize> std::fmt::Debug for RigidMotion<D>
+where
+    Dim<D>: Rotations<D>,
+{
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
-            Motion::Fixed => write!(f, "Fixed"),
-            Motion::Prescribed(_) => write!(f, "Prescribed"),
-            Motion::Free {
+            RigidMotion::Fixed => write!(f, "Fixed"),
+            RigidMotion::Prescribed(_) => write!(f, "Prescribed"),
+            RigidMotion::Free {
                 mass,
                 inertia,
                 dofs,
             } => write!(
                 f,
-                "Free {{ mass: {mass}, inertia: {inertia}, dofs: {dofs:?} }}"
+                "Free {{ mass: {mass}, inertia: {inertia:?}, dofs: {dofs:?} }}"
             ),
         }
     }
@@ -187,10 +203,10 @@ mod tests {
     #[test]
     fn rotation_and_point_motion() {
         let mut s = BodyState::<2>::at_rest([0.0, 0.0]);
-        s.angle = std::f64::consts::FRAC_PI_2;
+        s.orientation = std::f64::consts::FRAC_PI_2;
         let r = s.rotate(&[1.0, 0.0]);
         assert!(r[0].abs() < 1e-15 && (r[1] - 1.0).abs() < 1e-15);
-        s.omega = 2.0;
+        s.angular_velocity = 2.0;
         let (u, a) = s.point_motion(&[1.0, 0.0]);
         assert_eq!(u, [0.0, 2.0]);
         assert_eq!(a, [-4.0, 0.0]);

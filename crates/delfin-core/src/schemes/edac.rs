@@ -15,6 +15,7 @@ use super::tvf::{PressureLaw, Tvf};
 use super::{Scheme, SchemeError, SchemeParameters, ShiftStatistics};
 use crate::boundary::Boundary;
 use crate::context::Evaluation;
+use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::integrator::Stages;
 use crate::kernel::Kernel;
@@ -27,7 +28,10 @@ pub struct Edac<K: Kernel<D>, const D: usize> {
     stages: Stages<D>,
 }
 
-impl<K: Kernel<D>, const D: usize> Edac<K, D> {
+impl<K: Kernel<D>, const D: usize> Edac<K, D>
+where
+    Dim<D>: Rotations<D>,
+{
     /// An EDAC scheme with the given parameters.
     pub fn new(parameters: SchemeParameters) -> Self {
         Edac {
@@ -37,7 +41,10 @@ impl<K: Kernel<D>, const D: usize> Edac<K, D> {
     }
 }
 
-impl<K: Kernel<D>, const D: usize> Scheme<D> for Edac<K, D> {
+impl<K: Kernel<D>, const D: usize> Scheme<D> for Edac<K, D>
+where
+    Dim<D>: Rotations<D>,
+{
     fn parameters(&self) -> &SchemeParameters {
         &self.core.parameters
     }

@@ -15,6 +15,7 @@ pub use parameters::{IntegratorKind, SchemeKind, SchemeParameters, UnknownScheme
 
 use crate::boundary::Boundary;
 use crate::context::Evaluation;
+use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::neighbours::BoxTooSmall;
 use crate::particles::ParticleSet;
@@ -113,7 +114,10 @@ impl From<BoxTooSmall> for SchemeError {
 /// What a scheme provides to the simulation: the physics of one evaluation and the stage order
 /// of its integrator. The neighbour search, the source arrays and the counters live in the
 /// [`Evaluation`] context the simulation owns and passes in.
-pub trait Scheme<const D: usize>: Send {
+pub trait Scheme<const D: usize>: Send
+where
+    Dim<D>: Rotations<D>,
+{
     /// The resolved parameters.
     fn parameters(&self) -> &SchemeParameters;
 
@@ -167,7 +171,10 @@ pub trait Scheme<const D: usize>: Send {
 /// the scheme does not step with.
 pub fn build<const D: usize>(
     parameters: SchemeParameters,
-) -> Result<Box<dyn Scheme<D>>, SchemeError> {
+) -> Result<Box<dyn Scheme<D>>, SchemeError>
+where
+    Dim<D>: Rotations<D>,
+{
     use crate::kernel::{CubicSpline, KernelKind, QuinticSpline, WendlandC2};
     macro_rules! with_kernel {
         ($ty:ident) => {

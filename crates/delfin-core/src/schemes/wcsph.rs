@@ -17,6 +17,7 @@
 use super::{Scheme, SchemeError, SchemeParameters, ShiftStatistics};
 use crate::boundary::Boundary;
 use crate::context::Evaluation;
+use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::eos::EquationOfState;
 use crate::footprint::bytes;
@@ -55,7 +56,10 @@ struct DynamicWalls {
     arho: Vec<f64>,
 }
 
-impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
+impl<K: Kernel<D>, const D: usize> Wcsph<K, D>
+where
+    Dim<D>: Rotations<D>,
+{
     /// A scheme with the given parameters.
     pub fn new(parameters: SchemeParameters) -> Self {
         Wcsph {
@@ -299,7 +303,10 @@ impl<K: Kernel<D>, const D: usize> Wcsph<K, D> {
     }
 }
 
-impl<K: Kernel<D>, const D: usize> Scheme<D> for Wcsph<K, D> {
+impl<K: Kernel<D>, const D: usize> Scheme<D> for Wcsph<K, D>
+where
+    Dim<D>: Rotations<D>,
+{
     fn parameters(&self) -> &SchemeParameters {
         &self.parameters
     }

@@ -5,6 +5,7 @@ use super::renormalisation::renormalised_density_gradient;
 use super::DeltaSph;
 use crate::boundary::{ghost_loads, Boundary, LoadInputs};
 use crate::context::Evaluation;
+use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::particles::ParticleSet;
@@ -13,7 +14,10 @@ use crate::smoothing::{Lengths, LengthsRef};
 use rayon::prelude::*;
 use std::time::Instant;
 
-impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
+impl<K: Kernel<D>, const D: usize> DeltaSph<K, D>
+where
+    Dim<D>: Rotations<D>,
+{
     /// One right-hand-side evaluation at the fluid's current state and time `time`. With
     /// `diffuse`, the diffusive terms are recomputed; otherwise the stored (frozen) ones are kept.
     pub(super) fn evaluate(

@@ -28,6 +28,7 @@ pub use shifting::{shifts, shifts_and_lambda, ShiftInputs};
 use super::{IntegratorKind, Scheme, SchemeError, SchemeParameters, ShiftStatistics};
 use crate::boundary::{Boundary, Slip};
 use crate::context::Evaluation;
+use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::eos::EquationOfState;
 use crate::footprint::bytes;
@@ -59,7 +60,10 @@ pub struct DeltaSph<K: Kernel<D>, const D: usize> {
     _kernel: PhantomData<K>,
 }
 
-impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
+impl<K: Kernel<D>, const D: usize> DeltaSph<K, D>
+where
+    Dim<D>: Rotations<D>,
+{
     /// A scheme with the given parameters (work arrays are sized by [`Scheme::resize`]).
     pub fn new(parameters: SchemeParameters) -> Self {
         DeltaSph {
@@ -124,7 +128,10 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
     }
 }
 
-impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D> {
+impl<K: Kernel<D>, const D: usize> Scheme<D> for DeltaSph<K, D>
+where
+    Dim<D>: Rotations<D>,
+{
     fn parameters(&self) -> &SchemeParameters {
         &self.parameters
     }

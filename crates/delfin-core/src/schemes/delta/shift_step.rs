@@ -6,6 +6,7 @@ use super::shifting::{shifts, shifts_and_lambda, ShiftInputs};
 use super::{surface, DeltaSph};
 use crate::boundary::Boundary;
 use crate::context::Evaluation;
+use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::particles::ParticleSet;
@@ -15,7 +16,10 @@ use crate::vector::norm;
 use rayon::prelude::*;
 use std::time::Instant;
 
-impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
+impl<K: Kernel<D>, const D: usize> DeltaSph<K, D>
+where
+    Dim<D>: Rotations<D>,
+{
     /// Shifts the fluid's positions after a step that ended at `time` with step `dt`.
     pub(super) fn apply_shifting(
         &mut self,

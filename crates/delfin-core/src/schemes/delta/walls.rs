@@ -4,11 +4,15 @@
 use super::DeltaSph;
 use crate::boundary::{extrapolate, Boundary, ExtrapolationInputs};
 use crate::context::Evaluation;
+use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::smoothing::{Lengths, LengthsRef};
 
-impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
+impl<K: Kernel<D>, const D: usize> DeltaSph<K, D>
+where
+    Dim<D>: Rotations<D>,
+{
     /// Extrapolates the ghost values from the fluid in the sources and writes them into the
     /// sources, the volumes and the density gradients.
     pub(super) fn update_ghosts<L: Lengths>(

@@ -22,6 +22,7 @@ mod walls;
 use super::{Scheme, SchemeError, SchemeParameters, ShiftStatistics};
 use crate::boundary::{Boundary, Slip};
 use crate::context::Evaluation;
+use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::eos::EquationOfState;
 use crate::footprint::bytes;
@@ -61,7 +62,10 @@ pub struct Tvf<K: Kernel<D>, const D: usize> {
     _kernel: PhantomData<K>,
 }
 
-impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
+impl<K: Kernel<D>, const D: usize> Tvf<K, D>
+where
+    Dim<D>: Rotations<D>,
+{
     /// A TVF scheme with the given parameters.
     pub fn new(parameters: SchemeParameters) -> Self {
         Self::with_law(parameters, PressureLaw::StateEquation)
@@ -211,7 +215,10 @@ impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
     }
 }
 
-impl<K: Kernel<D>, const D: usize> Scheme<D> for Tvf<K, D> {
+impl<K: Kernel<D>, const D: usize> Scheme<D> for Tvf<K, D>
+where
+    Dim<D>: Rotations<D>,
+{
     fn parameters(&self) -> &SchemeParameters {
         &self.parameters
     }

@@ -5,6 +5,7 @@
 use super::{PressureLaw, Tvf};
 use crate::boundary::Boundary;
 use crate::context::Evaluation;
+use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::lanes::F64x2;
@@ -14,7 +15,10 @@ use crate::schemes::SchemeError;
 use crate::smoothing::{Lengths, LengthsRef};
 use rayon::prelude::*;
 
-impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
+impl<K: Kernel<D>, const D: usize> Tvf<K, D>
+where
+    Dim<D>: Rotations<D>,
+{
     /// Summation density (and, for EDAC, the neighbourhood mean pressure), then pressure.
     fn density_pass<L: Lengths>(
         &mut self,

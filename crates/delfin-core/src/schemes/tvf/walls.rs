@@ -5,6 +5,7 @@
 use super::{PressureLaw, Tvf};
 use crate::boundary::{extrapolate, Boundary, ExtrapolationInputs};
 use crate::context::Evaluation;
+use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::pairs::pair_geometry;
@@ -13,7 +14,10 @@ use crate::smoothing::Lengths;
 use crate::vector::Vector;
 use rayon::prelude::*;
 
-impl<K: Kernel<D>, const D: usize> Tvf<K, D> {
+impl<K: Kernel<D>, const D: usize> Tvf<K, D>
+where
+    Dim<D>: Rotations<D>,
+{
     /// Ghost pressure, density and velocity from the fluid (Adami et al. 2012, Eq. 22–23 and
     /// 27–28), then the source arrays: fluid followed by ghosts.
     pub(super) fn update_ghosts<L: Lengths>(
@@ -163,7 +167,10 @@ pub(super) struct WallSources<const D: usize> {
 }
 
 /// The loads of a one-evaluation step are those of its evaluation (no body moves freely).
-pub(crate) fn finish_loads<const D: usize>(boundary: &mut Boundary<D>) {
+pub(crate) fn finish_loads<const D: usize>(boundary: &mut Boundary<D>)
+where
+    Dim<D>: Rotations<D>,
+{
     let zero = [0.0; D];
     boundary.stage(&zero, 0.0, 1.0, true);
     boundary.finish_step(0.0);
