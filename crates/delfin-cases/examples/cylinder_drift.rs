@@ -7,6 +7,7 @@
 //! fluid volume Σ m/ρ, the mean pressure, and the cylinder's Cd and Cl averaged over that unit.
 
 use delfin_cases::walls::cylinder::Cylinder;
+use delfin_cases::Case;
 use delfin_core::Simulation;
 
 fn main() {

@@ -8,8 +8,8 @@
 //! resumed one, so both visit neighbours in the same order from there on: a resumed run ends
 //! bitwise identical to an uninterrupted one.
 
+use crate::driver::DriverOptions;
 use crate::error::CaseError;
-use crate::walls::driver::DriverOptions;
 use delfin_core::{BodyState, Loads, Simulation};
 use delfin_io::checkpoint::Checkpoint;
 use std::path::Path;
@@ -51,12 +51,7 @@ pub fn write(
     resolved: &str,
     options: &DriverOptions,
 ) -> Result<(), CaseError> {
-    let state = sim.scheme().restart_state().ok_or_else(|| {
-        CaseError::Checkpoint(format!(
-            "scheme `{}` cannot be checkpointed",
-            sim.scheme().parameters().kind.name()
-        ))
-    })?;
+    let state = sim.scheme().restart_state();
     let mut c = Checkpoint::new(&program());
     c.put_text("case", resolved);
     c.put_f64(

@@ -2,8 +2,9 @@
 //! figure set — `decay.png` (log scale, with the exact curve), `l1.png`, `linf.png`,
 //! `p_l1.png`, `runtime.png` — and `summary.csv` / `summary.md`.
 
+use crate::driver::{prepare_output, DriverOptions, Progress};
 use crate::error::CaseError;
-use crate::run::{run_taylor_green, Progress, RunOptions, RunSummary};
+use crate::run::{run_taylor_green, RunSummary};
 use crate::taylor_green::{Metrics, TaylorGreen};
 use delfin_core::schemes::SchemeKind;
 use delfin_plot::{bar_chart, line_chart, Chart, LineStyle, Series};
@@ -30,15 +31,17 @@ pub fn compare_taylor_green(
     progress: &mut (dyn Progress + Send),
 ) -> Result<Vec<SchemeSummary>, CaseError> {
     case.validate()?;
-    crate::run::prepare_output(out)?;
+    prepare_output(out)?;
     let mut results = Vec::new();
     for &kind in schemes {
-        let options = RunOptions {
+        let options = DriverOptions {
             out: out.join(kind.name()),
             snapshots: false,
             threads,
+            checkpoint_every: None,
+            stop_at: None,
         };
-        let run = run_taylor_green(case, case.scheme_parameters(kind), &options, progress)?;
+        let run = run_taylor_green(&case.with_scheme(kind), &options, progress)?;
         let last = run.metrics.last().copied().unwrap_or_default();
         let mut max = Metrics::default();
         for m in &run.metrics {

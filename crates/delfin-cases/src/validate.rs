@@ -3,8 +3,9 @@
 //! and momentum balances, and a log–log figure. Writes `convergence.csv`, `convergence.md`,
 //! `convergence.png` and `validation.json` into the output directory.
 
+use crate::driver::{prepare_output, DriverOptions, Progress};
 use crate::error::CaseError;
-use crate::run::{run_taylor_green, Progress, RunOptions, RunSummary};
+use crate::run::{run_taylor_green, RunSummary};
 use crate::taylor_green::TaylorGreen;
 use delfin_core::schemes::SchemeKind;
 use delfin_plot::{line_chart, Chart, LineStyle, Series};
@@ -37,18 +38,20 @@ pub fn convergence_study(
     progress: &mut (dyn Progress + Send),
 ) -> Result<Vec<ConvergenceRow>, CaseError> {
     base.validate()?;
-    crate::run::prepare_output(out)?;
+    prepare_output(out)?;
     let mut rows = Vec::new();
     for (scheme, resolutions) in plan {
         for &nx in resolutions {
             let case = TaylorGreen { nx, ..base.clone() };
             let dir = out.join(format!("{}-nx{nx}", scheme.name()));
-            let options = RunOptions {
+            let options = DriverOptions {
                 out: dir,
                 snapshots: false,
                 threads,
+                checkpoint_every: None,
+                stop_at: None,
             };
-            let run = run_taylor_green(&case, case.scheme_parameters(*scheme), &options, progress)?;
+            let run = run_taylor_green(&case.with_scheme(*scheme), &options, progress)?;
             rows.push(ConvergenceRow {
                 scheme: *scheme,
                 nx,

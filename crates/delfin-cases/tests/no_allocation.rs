@@ -4,7 +4,7 @@
 use delfin_cases::taylor_green::TaylorGreen;
 use delfin_cases::walls::cylinder::Cylinder;
 use delfin_cases::walls::hydrostatic::Hydrostatic;
-use delfin_cases::walls::presets::Preset;
+use delfin_cases::Case;
 use delfin_core::schemes::SchemeKind;
 use delfin_core::Simulation;
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -72,15 +72,15 @@ fn time_steps_do_not_allocate() {
         );
     }
     // with walls and a free body: the towed cylinder and the heaving disc
-    let presets = [
-        Preset::Cylinder(Cylinder {
+    let presets: [Box<dyn Case>; 2] = [
+        Box::new(Cylinder {
             nx: 6,
             tf: 4.0,
             length: 14.0,
             width: 6.0,
             ..Default::default()
         }),
-        Preset::Hydrostatic(Hydrostatic {
+        Box::new(Hydrostatic {
             nx: 16,
             disc_radius: 0.15,
             disc_free: true,

@@ -6,7 +6,7 @@
 use delfin_cases::walls::cavity::Cavity;
 use delfin_cases::walls::cylinder::Cylinder;
 use delfin_cases::walls::hydrostatic::Hydrostatic;
-use delfin_cases::walls::presets::Preset;
+use delfin_cases::Case;
 use delfin_core::Simulation;
 
 fn bits(sim: &Simulation<2>) -> Vec<u64> {
@@ -26,7 +26,7 @@ fn bits(sim: &Simulation<2>) -> Vec<u64> {
     v
 }
 
-fn run(preset: &Preset, per_particle: bool) -> Vec<u64> {
+fn run(preset: &dyn Case, per_particle: bool) -> Vec<u64> {
     let s = preset.setup().unwrap();
     let mut sim = Simulation::with_boundary(s.parameters, s.fluid, s.boundary, s.domain).unwrap();
     sim.store_lengths_per_particle(per_particle);
@@ -39,27 +39,27 @@ fn run(preset: &Preset, per_particle: bool) -> Vec<u64> {
 
 #[test]
 fn equal_lengths_stored_per_particle_give_the_uniform_bits_with_walls_and_bodies() {
-    let mut presets = Vec::new();
+    let mut presets: Vec<Box<dyn Case>> = Vec::new();
     for scheme in ["delta-plus", "wcsph", "tvf", "edac"] {
-        presets.push(Preset::Cavity(Cavity {
+        presets.push(Box::new(Cavity {
             nx: 12,
             scheme: scheme.into(),
             ..Default::default()
         }));
     }
-    presets.push(Preset::Hydrostatic(Hydrostatic {
+    presets.push(Box::new(Hydrostatic {
         nx: 12,
         disc_radius: 0.15,
         disc_free: true,
         disc_density: 2.0,
         ..Default::default()
     }));
-    presets.push(Preset::Hydrostatic(Hydrostatic {
+    presets.push(Box::new(Hydrostatic {
         nx: 12,
         scheme: "delta-plus".into(),
         ..Default::default()
     }));
-    presets.push(Preset::Cylinder(Cylinder {
+    presets.push(Box::new(Cylinder {
         nx: 6,
         tf: 4.0,
         length: 14.0,
@@ -67,6 +67,7 @@ fn equal_lengths_stored_per_particle_give_the_uniform_bits_with_walls_and_bodies
         ..Default::default()
     }));
     for preset in &presets {
+        let preset = preset.as_ref();
         assert!(
             run(preset, false) == run(preset, true),
             "{}: the per-particle path differs",

@@ -93,21 +93,17 @@ pub struct RunArgs {
     pub no_snapshots: bool,
 }
 
-/// The studies of `validate`.
+/// The studies of `validate`: the Taylor–Green convergence study over schemes, or any
+/// registered case against its reference (`validate CASE [--set K=V]… [--nx N,…]`; the cases
+/// are listed below the help, and by `delfin presets`).
 #[derive(Subcommand, Debug)]
 pub enum ValidateCase {
-    /// Convergence of the Taylor–Green vortex with resolution.
+    /// Convergence of the Taylor–Green vortex with resolution, for several schemes.
     TaylorGreen(ValidateArgs),
-    /// Lid-driven cavity against Ghia et al. 1982, at several resolutions.
-    Cavity(WallValidateArgs),
-    /// Poiseuille start-up flow against the series solution, at several resolutions.
-    Poiseuille(WallValidateArgs),
-    /// Couette start-up flow against the series solution, at several resolutions.
-    Couette(WallValidateArgs),
-    /// Hydrostatic tank (pressure, rest, buoyancy), at several resolutions.
-    Hydrostatic(WallValidateArgs),
-    /// Towed cylinder: Cd, Cl amplitude, Strouhal number, wake length.
-    Cylinder(WallValidateArgs),
+    /// A registered case at several resolutions against its reference: its name, then
+    /// [`CaseValidateArgs`].
+    #[command(external_subcommand)]
+    Case(Vec<String>),
 }
 
 /// Options of `validate taylor-green`.
@@ -138,9 +134,20 @@ pub struct ValidateArgs {
     pub out: PathBuf,
 }
 
-/// Options of `validate <case>`.
+/// `validate CASE` with its options, parsed from the words after `validate`.
+#[derive(Parser, Debug)]
+pub struct CaseValidate {
+    /// Print nothing but errors (the global flag, given after the case's name).
+    #[arg(long)]
+    pub quiet: bool,
+    /// The options.
+    #[command(flatten)]
+    pub args: CaseValidateArgs,
+}
+
+/// Options of `validate CASE`.
 #[derive(Args, Debug)]
-pub struct WallValidateArgs {
+pub struct CaseValidateArgs {
     /// Override a parameter: key=value (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub sets: Vec<String>,

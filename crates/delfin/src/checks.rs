@@ -116,5 +116,5 @@ pub fn output_parent(path: &Path) -> Result<(), Failure> {
         .parent()
         .filter(|p| !p.as_os_str().is_empty())
         .unwrap_or(Path::new("."));
-    delfin_cases::run::prepare_output(parent).map_err(Failure::from)
+    delfin_cases::driver::prepare_output(parent).map_err(Failure::from)
 }

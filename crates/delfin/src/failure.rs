@@ -61,3 +61,20 @@ impl From<CaseError> for Failure {
         Self::from_case(e, "--")
     }
 }
+
+/// A command-line parse error as a failure of one line (clap's first line names the option and
+/// the problem); a request for help or the version prints it and exits 0.
+pub fn from_clap(e: clap::Error) -> Failure {
+    use clap::error::ErrorKind;
+    if matches!(
+        e.kind(),
+        ErrorKind::DisplayHelp
+            | ErrorKind::DisplayVersion
+            | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
+    ) {
+        e.exit();
+    }
+    let text = e.to_string();
+    let line = text.lines().next().unwrap_or("error: invalid arguments");
+    Failure::Input(line.strip_prefix("error: ").unwrap_or(line).to_string())
+}

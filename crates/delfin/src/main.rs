@@ -9,7 +9,6 @@ mod failure;
 mod progress;
 
 use args::{Cli, Command, CompareCase};
-use clap::Parser;
 use failure::Failure;
 use std::process::ExitCode;
 
@@ -36,26 +35,30 @@ fn dispatch(command: Command, quiet: bool) -> Result<(), Failure> {
     }
 }
 
+/// The command line, with the registered cases listed under `run`, `validate` and `presets`.
+fn command() -> clap::Command {
+    use clap::CommandFactory;
+    let cases: Vec<String> = delfin_cases::registry::CASES
+        .iter()
+        .map(|e| format!("  {:<12} {}", e.name, e.description))
+        .collect();
+    let list = format!("Cases:\n{}", cases.join("\n"));
+    Cli::command()
+        .mut_subcommand("run", |c| c.after_help(list.clone()))
+        .mut_subcommand("validate", |c| c.after_help(list.clone()))
+}
+
 fn main() -> ExitCode {
-    let cli = match Cli::try_parse() {
+    use clap::FromArgMatches;
+    let parsed = command()
+        .try_get_matches()
+        .and_then(|m| Cli::from_arg_matches(&m));
+    let cli = match parsed {
         Ok(cli) => cli,
         Err(e) => {
-            use clap::error::ErrorKind;
-            if matches!(
-                e.kind(),
-                ErrorKind::DisplayHelp
-                    | ErrorKind::DisplayVersion
-                    | ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand
-            ) {
-                e.exit();
-            }
-            // one line: clap's first line names the option and the problem
-            let text = e.to_string();
-            eprintln!(
-                "{}",
-                text.lines().next().unwrap_or("error: invalid arguments")
-            );
-            return ExitCode::from(2);
+            let failure = failure::from_clap(e);
+            eprintln!("error: {}", failure.message());
+            return failure.exit_code();
         }
     };
     let quiet = cli.quiet;

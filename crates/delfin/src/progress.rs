@@ -1,6 +1,6 @@
 //! A progress bar with an ETA, shown on a terminal once a run has lasted a second.
 
-use delfin_cases::run::Progress;
+use delfin_cases::driver::Progress;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
 use std::time::{Duration, Instant};

@@ -3,12 +3,28 @@
 //! Ghia & Shin 1982 (JCP 48:387, Tables I–II): u(y) on x = 0.5 and v(x) on y = 0.5.
 
 use super::geometry::{fluid_lattice, wall_ghosts, Side};
-use super::{check_positive, check_range, ghost_layers, wall_parameters, wall_scheme, Setup};
+use super::{check_positive, check_range, ghost_layers, scheme, wall_parameters};
+use crate::case::{Case, Figures, Monitor, Setup, StudyRuns};
+use crate::case_file::CaseInput;
+use crate::driver::Finished;
 use crate::ghia::{ghia, GhiaProfile};
+use crate::registry::{typed, Entry};
 use crate::sampling::{rms_difference, shepard_sample};
-use crate::ParameterError;
+use crate::validation::plots::{plot, vorticity_picture};
+use crate::{CaseError, ParameterError};
 use delfin_core::{BodyState, Boundary, Domain, RigidMotion, Simulation, Slip};
+use delfin_plot::{Chart, LineStyle, Series};
 use serde::{Deserialize, Serialize};
+use serde_json::{json, Value};
+use std::path::Path;
+
+/// The registry entry.
+pub const ENTRY: Entry = Entry {
+    name: "cavity",
+    description:
+        "lid-driven cavity, Re = 100 or 1000, against Ghia et al. 1982's centre-line profiles",
+    parse: typed::<Cavity>,
+};
 
 /// Parameters of the cavity (non-dimensional: L = U = ρ0 = 1).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -54,9 +70,12 @@ pub struct CavityProfiles {
     pub v_rms: f64,
 }
 
-impl Cavity {
-    /// Checks every parameter's range.
-    pub fn validate(&self) -> Result<(), ParameterError> {
+impl Case for Cavity {
+    fn name(&self) -> &'static str {
+        ENTRY.name
+    }
+
+    fn validate(&self) -> Result<(), ParameterError> {
         check_range("re", self.re, 1.0, 1.0e4, "1 to 10000")?;
         check_range("nx", self.nx, 10, 1000, "10 to 1000")?;
         check_positive("tf", self.tf)?;
@@ -68,14 +87,17 @@ impl Cavity {
             100.0,
             "5 to 100 (in units of the lid speed)",
         )?;
-        wall_scheme(&self.scheme)?;
+        scheme(&self.scheme)?;
         Ok(())
     }
 
-    /// Builds the cavity.
-    pub fn setup(&self) -> Result<Setup, ParameterError> {
+    fn resolved(&self) -> String {
+        CaseInput::resolved(ENTRY.name, self).expect("parameters serialise to TOML")
+    }
+
+    fn setup(&self) -> Result<Setup, ParameterError> {
         self.validate()?;
-        let kind = wall_scheme(&self.scheme)?;
+        let kind = scheme(&self.scheme)?;
         let dx = 1.0 / self.nx as f64;
         let prm = wall_parameters(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
         let (lo, hi) = ([0.0, 0.0], [1.0, 1.0]);
@@ -110,7 +132,6 @@ impl Cavity {
             periodic: [false, false],
         };
         Ok(Setup {
-            case: "cavity",
             parameters: prm,
             fluid,
             boundary,
@@ -120,6 +141,69 @@ impl Cavity {
         })
     }
 
+    fn monitor(&self) -> Box<dyn Monitor + Send> {
+        Box::new(CavityMonitor(self.clone()))
+    }
+
+    fn resolution(&self) -> usize {
+        self.nx
+    }
+
+    fn with_resolution(&self, nx: usize) -> Box<dyn Case> {
+        Box::new(Cavity { nx, ..self.clone() })
+    }
+
+    fn study(&self) -> Box<dyn Case> {
+        Box::new(self.clone())
+    }
+
+    fn resolutions(&self) -> Vec<usize> {
+        vec![25, 50, 100]
+    }
+
+    fn measure(&self, finished: &Finished, _dir: &Path) -> Result<Figures, CaseError> {
+        let mut f = Figures::new();
+        if let Some(p) = self.profiles(&finished.sim) {
+            f.push(("u_rms_ghia".into(), p.u_rms));
+            f.push(("v_rms_ghia".into(), p.v_rms));
+        }
+        Ok(f)
+    }
+
+    fn references(&self) -> Value {
+        let mut m = serde_json::Map::new();
+        m.insert("case".into(), json!(ENTRY.name));
+        m.insert("re".into(), json!(self.re));
+        m.insert("velocity".into(), json!(1.0));
+        m.insert("length".into(), json!(1.0));
+        m.insert("density".into(), json!(1.0));
+        m.extend(crate::references::of(ENTRY.name));
+        Value::Object(m)
+    }
+
+    fn figures(&self, runs: &StudyRuns, out: &Path) -> Result<(), CaseError> {
+        if let Some((n, fin, _)) = runs.iter().max_by_key(|f| f.0) {
+            let sim = &fin.sim;
+            vorticity_picture(
+                &out.join("vorticity.png"),
+                format!("Cavity Re = {}, nx = {n}, t = {:.1}", self.re, sim.time()),
+                sim,
+                ([0.0, 0.0], [1.0, 1.0]),
+                vec![vec![
+                    [0.0, 0.0],
+                    [1.0, 0.0],
+                    [1.0, 1.0],
+                    [0.0, 1.0],
+                    [0.0, 0.0],
+                ]],
+                "L/U",
+            )?;
+        }
+        self.profile_figures(runs, out)
+    }
+}
+
+impl Cavity {
     /// Samples the centre lines at Ghia's points (Shepard interpolation over the fluid and the
     /// lid, whose ghosts carry the lid speed on the wall) and compares. `None` when Ghia has no
     /// table for this Re.
@@ -182,7 +266,7 @@ impl Cavity {
 /// `series.csv` of the cavity: kinetic energy and, where Ghia has a table, the profile errors.
 pub struct CavityMonitor(pub Cavity);
 
-impl super::driver::Monitor for CavityMonitor {
+impl Monitor for CavityMonitor {
     fn header(&self) -> Vec<String> {
         ["t", "kinetic_energy", "u_rms_ghia", "v_rms_ghia"]
             .map(String::from)
@@ -194,5 +278,61 @@ impl super::driver::Monitor for CavityMonitor {
             None => (f64::NAN, f64::NAN),
         };
         vec![sim.time(), sim.fluid.kinetic_energy(), u, v]
+    }
+}
+
+impl Cavity {
+    /// The centre-line profiles of every resolution against Ghia's points.
+    fn profile_figures(&self, runs: &StudyRuns, out: &Path) -> Result<(), CaseError> {
+        let mut u = Vec::new();
+        let mut v = Vec::new();
+        let mut reference = None;
+        for (n, fin, _) in runs {
+            if let Some(p) = self.profiles(&fin.sim) {
+                u.push(Series::new(
+                    format!("nx = {n}"),
+                    p.u.iter().map(|&(y, _, s)| (s, y)).collect(),
+                    LineStyle::Solid,
+                ));
+                v.push(Series::new(
+                    format!("nx = {n}"),
+                    p.v.iter().map(|&(x, _, s)| (x, s)).collect(),
+                    LineStyle::Solid,
+                ));
+                reference = Some(p);
+            }
+        }
+        let Some(p) = reference else { return Ok(()) };
+        u.push(Series::new(
+            "Ghia et al. 1982",
+            p.u.iter().map(|&(y, g, _)| (g, y)).collect(),
+            LineStyle::Markers,
+        ));
+        v.push(Series::new(
+            "Ghia et al. 1982",
+            p.v.iter().map(|&(x, g, _)| (x, g)).collect(),
+            LineStyle::Markers,
+        ));
+        let re = self.re;
+        plot(
+            &out.join("u_centreline.png"),
+            &Chart {
+                title: format!("Cavity Re = {re}: u on x = 0.5"),
+                x_label: "u / U".into(),
+                y_label: "y / L".into(),
+                log_y: false,
+            },
+            &u,
+        )?;
+        plot(
+            &out.join("v_centreline.png"),
+            &Chart {
+                title: format!("Cavity Re = {re}: v on y = 0.5"),
+                x_label: "x / L".into(),
+                y_label: "v / U".into(),
+                log_y: false,
+            },
+            &v,
+        )
     }
 }

@@ -5,11 +5,50 @@
 //! Morris et al. Eq. 21–22, evaluated by `channel_flow`.
 
 use super::geometry::{fluid_lattice, wall_ghosts, Side};
-use super::{check_positive, check_range, ghost_layers, wall_parameters, wall_scheme, Setup};
+use super::{check_positive, check_range, ghost_layers, scheme, wall_parameters};
+use crate::case::{Case, Figures, Monitor, Setup, StudyRuns};
+use crate::case_file::{CaseFileError, CaseInput};
 use crate::channel_flow::{couette_velocity, poiseuille_velocity, DEFAULT_TERMS};
-use crate::ParameterError;
+use crate::driver::Finished;
+use crate::registry::{located, Entry};
+use crate::validation::plots::plot;
+use crate::validation::{column, read_csv};
+use crate::{CaseError, ParameterError};
 use delfin_core::{BodyState, Boundary, Domain, RigidMotion, Simulation, Slip};
+use delfin_plot::{Chart, LineStyle, Series};
 use serde::{Deserialize, Serialize};
+use serde_json::{json, Value};
+use std::path::Path;
+
+/// The registry entry of the Poiseuille flow.
+pub const POISEUILLE: Entry = Entry {
+    name: "poiseuille",
+    description:
+        "body-force driven start-up flow between plates, against Morris et al. 1997's series",
+    parse: |input| parse(input, ChannelFlow::Poiseuille),
+};
+
+/// The registry entry of the Couette flow.
+pub const COUETTE: Entry = Entry {
+    name: "couette",
+    description: "shear-driven start-up flow between plates, against Morris et al. 1997's series",
+    parse: |input| parse(input, ChannelFlow::Couette),
+};
+
+fn parse(input: &CaseInput, flow: ChannelFlow) -> Result<Box<dyn Case>, CaseFileError> {
+    let channel: Channel = input.typed()?;
+    channel.validate().map_err(|e| located(input, e))?;
+    Ok(Box::new(ChannelCase { flow, channel }))
+}
+
+/// A channel flow as a case: which flow, and its parameters.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ChannelCase {
+    /// Which flow.
+    pub flow: ChannelFlow,
+    /// Its parameters.
+    pub channel: Channel,
+}
 
 /// Which channel flow.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -64,7 +103,7 @@ impl Channel {
         check_positive("tf", self.tf)?;
         check_positive("output_interval", self.output_interval)?;
         check_positive("re", self.re)?;
-        wall_scheme(&self.scheme)?;
+        scheme(&self.scheme)?;
         Ok(())
     }
 
@@ -98,7 +137,7 @@ impl Channel {
     /// Builds the channel.
     pub fn setup(&self, flow: ChannelFlow) -> Result<Setup, ParameterError> {
         self.validate()?;
-        let kind = wall_scheme(&self.scheme)?;
+        let kind = scheme(&self.scheme)?;
         let l = Self::LENGTH;
         let dx = l / self.nx as f64;
         let c0 = self.sound_speed(flow);
@@ -144,10 +183,6 @@ impl Channel {
             periodic: [true, false],
         };
         Ok(Setup {
-            case: match flow {
-                ChannelFlow::Poiseuille => "poiseuille",
-                ChannelFlow::Couette => "couette",
-            },
             parameters: prm,
             fluid,
             boundary,
@@ -187,7 +222,7 @@ impl Channel {
 /// `series.csv` of a channel flow: RMS and largest velocity error relative to u_max.
 pub struct ChannelMonitor(pub Channel, pub ChannelFlow);
 
-impl super::driver::Monitor for ChannelMonitor {
+impl Monitor for ChannelMonitor {
     fn header(&self) -> Vec<String> {
         [
             "t",
@@ -216,5 +251,154 @@ impl super::driver::Monitor for ChannelMonitor {
         }
         let n = n.max(1) as f64;
         vec![sim.time(), rms, max, s / n, e / n]
+    }
+}
+
+impl ChannelCase {
+    fn entry(&self) -> &'static Entry {
+        match self.flow {
+            ChannelFlow::Poiseuille => &POISEUILLE,
+            ChannelFlow::Couette => &COUETTE,
+        }
+    }
+}
+
+impl Case for ChannelCase {
+    fn name(&self) -> &'static str {
+        self.entry().name
+    }
+
+    fn validate(&self) -> Result<(), ParameterError> {
+        self.channel.validate()
+    }
+
+    fn resolved(&self) -> String {
+        CaseInput::resolved(self.name(), &self.channel).expect("parameters serialise to TOML")
+    }
+
+    fn setup(&self) -> Result<Setup, ParameterError> {
+        self.channel.setup(self.flow)
+    }
+
+    fn monitor(&self) -> Box<dyn Monitor + Send> {
+        Box::new(ChannelMonitor(self.channel.clone(), self.flow))
+    }
+
+    fn resolution(&self) -> usize {
+        self.channel.nx
+    }
+
+    fn with_resolution(&self, nx: usize) -> Box<dyn Case> {
+        let channel = Channel {
+            nx,
+            ..self.channel.clone()
+        };
+        Box::new(ChannelCase { channel, ..*self })
+    }
+
+    fn study(&self) -> Box<dyn Case> {
+        Box::new(self.clone())
+    }
+
+    fn resolutions(&self) -> Vec<usize> {
+        vec![10, 20, 40]
+    }
+
+    fn measure(&self, finished: &Finished, dir: &Path) -> Result<Figures, CaseError> {
+        let (h, rows) = read_csv(&dir.join("series.csv"))?;
+        let t = column(&h, &rows, "t");
+        let e = column(&h, &rows, "u_rms_error");
+        let targets = Channel::TIMES
+            .iter()
+            .map(|&t| (format!("u_rms_error_t{t}"), t))
+            .chain([("u_rms_error_final".to_string(), finished.sim.time())]);
+        let mut f = Figures::new();
+        for (name, target) in targets {
+            // the output nearest to the comparison time
+            if let Some(k) = (0..t.len())
+                .min_by(|&a, &b| (t[a] - target).abs().total_cmp(&(t[b] - target).abs()))
+            {
+                f.push((name, e[k]));
+            }
+        }
+        Ok(f)
+    }
+
+    fn references(&self) -> Value {
+        let c = &self.channel;
+        let force = match self.flow {
+            ChannelFlow::Poiseuille => c.force(),
+            ChannelFlow::Couette => 0.0,
+        };
+        let mut m = serde_json::Map::new();
+        m.insert("case".into(), json!(self.name()));
+        m.insert("length".into(), json!(Channel::LENGTH));
+        m.insert("nu".into(), json!(c.nu()));
+        m.insert("u_max".into(), json!(Channel::U_MAX));
+        m.insert("force".into(), json!(force));
+        m.insert("density".into(), json!(Channel::RHO0));
+        m.extend(crate::references::of(self.name()));
+        Value::Object(m)
+    }
+
+    fn figures(&self, runs: &StudyRuns, out: &Path) -> Result<(), CaseError> {
+        let (c, flow) = (&self.channel, self.flow);
+        let name = match flow {
+            ChannelFlow::Poiseuille => "Poiseuille",
+            ChannelFlow::Couette => "Couette",
+        };
+        let mut errors = Vec::new();
+        for (n, _, dir) in runs {
+            let (h, rows) = read_csv(&dir.join("series.csv"))?;
+            let t = column(&h, &rows, "t");
+            let e = column(&h, &rows, "u_rms_error");
+            errors.push(Series::new(
+                format!("nx = {n}"),
+                t.into_iter().zip(e).skip(1).collect(),
+                LineStyle::Solid,
+            ));
+        }
+        plot(
+            &out.join("error.png"),
+            &Chart {
+                title: format!("{name} flow: RMS velocity error"),
+                x_label: "t (s)".into(),
+                y_label: "RMS(u − u_exact) / u_max".into(),
+                log_y: true,
+            },
+            &errors,
+        )?;
+        // the finest run's final profile against the series solution
+        if let Some((n, fin, _)) = runs.iter().max_by_key(|f| f.0) {
+            let f = &fin.sim.fluid;
+            let l = Channel::LENGTH;
+            let pts = f
+                .position
+                .iter()
+                .zip(&f.velocity)
+                .map(|(x, u)| (u[0] / Channel::U_MAX, x[1] / l))
+                .collect();
+            let t = fin.sim.time();
+            let exact = (0..=100)
+                .map(|k| {
+                    let y = k as f64 / 100.0 * l;
+                    (c.exact(flow, y, t) / Channel::U_MAX, y / l)
+                })
+                .collect();
+            plot(
+                &out.join("profile.png"),
+                &Chart {
+                    title: format!("{name} flow at t = {t:.3} s, nx = {n}"),
+                    x_label: "u / u_max".into(),
+                    y_label: "y / L".into(),
+                    log_y: false,
+                },
+                &[
+                    Series::new("delfin", pts, LineStyle::Markers),
+                    Series::new("series solution", exact, LineStyle::Dashed),
+                ],
+            )?;
+        }
+        Ok(())
     }
 }

@@ -8,11 +8,27 @@
 //! shifting (shifts along the surface only, `delfin_core::schemes::delta::surface`).
 
 use super::geometry::{disc_ghosts, fluid_lattice, wall_ghosts, Side};
-use super::{check_positive, check_range, ghost_layers, wall_parameters, wall_scheme, Setup};
-use crate::ParameterError;
+use super::{check_positive, check_range, ghost_layers, scheme, wall_parameters};
+use crate::case::{Case, Figures, Monitor, Setup, StudyRuns};
+use crate::case_file::CaseInput;
+use crate::driver::Finished;
+use crate::registry::{typed, Entry};
+use crate::validation::plots::plot;
+use crate::{CaseError, ParameterError};
 use delfin_core::boundary::FreeDofs;
 use delfin_core::{BodyState, Boundary, Domain, RigidMotion, Simulation, Slip};
+use delfin_plot::{Chart, LineStyle, Series};
 use serde::{Deserialize, Serialize};
+use serde_json::{json, Value};
+use std::path::Path;
+
+/// The registry entry.
+pub const ENTRY: Entry = Entry {
+    name: "hydrostatic",
+    description:
+        "fluid at rest in a tank under gravity, optionally with a submerged disc (buoyancy)",
+    parse: typed::<Hydrostatic>,
+};
 
 /// Parameters of the hydrostatic tank (SI units).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -61,12 +77,12 @@ impl Default for Hydrostatic {
     }
 }
 
-impl Hydrostatic {
-    /// Density ρ0 (water), kg/m³.
-    pub const RHO0: f64 = 1000.0;
+impl Case for Hydrostatic {
+    fn name(&self) -> &'static str {
+        ENTRY.name
+    }
 
-    /// Checks every parameter's range.
-    pub fn validate(&self) -> Result<(), ParameterError> {
+    fn validate(&self) -> Result<(), ParameterError> {
         check_range("nx", self.nx, 8, 1000, "8 to 1000")?;
         check_positive("depth", self.depth)?;
         check_positive("width", self.width)?;
@@ -82,7 +98,7 @@ impl Hydrostatic {
             });
         }
         check_range("disc_density", self.disc_density, 0.1, 10.0, "0.1 to 10")?;
-        let kind = wall_scheme(&self.scheme)?;
+        let kind = scheme(&self.scheme)?;
         if matches!(
             kind,
             delfin_core::SchemeKind::Tvf | delfin_core::SchemeKind::Edac
@@ -96,22 +112,13 @@ impl Hydrostatic {
         Ok(())
     }
 
-    /// Initial vertical acceleration of a free disc released from rest, with the added mass of a
-    /// circle in unbounded fluid (C_a = 1, Lamb 1932 §92): `a = −g (ρ_b − ρ)/(ρ_b + ρ)`.
-    pub fn release_acceleration(&self) -> f64 {
-        let r = self.disc_density;
-        -self.gravity * (r - 1.0) / (r + 1.0)
+    fn resolved(&self) -> String {
+        CaseInput::resolved(ENTRY.name, self).expect("parameters serialise to TOML")
     }
 
-    /// Reference velocity √(gH).
-    pub fn u_ref(&self) -> f64 {
-        (self.gravity * self.depth).sqrt()
-    }
-
-    /// Builds the tank.
-    pub fn setup(&self) -> Result<Setup, ParameterError> {
+    fn setup(&self) -> Result<Setup, ParameterError> {
         self.validate()?;
-        let kind = wall_scheme(&self.scheme)?;
+        let kind = scheme(&self.scheme)?;
         let dx = self.depth / self.nx as f64;
         // c0 = 10 max(U, √(p_max/ρ0)) = 10 √(gH) (equations.md §2)
         let c0 = 10.0 * self.u_ref();
@@ -199,7 +206,6 @@ impl Hydrostatic {
             periodic: [false, false],
         };
         Ok(Setup {
-            case: "hydrostatic",
             parameters: prm,
             fluid,
             boundary,
@@ -207,6 +213,97 @@ impl Hydrostatic {
             tf: self.tf,
             output_interval: self.output_interval,
         })
+    }
+
+    fn monitor(&self) -> Box<dyn Monitor + Send> {
+        Box::new(HydrostaticMonitor(self.clone()))
+    }
+
+    fn resolution(&self) -> usize {
+        self.nx
+    }
+
+    fn with_resolution(&self, nx: usize) -> Box<dyn Case> {
+        Box::new(Hydrostatic { nx, ..self.clone() })
+    }
+
+    /// The study includes the buoyancy of a submerged disc.
+    fn study(&self) -> Box<dyn Case> {
+        let mut h = self.clone();
+        if h.disc_radius == 0.0 {
+            h.disc_radius = 0.15 * h.depth.min(h.width);
+        }
+        Box::new(h)
+    }
+
+    fn resolutions(&self) -> Vec<usize> {
+        vec![20, 40, 80]
+    }
+
+    fn measure(&self, finished: &Finished, _dir: &Path) -> Result<Figures, CaseError> {
+        let sim = &finished.sim;
+        let (p, u) = self.errors(sim);
+        let mut f = vec![("pressure_rms".into(), p), ("speed_max".into(), u)];
+        if let Some(b) = self.buoyancy_ratio(sim) {
+            f.push(("buoyancy_ratio".into(), b));
+        }
+        Ok(f)
+    }
+
+    fn references(&self) -> Value {
+        let mut m = serde_json::Map::new();
+        m.insert("case".into(), json!(ENTRY.name));
+        m.insert("depth".into(), json!(self.depth));
+        m.insert("width".into(), json!(self.width));
+        m.insert("gravity".into(), json!(self.gravity));
+        m.insert("density".into(), json!(Self::RHO0));
+        m.insert("disc_radius".into(), json!(self.disc_radius));
+        m.extend(crate::references::of(ENTRY.name));
+        Value::Object(m)
+    }
+
+    fn figures(&self, runs: &StudyRuns, out: &Path) -> Result<(), CaseError> {
+        let mut series = Vec::new();
+        for (n, fin, _) in runs {
+            let f = &fin.sim.fluid;
+            let scale = Self::RHO0 * self.gravity * self.depth;
+            let pts = f
+                .position
+                .iter()
+                .zip(&f.pressure)
+                .map(|(x, p)| (p / scale, x[1] / self.depth))
+                .collect();
+            series.push(Series::new(format!("nx = {n}"), pts, LineStyle::Markers));
+        }
+        series.push(Series::new(
+            "exact ρ0 g (H − y)",
+            vec![(1.0, 0.0), (0.0, 1.0)],
+            LineStyle::Dashed,
+        ));
+        let chart = Chart {
+            title: "Hydrostatic tank: pressure against height".into(),
+            x_label: "p / (ρ0 g H)".into(),
+            y_label: "y / H".into(),
+            log_y: false,
+        };
+        plot(&out.join("pressure.png"), &chart, &series)
+    }
+}
+
+impl Hydrostatic {
+    /// Density ρ0 (water), kg/m³.
+    pub const RHO0: f64 = 1000.0;
+
+    /// Initial vertical acceleration of a free disc released from rest, with the added mass of a
+    /// circle in unbounded fluid (C_a = 1, Lamb 1932 §92): `a = −g (ρ_b − ρ)/(ρ_b + ρ)`.
+    pub fn release_acceleration(&self) -> f64 {
+        let r = self.disc_density;
+        -self.gravity * (r - 1.0) / (r + 1.0)
+    }
+
+    /// Reference velocity √(gH).
+    pub fn u_ref(&self) -> f64 {
+        (self.gravity * self.depth).sqrt()
     }
 
     /// Errors against the exact state: (pressure RMS / ρ0 g H over the particles below the
@@ -247,7 +344,7 @@ impl Hydrostatic {
 /// `series.csv` of the hydrostatic tank: pressure error, largest speed, buoyancy ratio.
 pub struct HydrostaticMonitor(pub Hydrostatic);
 
-impl super::driver::Monitor for HydrostaticMonitor {
+impl Monitor for HydrostaticMonitor {
     fn header(&self) -> Vec<String> {
         ["t", "pressure_rms", "speed_max", "buoyancy_ratio"]
             .map(String::from)

@@ -1,36 +1,14 @@
-//! Cases with walls and bodies: their set-up (fluid, ghosts, box, scheme), the run driver that
-//! writes a run directory, and the presets (`hydrostatic`, `poiseuille`, `couette`, `cavity`,
-//! `cylinder`).
+//! Cases with walls and bodies (`cavity`, `poiseuille`, `couette`, `hydrostatic`,
+//! `cylinder`): one file each, with its parameters, set-up (fluid, ghosts, box, scheme),
+//! monitor and validation study; the lattices and wall layers they share (`geometry.rs`).
 
 pub mod cavity;
 pub mod channel;
 pub mod cylinder;
-pub mod driver;
 pub mod geometry;
 pub mod hydrostatic;
-pub mod presets;
-pub mod validation;
 
-use delfin_core::{Boundary, Domain, ParticleSet, SchemeParameters};
-
-/// Everything a run needs, built by a preset from its parameters.
-pub struct Setup {
-    /// Case name.
-    pub case: &'static str,
-    /// Scheme parameters.
-    pub parameters: SchemeParameters,
-    /// Fluid particles.
-    pub fluid: ParticleSet<2>,
-    /// Walls and bodies.
-    pub boundary: Boundary<2>,
-    /// The box.
-    pub domain: Domain<2>,
-    /// End time.
-    pub tf: f64,
-    /// Time between outputs.
-    pub output_interval: f64,
-}
-
+use delfin_core::SchemeParameters;
 /// Scheme parameters for a case with walls: the preset, with the viscous time-step factor
 /// halved for the no-slip ghosts (see [`SchemeParameters::viscous_dt_factor`]).
 pub fn wall_parameters(
@@ -51,31 +29,18 @@ pub fn ghost_layers(parameters: &SchemeParameters) -> usize {
     (parameters.support() / parameters.dx - 1e-9).ceil() as usize
 }
 
-/// Parses a scheme name for a case with walls: the δ-SPH family, or WCSPH, TVF and EDAC with
-/// PySPH's wall treatments (fixed and prescribed bodies only).
-pub fn wall_scheme(name: &str) -> Result<delfin_core::SchemeKind, crate::ParameterError> {
-    use delfin_core::SchemeKind;
-    const ALLOWED: &str =
-        "a scheme with walls: delta-plus, delta-sph, iteration1, iteration2, iteration3, wcsph, tvf, edac";
-    let kind: SchemeKind = name.parse().map_err(|_| crate::ParameterError {
+/// Parses the `scheme` parameter: the δ-SPH family, or WCSPH, TVF and EDAC with PySPH's wall
+/// treatments (fixed and prescribed bodies only).
+pub fn scheme(name: &str) -> Result<delfin_core::SchemeKind, crate::ParameterError> {
+    name.parse().map_err(|_| crate::ParameterError {
         field: "scheme",
         value: name.to_string(),
-        allowed: ALLOWED,
-    })?;
-    if !(kind.is_delta_family()
-        || matches!(kind, SchemeKind::Wcsph | SchemeKind::Tvf | SchemeKind::Edac))
-    {
-        return Err(crate::ParameterError {
-            field: "scheme",
-            value: name.to_string(),
-            allowed: ALLOWED,
-        });
-    }
-    Ok(kind)
+        allowed: "delta-plus, delta-sph, iteration1, iteration2, iteration3, wcsph, tvf, edac",
+    })
 }
 
 /// Checks `lo ≤ value ≤ hi`.
-pub(crate) fn check_range<T: PartialOrd + std::fmt::Display>(
+pub fn check_range<T: PartialOrd + std::fmt::Display>(
     field: &'static str,
     value: T,
     lo: T,
@@ -94,7 +59,7 @@ pub(crate) fn check_range<T: PartialOrd + std::fmt::Display>(
 }
 
 /// Checks that a float is finite and strictly positive.
-pub(crate) fn check_positive(field: &'static str, value: f64) -> Result<(), crate::ParameterError> {
+pub fn check_positive(field: &'static str, value: f64) -> Result<(), crate::ParameterError> {
     if value.is_finite() && value > 0.0 {
         Ok(())
     } else {

@@ -98,12 +98,12 @@ where
         self.core.reorder_arrays(order);
     }
 
-    fn restart_state(&self) -> Option<Vec<f64>> {
-        None
+    fn restart_state(&self) -> Vec<f64> {
+        self.core.carried_state()
     }
 
-    fn restore_restart_state(&mut self, _state: &[f64]) -> bool {
-        false
+    fn restore_restart_state(&mut self, state: &[f64]) -> bool {
+        self.core.restore_carried_state(state)
     }
 
     fn shift_statistics(&self) -> Option<&ShiftStatistics> {

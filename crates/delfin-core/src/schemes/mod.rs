@@ -5,6 +5,7 @@
 //! integrator (RK4 or Euler for the δ family; predictor–corrector for WCSPH; kick–drift–kick for
 //! TVF and EDAC). Each is a preset selectable by name through [`SchemeKind`].
 
+mod carried;
 pub mod delta;
 pub mod edac;
 mod parameters;
@@ -154,8 +155,8 @@ where
     fn reorder(&mut self, order: &[u32]);
 
     /// The state beyond the particles that carries from one step to the next, for an exact
-    /// restart; `None` when the scheme cannot be restarted exactly.
-    fn restart_state(&self) -> Option<Vec<f64>>;
+    /// restart.
+    fn restart_state(&self) -> Vec<f64>;
 
     /// Restores what [`restart_state`](Self::restart_state) returned; false if it does not fit.
     fn restore_restart_state(&mut self, state: &[f64]) -> bool;

@@ -378,12 +378,25 @@ where
         gather(&mut self.arho, order, &mut self.scratch_scalars);
     }
 
-    fn restart_state(&self) -> Option<Vec<f64>> {
-        None
+    /// The predictor's rates of the last evaluation and the ghosts' densities and their rates.
+    fn restart_state(&self) -> Vec<f64> {
+        let mut v = Vec::new();
+        super::carried::push_vectors(&mut v, &self.ax);
+        super::carried::push_vectors(&mut v, &self.au);
+        v.extend_from_slice(&self.arho);
+        v.extend_from_slice(&self.walls.rho);
+        v.extend_from_slice(&self.walls.arho);
+        v
     }
 
-    fn restore_restart_state(&mut self, _state: &[f64]) -> bool {
-        false
+    fn restore_restart_state(&mut self, state: &[f64]) -> bool {
+        let mut r = super::carried::Reader::new(state);
+        r.vectors(&mut self.ax)
+            && r.vectors(&mut self.au)
+            && r.scalars(&mut self.arho)
+            && r.scalars(&mut self.walls.rho)
+            && r.scalars(&mut self.walls.arho)
+            && r.finished()
     }
 
     fn shift_statistics(&self) -> Option<&ShiftStatistics> {

@@ -1,5 +1,5 @@
 //! One file per command, and what several of them share: the Taylor–Green case from its
-//! options, and resolving and running a wall-case preset.
+//! options, and resolving and running a registered case.
 
 pub mod bench;
 pub mod check;
@@ -16,10 +16,10 @@ use crate::checks;
 use crate::failure::Failure;
 use crate::progress::Bar;
 use delfin_cases::case_file::CaseInput;
+use delfin_cases::driver::DriverOptions;
+use delfin_cases::registry::names;
 use delfin_cases::taylor_green::TaylorGreen;
-use delfin_cases::walls::driver::DriverOptions;
-use delfin_cases::walls::presets::{names, Preset};
-use delfin_cases::CaseError;
+use delfin_cases::{Case, CaseError};
 use std::path::Path;
 
 /// The Taylor–Green case of `taylor-green` and `compare taylor-green`, validated.
@@ -37,8 +37,8 @@ fn taylor_green_case(args: &CaseArgs) -> Result<TaylorGreen, Failure> {
     Ok(case)
 }
 
-/// Reads a preset name or a case file, applies the sets, and validates.
-fn resolve_preset(case: &str, sets: &[String]) -> Result<Preset, Failure> {
+/// Reads a case name or a case file, applies the sets, and validates.
+fn resolve_case(case: &str, sets: &[String]) -> Result<Box<dyn Case>, Failure> {
     let mut input = if case.ends_with(".toml") || Path::new(case).is_file() {
         CaseInput::from_file(Path::new(case), &names()).map_err(Failure::input)?
     } else if names().contains(&case) {
@@ -50,19 +50,18 @@ fn resolve_preset(case: &str, sets: &[String]) -> Result<Preset, Failure> {
         )));
     };
     input.apply_sets(sets).map_err(Failure::input)?;
-    Preset::from_input(&input).map_err(Failure::input)
+    delfin_cases::registry::parse(&input).map_err(Failure::input)
 }
 
-/// Runs (or with `resume`, continues) a wall case and reports where it ended.
-fn run_preset(
-    preset: &Preset,
+/// Runs (or with `resume`, continues) a case and reports where it ended.
+fn run_case(
+    case: &dyn Case,
     options: &DriverOptions,
     resume: bool,
     quiet: bool,
 ) -> Result<(), Failure> {
     let mut bar = Bar::new(quiet);
-    let finished = preset
-        .run(options, resume, &mut bar)
+    let finished = delfin_cases::driver::run(case, options, resume, &mut bar)
         .map_err(Failure::from_case_keys)?;
     if let Some(f) = finished.failure {
         return Err(Failure::Run(f));
@@ -70,7 +69,7 @@ fn run_preset(
     if !quiet {
         println!(
             "{}: t = {:.6} after {} steps, {} particles + {} ghosts; output in {}",
-            preset.name(),
+            case.name(),
             finished.sim.time(),
             finished.sim.steps(),
             finished.sim.fluid.len(),

@@ -1,10 +1,10 @@
-//! `delfin presets`: the wall-case presets with one-line descriptions.
+//! `delfin presets`: every registered case with its one-line description.
 
-use delfin_cases::walls::presets::PRESETS;
+use delfin_cases::registry::CASES;
 
-/// Prints every preset and its description.
+/// Prints every case and its description.
 pub fn run() {
-    for (name, description) in PRESETS {
-        println!("{name:<12} {description}");
+    for e in CASES {
+        println!("{:<12} {}", e.name, e.description);
     }
 }

@@ -1,11 +1,11 @@
-//! `delfin resume DIR`: continues a wall-case run from the checkpoint in its directory.
+//! `delfin resume DIR`: continues a run from the checkpoint in its directory.
 
-use super::run_preset;
+use super::run_case;
 use crate::checks;
 use crate::failure::Failure;
 use delfin_cases::case_file::CaseInput;
-use delfin_cases::walls::driver::DriverOptions;
-use delfin_cases::walls::presets::{names, Preset};
+use delfin_cases::driver::DriverOptions;
+use delfin_cases::registry::names;
 use std::path::Path;
 
 /// Resumes the run in `dir` with `threads` worker threads (default: all cores).
@@ -22,7 +22,7 @@ pub fn run(dir: &Path, threads: Option<usize>, quiet: bool) -> Result<(), Failur
         delfin_cases::checkpoint::run_settings(&path).map_err(|e| Failure::Run(e.to_string()))?;
     let input =
         CaseInput::from_text(&dir.join("case.toml"), &text, &names()).map_err(Failure::input)?;
-    let preset = Preset::from_input(&input).map_err(Failure::input)?;
+    let case = delfin_cases::registry::parse(&input).map_err(Failure::input)?;
     let options = DriverOptions {
         out: dir.to_path_buf(),
         threads,
@@ -30,5 +30,5 @@ pub fn run(dir: &Path, threads: Option<usize>, quiet: bool) -> Result<(), Failur
         checkpoint_every,
         stop_at: None,
     };
-    run_preset(&preset, &options, true, quiet)
+    run_case(case.as_ref(), &options, true, quiet)
 }

@@ -5,29 +5,32 @@ use crate::args::TaylorGreenArgs;
 use crate::checks;
 use crate::failure::Failure;
 use crate::progress::Bar;
-use delfin_cases::run::{run_taylor_green, RunOptions};
+use delfin_cases::driver::DriverOptions;
+use delfin_cases::run::run_taylor_green;
+use delfin_cases::taylor_green::TaylorGreen;
 
 /// Runs the case of `args` and prints its final errors.
 pub fn run(a: &TaylorGreenArgs, quiet: bool) -> Result<(), Failure> {
     let case = taylor_green_case(&a.case)?;
     let kind = checks::scheme(&a.scheme, "--scheme")?;
-    let mut prm = case.scheme_parameters(kind);
-    if let Some(f) = a.shift_factor {
-        prm.shift_factor = checks::factor("--shift-factor", f)?;
-    }
-    if let Some(c) = a.cfl {
-        prm.cfl = checks::factor("--cfl", c)?;
-    }
-    if let Some(z) = a.frozen_diffusion {
-        prm.frozen_diffusion = z;
-    }
-    let options = RunOptions {
+    let case = TaylorGreen {
+        shift_factor: a
+            .shift_factor
+            .map(|f| checks::factor("--shift-factor", f))
+            .transpose()?,
+        cfl: a.cfl.map(|c| checks::factor("--cfl", c)).transpose()?,
+        frozen_diffusion: a.frozen_diffusion,
+        ..case.with_scheme(kind)
+    };
+    let options = DriverOptions {
         out: a.out.clone(),
         snapshots: !a.no_snapshots,
         threads: checks::threads(a.case.threads)?,
+        checkpoint_every: None,
+        stop_at: None,
     };
     let mut bar = Bar::new(quiet);
-    let summary = run_taylor_green(&case, prm, &options, &mut bar)?;
+    let summary = run_taylor_green(&case, &options, &mut bar)?;
     if let Some(f) = summary.failure {
         return Err(Failure::Run(format!(
             "{f} (output so far is in {})",

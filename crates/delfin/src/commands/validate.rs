@@ -1,11 +1,12 @@
 //! `delfin validate CASE`: a validation study over resolutions, with its tables and figures:
-//! the Taylor–Green convergence study, or a wall case against its reference.
+//! the Taylor–Green convergence study over schemes, or a registered case against its reference.
 
-use super::resolve_preset;
-use crate::args::{ValidateArgs, ValidateCase, WallValidateArgs};
+use super::resolve_case;
+use crate::args::{CaseValidate, CaseValidateArgs, ValidateArgs, ValidateCase};
 use crate::checks;
 use crate::failure::Failure;
 use crate::progress::Bar;
+use clap::Parser;
 use delfin_cases::taylor_green::TaylorGreen;
 use delfin_cases::CaseError;
 use delfin_core::schemes::SchemeKind;
@@ -22,15 +23,24 @@ const DEFAULT_SCHEMES: [SchemeKind; 5] = [
 
 /// Runs the study `case` names.
 pub fn run(case: &ValidateCase, quiet: bool) -> Result<(), Failure> {
-    let (name, args) = match case {
-        ValidateCase::TaylorGreen(v) => return taylor_green(v, quiet),
-        ValidateCase::Cavity(v) => ("cavity", v),
-        ValidateCase::Poiseuille(v) => ("poiseuille", v),
-        ValidateCase::Couette(v) => ("couette", v),
-        ValidateCase::Hydrostatic(v) => ("hydrostatic", v),
-        ValidateCase::Cylinder(v) => ("cylinder", v),
-    };
-    wall_case(name, args, quiet)
+    match case {
+        ValidateCase::TaylorGreen(v) => taylor_green(v, quiet),
+        ValidateCase::Case(words) => {
+            let (name, rest) = words
+                .split_first()
+                .expect("clap gives the subcommand's name");
+            if delfin_cases::registry::entry(name).is_none() {
+                return Err(Failure::Input(format!(
+                    "unknown study `{name}` (allowed: {})",
+                    delfin_cases::registry::names().join(", ")
+                )));
+            }
+            let argv =
+                std::iter::once(format!("delfin validate {name}")).chain(rest.iter().cloned());
+            let parsed = CaseValidate::try_parse_from(argv).map_err(crate::failure::from_clap)?;
+            registered(name, &parsed.args, quiet || parsed.quiet)
+        }
+    }
 }
 
 /// The Taylor–Green convergence study; prints its table.
@@ -77,17 +87,17 @@ fn taylor_green(v: &ValidateArgs, quiet: bool) -> Result<(), Failure> {
     Ok(())
 }
 
-/// The study of the wall-case preset `case`; prints its report.
-fn wall_case(case: &str, args: &WallValidateArgs, quiet: bool) -> Result<(), Failure> {
-    let preset = resolve_preset(case, &args.sets)?;
+/// The study of the registered case `case`; prints its report.
+fn registered(case: &str, args: &CaseValidateArgs, quiet: bool) -> Result<(), Failure> {
+    let study = resolve_case(case, &args.sets)?;
     let out = args
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from(format!("out/validate-{case}")));
     let threads = checks::threads(args.threads)?;
     let mut bar = Bar::new(quiet);
-    let report = delfin_cases::walls::validation::validate(
-        &preset,
+    let report = delfin_cases::validation::validate(
+        study.as_ref(),
         args.nx.as_deref(),
         &out,
         threads,

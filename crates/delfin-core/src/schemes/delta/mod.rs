@@ -261,7 +261,7 @@ where
         self.parameters.shifting.then_some(&self.statistics)
     }
 
-    fn restart_state(&self) -> Option<Vec<f64>> {
+    fn restart_state(&self) -> Vec<f64> {
         // the acceleration bound sets the next time step; the statistics feed the run record
         let s = &self.statistics;
         let mut v = vec![
@@ -274,7 +274,7 @@ where
             s.last_mean,
         ];
         v.extend(s.histogram.iter().map(|&c| c as f64));
-        Some(v)
+        v
     }
 
     fn restore_restart_state(&mut self, state: &[f64]) -> bool {

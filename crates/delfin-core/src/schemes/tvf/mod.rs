@@ -190,6 +190,25 @@ where
             });
     }
 
+    /// The kick's accelerations of the last evaluation (and EDAC's pressure rate), for a
+    /// checkpoint.
+    pub(crate) fn carried_state(&self) -> Vec<f64> {
+        let mut v = Vec::new();
+        super::carried::push_vectors(&mut v, &self.au);
+        super::carried::push_vectors(&mut v, &self.auhat);
+        v.extend_from_slice(&self.ap);
+        v
+    }
+
+    /// Restores [`carried_state`](Self::carried_state); false if it does not fit.
+    pub(crate) fn restore_carried_state(&mut self, state: &[f64]) -> bool {
+        let mut r = super::carried::Reader::new(state);
+        r.vectors(&mut self.au)
+            && r.vectors(&mut self.auhat)
+            && r.scalars(&mut self.ap)
+            && r.finished()
+    }
+
     pub(crate) fn reorder_arrays(&mut self, order: &[u32]) {
         gather(&mut self.au, order, &mut self.scratch_vectors);
         gather(&mut self.auhat, order, &mut self.scratch_vectors);
@@ -265,12 +284,12 @@ where
         self.reorder_arrays(order);
     }
 
-    fn restart_state(&self) -> Option<Vec<f64>> {
-        None
+    fn restart_state(&self) -> Vec<f64> {
+        self.carried_state()
     }
 
-    fn restore_restart_state(&mut self, _state: &[f64]) -> bool {
-        false
+    fn restore_restart_state(&mut self, state: &[f64]) -> bool {
+        self.restore_carried_state(state)
     }
 
     fn shift_statistics(&self) -> Option<&ShiftStatistics> {

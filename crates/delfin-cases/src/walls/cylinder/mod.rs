@@ -7,13 +7,28 @@
 //! Braza et al. 1986; Liu et al. 1998). Steady wake lengths L_w/D: Re = 20 0.93, Re = 40 2.2–2.35
 //! (Dennis & Chang 1970; Coutanceau & Bouard 1977).
 
+mod study;
+
 use super::geometry::{disc_ghosts, fluid_lattice, wall_ghosts, Side};
-use super::{check_positive, check_range, ghost_layers, wall_parameters, wall_scheme, Setup};
+use super::{check_positive, check_range, ghost_layers, scheme, wall_parameters};
+use crate::case::{Case, Figures, Monitor, Setup, StudyRuns};
+use crate::case_file::CaseInput;
+use crate::driver::Finished;
+use crate::registry::{typed, Entry};
 use crate::sampling::shepard_sample;
-use crate::ParameterError;
+use crate::{CaseError, ParameterError};
 use delfin_core::boundary::Towed;
 use delfin_core::{BodyState, Boundary, Domain, RigidMotion, Simulation, Slip};
 use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use std::path::Path;
+
+/// The registry entry.
+pub const ENTRY: Entry = Entry {
+    name: "cylinder",
+    description: "a cylinder towed through a tank at rest: Cd, Cl, Strouhal number, wake length",
+    parse: typed::<Cylinder>,
+};
 
 /// Parameters of the towed cylinder (non-dimensional: D = U = ρ0 = 1).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -56,12 +71,12 @@ impl Default for Cylinder {
     }
 }
 
-impl Cylinder {
-    /// Start of the cylinder's centre, in D from the tank's left end.
-    pub const START: f64 = 5.0;
+impl Case for Cylinder {
+    fn name(&self) -> &'static str {
+        ENTRY.name
+    }
 
-    /// Checks every parameter's range.
-    pub fn validate(&self) -> Result<(), ParameterError> {
+    fn validate(&self) -> Result<(), ParameterError> {
         check_range("re", self.re, 1.0, 1000.0, "1 to 1000")?;
         check_range("nx", self.nx, 4, 200, "4 to 200")?;
         check_positive("tf", self.tf)?;
@@ -82,14 +97,17 @@ impl Cylinder {
                 allowed: "at least tf + 10 diameters (the cylinder must stay 5 D from the far end), at most 2000",
             });
         }
-        wall_scheme(&self.scheme)?;
+        scheme(&self.scheme)?;
         Ok(())
     }
 
-    /// Builds the tank and the cylinder.
-    pub fn setup(&self) -> Result<Setup, ParameterError> {
+    fn resolved(&self) -> String {
+        CaseInput::resolved(ENTRY.name, self).expect("parameters serialise to TOML")
+    }
+
+    fn setup(&self) -> Result<Setup, ParameterError> {
         self.validate()?;
-        let kind = wall_scheme(&self.scheme)?;
+        let kind = scheme(&self.scheme)?;
         let dx = 1.0 / self.nx as f64;
         let prm = wall_parameters(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
         let (lo, hi) = ([0.0, 0.0], [self.length, self.width]);
@@ -139,7 +157,6 @@ impl Cylinder {
             periodic: [false, false],
         };
         Ok(Setup {
-            case: "cylinder",
             parameters: prm,
             fluid,
             boundary,
@@ -148,6 +165,43 @@ impl Cylinder {
             output_interval: self.output_interval,
         })
     }
+
+    fn monitor(&self) -> Box<dyn Monitor + Send> {
+        Box::new(CylinderMonitor)
+    }
+
+    fn resolution(&self) -> usize {
+        self.nx
+    }
+
+    fn with_resolution(&self, nx: usize) -> Box<dyn Case> {
+        Box::new(Cylinder { nx, ..self.clone() })
+    }
+
+    fn study(&self) -> Box<dyn Case> {
+        Box::new(self.clone())
+    }
+
+    fn resolutions(&self) -> Vec<usize> {
+        vec![10, 20]
+    }
+
+    fn measure(&self, finished: &Finished, dir: &Path) -> Result<Figures, CaseError> {
+        study::measure(self, finished, dir)
+    }
+
+    fn references(&self) -> Value {
+        study::references(self)
+    }
+
+    fn figures(&self, runs: &StudyRuns, out: &Path) -> Result<(), CaseError> {
+        study::figures(runs, out, self)
+    }
+}
+
+impl Cylinder {
+    /// Start of the cylinder's centre, in D from the tank's left end.
+    pub const START: f64 = 5.0;
 
     /// Drag and lift coefficients from the loads averaged since the last output
     /// ([`delfin_core::Boundary::interval_loads`]): `Cd = −2F_x/(ρU²D)` (the tow is in +x),
@@ -202,7 +256,7 @@ impl Cylinder {
 /// the surface pressure p̄ (the mean ghost pressure the loads remove, [`delfin_core::Body`]).
 pub struct CylinderMonitor;
 
-impl super::driver::Monitor for CylinderMonitor {
+impl Monitor for CylinderMonitor {
     fn header(&self) -> Vec<String> {
         [
             "t",

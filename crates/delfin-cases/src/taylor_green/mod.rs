@@ -4,15 +4,21 @@
 //! `u = −U e^{bt} cos(2πx) sin(2πy)`, `v = U e^{bt} sin(2πx) cos(2πy)`,
 //! `p = −(U e^{bt})² (cos 4πx + cos 4πy)/4` (Taylor & Green 1937; seed §8 with its typos fixed).
 
+mod case;
+
+pub use case::{TaylorGreenMonitor, ENTRY};
+
 use crate::analysis;
 use crate::error::ParameterError;
 use delfin_core::schemes::SchemeKind;
 use delfin_core::{Domain, ParticleSet, SchemeParameters, Simulation};
+use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 /// Parameters of the Taylor–Green case. Defaults are the seed's comparison runs (§8.1.2) and
 /// PySPH's `taylor_green` example.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct TaylorGreen {
     /// Particles along each side (Δx = 1/nx). Default 50 (seed §8.1.2).
     pub nx: usize,
@@ -27,6 +33,17 @@ pub struct TaylorGreen {
     /// Seed of the perturbation generator (MT19937, numpy's legacy conventions). Default 1, as
     /// PySPH's example seeds numpy, so both codes start from the same particles.
     pub seed: u64,
+    /// Scheme. Default δ⁺-SPH.
+    pub scheme: String,
+    /// The PST prefactor on m_j/(ρ_i + ρ_j), 1 or 2 (default: the scheme's).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub shift_factor: Option<f64>,
+    /// The δ family's acoustic CFL number (default: the scheme's).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cfl: Option<f64>,
+    /// Freeze the diffusive terms over the RK4 stages (default: the scheme's).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub frozen_diffusion: Option<bool>,
 }
 
 impl Default for TaylorGreen {
@@ -38,6 +55,10 @@ impl Default for TaylorGreen {
             tf: 2.0,
             output_interval: 0.04,
             seed: 1,
+            scheme: "delta-plus".into(),
+            shift_factor: None,
+            cfl: None,
+            frozen_diffusion: None,
         }
     }
 }
@@ -127,7 +148,53 @@ impl TaylorGreen {
                 "a positive number",
             );
         }
+        self.kind()?;
+        if let Some(f) = self.shift_factor {
+            if !(f > 0.0 && f <= 4.0) {
+                return bad("shift-factor", f.to_string(), "a number in (0, 4]");
+            }
+        }
+        if let Some(c) = self.cfl {
+            if !(c > 0.0 && c <= 4.0) {
+                return bad("cfl", c.to_string(), "a number in (0, 4]");
+            }
+        }
         Ok(())
+    }
+
+    /// The scheme.
+    pub fn kind(&self) -> Result<SchemeKind, ParameterError> {
+        self.scheme.parse().map_err(|_| ParameterError {
+            field: "scheme",
+            value: self.scheme.clone(),
+            allowed: "delta-plus, delta-sph, iteration1, iteration2, iteration3, wcsph, tvf, edac",
+        })
+    }
+
+    /// The case with `kind` as its scheme (and the scheme's own defaults).
+    pub fn with_scheme(&self, kind: SchemeKind) -> TaylorGreen {
+        TaylorGreen {
+            scheme: kind.name().into(),
+            shift_factor: None,
+            cfl: None,
+            frozen_diffusion: None,
+            ..self.clone()
+        }
+    }
+
+    /// The resolved parameters of the case's scheme, with its overrides.
+    pub fn resolved_parameters(&self) -> Result<SchemeParameters, ParameterError> {
+        let mut prm = self.scheme_parameters(self.kind()?);
+        if let Some(f) = self.shift_factor {
+            prm.shift_factor = f;
+        }
+        if let Some(c) = self.cfl {
+            prm.cfl = c;
+        }
+        if let Some(z) = self.frozen_diffusion {
+            prm.frozen_diffusion = z;
+        }
+        Ok(prm)
     }
 
     /// Particle spacing.

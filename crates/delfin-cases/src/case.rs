@@ -1,0 +1,108 @@
+//! What a case is: typed parameters with sourced defaults that build a simulation, a monitor
+//! for its time series, and what its validation study measures against which references.
+//! Every case is registered once in [`crate::registry`]; the one driver
+//! ([`crate::driver`]) runs any of them into a run directory and restarts any of them from a
+//! checkpoint.
+
+use crate::driver::Finished;
+use crate::error::{CaseError, ParameterError};
+use delfin_core::{Boundary, Domain, ParticleSet, SchemeParameters, Simulation};
+use serde_json::{Map, Value};
+use std::path::{Path, PathBuf};
+
+/// Everything a run needs, built by a case from its parameters.
+pub struct Setup {
+    /// Scheme parameters.
+    pub parameters: SchemeParameters,
+    /// Fluid particles.
+    pub fluid: ParticleSet<2>,
+    /// Walls and bodies (empty for a periodic flow).
+    pub boundary: Boundary<2>,
+    /// The box.
+    pub domain: Domain<2>,
+    /// End time.
+    pub tf: f64,
+    /// Time between outputs.
+    pub output_interval: f64,
+}
+
+/// A case's own time series, written at every output.
+pub trait Monitor {
+    /// The file it writes in the run directory.
+    fn file(&self) -> &'static str {
+        "series.csv"
+    }
+    /// Column names (the first is `t`).
+    fn header(&self) -> Vec<String>;
+    /// One row for the current state (its pressure refreshed from its density).
+    fn row(&mut self, sim: &Simulation<2>) -> Vec<f64>;
+}
+
+/// One resolution's measured figures, in order.
+pub type Figures = Vec<(String, f64)>;
+
+/// The finished runs of a study: resolution, run, run directory.
+pub type StudyRuns = [(usize, Finished, PathBuf)];
+
+/// A case: its parameters, set-up, time series and validation study.
+pub trait Case: Send + Sync {
+    /// The registry name.
+    fn name(&self) -> &'static str;
+
+    /// What the progress bar shows.
+    fn label(&self) -> String {
+        self.name().to_string()
+    }
+
+    /// Checks every parameter's range.
+    fn validate(&self) -> Result<(), ParameterError>;
+
+    /// The resolved case file (TOML, every value written out), which runs the case again.
+    fn resolved(&self) -> String;
+
+    /// The parameters as `run.json` records them.
+    fn parameters_json(&self) -> Value {
+        let text = self.resolved();
+        let table: toml::Table = toml::from_str(&text).expect("a resolved case parses");
+        serde_json::to_value(table).expect("TOML values are JSON values")
+    }
+
+    /// Builds the particles, walls and scheme.
+    fn setup(&self) -> Result<Setup, ParameterError>;
+
+    /// The monitor of the case's time series.
+    fn monitor(&self) -> Box<dyn Monitor + Send>;
+
+    /// Entries the run record gains at the start of a run.
+    fn record_start(&self) -> Map<String, Value> {
+        Map::new()
+    }
+
+    /// Entries the run record gains at the end of a run; `last_row` is the monitor's row at
+    /// the last output.
+    fn record_end(&self, _sim: &Simulation<2>, _last_row: &[f64]) -> Map<String, Value> {
+        Map::new()
+    }
+
+    /// The resolution: particles across the case's reference length.
+    fn resolution(&self) -> usize;
+
+    /// The case at another resolution.
+    fn with_resolution(&self, nx: usize) -> Box<dyn Case>;
+
+    /// The case as its validation study runs it (e.g. with a body that the study measures).
+    fn study(&self) -> Box<dyn Case>;
+
+    /// The resolutions of the validation study.
+    fn resolutions(&self) -> Vec<usize>;
+
+    /// The figures the study measures on one finished run (its directory is `dir`).
+    fn measure(&self, finished: &Finished, dir: &Path) -> Result<Figures, CaseError>;
+
+    /// The reference values (with their sources) and the inputs that define them, for
+    /// `validation.json`.
+    fn references(&self) -> Value;
+
+    /// The study's figures, from its finished runs, into `out`.
+    fn figures(&self, runs: &StudyRuns, out: &Path) -> Result<(), CaseError>;
+}

@@ -1,0 +1,232 @@
+//! The one run driver: any registered case into a run directory.
+//! - `case.toml`, the resolved case file (re-runnable with `delfin run DIR/case.toml`);
+//! - `run.json`, the program version, the case and scheme parameters, status, sizes,
+//!   counters and the case's summary (`record.rs`);
+//! - `bodies.csv`, `t,body,x,y,angle,u,v,omega,fx,fy,torque`, one row per body per output time
+//!   (`body` is the index into `run.json`'s `bodies`; the loads are the impulse since the
+//!   previous output over the time since it, so that the sampled series carries the mean of
+//!   every step's loads and does not alias the acoustic band; the first row has the initial
+//!   loads), where the case has bodies;
+//! - the case's own time series (`series.csv`, or `metrics.csv` for the Taylor–Green vortex),
+//!   and `shift.csv` (`t,max,mean` of |δr|/Δx) for shifting schemes;
+//! - ParaView output for every particle set: `fluid.pvd` and one `<body>.pvd` per wall or body;
+//! - `checkpoint.bin` every `checkpoint_every` (written atomically), from which
+//!   `delfin resume DIR` continues bitwise identically.
+//!
+//! The loop: step (the last step shortened to land on the end time), write an output when its
+//! time is reached, a checkpoint when its time is reached; a run that goes unstable stops with
+//! the files consistent and `run.json` saying so.
+
+mod output;
+mod record;
+
+pub use output::{BODIES_HEADER, SHIFT_HEADER};
+
+use crate::case::Case;
+use crate::error::CaseError;
+use crate::Setup;
+use delfin_core::Simulation;
+use output::{clear_previous_run, Outputs};
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Receives progress reports from a run.
+pub trait Progress {
+    /// Called once before the first step with the end time.
+    fn start(&mut self, _label: &str, _t_end: f64) {}
+    /// Called after every step.
+    fn advance(&mut self, _t: f64, _step: u64) {}
+    /// Called once at the end.
+    fn finish(&mut self) {}
+}
+
+/// A progress sink that reports nothing.
+pub struct Silent;
+impl Progress for Silent {}
+
+/// How to run and where to write.
+#[derive(Debug, Clone)]
+pub struct DriverOptions {
+    /// Output directory.
+    pub out: PathBuf,
+    /// Worker threads (≥ 1).
+    pub threads: usize,
+    /// Write ParaView snapshots.
+    pub snapshots: bool,
+    /// Simulated time between checkpoints (None: no checkpoints).
+    pub checkpoint_every: Option<f64>,
+    /// Stop (as if killed) once this simulated time is reached, leaving the run resumable.
+    /// For tests of restart.
+    pub stop_at: Option<f64>,
+}
+
+/// The result of a run.
+pub struct Finished {
+    /// The simulation at the end.
+    pub sim: Simulation<2>,
+    /// The run record.
+    pub record: Value,
+    /// Why the run stopped early, if it did.
+    pub failure: Option<String>,
+}
+
+/// Creates `dir` if needed and checks that it can be written (by creating and removing a probe
+/// file). A directory that cannot be created is not written at all.
+pub fn prepare_output(dir: &Path) -> Result<(), CaseError> {
+    let err = |source| CaseError::Output {
+        path: dir.to_path_buf(),
+        source,
+    };
+    std::fs::create_dir_all(dir).map_err(err)?;
+    let probe = dir.join(".delfin-write-test");
+    std::fs::write(&probe, b"").map_err(err)?;
+    std::fs::remove_file(&probe).map_err(err)?;
+    Ok(())
+}
+
+/// Runs `case` from its start, or with `resume` from the checkpoint in `options.out`, into
+/// `options.out`.
+pub fn run(
+    case: &dyn Case,
+    options: &DriverOptions,
+    resume: bool,
+    progress: &mut (dyn Progress + Send),
+) -> Result<Finished, CaseError> {
+    let setup = case.setup()?;
+    prepare_output(&options.out)?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(options.threads.max(1))
+        .build()
+        .expect("thread pool");
+    pool.install(|| run_in_pool(case, setup, options, resume, progress))
+}
+
+fn run_in_pool(
+    case: &dyn Case,
+    setup: Setup,
+    options: &DriverOptions,
+    resume: bool,
+    progress: &mut (dyn Progress + Send),
+) -> Result<Finished, CaseError> {
+    let out = &options.out;
+    let Setup {
+        parameters,
+        fluid,
+        boundary,
+        domain,
+        tf,
+        output_interval,
+    } = setup;
+    let momentum_initial = fluid.linear_momentum();
+    let mut sim = Simulation::with_boundary(parameters, fluid, boundary, domain)?;
+    let names: Vec<String> = sim
+        .boundary
+        .bodies()
+        .iter()
+        .map(|b| b.name.clone())
+        .collect();
+    let resolved = case.resolved();
+    let mut record = record::start(
+        case,
+        &parameters,
+        &sim,
+        options.threads,
+        tf,
+        output_interval,
+    );
+    let mut monitor = case.monitor();
+    let shifting = sim.scheme().shift_statistics().is_some();
+    let resume_at = if resume {
+        Some(crate::checkpoint::restore(
+            &out.join(crate::checkpoint::FILE),
+            &mut sim,
+        )?)
+    } else {
+        clear_previous_run(out, &names)?;
+        let case_path = out.join("case.toml");
+        delfin_io::atomic_write(&case_path, resolved.as_bytes())
+            .map_err(CaseError::io(&case_path))?;
+        None
+    };
+    let mut outputs = Outputs::open(
+        out,
+        monitor.as_ref(),
+        &names,
+        shifting,
+        options.snapshots,
+        resume_at,
+    )?;
+    record::write(out, &record)?;
+    if !resume {
+        outputs.write(&mut sim, monitor.as_mut())?;
+    }
+    let tolerance = 1e-12 * tf.max(1e-300);
+    let next_after =
+        |t: f64, interval: f64| ((t + tolerance) / interval).floor() * interval + interval;
+    let mut next_output = next_after(sim.time(), output_interval);
+    let mut next_checkpoint = options.checkpoint_every.map(|c| next_after(sim.time(), c));
+    progress.start(&case.label(), tf);
+    let started = Instant::now();
+    let start_steps = sim.steps();
+    let mut failure = None;
+    let mut stopped = false;
+    let mut first_dt = None;
+    while tf - sim.time() > tolerance {
+        match sim.step(tf - sim.time()) {
+            Ok(dt) => {
+                first_dt.get_or_insert(dt);
+            }
+            Err(e) => {
+                failure = Some(e.to_string());
+                break;
+            }
+        }
+        progress.advance(sim.time(), sim.steps());
+        let last = tf - sim.time() <= tolerance;
+        if sim.time() >= next_output - tolerance || last {
+            outputs.write(&mut sim, monitor.as_mut())?;
+            next_output = next_after(sim.time(), output_interval);
+        }
+        if let (Some(every), Some(next)) = (options.checkpoint_every, next_checkpoint) {
+            if sim.time() >= next - tolerance && !last {
+                crate::checkpoint::write(
+                    &out.join(crate::checkpoint::FILE),
+                    &mut sim,
+                    &resolved,
+                    options,
+                )?;
+                next_checkpoint = Some(next_after(sim.time(), every));
+            }
+        }
+        if let Some(stop) = options.stop_at {
+            if sim.time() >= stop - tolerance && !last {
+                stopped = true;
+                break;
+            }
+        }
+    }
+    progress.finish();
+    let status = if failure.is_some() {
+        "unstable"
+    } else if stopped {
+        "stopped"
+    } else {
+        "completed"
+    };
+    let end = record::End {
+        status,
+        first_dt: first_dt.unwrap_or(0.0),
+        wall_seconds: started.elapsed().as_secs_f64(),
+        steps_taken: sim.steps() - start_steps,
+        momentum_initial,
+        failure: failure.as_deref(),
+    };
+    record::end(&mut record, case, &sim, &outputs.last_row, end);
+    record::write(out, &record)?;
+    Ok(Finished {
+        sim,
+        record,
+        failure,
+    })
+}

@@ -1,0 +1,283 @@
+//! Small versions of the wall flows against their references: the channel start-up flows,
+//! the cavity (δ⁺-SPH and the reference schemes), the towed cylinder and its interval-averaged
+//! loads, the wall shear stress of Couette flow and the torque of circular Couette flow.
+
+mod common;
+
+use common::{options, run};
+use delfin_cases::walls::cavity::Cavity;
+use delfin_cases::walls::channel::{Channel, ChannelCase, ChannelFlow};
+use delfin_cases::walls::cylinder::Cylinder;
+use delfin_cases::walls::geometry::{disc_ghosts, fluid_lattice};
+use delfin_cases::Case;
+use delfin_core::{
+    BodyState, Boundary, Domain, RigidMotion, SchemeKind, SchemeParameters, Simulation, Slip,
+};
+
+/// Start-up channel flows against the series solutions (Morris et al. 1997). Bounds: the
+/// measured RMS errors at nx = 10 with a margin of ~1.5× (docs/validation.md gives the
+/// convergence study).
+#[test]
+fn channel_flows_follow_the_series_solutions() {
+    for (flow, bound) in [
+        (ChannelFlow::Poiseuille, 0.05),
+        (ChannelFlow::Couette, 0.02),
+    ] {
+        let c = Channel {
+            nx: 10,
+            tf: 0.3,
+            ..Default::default()
+        };
+        let case = ChannelCase {
+            flow,
+            channel: c.clone(),
+        };
+        let f = run(&case, &options("channel", 2));
+        let (rms, _) = c.errors(flow, &f.sim);
+        assert!(rms < bound, "{flow:?}: RMS error {rms}");
+    }
+}
+
+/// The cavity develops its primary vortex: the centre-line profiles approach Ghia's. Bound:
+/// measured RMS at nx = 20, t = 10, with margin.
+#[test]
+fn cavity_approaches_ghia() {
+    let c = Cavity {
+        nx: 20,
+        tf: 10.0,
+        ..Default::default()
+    };
+    let f = run(&c, &options("cavity", 2));
+    let p = c.profiles(&f.sim).unwrap();
+    assert!(p.u_rms < 0.08 && p.v_rms < 0.06, "{} {}", p.u_rms, p.v_rms);
+}
+
+/// The towed cylinder feels a drag opposing its motion and no mean lift at Re = 40.
+#[test]
+fn towed_cylinder_feels_drag() {
+    let c = Cylinder {
+        nx: 6,
+        tf: 4.0,
+        length: 14.0,
+        width: 6.0,
+        ..Default::default()
+    };
+    let f = run(&c, &options("cylinder", 2));
+    let (cd, cl) = Cylinder::coefficients(&f.sim);
+    assert!(cd > 0.8 && cd < 4.0, "Cd {cd}");
+    assert!(cl.abs() < 0.1, "Cl {cl}");
+}
+
+/// `bodies.csv` carries each body's mean loads over the output interval, not a sample: the
+/// rows' loads times their intervals add up to the impulse of every step's loads, summed by
+/// hand over the same steps (to round-off; the CSV holds shortest round-trip decimals).
+#[test]
+fn bodies_csv_holds_the_loads_averaged_over_each_interval() {
+    let c = Cylinder {
+        nx: 6,
+        tf: 2.0,
+        output_interval: 0.5,
+        length: 12.0,
+        width: 6.0,
+        ..Default::default()
+    };
+    let o = options("interval-loads", 2);
+    run(&c, &o);
+    let text = std::fs::read_to_string(o.out.join("bodies.csv")).unwrap();
+    let rows: Vec<Vec<f64>> = text
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .filter(|r: &Vec<f64>| r[1] == 1.0)
+        .collect();
+    assert_eq!(rows.len(), 5, "rows at t = 0, 0.5, ..., 2");
+    let setup = c.setup().unwrap();
+    let mut sim =
+        Simulation::with_boundary(setup.parameters, setup.fluid, setup.boundary, setup.domain)
+            .unwrap();
+    let (mut impulse, mut samples, mut steps) = ([0.0f64; 2], Vec::new(), 0);
+    while c.tf - sim.time() > 1e-12 * c.tf {
+        let dt = sim.step(c.tf - sim.time()).unwrap();
+        let loads = sim.boundary.bodies()[1].loads;
+        for (i, f) in impulse.iter_mut().zip(loads.force) {
+            *i += dt * f;
+        }
+        samples.push(loads.force[0]);
+        steps += 1;
+    }
+    assert!(
+        steps > 3 * rows.len(),
+        "{steps} steps: intervals must span several"
+    );
+    let mut from_csv = [0.0f64; 2];
+    for w in rows.windows(2) {
+        for k in 0..2 {
+            from_csv[k] += (w[1][0] - w[0][0]) * w[1][8 + k];
+        }
+    }
+    let scale = impulse[0].abs();
+    for k in 0..2 {
+        assert!(
+            (from_csv[k] - impulse[k]).abs() < 1e-9 * scale,
+            "component {k}: {} from bodies.csv, {} summed",
+            from_csv[k],
+            impulse[k]
+        );
+    }
+    // and it is not the last step's sample
+    assert_ne!(rows.last().unwrap()[8], *samples.last().unwrap());
+}
+
+/// The reference schemes with PySPH's wall treatments run the cavity and approach Ghia's
+/// profiles as δ⁺-SPH does. Bound: δ⁺-SPH's own RMS at the same size (measured 0.079 / 0.040
+/// for u / v at nx = 20, t = 5; TVF 0.072 / 0.041, EDAC 0.043 / 0.022), with a margin of 1.3.
+#[test]
+fn reference_schemes_with_walls_run_the_cavity() {
+    for scheme in ["tvf", "edac"] {
+        let c = Cavity {
+            nx: 20,
+            tf: 5.0,
+            scheme: scheme.into(),
+            ..Default::default()
+        };
+        let f = run(&c, &options(scheme, 2));
+        let p = c.profiles(&f.sim).unwrap();
+        assert!(
+            p.u_rms < 0.1 && p.v_rms < 0.052,
+            "{scheme}: {} {}",
+            p.u_rms,
+            p.v_rms
+        );
+    }
+}
+
+/// The viscous load: in steady Couette flow each plate feels the shear stress ρ ν U/L over its
+/// length. Measured −2.9 %, −3.5 %, −3.8 % at nx = 10, 20, 40: the viscous operator's lattice
+/// sum at h = 2Δx is 4.1 % below ∇²u (computed for Wendland C2, docs/validation.md), so the
+/// bound is 5 %.
+#[test]
+fn couette_plates_feel_the_wall_shear_stress() {
+    let c = Channel {
+        nx: 10,
+        tf: 1.0,
+        output_interval: 0.5,
+        ..Default::default()
+    };
+    let couette = ChannelCase {
+        flow: ChannelFlow::Couette,
+        channel: c.clone(),
+    };
+    let f = run(&couette, &options("shear", 2));
+    let lx = f.sim.domain.length()[0];
+    let tau = Channel::RHO0 * c.nu() * Channel::U_MAX / Channel::LENGTH;
+    let bodies = f.sim.boundary.bodies();
+    let (bottom, top) = (bodies[0].loads.force[0], bodies[1].loads.force[0]);
+    for (name, force) in [("bottom", bottom), ("top", -top)] {
+        let ratio = force / (tau * lx);
+        assert!((ratio - 1.0).abs() < 0.05, "{name}: ratio {ratio}");
+    }
+}
+
+/// Steady rotation about a fixed centre.
+struct Spinning {
+    centre: [f64; 2],
+    omega: f64,
+}
+
+impl delfin_core::boundary::Kinematics<2> for Spinning {
+    fn state(&self, t: f64) -> BodyState<2> {
+        let mut s = BodyState::at_rest(self.centre);
+        s.orientation = self.omega * t;
+        s.angular_velocity = self.omega;
+        s
+    }
+}
+
+/// The torque: circular Couette flow between a disc of radius R1 spinning at ω and a fixed
+/// ring of radius R2 gives the disc the torque `−4π μ ω R1² R2²/(R2² − R1²)` (Batchelor 1967,
+/// §4.5). Measured 0.939 of it on the disc and 0.937 on the ring (R1 = 10 Δx): the viscous
+/// operator's 4.1 % lattice bias plus the staircase of the lattice fluid against the ring
+/// ghosts. Bound 8 %.
+#[test]
+fn spinning_disc_feels_the_circular_couette_torque() {
+    let (r1, r2, omega, nu) = (0.25, 0.5, 1.0, 0.1);
+    let dx = 1.0 / 40.0;
+    let c = [0.0, 0.0];
+    let prm = {
+        let mut p = SchemeParameters::preset(
+            SchemeKind::DeltaPlus,
+            dx,
+            1.0,
+            10.0 * omega * r1,
+            nu,
+            omega * r1,
+        );
+        p.viscous_dt_factor = 0.0625;
+        p
+    };
+    let layers = (prm.support() / dx).ceil() as usize;
+    let fluid = fluid_lattice(
+        [-r2, -r2],
+        [r2, r2],
+        dx,
+        prm.h(),
+        |_, _| 1.0,
+        |x, y| {
+            let r = x.hypot(y);
+            r >= r1 && r < r2
+        },
+    );
+    let mut ring = Vec::new();
+    for k in 0..layers {
+        let r = r2 + (k as f64 + 0.5) * dx;
+        let n = (2.0 * std::f64::consts::PI * r / dx).round() as usize;
+        for m in 0..n {
+            let a = 2.0 * std::f64::consts::PI * m as f64 / n as f64;
+            ring.push(delfin_core::GhostPoint {
+                position: [r * a.cos(), r * a.sin()],
+                normal: [-a.cos(), -a.sin()],
+                volume: 2.0 * std::f64::consts::PI * r * dx / n as f64,
+                smoothing_length: prm.h(),
+            });
+        }
+    }
+    let disc = disc_ghosts(c, r1, dx, prm.h(), layers);
+    let mut boundary = Boundary::new();
+    let n = fluid.len() as u64;
+    boundary.add_body(
+        "ring",
+        RigidMotion::Fixed,
+        Slip::NoSlip,
+        BodyState::at_rest(c),
+        &ring,
+        n,
+    );
+    boundary.add_body(
+        "disc",
+        RigidMotion::Prescribed(Box::new(Spinning { centre: c, omega })),
+        Slip::NoSlip,
+        BodyState::at_rest(c),
+        &disc,
+        n + ring.len() as u64,
+    );
+    let domain = Domain {
+        lower: [-1.0, -1.0],
+        upper: [1.0, 1.0],
+        periodic: [false, false],
+    };
+    let mut sim = Simulation::with_boundary(prm, fluid, boundary, domain).unwrap();
+    sim.advance_to(2.0, |_| {}).unwrap();
+    let torque = sim.boundary.bodies()[1].loads.torque;
+    let exact = -4.0 * std::f64::consts::PI * nu * omega * r1 * r1 * r2 * r2 / (r2 * r2 - r1 * r1);
+    let ratio = torque / exact;
+    assert!(
+        (ratio - 1.0).abs() < 0.08,
+        "torque {torque}, exact {exact}, ratio {ratio}"
+    );
+    // the ring takes the opposite torque
+    let ring_torque = sim.boundary.bodies()[0].loads.torque;
+    assert!(
+        (ring_torque / exact + 1.0).abs() < 0.08,
+        "ring torque {ring_torque}"
+    );
+}
