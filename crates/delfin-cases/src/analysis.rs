@@ -1,7 +1,7 @@
 //! Post-processing on particle fields: neighbourhood means and SPH vorticity.
 
 use delfin_core::neighbours::{CellGrid, NeighbourList};
-use delfin_core::{Domain, Kernel, KernelKind, QuinticSpline, WendlandC2};
+use delfin_core::{CubicSpline, Domain, Kernel, KernelKind, QuinticSpline, WendlandC2};
 
 /// Plain mean of `values` over each particle's neighbourhood `r < radius`, itself included
 /// (PySPH's `ComputeAveragePressure`).
@@ -38,8 +38,8 @@ pub fn vorticity_2d(
 ) -> Vec<f64> {
     match kernel {
         KernelKind::QuinticSpline => vorticity_with::<QuinticSpline>(domain, x, u, volume, h),
-        // Wendland C2 and the cubic spline share the support 2h
-        _ => vorticity_with::<WendlandC2>(domain, x, u, volume, h),
+        KernelKind::WendlandC2 => vorticity_with::<WendlandC2>(domain, x, u, volume, h),
+        KernelKind::CubicSpline => vorticity_with::<CubicSpline>(domain, x, u, volume, h),
     }
 }
 

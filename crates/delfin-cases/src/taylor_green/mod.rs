@@ -267,9 +267,11 @@ impl TaylorGreen {
             domain.wrap(&mut x);
             let u = self.exact_velocity(&x, 0.0);
             let p = self.exact_pressure(&x, 0.0);
-            let rho = match (parameters.kind.is_delta_family(), eos) {
-                (true, Some(eos)) => eos.density(p),
-                _ => RHO0,
+            // the δ family starts from the density of the exact pressure, the reference
+            // schemes from ρ0 (equations.md §3)
+            let rho = match eos {
+                Some(eos) if parameters.kind.is_delta_family() => eos.density(p),
+                Some(_) | None => RHO0,
             };
             fluid.push(x, u, rho, p, rho * dx * dx, parameters.h(), k as u64);
         }
