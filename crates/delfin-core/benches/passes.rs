@@ -120,6 +120,7 @@ fn passes(c: &mut Criterion) {
                 k_nu: 8.0 * 0.01,
                 rho0: 1.0,
             },
+            shift_velocity: None,
             body_force: [0.0; 2],
         };
         let per_particle_inputs = RateInputs {
@@ -138,7 +139,15 @@ fn passes(c: &mut Criterion) {
             delta: inputs.delta,
             c0: inputs.c0,
             viscosity: inputs.viscosity,
+            shift_velocity: None,
             body_force: inputs.body_force,
+        };
+        // consistent shifting: the same pairs with a small shifting velocity
+        let shift_velocity: Vec<[f64; 2]> =
+            l.u.iter().map(|u| [0.01 * u[1], -0.01 * u[0]]).collect();
+        let consistent_inputs = RateInputs {
+            shift_velocity: Some(&shift_velocity),
+            ..inputs
         };
         let (mut du, mut drho) = (vec![[0.0; 2]; n], vec![0.0; n]);
         let (mut ddu, mut ddrho) = (vec![[0.0; 2]; n], vec![0.0; n]);
@@ -173,6 +182,17 @@ fn passes(c: &mut Criterion) {
                     diffusive_drho: &mut ddrho,
                 };
                 rates::<WendlandC2, 2, false, Uniform>(&inputs, out)
+            })
+        });
+        c.bench_function("rates_diffusive_consistent_nx100", |b| {
+            b.iter(|| {
+                let out = RateOutputs {
+                    du: &mut du,
+                    drho: &mut drho,
+                    diffusive_du: &mut ddu,
+                    diffusive_drho: &mut ddrho,
+                };
+                rates::<WendlandC2, 2, true, Uniform>(&consistent_inputs, out)
             })
         });
         let shift_inputs = ShiftInputs {

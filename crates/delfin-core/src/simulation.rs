@@ -72,6 +72,7 @@ pub fn default_density_band(kind: SchemeKind) -> (f64, f64) {
     match kind {
         SchemeKind::Tvf | SchemeKind::Edac => (0.1, 10.0),
         SchemeKind::DeltaPlus
+        | SchemeKind::DeltaPlusConsistent
         | SchemeKind::DeltaSph
         | SchemeKind::Iteration1
         | SchemeKind::Iteration2

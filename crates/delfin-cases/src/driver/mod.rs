@@ -8,7 +8,8 @@
 //!   every step's loads and does not alias the acoustic band; the first row has the initial
 //!   loads), where the case has bodies;
 //! - the case's own time series (`series.csv`, or `metrics.csv` for the Taylor–Green vortex),
-//!   and `shift.csv` (`t,max,mean` of |δr|/Δx) for shifting schemes;
+//!   `shift.csv` (`t,max,mean` of |δr|/Δx) for shifting schemes, and `fluid.csv`
+//!   (`t,volume,p_mean`: the fluid volume Σ m/ρ and its volume-weighted mean pressure);
 //! - ParaView output for every particle set: `fluid.pvd` and one `<body>.pvd` per wall or body;
 //! - `checkpoint.bin` every `checkpoint_every` (written atomically), from which
 //!   `delfin resume DIR` continues bitwise identically.
@@ -20,7 +21,7 @@
 mod output;
 mod record;
 
-pub use output::{BODIES_HEADER, SHIFT_HEADER};
+pub use output::{BODIES_HEADER, FLUID_HEADER, SHIFT_HEADER};
 
 use crate::case::Case;
 use crate::error::CaseError;

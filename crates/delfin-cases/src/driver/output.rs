@@ -17,6 +17,9 @@ pub const BODIES_HEADER: [&str; 11] = [
 /// Header of `shift.csv`.
 pub const SHIFT_HEADER: [&str; 3] = ["t", "max", "mean"];
 
+/// Header of `fluid.csv`: the fluid volume Σ m/ρ and its volume-weighted mean pressure.
+pub const FLUID_HEADER: [&str; 3] = ["t", "volume", "p_mean"];
+
 /// The open output files of a run.
 pub(super) struct Outputs {
     out: PathBuf,
@@ -24,6 +27,7 @@ pub(super) struct Outputs {
     series: CsvAppender,
     series_file: &'static str,
     shift: Option<CsvAppender>,
+    fluid: CsvAppender,
     fluid_pvd: Collection,
     body_pvds: Vec<Collection>,
     snapshots: bool,
@@ -76,6 +80,7 @@ impl Outputs {
         } else {
             None
         };
+        let fluid = csv("fluid.csv", &FLUID_HEADER)?;
         let fluid_pvd = pvd("fluid.pvd".into())?;
         let body_pvds = names
             .iter()
@@ -88,6 +93,7 @@ impl Outputs {
             series,
             series_file,
             shift,
+            fluid,
             fluid_pvd,
             body_pvds,
             snapshots,
@@ -134,6 +140,10 @@ impl Outputs {
             csv.append_row(&[sim.time(), stats.last_max, stats.last_mean])
                 .map_err(CaseError::io(out.join("shift.csv")))?;
         }
+        let (volume, p_mean) = volume_and_mean_pressure(sim);
+        self.fluid
+            .append_row(&[sim.time(), volume, p_mean])
+            .map_err(CaseError::io(out.join("fluid.csv")))?;
         sim.boundary.reset_impulses();
         if self.snapshots {
             let name = format!("fluid_{:05}.vtu", self.index);
@@ -169,6 +179,7 @@ pub(super) fn clear_previous_run(out: &Path, bodies: &[String]) -> Result<(), Ca
                 | "series.csv"
                 | "metrics.csv"
                 | "shift.csv"
+                | "fluid.csv"
                 | "fluid.pvd"
                 | "checkpoint.bin"
         ) || (name.starts_with("fluid_") && name.ends_with(".vtu"))
@@ -181,6 +192,19 @@ pub(super) fn clear_previous_run(out: &Path, bodies: &[String]) -> Result<(), Ca
         }
     }
     Ok(())
+}
+
+/// The fluid volume Σ m/ρ and the volume-weighted mean pressure Σ V p / Σ V (after
+/// `refresh_pressure`), summed in particle order.
+fn volume_and_mean_pressure(sim: &Simulation<2>) -> (f64, f64) {
+    let f = &sim.fluid;
+    let (mut volume, mut pv) = (0.0, 0.0);
+    for i in 0..f.len() {
+        let v = f.mass[i] / f.density[i];
+        volume += v;
+        pv += v * f.pressure[i];
+    }
+    (volume, if volume > 0.0 { pv / volume } else { 0.0 })
 }
 
 fn write_ghosts(path: &Path, sim: &Simulation<2>, body: usize) -> Result<(), CaseError> {

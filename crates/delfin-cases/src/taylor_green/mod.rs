@@ -44,6 +44,10 @@ pub struct TaylorGreen {
     /// Freeze the diffusive terms over the RK4 stages (default: the scheme's).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub frozen_diffusion: Option<bool>,
+    /// Consistent shifting only: compute δu once per step and keep it over the RK4 stages
+    /// (default: the scheme's, every stage).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub frozen_shift_velocity: Option<bool>,
 }
 
 impl Default for TaylorGreen {
@@ -59,6 +63,7 @@ impl Default for TaylorGreen {
             shift_factor: None,
             cfl: None,
             frozen_diffusion: None,
+            frozen_shift_velocity: None,
         }
     }
 }
@@ -178,6 +183,7 @@ impl TaylorGreen {
             shift_factor: None,
             cfl: None,
             frozen_diffusion: None,
+            frozen_shift_velocity: None,
             ..self.clone()
         }
     }
@@ -193,6 +199,9 @@ impl TaylorGreen {
         }
         if let Some(z) = self.frozen_diffusion {
             prm.frozen_diffusion = z;
+        }
+        if let Some(c) = self.frozen_shift_velocity {
+            prm.frozen_shift_velocity = c;
         }
         Ok(prm)
     }

@@ -196,6 +196,7 @@ where
     };
     let accepted = match parameters.kind {
         SchemeKind::DeltaPlus
+        | SchemeKind::DeltaPlusConsistent
         | SchemeKind::DeltaSph
         | SchemeKind::Iteration1
         | SchemeKind::Iteration2
@@ -213,6 +214,7 @@ where
     }
     Ok(match parameters.kind {
         SchemeKind::DeltaPlus
+        | SchemeKind::DeltaPlusConsistent
         | SchemeKind::DeltaSph
         | SchemeKind::Iteration1
         | SchemeKind::Iteration2

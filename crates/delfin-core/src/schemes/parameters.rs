@@ -7,6 +7,9 @@ use crate::kernel::KernelKind;
 pub enum SchemeKind {
     /// δ⁺-SPH (Sun et al. 2017): Wendland C2, RK4, RDGC, TIC, particle shifting.
     DeltaPlus,
+    /// δ⁺-SPH with consistent shifting (Sun, Colagrossi, Marrone, Antuono & Zhang 2019): the
+    /// particles move with u + δu and continuity and momentum gain the quasi-Lagrangian terms.
+    DeltaPlusConsistent,
     /// δ-SPH: δ⁺-SPH without shifting.
     DeltaSph,
     /// Seed iteration 1: quintic spline, Euler, continuity without RDGC.
@@ -42,8 +45,9 @@ impl std::error::Error for UnknownScheme {}
 
 impl SchemeKind {
     /// Every scheme, in the order figures list them.
-    pub const ALL: [SchemeKind; 8] = [
+    pub const ALL: [SchemeKind; 9] = [
         SchemeKind::DeltaPlus,
+        SchemeKind::DeltaPlusConsistent,
         SchemeKind::DeltaSph,
         SchemeKind::Iteration1,
         SchemeKind::Iteration2,
@@ -57,6 +61,7 @@ impl SchemeKind {
     pub fn name(self) -> &'static str {
         match self {
             SchemeKind::DeltaPlus => "delta-plus",
+            SchemeKind::DeltaPlusConsistent => "delta-plus-consistent",
             SchemeKind::DeltaSph => "delta-sph",
             SchemeKind::Iteration1 => "iteration1",
             SchemeKind::Iteration2 => "iteration2",
@@ -76,6 +81,7 @@ impl SchemeKind {
     pub fn is_delta_family(self) -> bool {
         match self {
             SchemeKind::DeltaPlus
+            | SchemeKind::DeltaPlusConsistent
             | SchemeKind::DeltaSph
             | SchemeKind::Iteration1
             | SchemeKind::Iteration2
@@ -170,6 +176,17 @@ pub struct SchemeParameters {
     pub shift_n: i32,
     /// Zero shifts with |δr|/Δx above this (the seed's 0.075); `None` to keep all.
     pub shift_clamp: Option<f64>,
+    /// Consistent shifting (Sun, Colagrossi, Marrone, Antuono & Zhang 2019, CMAME 348:912;
+    /// equations.md §2): the particles move with u + δu in every stage and continuity and
+    /// momentum gain the quasi-Lagrangian terms, instead of the positions being shifted after
+    /// each step. Needs `shifting`.
+    pub consistent_shifting: bool,
+    /// Consistent shifting: compute δu once per step (with the diffusive terms, at the step's
+    /// first stage) and keep it over the RK4 stages, instead of at every stage.
+    pub frozen_shift_velocity: bool,
+    /// Cap on |δu| as a fraction of the largest particle speed (consistent shifting; Sun et
+    /// al. 2019: 1/2).
+    pub shift_velocity_cap: f64,
     /// Acoustic CFL number of the δ family, Δt ≤ CFL h / c0 (Sun et al. 2017: 1.5 for RK4).
     pub cfl: f64,
     /// Tait exponent γ (PySPH WCSPH: 7).
@@ -220,6 +237,9 @@ impl SchemeParameters {
             shift_r: 0.2,
             shift_n: 4,
             shift_clamp: None,
+            consistent_shifting: false,
+            frozen_shift_velocity: false,
+            shift_velocity_cap: 0.5,
             cfl: 1.5,
             gamma: 7.0,
             xsph_eps: 0.5,
@@ -238,6 +258,10 @@ impl SchemeParameters {
         };
         match kind {
             SchemeKind::DeltaPlus => base,
+            SchemeKind::DeltaPlusConsistent => SchemeParameters {
+                consistent_shifting: true,
+                ..base
+            },
             SchemeKind::DeltaSph => SchemeParameters {
                 shifting: false,
                 ..base
@@ -322,6 +346,7 @@ impl SchemeParameters {
             }),
             SchemeKind::Edac => None,
             SchemeKind::DeltaPlus
+            | SchemeKind::DeltaPlusConsistent
             | SchemeKind::DeltaSph
             | SchemeKind::Iteration1
             | SchemeKind::Iteration2
@@ -358,6 +383,15 @@ impl SchemeParameters {
                 "shift_clamp",
                 self.shift_clamp.map_or("none".into(), |c| format!("{c}")),
             ),
+            (
+                "consistent_shifting",
+                format!("{}", self.consistent_shifting),
+            ),
+            (
+                "frozen_shift_velocity",
+                format!("{}", self.frozen_shift_velocity),
+            ),
+            ("shift_velocity_cap", format!("{}", self.shift_velocity_cap)),
             ("cfl", format!("{}", self.cfl)),
             ("gamma", format!("{}", self.gamma)),
             ("xsph_eps", format!("{}", self.xsph_eps)),

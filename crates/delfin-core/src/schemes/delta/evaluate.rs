@@ -105,6 +105,13 @@ where
             );
             context.count_pass("density gradient", start);
         }
+        let consistent = prm.shifting && prm.consistent_shifting;
+        if consistent {
+            // δu is recomputed with the diffusive terms when it is frozen over the stages
+            let recompute = diffuse || !prm.frozen_shift_velocity;
+            self.shift_velocity(fluid, domain, context, lengths, recompute);
+        }
+        let prm = &self.parameters;
         let src = context.view(fluid);
         let list = context.list();
         let mut body_force = [0.0; D];
@@ -125,6 +132,7 @@ where
             delta: prm.delta,
             c0: prm.c0,
             viscosity,
+            shift_velocity: consistent.then_some(&self.shift_velocity[..]),
             body_force,
         };
         let outputs = RateOutputs {

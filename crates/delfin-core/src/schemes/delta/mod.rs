@@ -13,6 +13,9 @@
 //! Integrators: classical RK4 with the diffusive terms optionally frozen over the stages
 //! (Sun et al. 2017 §3.3), and forward Euler (the seed's iterations).
 
+mod consistent;
+#[cfg(test)]
+mod consistent_tests;
 mod evaluate;
 mod rates;
 mod renormalisation;
@@ -54,6 +57,10 @@ pub struct DeltaSph<K: Kernel<D>, const D: usize> {
     shift: Vec<Vector<D>>,
     /// λ of the fluid, then 1 for the ghosts (only with a free surface).
     lambda: Vec<f64>,
+    /// Consistent shifting: δu of the fluid, then 0 for the ghosts.
+    shift_velocity: Vec<Vector<D>>,
+    /// Consistent shifting: the transport velocity u + δu of the fluid.
+    transport: Vec<Vector<D>>,
     slip: Vec<Slip>,
     statistics: ShiftStatistics,
     max_acceleration: f64,
@@ -81,11 +88,18 @@ where
             grad_rho: Vec::new(),
             shift: Vec::new(),
             lambda: Vec::new(),
+            shift_velocity: Vec::new(),
+            transport: Vec::new(),
             slip: Vec::new(),
             statistics: ShiftStatistics::default(),
             max_acceleration: 0.0,
             _kernel: PhantomData,
         }
+    }
+
+    /// True with consistent shifting (particles moving with u + δu).
+    fn consistent(&self) -> bool {
+        self.parameters.shifting && self.parameters.consistent_shifting
     }
 
     /// Sets the fluid to `y0 + c k` for the latest stage rates, and accumulates `w k`.
@@ -103,13 +117,22 @@ where
             s: &mut fluid.density,
         };
         let rates = StageRates {
-            position: None,
+            position: self.consistent().then_some(&self.transport[..]),
             velocity: &self.du,
             velocity_part: Some(&self.diffusive_du),
             scalar: &self.drho,
             scalar_part: Some(&self.diffusive_drho),
         };
         self.stages.stage(target, &rates, c, w, first, domain);
+    }
+
+    /// The shift statistics of a consistent step: |δu| Δt / Δx of the last evaluation's δu
+    /// (at the nominal spacing).
+    fn record_shift_velocity(&mut self, dt: f64) {
+        let scale = dt / self.parameters.dx;
+        let n = self.transport.len();
+        self.statistics
+            .record_step(self.shift_velocity[..n].iter().map(|s| norm(s) * scale));
     }
 
     fn record_max_acceleration(&mut self) {
@@ -147,6 +170,11 @@ where
         self.volume.resize(all, 0.0);
         self.grad_rho.resize(all, z);
         self.shift.resize(n, z);
+        if self.consistent() {
+            self.shift_velocity.resize(all, z);
+            self.shift_velocity[n..].fill(z);
+            self.transport.resize(n, z);
+        }
         if self.parameters.free_surface {
             // the ghosts count as inside the fluid (λ = 1)
             self.lambda.resize(all, 1.0);
@@ -242,7 +270,12 @@ where
                 unreachable!("refused when the scheme is built (schemes::build)")
             }
         }
-        if self.parameters.shifting {
+        if self.consistent() {
+            self.record_shift_velocity(dt);
+            if !boundary.is_empty() {
+                boundary.place(domain, time + dt);
+            }
+        } else if self.parameters.shifting {
             self.apply_shifting(fluid, boundary, domain, context, time + dt, dt)?;
         } else if !boundary.is_empty() {
             // leave the ghosts placed at the end of the step, for output and loads
@@ -306,5 +339,7 @@ where
             + bytes(&self.grad_rho)
             + bytes(&self.shift)
             + bytes(&self.lambda)
+            + bytes(&self.shift_velocity)
+            + bytes(&self.transport)
     }
 }

@@ -9,6 +9,14 @@
 //!   free-surface region, then `p_j − p_i` (Sun et al. 2018, AOR 72:60, Eq. 9);
 //!   `π_ij = u_ji·r_ji / |r_ji|²`, `K = 2(d + 2)`.
 //!
+//! With consistent shifting (Sun, Colagrossi, Marrone, Antuono & Zhang 2019, CMAME 348:912;
+//! equations.md §2) the particles move with `u + δu` and the rates follow them:
+//! continuity `−ρ_i ⟨∇·(u + δu)⟩_i + ⟨∇·(ρ δu)⟩_i`, per pair
+//! `ρ_i [(u_i − u_j) + 2δu_i + (ρ_j/ρ_i − 1) δu_j]·∇_i W_ij V_j` (the sum form of ∇·(ρδu) makes
+//! the volume Σ m/ρ a conserved quantity), and momentum
+//! `+ ⟨∇·(u ⊗ δu)⟩_i − u_i ⟨∇·δu⟩_i`, per pair
+//! `[u_i (2δu_i − δu_j)·∇_i W_ij + u_j (δu_j·∇_i W_ij)] V_j`. The ghosts carry δu = 0.
+//!
 //! The diffusive terms (δ-term and viscosity) go to separate outputs so that RK4 can freeze them.
 //! Neighbours are taken two at a time in lanes ([`crate::lanes`]). The kernel takes each pair's
 //! `h_ij`; the δ-term's `δ h c0` and the artificial viscosity's `α h c0` take `h_i`
@@ -89,6 +97,8 @@ pub struct RateInputs<'a, const D: usize, L> {
     pub c0: f64,
     /// The viscous coefficient.
     pub viscosity: Viscosity,
+    /// The shifting velocity δu of the fluid, then 0 for the ghosts, with consistent shifting.
+    pub shift_velocity: Option<&'a [Vector<D>]>,
     /// Body force.
     pub body_force: Vector<D>,
 }
@@ -109,6 +119,18 @@ pub struct RateOutputs<'a, const D: usize> {
 pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool, L: Lengths>(
     inp: &RateInputs<D, L>,
     out: RateOutputs<D>,
+) {
+    // monomorphised on consistent shifting, so that the classic loop is unchanged
+    match inp.shift_velocity {
+        Some(du) => rates_with::<K, D, DIFFUSE, true, L>(inp, out, du),
+        None => rates_with::<K, D, DIFFUSE, false, L>(inp, out, &[]),
+    }
+}
+
+fn rates_with<K: Kernel<D>, const D: usize, const DIFFUSE: bool, const SHIFT: bool, L: Lengths>(
+    inp: &RateInputs<D, L>,
+    out: RateOutputs<D>,
+    shift: &[Vector<D>],
 ) {
     let RateOutputs {
         du,
@@ -134,10 +156,15 @@ pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool, L: Lengths>(
             let p_i = inp.p[i];
             let mut ui = [F64x2::splat(0.0); D];
             let mut gi = [F64x2::splat(0.0); D];
+            let mut si = [F64x2::splat(0.0); D];
             for k in 0..D {
                 ui[k] = F64x2::splat(inp.u[i][k]);
                 gi[k] = F64x2::splat(inp.grad_rho[i][k]);
+                if SHIFT {
+                    si[k] = F64x2::splat(shift[i][k]);
+                }
             }
+            let inv_rho_i = F64x2::splat(1.0 / inp.rho[i]);
             // TIC sign of p_i, hoisted out of the pair loop
             // (off in the free-surface region, λ_i ≤ INTERIOR_LAMBDA, where there is one)
             let surface = inp
@@ -150,6 +177,7 @@ pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool, L: Lengths>(
             let mut pressure = [z; D];
             let mut diffusion = z;
             let mut viscous = [z; D];
+            let mut transport = [z; D];
             for_each_neighbour_pair(inp.list.of(i), |a, b, pad| {
                 let (r_ij, r2, _w, f) = pair_geometry_x2::<K, D, L>(
                     &image,
@@ -167,6 +195,25 @@ pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool, L: Lengths>(
                     u_dot_r = u_dot_r + u_ji * r_ij[k];
                 }
                 divergence = divergence + fv * u_dot_r;
+                if SHIFT {
+                    // continuity: [−2δu_i + (1 − ρ_j/ρ_i) δu_j]·r_ij beside u_ji·r_ij;
+                    // momentum: u_i (2δu_i − δu_j)·r_ij + u_j (δu_j·r_ij)
+                    let rho_ratio = F64x2::new(inp.rho[a], inp.rho[b]) * inv_rho_i;
+                    let (mut si_r, mut sj_r) = (z, z);
+                    let mut uj = [z; D];
+                    for k in 0..D {
+                        let sj = F64x2::new(shift[a][k], shift[b][k]);
+                        si_r = si_r + si[k] * r_ij[k];
+                        sj_r = sj_r + sj * r_ij[k];
+                        uj[k] = F64x2::new(inp.u[a][k], inp.u[b][k]);
+                    }
+                    let extra = (F64x2::splat(1.0) - rho_ratio) * sj_r - F64x2::splat(2.0) * si_r;
+                    divergence = divergence + fv * extra;
+                    let own = F64x2::splat(2.0) * si_r - sj_r;
+                    for k in 0..D {
+                        transport[k] = transport[k] + fv * (ui[k] * own + uj[k] * sj_r);
+                    }
+                }
                 let pf = (F64x2::new(inp.p[a], inp.p[b]) + p_i_term) * fv;
                 for k in 0..D {
                     pressure[k] = pressure[k] + pf * r_ij[k];
@@ -201,6 +248,11 @@ pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool, L: Lengths>(
             let inv_rho = 1.0 / rho_i;
             for k in 0..D {
                 du_i[k] = -inv_rho * pressure[k] + inp.body_force[k];
+            }
+            if SHIFT {
+                for k in 0..D {
+                    du_i[k] += transport[k].sum();
+                }
             }
             if DIFFUSE {
                 *ddrho_i = inp.delta * h_i * inp.c0 * diffusion;

@@ -1,0 +1,96 @@
+//! The shifting velocity of consistent δ⁺-SPH (Sun, Colagrossi, Marrone, Antuono & Zhang 2019,
+//! CMAME 348:912; equations.md §2), computed in every evaluation:
+//! `δu_i = −(2h_i)² (U_max/h_i) Σ_j [1 + R (W_ij/W(Δx))ⁿ] ∇_i W_ij · φ m_j/(ρ_i + ρ_j)`, the
+//! classic shift of `shifting.rs` per unit time (δu = δr/Δt), with the same prefactor φ
+//! (`shift_factor`). With φ = 1 it is the transcription `−Ma (2h) c0 Σ_j […] ∇W V_j` of
+//! equations.md §2 (Ma c0 = U_max; TrixiParticles' `ConsistentShiftingSun2019` has that form);
+//! the default φ = 2 gives the particles the same displacement per step as the classic
+//! default (docs/validation-taylor-green.md §5 and §8 measure both). δu is capped at
+//! `cap × U_max`, with `U_max` the largest particle speed of the stage. Next to a free
+//! surface it keeps only its component along the surface (`surface.rs`, as the classic shift).
+//! The ghosts sum into δu_i and carry δu = 0 themselves.
+
+use super::shifting::{shifts, ShiftInputs};
+use super::{surface, DeltaSph};
+use crate::context::Evaluation;
+use crate::domain::Domain;
+use crate::kernel::Kernel;
+use crate::particles::ParticleSet;
+use crate::smoothing::Lengths;
+use crate::vector::norm;
+use std::time::Instant;
+
+impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
+    /// Fills `shift_velocity` (fluid part; the ghosts' stays zero) when `recompute` (otherwise
+    /// the stored, frozen δu is kept), and `transport`, `u + δu`.
+    pub(super) fn shift_velocity<L: Lengths>(
+        &mut self,
+        fluid: &ParticleSet<D>,
+        domain: &Domain<D>,
+        context: &mut Evaluation<D>,
+        lengths: L,
+        recompute: bool,
+    ) {
+        let n = fluid.len();
+        if !recompute {
+            self.update_transport(fluid);
+            return;
+        }
+        let prm = self.parameters;
+        let u_max = fluid.velocity.iter().map(norm).fold(0.0, f64::max);
+        let src = context.view(fluid);
+        let list = context.list();
+        let inputs = ShiftInputs {
+            domain,
+            list,
+            lengths,
+            x: src.x,
+            rho: src.rho,
+            mass: src.mass,
+            volume: &self.volume,
+            dt_u_max: u_max,
+            factor: prm.shift_factor,
+            r: prm.shift_r,
+            n: prm.shift_n,
+        };
+        let start = Instant::now();
+        shifts::<K, D, L>(&inputs, &mut self.shift_velocity[..n]);
+        if prm.free_surface {
+            let surface = surface::SurfaceInputs {
+                domain,
+                list,
+                lengths,
+                x: src.x,
+                volume: &self.volume,
+                lambda: &self.lambda,
+            };
+            surface::correct_near_surface::<K, D, L>(&surface, &mut self.shift_velocity[..n]);
+        }
+        context.count_pass("shift velocity", start);
+        let cap = prm.shift_velocity_cap * u_max;
+        for s in self.shift_velocity[..n].iter_mut() {
+            let size = norm(s);
+            if size > cap {
+                let scale = cap / size;
+                for k in 0..D {
+                    s[k] *= scale;
+                }
+            }
+        }
+        self.update_transport(fluid);
+    }
+
+    /// `transport = u + δu` for the fluid.
+    fn update_transport(&mut self, fluid: &ParticleSet<D>) {
+        let n = fluid.len();
+        for ((t, u), s) in self.transport[..n]
+            .iter_mut()
+            .zip(&fluid.velocity)
+            .zip(&self.shift_velocity[..n])
+        {
+            for k in 0..D {
+                t[k] = u[k] + s[k];
+            }
+        }
+    }
+}
