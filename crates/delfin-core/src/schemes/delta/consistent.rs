@@ -8,9 +8,19 @@
 //! default (docs/validation-taylor-green.md §5 and §8 measure both). δu is capped at
 //! `cap × U_max`, with `U_max` the largest particle speed of the stage. Next to a free
 //! surface it keeps only its component along the surface (`surface.rs`, as the classic shift).
-//! The ghosts sum into δu_i and carry δu = 0 themselves.
+//! The ghosts sum into δu_i, and carry the mirror image of the fluid's δu Shepard-interpolated
+//! at their position (the normal component reversed, `δu_g = δũ − 2(δũ·n)n`, as the free-slip
+//! velocity), so that the flux ∇·(ρδu) through a wall cancels pair by pair and a closed box
+//! keeps its volume. With δu_g = 0 (the form TrixiParticles uses) the wall pairs carry a net
+//! flux `2ρ_i δu_i·∇W V_g`, and a lid-driven cavity at Re = 100 grew 0.14 % in volume per unit
+//! time and went unstable at t = 9.8 (docs/validation-taylor-green.md §8).
 
 use super::shifting::{shifts, ShiftInputs};
+use crate::boundary::Boundary;
+use crate::dimension::{Dim, Rotations};
+use crate::pairs::pair_geometry;
+use crate::vector::dot;
+use rayon::prelude::*;
 use super::{surface, DeltaSph};
 use crate::context::Evaluation;
 use crate::domain::Domain;
@@ -20,12 +30,16 @@ use crate::smoothing::Lengths;
 use crate::vector::norm;
 use std::time::Instant;
 
-impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
+impl<K: Kernel<D>, const D: usize> DeltaSph<K, D>
+where
+    Dim<D>: Rotations<D>,
+{
     /// Fills `shift_velocity` (fluid part; the ghosts' stays zero) when `recompute` (otherwise
     /// the stored, frozen δu is kept), and `transport`, `u + δu`.
     pub(super) fn shift_velocity<L: Lengths>(
         &mut self,
         fluid: &ParticleSet<D>,
+        boundary: &Boundary<D>,
         domain: &Domain<D>,
         context: &mut Evaluation<D>,
         lengths: L,
@@ -77,7 +91,57 @@ impl<K: Kernel<D>, const D: usize> DeltaSph<K, D> {
                 }
             }
         }
+        if !boundary.is_empty() {
+            self.mirror_onto_ghosts::<L>(fluid, boundary, domain, context, lengths);
+        }
         self.update_transport(fluid);
+    }
+
+    /// The ghosts' δu: the fluid's, Shepard-interpolated at the ghost, with its normal
+    /// component reversed.
+    fn mirror_onto_ghosts<L: Lengths>(
+        &mut self,
+        fluid: &ParticleSet<D>,
+        boundary: &Boundary<D>,
+        domain: &Domain<D>,
+        context: &Evaluation<D>,
+        lengths: L,
+    ) {
+        let n = fluid.len();
+        let list = context.list();
+        let x = context.view(fluid).x;
+        let normal = &boundary.ghosts.normal;
+        let (fluid_shift, ghost_shift) = self.shift_velocity.split_at_mut(n);
+        let fluid_shift = &*fluid_shift;
+        ghost_shift
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(g, s_g)| {
+                let row = n + g;
+                let mut sum_w = 0.0;
+                let mut sum = [0.0; D];
+                for &j in list.of(row) {
+                    let j = j as usize;
+                    if j >= n {
+                        continue;
+                    }
+                    let h = lengths.pair(row, j);
+                    let (_r, _d, w, _f) = pair_geometry::<K, D>(domain, &x[row], &x[j], h);
+                    sum_w += w;
+                    for k in 0..D {
+                        sum[k] += w * fluid_shift[j][k];
+                    }
+                }
+                if sum_w > 0.0 {
+                    for v in sum.iter_mut() {
+                        *v /= sum_w;
+                    }
+                }
+                let dn = 2.0 * dot(&sum, &normal[g]);
+                for k in 0..D {
+                    s_g[k] = sum[k] - dn * normal[g][k];
+                }
+            });
     }
 
     /// `transport = u + δu` for the fluid.

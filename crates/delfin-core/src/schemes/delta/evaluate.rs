@@ -109,7 +109,7 @@ where
         if consistent {
             // δu is recomputed with the diffusive terms when it is frozen over the stages
             let recompute = diffuse || !prm.frozen_shift_velocity;
-            self.shift_velocity(fluid, domain, context, lengths, recompute);
+            self.shift_velocity(fluid, boundary, domain, context, lengths, recompute);
         }
         let prm = &self.parameters;
         let src = context.view(fluid);
