@@ -4,6 +4,8 @@
 
 #![allow(dead_code)]
 
+pub mod delta;
+
 use delfin_core::neighbours::{NeighbourList, NeighbourSearch};
 use delfin_core::{Domain, Kernel};
 
