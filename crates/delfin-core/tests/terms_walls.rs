@@ -317,3 +317,110 @@ fn a_free_body_alone_falls_and_turns_exactly_and_its_locks_hold() {
         assert_eq!(sim.boundary.bodies()[0].loads.force, [0.0, 0.0]);
     }
 }
+
+/// An asymmetric top (principal moments 1, 2, 3) turning mostly about its axis of least
+/// inertia, with no fluid near it, for one time unit in `steps` steps of δ-SPH's RK4: Euler's
+/// torque-free equations, which keep the angular momentum L = R I Rᵀ ω (world frame) and the
+/// energy ½ ω·L. Returns the relative changes of L and E, and the initial and final states.
+fn torque_free_top(steps: usize) -> (f64, f64, BodyState<3>, BodyState<3>) {
+    use delfin_core::{Dim, Rotations};
+    let dx = 0.05;
+    let prm = SchemeParameters::preset(SchemeKind::DeltaSph, dx, RHO0, C0, 0.0, 1.0);
+    let h = prm.h();
+    let mut fluid = ParticleSet::with_capacity(27);
+    for k in 0..27 {
+        let x = [(k % 3) as f64, ((k / 3) % 3) as f64, (k / 9) as f64].map(|i| (i + 0.5) * dx);
+        fluid.push(x, [0.0; 3], RHO0, 0.0, RHO0 * dx * dx * dx, h, k as u64);
+    }
+    let c = [1.0; 3];
+    let points: Vec<_> = (0..6)
+        .map(|k| {
+            let mut n = [0.0; 3];
+            n[k / 2] = if k % 2 == 0 { 1.0 } else { -1.0 };
+            GhostPoint {
+                position: [c[0] + 0.1 * n[0], c[1] + 0.1 * n[1], c[2] + 0.1 * n[2]],
+                normal: n,
+                volume: dx * dx * dx,
+                smoothing_length: h,
+            }
+        })
+        .collect();
+    let inertia = [[1.0, 0.0, 0.0], [0.0, 2.0, 0.0], [0.0, 0.0, 3.0]];
+    let mut state = BodyState::<3>::at_rest(c);
+    state.angular_velocity = [2.0, 0.3, -0.2];
+    let mut boundary = Boundary::new();
+    let motion = RigidMotion::Free {
+        mass: 1.0,
+        inertia,
+        dofs: FreeDofs {
+            translation: [true; 3],
+            rotation: [true; 3],
+        },
+    };
+    boundary.add_body("top", motion, Slip::NoSlip, state, &points, 27);
+    let domain = Domain::periodic([0.0; 3], [2.0; 3]);
+    let mut sim = Simulation::with_boundary(prm, fluid, boundary, domain).unwrap();
+    let momentum = |s: &BodyState<3>| {
+        let body = Dim::<3>::unrotate(&s.orientation, &s.angular_velocity);
+        let mut l = [0.0; 3];
+        for a in 0..3 {
+            l[a] = inertia[a][a] * body[a];
+        }
+        let l = Dim::<3>::rotate(&s.orientation, &l);
+        let e = 0.5 * (0..3).map(|a| l[a] * s.angular_velocity[a]).sum::<f64>();
+        (l, e)
+    };
+    let (l0, e0) = momentum(&state);
+    // the acoustic step 1.5 h/c0 = 0.015 is longer than any step asked for here
+    let dt = 1.0 / steps as f64;
+    for _ in 0..steps {
+        sim.step(dt).unwrap();
+    }
+    let end = sim.boundary.bodies()[0].state;
+    let (l, e) = momentum(&end);
+    let norm = |v: [f64; 3]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let dl = norm([l[0] - l0[0], l[1] - l0[1], l[2] - l0[2]]) / norm(l0);
+    (dl, (e - e0).abs() / e0, state, end)
+}
+
+#[test]
+fn a_lone_free_body_in_3d_keeps_its_angular_momentum_and_energy() {
+    let (dl, de, start, end) = torque_free_top(200);
+    // measured at Δt = 0.005: |ΔL|/|L| = 2.0e-6 and |ΔE|/E = 3.4e-8, falling as Δt² (see the
+    // ignored test below); 1e-5 and 1e-6 leave a factor of 5 and 30
+    assert!(dl < 1e-5, "|ΔL|/|L| = {dl:e}");
+    assert!(de < 1e-6, "|ΔE|/E = {de:e}");
+    // the body has precessed (ω moved off its start: the check is not empty)
+    let w = |s: &BodyState<3>| s.angular_velocity;
+    let turned: f64 = (0..3).map(|a| (w(&end)[a] - w(&start)[a]).powi(2)).sum();
+    assert!(turned.sqrt() > 0.05, "ω {:?} barely changed", w(&end));
+    // the quaternion stays a unit one, and the centre (no load, no gravity) stays put
+    let q = end.orientation;
+    assert!(
+        (q.iter().map(|v| v * v).sum::<f64>() - 1.0).abs() < 1e-12,
+        "{q:?}"
+    );
+    assert_eq!(end.centre, start.centre);
+}
+
+/// FAILS (a finding, reported, not fixed): the free-body integrator is only second order in Δt
+/// for a 3D rotation whose axis moves, although it takes the fluid's RK4 stage weights. The
+/// stages set `q = exp(c ω_k) q⁰` and the step ends at `exp((Δt/6) Σ w_k ω_k) q⁰`
+/// (`dynamics.rs`, `Rotations::advance`): RK4 in exponential coordinates without the dexp⁻¹
+/// correction of Runge–Kutta–Munthe-Kaas (Munthe-Kaas 1998, BIT 38:92), which keeps order 2
+/// when successive ω do not commute. Measured |ΔL|/|L| after one time unit: 8.2e-6, 2.0e-6,
+/// 5.1e-7, 1.3e-7 at Δt = 0.01, 0.005, 0.0025, 0.00125 (ratio 4 per halving; RK4 would give
+/// 16). In 2D rotations commute and the path is exact (the test above). At the fluid's acoustic
+/// steps (ω Δt ~ 1e-3) the error is small, so this is an accuracy limit rather than a wrong
+/// answer. Run with `cargo test --release -p delfin-core --test terms_walls -- --ignored`.
+#[test]
+#[ignore]
+fn the_3d_free_body_integrator_is_fourth_order_like_the_fluid() {
+    let (coarse, _, _, _) = torque_free_top(200);
+    let (fine, _, _, _) = torque_free_top(400);
+    let order = (coarse / fine).log2();
+    assert!(
+        order > 3.5,
+        "order {order:.2} (errors {coarse:e}, {fine:e})"
+    );
+}
