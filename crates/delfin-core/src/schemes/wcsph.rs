@@ -416,3 +416,6 @@ where
             + bytes(&w.arho)
     }
 }
+
+#[cfg(test)]
+mod tests;
