@@ -170,7 +170,7 @@ fn the_morris_term_of_a_quadratic_shear_is_nu_times_its_laplacian() {
             // measured −0.60 % (the same at every interior particle: ∇²u is uniform); 1.5 %
             let want = 2.0 * a * NU;
             assert!(
-                (s.au[i][0] - want).abs() < 0.03 * want,
+                (s.au[i][0] - want).abs() < 0.015 * want,
                 "{:?} against {want}",
                 s.au[i]
             );
