@@ -418,4 +418,4 @@ where
 }
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

@@ -300,3 +300,6 @@ where
         self.work_bytes()
     }
 }
+
+#[cfg(test)]
+mod tests;
