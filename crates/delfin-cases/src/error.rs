@@ -28,6 +28,18 @@ pub enum CaseError {
         /// The cause.
         source: std::io::Error,
     },
+    /// Another process is running in the output directory (it holds the directory's lock).
+    #[error("{dir} is busy: {holder} is running there (its lock is {dir}/.delfin.lock); wait for it to end or choose another --out")]
+    Busy {
+        /// The directory.
+        dir: PathBuf,
+        /// Who holds the lock, as its lock file names it.
+        holder: String,
+    },
+    /// The run cannot start as asked (the system refused the worker threads, a resume whose
+    /// directory does not match its checkpoint, …); nothing was written.
+    #[error("{0}")]
+    Refused(String),
     /// Writing a file failed mid-run.
     #[error("writing {path}: {source}")]
     Io {

@@ -35,6 +35,7 @@ impl Failure {
                 p.field, p.value, p.allowed
             )),
             CaseError::Output { .. } => Failure::Input(format!("--out: {e}")),
+            CaseError::Busy { .. } | CaseError::Refused(_) => Failure::Input(e.to_string()),
             other => Failure::Run(other.to_string()),
         }
     }

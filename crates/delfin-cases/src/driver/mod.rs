@@ -17,8 +17,11 @@
 //! time is reached, a checkpoint when its time is reached; a run that goes unstable stops with
 //! the files consistent and `run.json` saying so.
 
+mod lock;
 mod output;
 mod record;
+
+pub use lock::{RunLock, LOCK_FILE};
 
 pub use output::{BODIES_HEADER, SHIFT_HEADER};
 
@@ -26,7 +29,7 @@ use crate::case::Case;
 use crate::error::CaseError;
 use crate::Setup;
 use delfin_core::Simulation;
-use output::{clear_previous_run, Outputs};
+use output::{clear_previous_run, clear_temporaries, Outputs};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -94,11 +97,21 @@ pub fn run(
     progress: &mut (dyn Progress + Send),
 ) -> Result<Finished, CaseError> {
     let setup = case.setup()?;
-    prepare_output(&options.out)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(options.threads.max(1))
         .build()
-        .expect("thread pool");
+        .map_err(|e| {
+            CaseError::Refused(format!(
+                "the system refused {} worker threads ({e}); ask for fewer with --threads",
+                options.threads
+            ))
+        })?;
+    std::fs::create_dir_all(&options.out).map_err(|source| CaseError::Output {
+        path: options.out.clone(),
+        source,
+    })?;
+    // held until the run ends: a second run or resume into the directory is refused
+    let _lock = RunLock::acquire(&options.out)?;
     pool.install(|| run_in_pool(case, setup, options, resume, progress))
 }
 
@@ -138,10 +151,9 @@ fn run_in_pool(
     let mut monitor = case.monitor();
     let shifting = sim.scheme().shift_statistics().is_some();
     let resume_at = if resume {
-        Some(crate::checkpoint::restore(
-            &out.join(crate::checkpoint::FILE),
-            &mut sim,
-        )?)
+        let t = crate::checkpoint::restore(&out.join(crate::checkpoint::FILE), &mut sim)?;
+        clear_temporaries(out, &names)?;
+        Some(t)
     } else {
         clear_previous_run(out, &names)?;
         let case_path = out.join("case.toml");
