@@ -115,6 +115,12 @@ pub fn run_settings(path: &Path) -> Result<(String, Option<f64>, bool), CaseErro
         )));
     }
     let every = (!s[0].is_nan()).then_some(s[0]);
+    if every.is_some_and(|e| !(e.is_finite() && e > 0.0)) || !(s[1] == 0.0 || s[1] == 1.0) {
+        return Err(CaseError::Checkpoint(format!(
+            "{}: malformed run settings",
+            path.display()
+        )));
+    }
     Ok((text, every, s[1] != 0.0))
 }
 
@@ -140,13 +146,81 @@ fn per_body<'a>(
     Ok(values)
 }
 
+/// The one value of section `name`.
+fn single<T: Copy>(path: &Path, values: &[T], name: &str) -> Result<T, CaseError> {
+    match values {
+        [v] => Ok(*v),
+        _ => Err(CaseError::Checkpoint(format!(
+            "{}: section `{name}` holds {} values, not 1",
+            path.display(),
+            values.len()
+        ))),
+    }
+}
+
+/// Checks that every value of section `name` satisfies `ok` (described by `what`).
+fn all(
+    path: &Path,
+    values: &[f64],
+    name: &str,
+    what: &str,
+    ok: impl Fn(f64) -> bool,
+) -> Result<(), CaseError> {
+    match values.iter().position(|&v| !ok(v)) {
+        None => Ok(()),
+        Some(i) => Err(CaseError::Checkpoint(format!(
+            "{}: section `{name}` value {i} is {}, not {what}",
+            path.display(),
+            values[i]
+        ))),
+    }
+}
+
 /// Restores `sim` (built from the same case) from the checkpoint at `path`; returns its time.
+/// Every section is checked first: one time (finite, ≥ 0) and step count, fluid arrays of one
+/// length with finite values (positive densities, masses and smoothing lengths, positions
+/// within three times the case's box), finite body states.
 pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
     let err = |e: delfin_io::checkpoint::CheckpointError| CaseError::Checkpoint(e.to_string());
     let c = Checkpoint::read(path, &program()).map_err(err)?;
-    let time = c.f64s("time").map_err(err)?[0];
-    let steps = c.u64s("steps").map_err(err)?[0];
-    let position = unflat::<2>(c.f64s("position").map_err(err)?, "position")?;
+    let time = single(path, c.f64s("time").map_err(err)?, "time")?;
+    if !(time.is_finite() && time >= 0.0) {
+        return Err(CaseError::Checkpoint(format!(
+            "{}: its time {time} is not a finite time ≥ 0",
+            path.display()
+        )));
+    }
+    let steps = single(path, c.u64s("steps").map_err(err)?, "steps")?;
+    let finite = |v: f64| v.is_finite();
+    let positive = |v: f64| v.is_finite() && v > 0.0;
+    let (lo, hi) = (sim.domain.lower, sim.domain.upper);
+    let inside = |v: &[f64]| {
+        v.chunks(2).all(|x| {
+            (0..2).all(|k| {
+                let l = hi[k] - lo[k];
+                x[k].is_finite() && x[k] >= lo[k] - l && x[k] <= hi[k] + l
+            })
+        })
+    };
+    let raw = c.f64s("position").map_err(err)?;
+    if raw.is_empty() || !inside(raw) {
+        return Err(CaseError::Checkpoint(format!(
+            "{}: section `position` is empty or has a position outside the case's box",
+            path.display()
+        )));
+    }
+    for (name, what, ok) in [
+        ("velocity", "finite", &finite as &dyn Fn(f64) -> bool),
+        ("density", "a finite number > 0", &positive),
+        ("pressure", "finite", &finite),
+        ("mass", "a finite number > 0", &positive),
+        ("smoothing_length", "a finite number > 0", &positive),
+        ("bodies", "finite", &finite),
+        ("impulses", "finite", &finite),
+    ] {
+        all(path, c.f64s(name).map_err(err)?, name, what, ok)?;
+    }
+    let position = unflat::<2>(raw, "position")?;
     let n = position.len();
     // the count may differ from the one the case builds (particles inserted or removed)
     let f = &mut sim.fluid;

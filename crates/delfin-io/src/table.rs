@@ -58,11 +58,22 @@ impl CsvAppender {
     /// # Errors
     /// `InvalidData` if the existing header differs from `header`; I/O errors.
     pub fn resume(path: &Path, header: &[&str], t_max: f64) -> io::Result<Self> {
-        let text = match std::fs::read_to_string(path) {
-            Ok(t) => t,
-            Err(e) if e.kind() == io::ErrorKind::NotFound => return Self::create(path, header),
-            Err(e) => return Err(e),
-        };
+        match Self::kept_rows(path, header, t_max) {
+            Ok(kept) => Self::resume_with(path, header, kept),
+            Err(e) if e.kind() == io::ErrorKind::NotFound => Self::create(path, header),
+            Err(e) => Err(e),
+        }
+    }
+
+    /// What [`resume`](Self::resume) would keep of the table at `path`, worked out
+    /// without writing anything, so that a caller can check every file of a run
+    /// before it changes any.
+    ///
+    /// # Errors
+    /// `NotFound` when there is no file; `InvalidData` if its header differs
+    /// from `header`; other I/O errors.
+    pub fn kept_rows(path: &Path, header: &[&str], t_max: f64) -> io::Result<KeptRows> {
+        let text = std::fs::read_to_string(path)?;
         let want = header_line(header);
         let mut lines = text.split_inclusive('\n');
         if lines.next() != Some(want.as_str()) {
@@ -76,21 +87,33 @@ impl CsvAppender {
             ));
         }
         let mut kept = want.clone();
-        let mut rows = 0;
+        let mut times = Vec::new();
         for line in lines.filter(|l| l.ends_with('\n')) {
             let first = line.split(',').next().unwrap_or("").trim();
             match first.parse::<f64>() {
                 Ok(t) if t <= t_max => {
                     kept.push_str(line);
-                    rows += 1;
+                    times.push(t);
                 }
                 _ => {}
             }
         }
-        if kept.len() != text.len() {
-            atomic_write(path, kept.as_bytes())?;
+        let changed = kept.len() != text.len();
+        Ok(KeptRows {
+            text: kept,
+            times,
+            changed,
+        })
+    }
+
+    /// Continues the table at `path` with the rows `kept` (from
+    /// [`kept_rows`](Self::kept_rows)): rewrites the file (atomically) if rows are
+    /// dropped, and appends after them.
+    pub fn resume_with(path: &Path, header: &[&str], kept: KeptRows) -> io::Result<Self> {
+        if kept.changed {
+            atomic_write(path, kept.text.as_bytes())?;
         }
-        Self::open_append(path, header.len(), rows)
+        Self::open_append(path, header.len(), kept.times.len())
     }
 
     fn open_append(path: &Path, columns: usize, rows: usize) -> io::Result<Self> {
@@ -128,6 +151,15 @@ impl CsvAppender {
     pub fn path(&self) -> &Path {
         &self.path
     }
+}
+
+/// The rows of a table that a resume keeps ([`CsvAppender::kept_rows`]).
+#[derive(Debug, Clone)]
+pub struct KeptRows {
+    text: String,
+    /// The first column (the time) of each kept row, in order.
+    pub times: Vec<f64>,
+    changed: bool,
 }
 
 fn check_row(columns: usize, row: &[f64], index: usize) -> io::Result<()> {

@@ -32,7 +32,7 @@ impl fmt::Display for Location {
             Location::Position { path, line, column } => {
                 write!(f, "{}:{line}:{column}", path.display())
             }
-            Location::Set(text) => write!(f, "--set {text}"),
+            Location::Set(text) => write!(f, "--set {}", shorten(text)),
         }
     }
 }
@@ -106,37 +106,58 @@ pub enum ErrorKind {
 impl fmt::Display for ErrorKind {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            ErrorKind::Read(reason) => write!(f, "cannot read: {reason}"),
-            ErrorKind::Syntax(reason) => write!(f, "TOML syntax error: {reason}"),
+            ErrorKind::Read(reason) => write!(f, "cannot read: {}", one_line(reason)),
+            ErrorKind::Syntax(reason) => write!(f, "TOML syntax error: {}", one_line(reason)),
             ErrorKind::MissingCase { allowed } => {
                 write!(f, "missing key `case`{}", allowed_list(allowed))
             }
             ErrorKind::UnknownCase { name, allowed } => {
-                write!(f, "unknown case `{name}`{}", allowed_list(allowed))
+                write!(
+                    f,
+                    "unknown case `{}`{}",
+                    shorten(name),
+                    allowed_list(allowed)
+                )
             }
             ErrorKind::UnknownKey { key, allowed } if allowed.is_empty() => {
-                write!(f, "unknown key `{key}` (this case takes no parameters)")
+                write!(
+                    f,
+                    "unknown key `{}` (this case takes no parameters)",
+                    shorten(key)
+                )
             }
             ErrorKind::UnknownKey { key, allowed } => {
-                write!(f, "unknown key `{key}`{}", allowed_list(allowed))
+                write!(f, "unknown key `{}`{}", shorten(key), allowed_list(allowed))
             }
             ErrorKind::WrongType {
                 key,
                 expected,
                 found,
-            } => write!(f, "`{key}` must be {expected}, found {found}"),
+            } => write!(
+                f,
+                "`{}` must be {expected}, found {}",
+                shorten(key),
+                shorten(found)
+            ),
             ErrorKind::OutOfRange {
                 key,
                 value,
                 allowed,
-            } => write!(f, "`{key}` = {value} is out of range (allowed: {allowed})"),
+            } => write!(
+                f,
+                "`{}` = {} is out of range (allowed: {allowed})",
+                shorten(key),
+                shorten(value)
+            ),
             ErrorKind::NotOneOf {
                 key,
                 value,
                 allowed,
             } => write!(
                 f,
-                "`{key}` = {value} is not allowed{}",
+                "`{}` = {} is not allowed{}",
+                shorten(key),
+                shorten(value),
                 allowed_list(allowed)
             ),
             ErrorKind::MalformedSet => write!(f, "expected key=value (e.g. --set re=100)"),
@@ -147,8 +168,8 @@ impl fmt::Display for ErrorKind {
             ErrorKind::Invalid {
                 key: Some(key),
                 message,
-            } => write!(f, "`{key}`: {message}"),
-            ErrorKind::Invalid { key: None, message } => write!(f, "{message}"),
+            } => write!(f, "`{}`: {}", shorten(key), one_line(message)),
+            ErrorKind::Invalid { key: None, message } => write!(f, "{}", one_line(message)),
         }
     }
 }
@@ -183,8 +204,31 @@ impl fmt::Display for CaseFileError {
 
 impl std::error::Error for CaseFileError {}
 
+/// A value as an error message quotes it: on one line (line breaks and other control
+/// characters escaped) and at most 60 characters (a longer one keeps its first 40 and says how
+/// long it was).
+pub fn shorten(value: &str) -> String {
+    let escaped: String = value
+        .chars()
+        .map(|c| {
+            if c.is_control() {
+                c.escape_debug().to_string()
+            } else {
+                c.to_string()
+            }
+        })
+        .collect();
+    let count = escaped.chars().count();
+    if count <= 60 {
+        escaped
+    } else {
+        let head: String = escaped.chars().take(40).collect();
+        format!("{head}… ({} characters)", value.chars().count())
+    }
+}
+
 /// Collapses a message onto one line.
-pub(super) fn one_line(message: &str) -> String {
+pub(crate) fn one_line(message: &str) -> String {
     message.split_whitespace().collect::<Vec<_>>().join(" ")
 }
 

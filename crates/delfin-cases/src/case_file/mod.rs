@@ -21,7 +21,7 @@ use std::fmt::Display;
 use std::path::{Path, PathBuf};
 
 use error::{describe_value, from_serde, one_line};
-pub use error::{CaseFileError, ErrorKind, Location};
+pub use error::{shorten, CaseFileError, ErrorKind, Location};
 
 /// Where a key's value came from.
 #[derive(Debug, Clone, Copy)]

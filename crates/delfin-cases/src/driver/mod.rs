@@ -20,6 +20,7 @@
 mod lock;
 mod output;
 mod record;
+mod resume;
 
 pub use lock::{RunLock, LOCK_FILE};
 
@@ -150,10 +151,25 @@ fn run_in_pool(
     );
     let mut monitor = case.monitor();
     let shifting = sim.scheme().shift_statistics().is_some();
-    let resume_at = if resume {
-        let t = crate::checkpoint::restore(&out.join(crate::checkpoint::FILE), &mut sim)?;
+    let plan = if resume {
+        let plan = check_resume(
+            out,
+            &mut sim,
+            &resolved,
+            tf,
+            monitor.as_ref(),
+            &names,
+            shifting,
+            options.snapshots,
+        )?;
+        // everything is checked: from here on the directory is written
         clear_temporaries(out, &names)?;
-        Some(t)
+        if plan.restore_case {
+            let case_path = out.join("case.toml");
+            delfin_io::atomic_write(&case_path, resolved.as_bytes())
+                .map_err(CaseError::io(&case_path))?;
+        }
+        Some(plan)
     } else {
         clear_previous_run(out, &names)?;
         let case_path = out.join("case.toml");
@@ -167,7 +183,7 @@ fn run_in_pool(
         &names,
         shifting,
         options.snapshots,
-        resume_at,
+        plan,
     )?;
     record::write(out, &record)?;
     if !resume {
@@ -241,4 +257,34 @@ fn run_in_pool(
         record,
         failure,
     })
+}
+
+/// Restores `sim` from the checkpoint in `out` and checks every file a resume continues; writes
+/// nothing. A checkpoint or directory that does not fit is refused.
+#[allow(clippy::too_many_arguments)]
+fn check_resume(
+    out: &Path,
+    sim: &mut Simulation<2>,
+    resolved: &str,
+    tf: f64,
+    monitor: &dyn crate::case::Monitor,
+    names: &[String],
+    shifting: bool,
+    snapshots: bool,
+) -> Result<resume::Plan, CaseError> {
+    let path = out.join(crate::checkpoint::FILE);
+    let t = crate::checkpoint::restore(&path, sim).map_err(|e| match e {
+        CaseError::Checkpoint(m) => CaseError::Refused(format!("cannot resume: {m}")),
+        other => other,
+    })?;
+    if !(t >= 0.0 && t < tf) {
+        return Err(CaseError::Refused(format!(
+            "cannot resume: {}: its time {t} is not within the run (0 to tf = {tf})",
+            path.display()
+        )));
+    }
+    let tables = Outputs::tables(monitor, names.len(), shifting);
+    let mut prefixes = vec!["fluid".to_string()];
+    prefixes.extend(names.iter().cloned());
+    resume::plan(out, resolved, t, &tables, &prefixes, snapshots)
 }

@@ -2,6 +2,7 @@
 //! the ParaView frames of every particle set, opened fresh or, on resume, cut back to the
 //! checkpoint's time.
 
+use super::resume::Plan;
 use crate::case::Monitor;
 use crate::error::CaseError;
 use delfin_core::Simulation;
@@ -34,54 +35,89 @@ pub(super) struct Outputs {
 }
 
 impl Outputs {
-    /// Opens the files: fresh, or cut back to time `resume_at`. `names` are the bodies'.
+    /// The tables a run writes (name, header, rows per output): `bodies.csv` where there are
+    /// bodies, the case's series, `shift.csv` for shifting schemes.
+    pub(super) fn tables(
+        monitor: &dyn Monitor,
+        bodies: usize,
+        shifting: bool,
+    ) -> Vec<(&'static str, Vec<String>, usize)> {
+        let mut tables = Vec::new();
+        let strings = |h: &[&str]| h.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        if bodies > 0 {
+            tables.push(("bodies.csv", strings(&BODIES_HEADER), bodies));
+        }
+        tables.push((monitor.file(), monitor.header(), 1));
+        if shifting {
+            tables.push(("shift.csv", strings(&SHIFT_HEADER), 1));
+        }
+        tables
+    }
+
+    /// Opens the files: fresh, or (with a resume's `plan`, already checked) cut back to the
+    /// checkpoint's time. `names` are the bodies'.
     pub(super) fn open(
         out: &Path,
         monitor: &dyn Monitor,
         names: &[String],
         shifting: bool,
         snapshots: bool,
-        resume_at: Option<f64>,
+        plan: Option<Plan>,
     ) -> Result<Outputs, CaseError> {
         let series_file = monitor.file();
-        let header = monitor.header();
-        let header: Vec<&str> = header.iter().map(|s| s.as_str()).collect();
-        let csv = |name: &str, header: &[&str]| -> Result<CsvAppender, CaseError> {
-            let path = out.join(name);
-            match resume_at {
-                Some(t) => CsvAppender::resume(&path, header, t),
-                None => CsvAppender::create(&path, header),
-            }
-            .map_err(CaseError::io(&path))
-        };
-        let pvd = |name: String| -> Result<Collection, CaseError> {
-            let path = out.join(name);
-            match resume_at {
-                Some(t) => {
-                    let mut c = Collection::resume(&path).map_err(CaseError::io(&path))?;
-                    c.truncate_after(t).map_err(CaseError::io(&path))?;
-                    Ok(c)
+        let tables = Self::tables(monitor, names.len(), shifting);
+        let mut appenders = Vec::new();
+        let (collections, index) = match plan {
+            Some(plan) => {
+                for ((name, header, _), (_, kept)) in tables.iter().zip(plan.tables) {
+                    let path = out.join(name);
+                    let header: Vec<&str> = header.iter().map(|s| s.as_str()).collect();
+                    appenders.push(
+                        CsvAppender::resume_with(&path, &header, kept)
+                            .map_err(CaseError::io(&path))?,
+                    );
                 }
-                None => Ok(Collection::new(path)),
+                for c in &plan.collections {
+                    c.write().map_err(CaseError::io(c.path()))?;
+                }
+                (plan.collections, plan.outputs)
+            }
+            None => {
+                for (name, header, _) in &tables {
+                    let path = out.join(name);
+                    let header: Vec<&str> = header.iter().map(|s| s.as_str()).collect();
+                    appenders
+                        .push(CsvAppender::create(&path, &header).map_err(CaseError::io(&path))?);
+                }
+                let mut collections = vec![Collection::new(out.join("fluid.pvd"))];
+                collections.extend(
+                    names
+                        .iter()
+                        .map(|n| Collection::new(out.join(format!("{n}.pvd")))),
+                );
+                (collections, 0)
             }
         };
+        let mut appenders = appenders.into_iter();
         let bodies = if names.is_empty() {
             None
         } else {
-            Some(csv("bodies.csv", &BODIES_HEADER)?)
+            appenders.next()
         };
-        let series = csv(series_file, &header)?;
-        let shift = if shifting {
-            Some(csv("shift.csv", &SHIFT_HEADER)?)
+        let series = appenders.next().expect("the series table");
+        let shift = appenders.next();
+        let (fluid_pvd, body_pvds) = if collections.is_empty() {
+            (
+                Collection::new(out.join("fluid.pvd")),
+                names
+                    .iter()
+                    .map(|n| Collection::new(out.join(format!("{n}.pvd"))))
+                    .collect(),
+            )
         } else {
-            None
+            let mut c = collections.into_iter();
+            (c.next().expect("fluid.pvd"), c.collect())
         };
-        let fluid_pvd = pvd("fluid.pvd".into())?;
-        let body_pvds = names
-            .iter()
-            .map(|n| pvd(format!("{n}.pvd")))
-            .collect::<Result<Vec<_>, _>>()?;
-        let index = fluid_pvd.entries().len();
         Ok(Outputs {
             out: out.to_path_buf(),
             bodies,

@@ -35,6 +35,16 @@ impl Collection {
         }
     }
 
+    /// A collection at `path` listing `entries` (time, file name relative to the
+    /// `.pvd`'s directory); nothing is written until [`write`](Self::write) or the
+    /// next [`add`](Self::add).
+    pub fn with_entries(path: impl Into<PathBuf>, entries: Vec<(f64, String)>) -> Self {
+        Self {
+            path: path.into(),
+            entries,
+        }
+    }
+
     /// Continues the collection at `path` (for restarts): re-reads the
     /// snapshots an existing `.pvd` lists, or starts empty when there is no
     /// file. Combine with [`truncate_after`](Self::truncate_after) to forget

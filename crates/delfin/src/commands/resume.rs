@@ -18,8 +18,8 @@ pub fn run(dir: &Path, threads: Option<usize>, quiet: bool) -> Result<(), Failur
             path.display()
         )));
     }
-    let (text, checkpoint_every, snapshots) =
-        delfin_cases::checkpoint::run_settings(&path).map_err(|e| Failure::Run(e.to_string()))?;
+    let (text, checkpoint_every, snapshots) = delfin_cases::checkpoint::run_settings(&path)
+        .map_err(|e| Failure::Input(format!("cannot resume: {e}")))?;
     let input =
         CaseInput::from_text(&dir.join("case.toml"), &text, &names()).map_err(Failure::input)?;
     let case = delfin_cases::registry::parse(&input).map_err(Failure::input)?;

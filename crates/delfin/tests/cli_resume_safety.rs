@@ -1,0 +1,216 @@
+//! Command-line tests of `delfin resume` on damaged run directories (issue 14): every check
+//! comes before anything is written, so a refused resume (exit 2) leaves every file as it was;
+//! a deleted ParaView index is rebuilt from the frames on disk and a deleted `case.toml` from
+//! the checkpoint's copy.
+
+mod common;
+
+use common::{path_arg, pvd_datasets, run, stderr, tempdir};
+use delfin_io::checkpoint::Checkpoint;
+use std::fs;
+use std::path::Path;
+
+/// The program string of this build's checkpoints.
+fn program() -> String {
+    format!("delfin {}", env!("CARGO_PKG_VERSION"))
+}
+
+/// Every file in `dir` but the lock, with its bytes, sorted by name.
+fn contents(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut v: Vec<(String, Vec<u8>)> = fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap())
+        .filter(|e| e.file_name() != ".delfin.lock")
+        .map(|e| {
+            let bytes = fs::read(e.path()).unwrap();
+            (e.file_name().to_string_lossy().into_owned(), bytes)
+        })
+        .collect();
+    v.sort();
+    v
+}
+
+/// Copies the files of `from` into a new directory `to`.
+fn copy(from: &Path, to: &Path) {
+    fs::create_dir_all(to).unwrap();
+    for e in fs::read_dir(from).unwrap() {
+        let e = e.unwrap();
+        fs::copy(e.path(), to.join(e.file_name())).unwrap();
+    }
+}
+
+/// Runs `delfin run CASE … --checkpoint-every 0.5` to `tf` into `out`; `stop` runs only to
+/// the second checkpoint's time (the run is then resumable where a finished one is too).
+fn checkpointed(case: &str, tf: &str, out: &Path) {
+    let out = path_arg(out);
+    let tf = format!("tf={tf}");
+    let o = run(&[
+        "run",
+        case,
+        "--set",
+        "nx=10",
+        "--set",
+        &tf,
+        "--checkpoint-every",
+        "0.5",
+        "--out",
+        &out,
+        "--quiet",
+    ]);
+    assert!(o.status.success(), "{case}: {}", stderr(&o));
+}
+
+/// Asserts that `delfin resume dir` is refused with exit 2 and a one-line error mentioning
+/// `mention`, and that it changed no file.
+fn refused(dir: &Path, mention: &str) {
+    let before = contents(dir);
+    let o = run(&["resume", &path_arg(dir), "--quiet"]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{}: {err}", dir.display());
+    assert_eq!(err.trim().lines().count(), 1, "one line: {err}");
+    assert!(err.contains(mention), "`{mention}` not in: {err}");
+    let after = contents(dir);
+    let names = |c: &[(String, Vec<u8>)]| c.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
+    assert_eq!(
+        names(&after),
+        names(&before),
+        "{mention}: files added or removed"
+    );
+    for ((name, a), (_, b)) in after.iter().zip(&before) {
+        assert!(a == b, "{mention}: {name} changed by a refused resume");
+    }
+}
+
+/// Rewrites the checkpoint in `dir` with `edit` applied (the checksum stays valid).
+fn edit_checkpoint(dir: &Path, edit: impl FnOnce(&mut Checkpoint)) {
+    let path = dir.join("checkpoint.bin");
+    let mut c = Checkpoint::read(&path, &program()).unwrap();
+    edit(&mut c);
+    c.write(&path).unwrap();
+}
+
+#[test]
+fn a_damaged_directory_or_checkpoint_is_refused_before_anything_is_written() {
+    let dir = tempdir();
+    let base = dir.path().join("base");
+    checkpointed("cavity", "2", &base);
+    let other = dir.path().join("other");
+    checkpointed("poiseuille", "1", &other);
+    let mut k = 0;
+    let mut case = |mention: &str, damage: &dyn Fn(&Path)| {
+        k += 1;
+        let d = dir.path().join(format!("d{k}"));
+        copy(&base, &d);
+        damage(&d);
+        refused(&d, mention);
+    };
+    case("fluid.pvd", &|d| {
+        fs::write(d.join("fluid.pvd"), "garbage<<<\n").unwrap()
+    });
+    case("case.toml", &|d| {
+        fs::copy(other.join("checkpoint.bin"), d.join("checkpoint.bin")).unwrap();
+    });
+    case("`re`", &|d| {
+        let text = fs::read_to_string(d.join("case.toml")).unwrap();
+        let edited: String = text
+            .lines()
+            .map(|l| {
+                if l.starts_with("re ") {
+                    "re = 1000.0"
+                } else {
+                    l
+                }
+            })
+            .map(|l| format!("{l}\n"))
+            .collect();
+        fs::write(d.join("case.toml"), edited).unwrap();
+    });
+    case("series.csv", &|d| {
+        fs::remove_file(d.join("series.csv")).unwrap()
+    });
+    case("fluid_00001.vtu", &|d| {
+        fs::remove_file(d.join("fluid_00001.vtu")).unwrap()
+    });
+    case("bodies.csv", &|d| {
+        let text = fs::read_to_string(d.join("bodies.csv")).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        fs::write(
+            d.join("bodies.csv"),
+            lines[..lines.len() - 4].join("\n") + "\n",
+        )
+        .unwrap();
+    });
+    case("checkpoint", &|d| {
+        let mut bytes = fs::read(d.join("checkpoint.bin")).unwrap();
+        let middle = bytes.len() / 2;
+        bytes[middle] ^= 0xff;
+        fs::write(d.join("checkpoint.bin"), bytes).unwrap();
+    });
+    // valid checksums, malformed content
+    case("`time`", &|d| {
+        edit_checkpoint(d, |c| c.put_f64("time", &[]))
+    });
+    case("`steps`", &|d| {
+        edit_checkpoint(d, |c| c.put_u64("steps", &[]))
+    });
+    case("NaN", &|d| {
+        edit_checkpoint(d, |c| c.put_f64("time", &[f64::NAN]))
+    });
+    case("-1", &|d| {
+        edit_checkpoint(d, |c| c.put_f64("time", &[-1.0]))
+    });
+    case("within the run", &|d| {
+        edit_checkpoint(d, |c| c.put_f64("time", &[5.0]))
+    });
+    case("position", &|d| {
+        edit_checkpoint(d, |c| {
+            let mut p = c.f64s("position").unwrap().to_vec();
+            p[7] = 1e300;
+            c.put_f64("position", &p);
+        })
+    });
+    case("density", &|d| {
+        edit_checkpoint(d, |c| {
+            let mut p = c.f64s("density").unwrap().to_vec();
+            p[3] = -1.0;
+            c.put_f64("density", &p);
+        })
+    });
+    case("unequal", &|d| {
+        edit_checkpoint(d, |c| {
+            let p = c.f64s("mass").unwrap().to_vec();
+            c.put_f64("mass", &p[1..]);
+        })
+    });
+    case("run settings", &|d| {
+        edit_checkpoint(d, |c| c.put_f64("run_settings", &[-1.0, 1.0]))
+    });
+}
+
+#[test]
+fn a_deleted_index_is_rebuilt_from_the_frames_and_a_deleted_case_file_restored() {
+    let dir = tempdir();
+    let base = dir.path().join("base");
+    checkpointed("cavity", "2", &base);
+    let d = dir.path().join("d");
+    copy(&base, &d);
+    for f in ["fluid.pvd", "lid.pvd", "case.toml"] {
+        fs::remove_file(d.join(f)).unwrap();
+    }
+    let o = run(&["resume", &path_arg(&d), "--quiet"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // the resumed run ends as the uninterrupted one did, every frame and index included
+    for (name, bytes) in contents(&base) {
+        if name != "run.json" {
+            assert!(fs::read(d.join(&name)).unwrap() == bytes, "{name} differs");
+        }
+    }
+    let lid = pvd_datasets(&d.join("lid.pvd"));
+    let mut files: Vec<&String> = lid.iter().map(|(_, f)| f).collect();
+    files.dedup();
+    assert_eq!(
+        files.len(),
+        lid.len(),
+        "lid.pvd lists a frame twice: {lid:?}"
+    );
+}
