@@ -67,6 +67,18 @@ pub trait Case: Send + Sync {
         serde_json::to_value(table).expect("TOML values are JSON values")
     }
 
+    /// The particles and ghosts the case's parameters ask for, estimated without building
+    /// them (checked against the machine's memory before [`setup`](Self::setup)). The
+    /// default is the square of the resolution plus a border of ghosts; a case whose size
+    /// depends on other parameters too overrides it.
+    fn footprint(&self) -> crate::guard::Footprint {
+        let n = self.resolution() as f64 + 8.0;
+        crate::guard::Footprint {
+            particles: n * n,
+            parameters: "nx",
+        }
+    }
+
     /// Builds the particles, walls and scheme.
     fn setup(&self) -> Result<Setup, ParameterError>;
 

@@ -2,6 +2,26 @@
 
 use std::path::PathBuf;
 
+/// A number as a message quotes it: as Rust prints it, or in exponent notation where that
+/// would be longer than 16 characters (`1e308`, not 309 digits).
+pub fn number(x: f64) -> String {
+    let s = x.to_string();
+    if s.len() > 16 {
+        format!("{x:e}")
+    } else {
+        s
+    }
+}
+
+/// [`number`] for a value already printed: a long number printed again in exponent
+/// notation, anything else unchanged.
+pub fn short_value(s: String) -> String {
+    match s.parse::<f64>() {
+        Ok(x) if s.len() > 16 => format!("{x:e}"),
+        _ => s,
+    }
+}
+
 /// A parameter outside its allowed range: names the field, its value and what is allowed.
 #[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
 #[error("invalid {field} = {value}: allowed {allowed}")]

@@ -20,6 +20,7 @@ pub mod compare;
 pub mod driver;
 mod error;
 pub mod ghia;
+pub mod guard;
 pub mod mersenne;
 pub mod references;
 pub mod registry;
@@ -33,4 +34,4 @@ pub mod validation;
 pub mod walls;
 
 pub use case::{Case, Monitor, Setup};
-pub use error::{CaseError, ParameterError};
+pub use error::{number, CaseError, ParameterError};

@@ -3,6 +3,7 @@
 
 use crate::driver::{DriverOptions, Progress};
 use crate::error::CaseError;
+use crate::guard::Limits;
 use crate::taylor_green::{Metrics, TaylorGreen};
 use crate::validation::{column, read_csv};
 use serde_json::Value;
@@ -32,8 +33,18 @@ pub fn run_taylor_green(
     options: &DriverOptions,
     progress: &mut (dyn Progress + Send),
 ) -> Result<RunSummary, CaseError> {
+    run_taylor_green_with_limits(case, options, Limits::default(), progress)
+}
+
+/// [`run_taylor_green`] within the resource guards of `limits`.
+pub fn run_taylor_green_with_limits(
+    case: &TaylorGreen,
+    options: &DriverOptions,
+    limits: Limits,
+    progress: &mut (dyn Progress + Send),
+) -> Result<RunSummary, CaseError> {
     case.validate()?;
-    let finished = crate::driver::run(case, options, false, progress)?;
+    let finished = crate::driver::run_with_limits(case, options, false, limits, progress)?;
     let (header, rows) = read_csv(&options.out.join("metrics.csv"))?;
     let columns: Vec<Vec<f64>> = Metrics::HEADER
         .iter()

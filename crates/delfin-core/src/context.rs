@@ -16,7 +16,7 @@ use crate::boundary::{Boundary, Ghosts};
 use crate::counters::Counters;
 use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
-use crate::neighbours::{BoxTooSmall, NeighbourList, NeighbourSearch};
+use crate::neighbours::{GridError, NeighbourList, NeighbourSearch};
 use crate::particles::ParticleSet;
 use crate::schemes::SchemeParameters;
 use crate::smoothing::{LengthsRef, SmoothingLengths};
@@ -160,7 +160,7 @@ impl<const D: usize> Evaluation<D> {
         boundary: &mut Boundary<D>,
         domain: &Domain<D>,
         time: f64,
-    ) -> Result<(), BoxTooSmall>
+    ) -> Result<(), GridError>
     where
         Dim<D>: Rotations<D>,
     {

@@ -36,6 +36,47 @@ impl std::fmt::Display for BoxTooSmall {
 
 impl std::error::Error for BoxTooSmall {}
 
+/// The most cells a grid may have for `n` particles: far more than a run whose particles stay
+/// in its box ever needs, and few enough to allocate.
+fn max_cells(n: usize) -> f64 {
+    64.0 * n as f64 + (1u64 << 22) as f64
+}
+
+/// Why the particles cannot be binned into a cell grid.
+#[derive(Debug, Clone, PartialEq)]
+pub enum GridError {
+    /// A periodic box is too small for the search radius.
+    BoxTooSmall(BoxTooSmall),
+    /// The particles spread over more cells than [`max_cells`] allows (a particle far outside
+    /// the box, or at a non-finite position).
+    TooManyCells {
+        /// The cells their bounding box would need (may be infinite or NaN).
+        cells: f64,
+        /// The particles.
+        particles: usize,
+    },
+}
+
+impl std::fmt::Display for GridError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            GridError::BoxTooSmall(b) => b.fmt(f),
+            GridError::TooManyCells { cells, particles } => write!(
+                f,
+                "{particles} particles spread over {cells:.3e} cells of the neighbour grid: a particle has left the box or is not finite"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for GridError {}
+
+impl From<BoxTooSmall> for GridError {
+    fn from(b: BoxTooSmall) -> Self {
+        GridError::BoxTooSmall(b)
+    }
+}
+
 /// Uniform cell grid with the particles binned by a stable counting sort.
 #[derive(Debug, Clone)]
 pub struct CellGrid<const D: usize> {
@@ -78,7 +119,7 @@ impl<const D: usize> CellGrid<D> {
         positions: &[Vector<D>],
         domain: &Domain<D>,
         radius: f64,
-    ) -> Result<(), BoxTooSmall> {
+    ) -> Result<(), GridError> {
         let mut lo = [f64::INFINITY; D];
         let mut hi = [f64::NEG_INFINITY; D];
         for x in positions {
@@ -88,6 +129,7 @@ impl<const D: usize> CellGrid<D> {
             }
         }
         let mut total = 1usize;
+        let mut total_f = 1.0f64;
         for k in 0..D {
             self.periodic[k] = domain.periodic[k];
             if domain.periodic[k] {
@@ -97,9 +139,18 @@ impl<const D: usize> CellGrid<D> {
                         axis: k,
                         length: l,
                         radius,
+                    }
+                    .into());
+                }
+                let span = (Self::SPLIT as f64 * l / radius).floor().max(1.0);
+                total_f *= span;
+                if !(total_f <= max_cells(positions.len())) {
+                    return Err(GridError::TooManyCells {
+                        cells: total_f,
+                        particles: positions.len(),
                     });
                 }
-                let n = ((Self::SPLIT as f64 * l / radius).floor() as usize).max(1);
+                let n = span as usize;
                 self.origin[k] = domain.lower[k];
                 self.cells[k] = n;
                 self.cell_size[k] = l / n as f64;
@@ -109,7 +160,15 @@ impl<const D: usize> CellGrid<D> {
                     hi[k] = 0.0;
                 }
                 let size = radius / Self::SPLIT as f64;
-                let n = ((hi[k] - lo[k]) / size).floor() as usize + 1;
+                let span = ((hi[k] - lo[k]) / size).floor() + 1.0;
+                total_f *= span;
+                if !(total_f <= max_cells(positions.len())) {
+                    return Err(GridError::TooManyCells {
+                        cells: total_f,
+                        particles: positions.len(),
+                    });
+                }
+                let n = span as usize;
                 self.origin[k] = lo[k];
                 self.cells[k] = n;
                 self.cell_size[k] = size;
@@ -445,7 +504,7 @@ impl<const D: usize> NeighbourSearch<D> {
         &mut self,
         positions: &[Vector<D>],
         domain: &Domain<D>,
-    ) -> Result<bool, BoxTooSmall> {
+    ) -> Result<bool, GridError> {
         if self.built && self.reference.len() == positions.len() {
             let limit = 0.25 * self.skin * self.skin;
             let moved = positions

@@ -58,6 +58,9 @@ pub enum Command {
         /// Override a parameter: key=value (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
+        /// Accept a case whose memory estimate exceeds this machine's memory.
+        #[arg(long)]
+        allow_large: bool,
     },
     /// List the presets with one-line descriptions.
     Presets,
@@ -69,6 +72,27 @@ pub enum Command {
         #[arg(long, allow_negative_numbers = true)]
         threads: Option<usize>,
     },
+}
+
+/// The resource guards' overrides.
+#[derive(Args, Debug, Clone, Copy)]
+pub struct GuardArgs {
+    /// Run even where the memory estimate (1 KiB per particle) exceeds this machine's memory.
+    #[arg(long)]
+    pub allow_large: bool,
+    /// Run even above 10⁹ time steps or 10⁵ outputs.
+    #[arg(long)]
+    pub allow_long: bool,
+}
+
+impl GuardArgs {
+    /// The limits these flags leave.
+    pub fn limits(self) -> delfin_cases::guard::Limits {
+        delfin_cases::guard::Limits {
+            allow_large: self.allow_large,
+            allow_long: self.allow_long,
+        }
+    }
 }
 
 /// Options of `run`.
@@ -86,11 +110,14 @@ pub struct RunArgs {
     #[arg(long, allow_negative_numbers = true)]
     pub threads: Option<usize>,
     /// Write a checkpoint every this much simulated time.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub checkpoint_every: Option<f64>,
     /// Do not write ParaView snapshots.
     #[arg(long)]
     pub no_snapshots: bool,
+    /// Overrides of the resource guards.
+    #[command(flatten)]
+    pub guards: GuardArgs,
 }
 
 /// The studies of `validate`: the Taylor–Green convergence study over schemes, or any
@@ -173,13 +200,13 @@ pub enum CompareCase {
 #[derive(Args, Debug, Clone)]
 pub struct FlowArgs {
     /// Initial random perturbation as a fraction of Δx, in [0, 1).
-    #[arg(long, default_value_t = 0.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.0, allow_hyphen_values = true)]
     pub perturb: f64,
     /// Reynolds number.
-    #[arg(long, default_value_t = 100.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 100.0, allow_hyphen_values = true)]
     pub re: f64,
     /// Final time (errors are reported there).
-    #[arg(long, default_value_t = 2.0, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 2.0, allow_hyphen_values = true)]
     pub tf: f64,
 }
 
@@ -193,7 +220,7 @@ pub struct CaseArgs {
     #[command(flatten)]
     pub flow: FlowArgs,
     /// Time between outputs.
-    #[arg(long, default_value_t = 0.04, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 0.04, allow_hyphen_values = true)]
     pub output_interval: f64,
     /// Worker threads (default: all cores).
     #[arg(long, allow_negative_numbers = true)]
@@ -216,14 +243,17 @@ pub struct TaylorGreenArgs {
     #[arg(long)]
     pub no_snapshots: bool,
     /// PST prefactor on m_j/(ρ_i + ρ_j): 1 or 2.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub shift_factor: Option<f64>,
     /// Acoustic CFL number of the δ family.
-    #[arg(long, allow_negative_numbers = true)]
+    #[arg(long, allow_hyphen_values = true)]
     pub cfl: Option<f64>,
     /// Freeze the diffusive terms over the RK4 stages (true/false).
     #[arg(long)]
     pub frozen_diffusion: Option<bool>,
+    /// Overrides of the resource guards.
+    #[command(flatten)]
+    pub guards: GuardArgs,
 }
 
 /// Options of `compare taylor-green`.
@@ -253,7 +283,7 @@ pub struct BenchArgs {
     #[arg(long, value_delimiter = ',', default_value = "1,2")]
     pub threads: Vec<usize>,
     /// Particle-steps per measurement.
-    #[arg(long, default_value_t = 4.0e6, allow_negative_numbers = true)]
+    #[arg(long, default_value_t = 4.0e6, allow_hyphen_values = true)]
     pub work: f64,
     /// Where to write the JSON results.
     #[arg(long, default_value = "bench.json")]

@@ -11,11 +11,15 @@ use std::path::Path;
 /// as `TaylorGreen::validate`.
 const NX_RANGE: RangeInclusive<i64> = 4..=20_000;
 
-/// The worker threads for `--threads K`: K (at least 1), or all cores when not given.
+/// The most worker threads a command takes: far more than any machine's cores, few enough
+/// that the system does not refuse them or spend a run switching between them.
+pub const MAX_THREADS: usize = 1024;
+
+/// The worker threads for `--threads K`: K (1 to [`MAX_THREADS`]), or all cores when not given.
 pub fn threads(requested: Option<usize>) -> Result<usize, Failure> {
     match requested {
         Some(k) => {
-            no_zero_threads(&[k], "an integer ≥ 1")?;
+            no_zero_threads(&[k], "an integer from 1 to 1024")?;
             Ok(k)
         }
         None => Ok(std::thread::available_parallelism()
@@ -26,13 +30,13 @@ pub fn threads(requested: Option<usize>) -> Result<usize, Failure> {
 
 /// A list of thread counts (`bench --threads 1,2`): each at least 1.
 pub fn thread_counts(counts: &[usize]) -> Result<(), Failure> {
-    no_zero_threads(counts, "integers ≥ 1")
+    no_zero_threads(counts, "integers from 1 to 1024")
 }
 
 fn no_zero_threads(counts: &[usize], allowed: &str) -> Result<(), Failure> {
-    if counts.contains(&0) {
+    if let Some(k) = counts.iter().find(|&&k| k == 0 || k > MAX_THREADS) {
         return Err(Failure::Input(format!(
-            "invalid --threads = 0: allowed {allowed}"
+            "invalid --threads = {k}: allowed {allowed}"
         )));
     }
     Ok(())

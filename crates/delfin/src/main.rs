@@ -26,7 +26,11 @@ fn dispatch(command: Command, quiet: bool) -> Result<(), Failure> {
             Ok(())
         }
         Command::Run(a) => commands::run::run(&a, quiet),
-        Command::Check { file, sets } => commands::check::run(&file, &sets),
+        Command::Check {
+            file,
+            sets,
+            allow_large,
+        } => commands::check::run(&file, &sets, allow_large),
         Command::Presets => {
             commands::presets::run();
             Ok(())

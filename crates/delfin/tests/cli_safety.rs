@@ -171,3 +171,161 @@ fn a_fresh_run_removes_every_file_of_the_previous_run_and_keeps_the_users() {
     assert_eq!(code, Some(2), "{err}");
     assert_eq!(contents(&out), before);
 }
+
+#[test]
+fn values_that_would_crash_exhaust_memory_or_never_end_are_refused_up_front() {
+    let dir = tempdir();
+    let out = dir.path().join("never");
+    let o = path_arg(&out);
+    let cases: Vec<(Vec<&str>, Vec<&str>)> = vec![
+        (
+            vec![
+                "run",
+                "hydrostatic",
+                "--set",
+                "nx=8",
+                "--set",
+                "tf=0.01",
+                "--set",
+                "depth=1e308",
+                "--out",
+                &o,
+            ],
+            vec!["depth", "1e308"],
+        ),
+        (
+            vec!["check", "hydrostatic", "--set", "width=1e308"],
+            vec!["width", "1e308"],
+        ),
+        (
+            vec!["check", "hydrostatic", "--set", "depth=1e-300"],
+            vec!["depth"],
+        ),
+        (
+            vec!["check", "hydrostatic", "--set", "width=1e9"],
+            vec!["width"],
+        ),
+        (
+            vec![
+                "check",
+                "hydrostatic",
+                "--set",
+                "width=1e4",
+                "--set",
+                "depth=1e-3",
+            ],
+            vec!["width"],
+        ),
+        (
+            vec![
+                "check",
+                "cylinder",
+                "--set",
+                "nx=200",
+                "--set",
+                "length=2000",
+                "--set",
+                "width=100",
+            ],
+            vec!["nx, length and width", "particles"],
+        ),
+        (
+            vec!["taylor-green", "--nx", "20000", "--out", &o],
+            vec!["nx", "memory", "--allow-large"],
+        ),
+        (
+            vec!["taylor-green", "--tf", "1e308", "--out", &o],
+            vec!["steps", "1e308", "--allow-long"],
+        ),
+        (
+            vec!["taylor-green", "--re", "1e-300", "--out", &o],
+            vec!["steps", "--allow-long"],
+        ),
+        (
+            vec!["taylor-green", "--tf", "-inf", "--out", &o],
+            vec!["--tf", "-inf"],
+        ),
+        (
+            vec![
+                "run",
+                "cavity",
+                "--set",
+                "output_interval=1e-300",
+                "--out",
+                &o,
+            ],
+            vec!["outputs", "1e-300", "--allow-long"],
+        ),
+        (
+            vec!["bench", "--work", "inf", "--out", &o],
+            vec!["--work", "inf"],
+        ),
+        (
+            vec!["taylor-green", "--threads", "5000", "--out", &o],
+            vec!["--threads", "1024"],
+        ),
+        (
+            vec!["run", "cavity", "--threads", "1025", "--out", &o],
+            vec!["--threads", "1024"],
+        ),
+    ];
+    for (args, mentions) in cases {
+        let args: Vec<String> = args.iter().map(|s| s.to_string()).collect();
+        common::assert_input_error(&args, &out, &mentions);
+    }
+}
+
+#[test]
+fn case_file_errors_are_one_short_line() {
+    let dir = tempdir();
+    let bom = dir.path().join("bom.toml");
+    fs::write(&bom, "\u{feff}case = \"cavity\"\nnx = 5\n").unwrap();
+    let multi = dir.path().join("multi.toml");
+    fs::write(&multi, "case = \"cavity\"\nscheme = \"\"\"a\nb\nc\"\"\"\n").unwrap();
+    let long = dir.path().join("long.toml");
+    fs::write(
+        &long,
+        format!(
+            "case = \"cavity\"\nscheme = \"{}\"\n",
+            "x".repeat(5_000_000)
+        ),
+    )
+    .unwrap();
+    let long_key = format!("{}=1", "k".repeat(100_000));
+    let nowhere = dir.path().join("nowhere");
+    for (args, mention, limit) in [
+        (
+            vec!["check".to_string(), path_arg(&bom)],
+            "bom.toml:2:",
+            200,
+        ),
+        (
+            vec!["check".to_string(), path_arg(&multi)],
+            "a\\nb\\nc",
+            400,
+        ),
+        (
+            vec!["check".to_string(), path_arg(&long)],
+            "5000000 characters",
+            400,
+        ),
+        (
+            vec!["check".into(), "cavity".into(), "--set".into(), long_key],
+            "100000 characters",
+            400,
+        ),
+    ] {
+        let o = run(&args);
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+        assert!(
+            err.len() < limit,
+            "{} bytes: {}",
+            err.len(),
+            &err[..200.min(err.len())]
+        );
+        assert!(err.contains(mention), "`{mention}` not in {err}");
+        assert!(!nowhere.exists());
+    }
+}

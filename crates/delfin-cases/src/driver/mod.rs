@@ -28,6 +28,7 @@ pub use output::{BODIES_HEADER, SHIFT_HEADER};
 
 use crate::case::Case;
 use crate::error::CaseError;
+use crate::guard::Limits;
 use crate::Setup;
 use delfin_core::Simulation;
 use output::{clear_previous_run, clear_temporaries, Outputs};
@@ -90,13 +91,27 @@ pub fn prepare_output(dir: &Path) -> Result<(), CaseError> {
 }
 
 /// Runs `case` from its start, or with `resume` from the checkpoint in `options.out`, into
-/// `options.out`.
+/// `options.out`, within the default resource limits ([`run_with_limits`]).
 pub fn run(
     case: &dyn Case,
     options: &DriverOptions,
     resume: bool,
     progress: &mut (dyn Progress + Send),
 ) -> Result<Finished, CaseError> {
+    run_with_limits(case, options, resume, Limits::default(), progress)
+}
+
+/// [`run`] with the resource guards of `limits`: the case's memory estimate is checked before
+/// it is built, and the steps and outputs it would take before anything is written
+/// ([`crate::guard`]); the run directory is locked for as long as the run writes into it.
+pub fn run_with_limits(
+    case: &dyn Case,
+    options: &DriverOptions,
+    resume: bool,
+    limits: Limits,
+    progress: &mut (dyn Progress + Send),
+) -> Result<Finished, CaseError> {
+    crate::guard::check_size(case, limits)?;
     let setup = case.setup()?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(options.threads.max(1))
@@ -107,13 +122,7 @@ pub fn run(
                 options.threads
             ))
         })?;
-    std::fs::create_dir_all(&options.out).map_err(|source| CaseError::Output {
-        path: options.out.clone(),
-        source,
-    })?;
-    // held until the run ends: a second run or resume into the directory is refused
-    let _lock = RunLock::acquire(&options.out)?;
-    pool.install(|| run_in_pool(case, setup, options, resume, progress))
+    pool.install(|| run_in_pool(case, setup, options, resume, limits, progress))
 }
 
 fn run_in_pool(
@@ -121,6 +130,7 @@ fn run_in_pool(
     setup: Setup,
     options: &DriverOptions,
     resume: bool,
+    limits: Limits,
     progress: &mut (dyn Progress + Send),
 ) -> Result<Finished, CaseError> {
     let out = &options.out;
@@ -151,6 +161,15 @@ fn run_in_pool(
     );
     let mut monitor = case.monitor();
     let shifting = sim.scheme().shift_statistics().is_some();
+    if !resume {
+        crate::guard::check_length(0.0, tf, sim.time_step(), output_interval, limits)?;
+    }
+    std::fs::create_dir_all(out).map_err(|source| CaseError::Output {
+        path: out.clone(),
+        source,
+    })?;
+    // held until the run ends: a second run or resume into the directory is refused
+    let _lock = RunLock::acquire(out)?;
     let plan = if resume {
         let plan = check_resume(
             out,

@@ -133,30 +133,30 @@ impl TaylorGreen {
             return bad("nx", self.nx.to_string(), "an integer in [4, 20000]");
         }
         if !(self.perturb >= 0.0 && self.perturb < 1.0) {
-            return bad("perturb", self.perturb.to_string(), "a number in [0, 1)");
+            return bad("perturb", crate::number(self.perturb), "a number in [0, 1)");
         }
         if !(self.re > 0.0 && self.re.is_finite()) {
-            return bad("re", self.re.to_string(), "a positive number");
+            return bad("re", crate::number(self.re), "a positive number");
         }
         if !(self.tf > 0.0 && self.tf.is_finite()) {
-            return bad("tf", self.tf.to_string(), "a positive number");
+            return bad("tf", crate::number(self.tf), "a positive number");
         }
         if !(self.output_interval > 0.0 && self.output_interval.is_finite()) {
             return bad(
                 "output-interval",
-                self.output_interval.to_string(),
+                crate::number(self.output_interval),
                 "a positive number",
             );
         }
         self.kind()?;
         if let Some(f) = self.shift_factor {
             if !(f > 0.0 && f <= 4.0) {
-                return bad("shift-factor", f.to_string(), "a number in (0, 4]");
+                return bad("shift-factor", crate::number(f), "a number in (0, 4]");
             }
         }
         if let Some(c) = self.cfl {
             if !(c > 0.0 && c <= 4.0) {
-                return bad("cfl", c.to_string(), "a number in (0, 4]");
+                return bad("cfl", crate::number(c), "a number in (0, 4]");
             }
         }
         Ok(())

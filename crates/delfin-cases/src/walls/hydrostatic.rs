@@ -84,9 +84,17 @@ impl Case for Hydrostatic {
 
     fn validate(&self) -> Result<(), ParameterError> {
         check_range("nx", self.nx, 8, 1000, "8 to 1000")?;
-        check_positive("depth", self.depth)?;
-        check_positive("width", self.width)?;
-        check_positive("gravity", self.gravity)?;
+        check_range("depth", self.depth, 1e-3, 1e4, "1e-3 to 1e4 m")?;
+        check_range("width", self.width, 1e-3, 1e4, "1e-3 to 1e4 m")?;
+        let columns = self.nx as f64 * self.width / self.depth;
+        if !(8.0..=1e5).contains(&columns) {
+            return Err(ParameterError {
+                field: "width",
+                value: self.width.to_string(),
+                allowed: "8 to 100000 particles across (nx × width / depth)",
+            });
+        }
+        check_range("gravity", self.gravity, 1e-2, 1e3, "1e-2 to 1e3 m/s²")?;
         check_positive("re", self.re)?;
         check_positive("tf", self.tf)?;
         check_positive("output_interval", self.output_interval)?;
@@ -221,6 +229,14 @@ impl Case for Hydrostatic {
 
     fn resolution(&self) -> usize {
         self.nx
+    }
+
+    fn footprint(&self) -> crate::guard::Footprint {
+        let (rows, columns) = (self.nx as f64, self.nx as f64 * self.width / self.depth);
+        crate::guard::Footprint {
+            particles: (rows + 8.0) * (columns + 8.0),
+            parameters: "nx, width and depth",
+        }
     }
 
     fn with_resolution(&self, nx: usize) -> Box<dyn Case> {

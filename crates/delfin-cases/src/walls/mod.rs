@@ -52,7 +52,7 @@ pub fn check_range<T: PartialOrd + std::fmt::Display>(
     } else {
         Err(crate::ParameterError {
             field,
-            value: value.to_string(),
+            value: crate::error::short_value(value.to_string()),
             allowed,
         })
     }
@@ -65,7 +65,7 @@ pub fn check_positive(field: &'static str, value: f64) -> Result<(), crate::Para
     } else {
         Err(crate::ParameterError {
             field,
-            value: value.to_string(),
+            value: crate::error::short_value(value.to_string()),
             allowed: "a finite number > 0",
         })
     }

@@ -18,7 +18,7 @@ use crate::boundary::Boundary;
 use crate::context::Evaluation;
 use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
-use crate::neighbours::BoxTooSmall;
+use crate::neighbours::GridError;
 use crate::particles::ParticleSet;
 
 /// Statistics of the particle shifts |δr|/Δx, accumulated over the run.
@@ -75,8 +75,9 @@ impl ShiftStatistics {
 /// Errors a scheme can raise while it is built or stepped.
 #[derive(Debug, Clone, PartialEq)]
 pub enum SchemeError {
-    /// The periodic box is too small for the neighbour radius.
-    Box(BoxTooSmall),
+    /// The particles do not fit a neighbour grid (a periodic box too small for the radius, or
+    /// particles spread far beyond the box).
+    Box(GridError),
     /// The scheme cannot integrate free bodies.
     FreeBodiesUnsupported(&'static str),
     /// The scheme does not step with this integrator.
@@ -106,8 +107,8 @@ impl std::fmt::Display for SchemeError {
 
 impl std::error::Error for SchemeError {}
 
-impl From<BoxTooSmall> for SchemeError {
-    fn from(b: BoxTooSmall) -> Self {
+impl From<GridError> for SchemeError {
+    fn from(b: GridError) -> Self {
         SchemeError::Box(b)
     }
 }

@@ -20,9 +20,9 @@ pub fn run(b: &BenchArgs, quiet: bool) -> Result<(), Failure> {
     let schemes = checks::schemes(b.schemes.as_deref(), &DEFAULT_SCHEMES)?;
     checks::nx_list(&b.nx, true)?;
     checks::thread_counts(&b.threads)?;
-    if b.work.is_nan() || b.work <= 0.0 {
+    if !(b.work > 0.0 && b.work <= 1e12) {
         return Err(Failure::Input(format!(
-            "invalid --work = {}: allowed a positive number",
+            "invalid --work = {}: allowed a positive number up to 1e12 particle-steps",
             b.work
         )));
     }

@@ -17,6 +17,7 @@ use crate::failure::Failure;
 use crate::progress::Bar;
 use delfin_cases::case_file::CaseInput;
 use delfin_cases::driver::DriverOptions;
+use delfin_cases::guard::Limits;
 use delfin_cases::registry::names;
 use delfin_cases::taylor_green::TaylorGreen;
 use delfin_cases::{Case, CaseError};
@@ -58,10 +59,11 @@ fn run_case(
     case: &dyn Case,
     options: &DriverOptions,
     resume: bool,
+    limits: Limits,
     quiet: bool,
 ) -> Result<(), Failure> {
     let mut bar = Bar::new(quiet);
-    let finished = delfin_cases::driver::run(case, options, resume, &mut bar)
+    let finished = delfin_cases::driver::run_with_limits(case, options, resume, limits, &mut bar)
         .map_err(Failure::from_case_keys)?;
     if let Some(f) = finished.failure {
         return Err(Failure::Run(f));

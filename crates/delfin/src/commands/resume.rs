@@ -5,6 +5,7 @@ use crate::checks;
 use crate::failure::Failure;
 use delfin_cases::case_file::CaseInput;
 use delfin_cases::driver::DriverOptions;
+use delfin_cases::guard::Limits;
 use delfin_cases::registry::names;
 use std::path::Path;
 
@@ -30,5 +31,6 @@ pub fn run(dir: &Path, threads: Option<usize>, quiet: bool) -> Result<(), Failur
         checkpoint_every,
         stop_at: None,
     };
-    run_case(case.as_ref(), &options, true, quiet)
+    // the run was accepted when it started: only the hard bounds apply
+    run_case(case.as_ref(), &options, true, Limits::NONE, quiet)
 }

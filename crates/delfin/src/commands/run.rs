@@ -22,5 +22,5 @@ pub fn run(args: &RunArgs, quiet: bool) -> Result<(), Failure> {
         checkpoint_every,
         stop_at: None,
     };
-    run_case(case.as_ref(), &options, false, quiet)
+    run_case(case.as_ref(), &options, false, args.guards.limits(), quiet)
 }

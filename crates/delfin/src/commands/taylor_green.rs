@@ -6,7 +6,7 @@ use crate::checks;
 use crate::failure::Failure;
 use crate::progress::Bar;
 use delfin_cases::driver::DriverOptions;
-use delfin_cases::run::run_taylor_green;
+use delfin_cases::run::run_taylor_green_with_limits;
 use delfin_cases::taylor_green::TaylorGreen;
 
 /// Runs the case of `args` and prints its final errors.
@@ -30,7 +30,7 @@ pub fn run(a: &TaylorGreenArgs, quiet: bool) -> Result<(), Failure> {
         stop_at: None,
     };
     let mut bar = Bar::new(quiet);
-    let summary = run_taylor_green(&case, &options, &mut bar)?;
+    let summary = run_taylor_green_with_limits(&case, &options, a.guards.limits(), &mut bar)?;
     if let Some(f) = summary.failure {
         return Err(Failure::Run(format!(
             "{f} (output so far is in {})",

@@ -174,6 +174,14 @@ impl Case for Cylinder {
         self.nx
     }
 
+    fn footprint(&self) -> crate::guard::Footprint {
+        let n = self.nx as f64;
+        crate::guard::Footprint {
+            particles: (self.length * n + 8.0) * (self.width * n + 8.0),
+            parameters: "nx, length and width",
+        }
+    }
+
     fn with_resolution(&self, nx: usize) -> Box<dyn Case> {
         Box::new(Cylinder { nx, ..self.clone() })
     }
