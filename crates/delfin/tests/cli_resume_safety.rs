@@ -214,3 +214,63 @@ fn a_deleted_index_is_rebuilt_from_the_frames_and_a_deleted_case_file_restored()
         "lid.pvd lists a frame twice: {lid:?}"
     );
 }
+
+#[test]
+fn an_error_that_ends_a_run_leaves_run_json_failed_with_the_error() {
+    let dir = tempdir();
+    let out = dir.path().join("f");
+    fs::create_dir_all(out.join("fluid_00002.vtu")).unwrap();
+    let o = run(&[
+        "run",
+        "cavity",
+        "--set",
+        "nx=10",
+        "--set",
+        "tf=0.4",
+        "--set",
+        "output_interval=0.1",
+        "--out",
+        &path_arg(&out),
+        "--quiet",
+    ]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.contains("fluid_00002.vtu"), "{err}");
+    let record = common::read_json(&out.join("run.json"));
+    assert_eq!(record["status"], "failed", "{record}");
+    assert!(record["error"]
+        .as_str()
+        .unwrap()
+        .contains("fluid_00002.vtu"));
+}
+
+#[test]
+fn every_scheme_checkpoints_and_resumes() {
+    let dir = tempdir();
+    for scheme in ["wcsph", "tvf", "edac"] {
+        let out = dir.path().join(scheme);
+        let s = format!("scheme={scheme}");
+        let o = run(&[
+            "run",
+            "cavity",
+            "--set",
+            "nx=10",
+            "--set",
+            "tf=0.3",
+            "--set",
+            &s,
+            "--checkpoint-every",
+            "0.1",
+            "--out",
+            &path_arg(&out),
+            "--quiet",
+        ]);
+        assert!(o.status.success(), "{scheme}: {}", stderr(&o));
+        let o = run(&["resume", &path_arg(&out), "--quiet"]);
+        assert!(o.status.success(), "{scheme} resume: {}", stderr(&o));
+        assert_eq!(
+            common::read_json(&out.join("run.json"))["status"],
+            "completed"
+        );
+    }
+}

@@ -196,17 +196,26 @@ fn run_in_pool(
             .map_err(CaseError::io(&case_path))?;
         None
     };
-    let mut outputs = Outputs::open(
+    // from here on an error that ends the run leaves run.json saying so
+    macro_rules! or_fail {
+        ($e:expr) => {
+            match $e {
+                Ok(v) => v,
+                Err(e) => return Err(record::fail(out, &mut record, e)),
+            }
+        };
+    }
+    let mut outputs = or_fail!(Outputs::open(
         out,
         monitor.as_ref(),
         &names,
         shifting,
         options.snapshots,
         plan,
-    )?;
-    record::write(out, &record)?;
+    ));
+    or_fail!(record::write(out, &record));
     if !resume {
-        outputs.write(&mut sim, monitor.as_mut())?;
+        or_fail!(outputs.write(&mut sim, monitor.as_mut()));
     }
     let tolerance = 1e-12 * tf.max(1e-300);
     let next_after =
@@ -232,17 +241,17 @@ fn run_in_pool(
         progress.advance(sim.time(), sim.steps());
         let last = tf - sim.time() <= tolerance;
         if sim.time() >= next_output - tolerance || last {
-            outputs.write(&mut sim, monitor.as_mut())?;
+            or_fail!(outputs.write(&mut sim, monitor.as_mut()));
             next_output = next_after(sim.time(), output_interval);
         }
         if let (Some(every), Some(next)) = (options.checkpoint_every, next_checkpoint) {
             if sim.time() >= next - tolerance && !last {
-                crate::checkpoint::write(
+                or_fail!(crate::checkpoint::write(
                     &out.join(crate::checkpoint::FILE),
                     &mut sim,
                     &resolved,
                     options,
-                )?;
+                ));
                 next_checkpoint = Some(next_after(sim.time(), every));
             }
         }

@@ -113,6 +113,17 @@ fn describe(p: &SchemeParameters) -> Value {
     Value::Object(map)
 }
 
+/// Marks `record` as failed with `error` and writes it as well as it can (the error may be
+/// the very disk that refuses it); returns the error.
+pub(super) fn fail(out: &Path, record: &mut Value, error: CaseError) -> CaseError {
+    if let Some(obj) = record.as_object_mut() {
+        obj.insert("status".into(), json!("failed"));
+        obj.insert("error".into(), json!(error.to_string()));
+    }
+    let _ = write(out, record);
+    error
+}
+
 /// Writes `run.json` atomically.
 pub(crate) fn write(out: &Path, record: &Value) -> Result<(), CaseError> {
     let path = out.join("run.json");

@@ -34,8 +34,8 @@ pub(super) fn max_cells(n: usize) -> f64 {
 pub enum GridError {
     /// A periodic box is too small for the search radius.
     BoxTooSmall(BoxTooSmall),
-    /// The particles spread over more cells than a grid may have (64 per particle plus 2²²) (a particle far outside
-    /// the box, or at a non-finite position).
+    /// The particles spread over more cells than a grid may have (64 per particle plus
+    /// 2²²): a particle far outside the box, or at a non-finite position.
     TooManyCells {
         /// The cells their bounding box would need (may be infinite or NaN).
         cells: f64,
