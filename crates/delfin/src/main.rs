@@ -69,8 +69,17 @@ fn main() -> ExitCode {
     match dispatch(cli.command_or_default(), quiet) {
         Ok(()) => ExitCode::SUCCESS,
         Err(failure) => {
-            eprintln!("error: {}", failure.message());
+            eprintln!("error: {}", one_line(failure.message()));
             failure.exit_code()
         }
+    }
+}
+
+/// A message on one line (line breaks become spaces) of at most 2000 characters.
+fn one_line(message: &str) -> String {
+    let line = message.split_whitespace().collect::<Vec<_>>().join(" ");
+    match line.char_indices().nth(2000) {
+        Some((at, _)) => format!("{}…", &line[..at]),
+        None => line,
     }
 }
