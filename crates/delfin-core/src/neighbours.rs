@@ -13,28 +13,10 @@ use crate::domain::Domain;
 use crate::vector::Vector;
 use rayon::prelude::*;
 
-/// Error raised when the box is too small for the search radius under periodicity.
-#[derive(Debug, Clone, PartialEq)]
-pub struct BoxTooSmall {
-    /// Axis at fault.
-    pub axis: usize,
-    /// Box length along it.
-    pub length: f64,
-    /// Search radius.
-    pub radius: f64,
-}
+mod error;
 
-impl std::fmt::Display for BoxTooSmall {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(
-            f,
-            "periodic axis {} has length {} but must be at least twice the neighbour radius {}",
-            self.axis, self.length, self.radius
-        )
-    }
-}
-
-impl std::error::Error for BoxTooSmall {}
+use error::max_cells;
+pub use error::{BoxTooSmall, GridError};
 
 /// Uniform cell grid with the particles binned by a stable counting sort.
 #[derive(Debug, Clone)]
@@ -78,7 +60,7 @@ impl<const D: usize> CellGrid<D> {
         positions: &[Vector<D>],
         domain: &Domain<D>,
         radius: f64,
-    ) -> Result<(), BoxTooSmall> {
+    ) -> Result<(), GridError> {
         let mut lo = [f64::INFINITY; D];
         let mut hi = [f64::NEG_INFINITY; D];
         for x in positions {
@@ -88,6 +70,7 @@ impl<const D: usize> CellGrid<D> {
             }
         }
         let mut total = 1usize;
+        let mut total_f = 1.0f64;
         for k in 0..D {
             self.periodic[k] = domain.periodic[k];
             if domain.periodic[k] {
@@ -97,9 +80,18 @@ impl<const D: usize> CellGrid<D> {
                         axis: k,
                         length: l,
                         radius,
+                    }
+                    .into());
+                }
+                let span = (Self::SPLIT as f64 * l / radius).floor().max(1.0);
+                total_f *= span;
+                if !(total_f <= max_cells(positions.len())) {
+                    return Err(GridError::TooManyCells {
+                        cells: total_f,
+                        particles: positions.len(),
                     });
                 }
-                let n = ((Self::SPLIT as f64 * l / radius).floor() as usize).max(1);
+                let n = span as usize;
                 self.origin[k] = domain.lower[k];
                 self.cells[k] = n;
                 self.cell_size[k] = l / n as f64;
@@ -109,7 +101,15 @@ impl<const D: usize> CellGrid<D> {
                     hi[k] = 0.0;
                 }
                 let size = radius / Self::SPLIT as f64;
-                let n = ((hi[k] - lo[k]) / size).floor() as usize + 1;
+                let span = ((hi[k] - lo[k]) / size).floor() + 1.0;
+                total_f *= span;
+                if !(total_f <= max_cells(positions.len())) {
+                    return Err(GridError::TooManyCells {
+                        cells: total_f,
+                        particles: positions.len(),
+                    });
+                }
+                let n = span as usize;
                 self.origin[k] = lo[k];
                 self.cells[k] = n;
                 self.cell_size[k] = size;
@@ -445,7 +445,7 @@ impl<const D: usize> NeighbourSearch<D> {
         &mut self,
         positions: &[Vector<D>],
         domain: &Domain<D>,
-    ) -> Result<bool, BoxTooSmall> {
+    ) -> Result<bool, GridError> {
         if self.built && self.reference.len() == positions.len() {
             let limit = 0.25 * self.skin * self.skin;
             let moved = positions

@@ -26,7 +26,11 @@ fn dispatch(command: Command, quiet: bool) -> Result<(), Failure> {
             Ok(())
         }
         Command::Run(a) => commands::run::run(&a, quiet),
-        Command::Check { file, sets } => commands::check::run(&file, &sets),
+        Command::Check {
+            file,
+            sets,
+            allow_large,
+        } => commands::check::run(&file, &sets, allow_large),
         Command::Presets => {
             commands::presets::run();
             Ok(())
@@ -65,8 +69,17 @@ fn main() -> ExitCode {
     match dispatch(cli.command_or_default(), quiet) {
         Ok(()) => ExitCode::SUCCESS,
         Err(failure) => {
-            eprintln!("error: {}", failure.message());
+            eprintln!("error: {}", one_line(failure.message()));
             failure.exit_code()
         }
+    }
+}
+
+/// A message on one line (line breaks become spaces) of at most 2000 characters.
+fn one_line(message: &str) -> String {
+    let line = message.split_whitespace().collect::<Vec<_>>().join(" ");
+    match line.char_indices().nth(2000) {
+        Some((at, _)) => format!("{}…", &line[..at]),
+        None => line,
     }
 }

@@ -18,16 +18,21 @@
 //! time is reached, a checkpoint when its time is reached; a run that goes unstable stops with
 //! the files consistent and `run.json` saying so.
 
+mod lock;
 mod output;
 mod record;
+mod resume;
+
+pub use lock::{RunLock, LOCK_FILE};
 
 pub use output::{BODIES_HEADER, FLUID_HEADER, SHIFT_HEADER};
 
 use crate::case::Case;
 use crate::error::CaseError;
+use crate::guard::Limits;
 use crate::Setup;
 use delfin_core::Simulation;
-use output::{clear_previous_run, Outputs};
+use output::{clear_previous_run, clear_temporaries, Outputs};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -87,20 +92,38 @@ pub fn prepare_output(dir: &Path) -> Result<(), CaseError> {
 }
 
 /// Runs `case` from its start, or with `resume` from the checkpoint in `options.out`, into
-/// `options.out`.
+/// `options.out`, within the default resource limits ([`run_with_limits`]).
 pub fn run(
     case: &dyn Case,
     options: &DriverOptions,
     resume: bool,
     progress: &mut (dyn Progress + Send),
 ) -> Result<Finished, CaseError> {
+    run_with_limits(case, options, resume, Limits::default(), progress)
+}
+
+/// [`run`] with the resource guards of `limits`: the case's memory estimate is checked before
+/// it is built, and the steps and outputs it would take before anything is written
+/// ([`crate::guard`]); the run directory is locked for as long as the run writes into it.
+pub fn run_with_limits(
+    case: &dyn Case,
+    options: &DriverOptions,
+    resume: bool,
+    limits: Limits,
+    progress: &mut (dyn Progress + Send),
+) -> Result<Finished, CaseError> {
+    crate::guard::check_size(case, limits)?;
     let setup = case.setup()?;
-    prepare_output(&options.out)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(options.threads.max(1))
         .build()
-        .expect("thread pool");
-    pool.install(|| run_in_pool(case, setup, options, resume, progress))
+        .map_err(|e| {
+            CaseError::Refused(format!(
+                "the system refused {} worker threads ({e}); ask for fewer with --threads",
+                options.threads
+            ))
+        })?;
+    pool.install(|| run_in_pool(case, setup, options, resume, limits, progress))
 }
 
 fn run_in_pool(
@@ -108,6 +131,7 @@ fn run_in_pool(
     setup: Setup,
     options: &DriverOptions,
     resume: bool,
+    limits: Limits,
     progress: &mut (dyn Progress + Send),
 ) -> Result<Finished, CaseError> {
     let out = &options.out;
@@ -138,11 +162,34 @@ fn run_in_pool(
     );
     let mut monitor = case.monitor();
     let shifting = sim.scheme().shift_statistics().is_some();
-    let resume_at = if resume {
-        Some(crate::checkpoint::restore(
-            &out.join(crate::checkpoint::FILE),
+    if !resume {
+        crate::guard::check_length(0.0, tf, sim.time_step(), output_interval, limits)?;
+    }
+    std::fs::create_dir_all(out).map_err(|source| CaseError::Output {
+        path: out.clone(),
+        source,
+    })?;
+    // held until the run ends: a second run or resume into the directory is refused
+    let _lock = RunLock::acquire(out)?;
+    let plan = if resume {
+        let plan = check_resume(
+            out,
             &mut sim,
-        )?)
+            &resolved,
+            tf,
+            monitor.as_ref(),
+            &names,
+            shifting,
+            options.snapshots,
+        )?;
+        // everything is checked: from here on the directory is written
+        clear_temporaries(out, &names)?;
+        if plan.restore_case {
+            let case_path = out.join("case.toml");
+            delfin_io::atomic_write(&case_path, resolved.as_bytes())
+                .map_err(CaseError::io(&case_path))?;
+        }
+        Some(plan)
     } else {
         clear_previous_run(out, &names)?;
         let case_path = out.join("case.toml");
@@ -150,17 +197,26 @@ fn run_in_pool(
             .map_err(CaseError::io(&case_path))?;
         None
     };
-    let mut outputs = Outputs::open(
+    // from here on an error that ends the run leaves run.json saying so
+    macro_rules! or_fail {
+        ($e:expr) => {
+            match $e {
+                Ok(v) => v,
+                Err(e) => return Err(record::fail(out, &mut record, e)),
+            }
+        };
+    }
+    let mut outputs = or_fail!(Outputs::open(
         out,
         monitor.as_ref(),
         &names,
         shifting,
         options.snapshots,
-        resume_at,
-    )?;
-    record::write(out, &record)?;
+        plan,
+    ));
+    or_fail!(record::write(out, &record));
     if !resume {
-        outputs.write(&mut sim, monitor.as_mut())?;
+        or_fail!(outputs.write(&mut sim, monitor.as_mut()));
     }
     let tolerance = 1e-12 * tf.max(1e-300);
     let next_after =
@@ -186,17 +242,17 @@ fn run_in_pool(
         progress.advance(sim.time(), sim.steps());
         let last = tf - sim.time() <= tolerance;
         if sim.time() >= next_output - tolerance || last {
-            outputs.write(&mut sim, monitor.as_mut())?;
+            or_fail!(outputs.write(&mut sim, monitor.as_mut()));
             next_output = next_after(sim.time(), output_interval);
         }
         if let (Some(every), Some(next)) = (options.checkpoint_every, next_checkpoint) {
             if sim.time() >= next - tolerance && !last {
-                crate::checkpoint::write(
+                or_fail!(crate::checkpoint::write(
                     &out.join(crate::checkpoint::FILE),
                     &mut sim,
                     &resolved,
                     options,
-                )?;
+                ));
                 next_checkpoint = Some(next_after(sim.time(), every));
             }
         }
@@ -230,4 +286,34 @@ fn run_in_pool(
         record,
         failure,
     })
+}
+
+/// Restores `sim` from the checkpoint in `out` and checks every file a resume continues; writes
+/// nothing. A checkpoint or directory that does not fit is refused.
+#[allow(clippy::too_many_arguments)]
+fn check_resume(
+    out: &Path,
+    sim: &mut Simulation<2>,
+    resolved: &str,
+    tf: f64,
+    monitor: &dyn crate::case::Monitor,
+    names: &[String],
+    shifting: bool,
+    snapshots: bool,
+) -> Result<resume::Plan, CaseError> {
+    let path = out.join(crate::checkpoint::FILE);
+    let t = crate::checkpoint::restore(&path, sim).map_err(|e| match e {
+        CaseError::Checkpoint(m) => CaseError::Refused(format!("cannot resume: {m}")),
+        other => other,
+    })?;
+    if !(t >= 0.0 && t < tf) {
+        return Err(CaseError::Refused(format!(
+            "cannot resume: {}: its time {t} is not within the run (0 to tf = {tf})",
+            path.display()
+        )));
+    }
+    let tables = Outputs::tables(monitor, names.len(), shifting);
+    let mut prefixes = vec!["fluid".to_string()];
+    prefixes.extend(names.iter().cloned());
+    resume::plan(out, resolved, t, &tables, &prefixes, snapshots)
 }

@@ -5,6 +5,7 @@ use crate::checks;
 use crate::failure::Failure;
 use delfin_cases::case_file::CaseInput;
 use delfin_cases::driver::DriverOptions;
+use delfin_cases::guard::Limits;
 use delfin_cases::registry::names;
 use std::path::Path;
 
@@ -18,8 +19,8 @@ pub fn run(dir: &Path, threads: Option<usize>, quiet: bool) -> Result<(), Failur
             path.display()
         )));
     }
-    let (text, checkpoint_every, snapshots) =
-        delfin_cases::checkpoint::run_settings(&path).map_err(|e| Failure::Run(e.to_string()))?;
+    let (text, checkpoint_every, snapshots) = delfin_cases::checkpoint::run_settings(&path)
+        .map_err(|e| Failure::Input(format!("cannot resume: {e}")))?;
     let input =
         CaseInput::from_text(&dir.join("case.toml"), &text, &names()).map_err(Failure::input)?;
     let case = delfin_cases::registry::parse(&input).map_err(Failure::input)?;
@@ -30,5 +31,6 @@ pub fn run(dir: &Path, threads: Option<usize>, quiet: bool) -> Result<(), Failur
         checkpoint_every,
         stop_at: None,
     };
-    run_case(case.as_ref(), &options, true, quiet)
+    // the run was accepted when it started: only the hard bounds apply
+    run_case(case.as_ref(), &options, true, Limits::NONE, quiet)
 }
