@@ -16,18 +16,18 @@
 //! time and went unstable at t = 9.8 (docs/validation-taylor-green.md §8).
 
 use super::shifting::{shifts, ShiftInputs};
-use crate::boundary::Boundary;
-use crate::dimension::{Dim, Rotations};
-use crate::pairs::pair_geometry;
-use crate::vector::dot;
-use rayon::prelude::*;
 use super::{surface, DeltaSph};
+use crate::boundary::Boundary;
 use crate::context::Evaluation;
+use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::kernel::Kernel;
+use crate::pairs::pair_geometry;
 use crate::particles::ParticleSet;
 use crate::smoothing::Lengths;
+use crate::vector::dot;
 use crate::vector::norm;
+use rayon::prelude::*;
 use std::time::Instant;
 
 impl<K: Kernel<D>, const D: usize> DeltaSph<K, D>
@@ -113,35 +113,32 @@ where
         let normal = &boundary.ghosts.normal;
         let (fluid_shift, ghost_shift) = self.shift_velocity.split_at_mut(n);
         let fluid_shift = &*fluid_shift;
-        ghost_shift
-            .par_iter_mut()
-            .enumerate()
-            .for_each(|(g, s_g)| {
-                let row = n + g;
-                let mut sum_w = 0.0;
-                let mut sum = [0.0; D];
-                for &j in list.of(row) {
-                    let j = j as usize;
-                    if j >= n {
-                        continue;
-                    }
-                    let h = lengths.pair(row, j);
-                    let (_r, _d, w, _f) = pair_geometry::<K, D>(domain, &x[row], &x[j], h);
-                    sum_w += w;
-                    for k in 0..D {
-                        sum[k] += w * fluid_shift[j][k];
-                    }
+        ghost_shift.par_iter_mut().enumerate().for_each(|(g, s_g)| {
+            let row = n + g;
+            let mut sum_w = 0.0;
+            let mut sum = [0.0; D];
+            for &j in list.of(row) {
+                let j = j as usize;
+                if j >= n {
+                    continue;
                 }
-                if sum_w > 0.0 {
-                    for v in sum.iter_mut() {
-                        *v /= sum_w;
-                    }
-                }
-                let dn = 2.0 * dot(&sum, &normal[g]);
+                let h = lengths.pair(row, j);
+                let (_r, _d, w, _f) = pair_geometry::<K, D>(domain, &x[row], &x[j], h);
+                sum_w += w;
                 for k in 0..D {
-                    s_g[k] = sum[k] - dn * normal[g][k];
+                    sum[k] += w * fluid_shift[j][k];
                 }
-            });
+            }
+            if sum_w > 0.0 {
+                for v in sum.iter_mut() {
+                    *v /= sum_w;
+                }
+            }
+            let dn = 2.0 * dot(&sum, &normal[g]);
+            for k in 0..D {
+                s_g[k] = sum[k] - dn * normal[g][k];
+            }
+        });
     }
 
     /// `transport = u + δu` for the fluid.
