@@ -70,7 +70,7 @@ fn bytes(b: f64) -> String {
 /// estimate exceeds the machine's memory (unless `limits.allow_large`).
 pub fn check_size(case: &dyn Case, limits: Limits) -> Result<(), CaseError> {
     let f = case.footprint();
-    if !(f.particles <= MAX_PARTICLES) {
+    if f.particles.is_nan() || f.particles > MAX_PARTICLES {
         return Err(CaseError::Refused(format!(
             "{} of the {} case ask for about {:.1e} particles, more than delfin can hold ({MAX_PARTICLES:.1e})",
             f.parameters,
@@ -108,14 +108,14 @@ pub fn check_length(
         return Ok(());
     }
     let steps = (tf - t0) / dt;
-    if !(steps <= MAX_STEPS) {
+    if steps.is_nan() || steps > MAX_STEPS {
         return Err(CaseError::Refused(format!(
             "the run would take about {steps:.1e} steps (tf = {} over a first time step of {dt:.3e}; a small Reynolds number or a fine resolution shortens the step), more than {MAX_STEPS:.0e} (pass --allow-long to run anyway)",
             crate::number(tf)
         )));
     }
     let outputs = (tf - t0) / output_interval;
-    if !(outputs <= MAX_OUTPUTS) {
+    if outputs.is_nan() || outputs > MAX_OUTPUTS {
         return Err(CaseError::Refused(format!(
             "the run would write about {outputs:.1e} outputs (tf = {}, output_interval = {}), more than {MAX_OUTPUTS:.0e} (pass --allow-long to run anyway)",
             crate::number(tf),

@@ -85,7 +85,7 @@ impl<const D: usize> CellGrid<D> {
                 }
                 let span = (Self::SPLIT as f64 * l / radius).floor().max(1.0);
                 total_f *= span;
-                if !(total_f <= max_cells(positions.len())) {
+                if total_f.is_nan() || total_f > max_cells(positions.len()) {
                     return Err(GridError::TooManyCells {
                         cells: total_f,
                         particles: positions.len(),
@@ -103,7 +103,7 @@ impl<const D: usize> CellGrid<D> {
                 let size = radius / Self::SPLIT as f64;
                 let span = ((hi[k] - lo[k]) / size).floor() + 1.0;
                 total_f *= span;
-                if !(total_f <= max_cells(positions.len())) {
+                if total_f.is_nan() || total_f > max_cells(positions.len()) {
                     return Err(GridError::TooManyCells {
                         cells: total_f,
                         particles: positions.len(),
