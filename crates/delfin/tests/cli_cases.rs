@@ -219,14 +219,14 @@ fn resume_continues_from_the_latest_checkpoint() {
     let empty = dir.path().join("empty");
     fs::create_dir_all(&empty).unwrap();
     input_error(&run(&["resume", p(&empty)]), &["no checkpoint"]);
-    // a damaged checkpoint is refused with a message naming it
+    // a damaged checkpoint is refused (exit 2, as a missing one) with a message naming it
     let ck = out.join("checkpoint.bin");
     let mut bytes = fs::read(&ck).unwrap();
     let k = bytes.len() / 2;
     bytes[k] ^= 0xff;
     fs::write(&ck, bytes).unwrap();
     let o = run(&["resume", p(&out)]);
-    assert_eq!(o.status.code(), Some(1));
+    assert_eq!(o.status.code(), Some(2));
     assert!(text(&o.stderr).contains("checksum"), "{}", text(&o.stderr));
 }
 
