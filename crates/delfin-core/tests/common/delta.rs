@@ -149,6 +149,7 @@ pub fn evaluate(s: &State, sw: Switches) -> Rates {
         delta: sw.delta,
         c0: C0,
         viscosity: viscosity(),
+        shift_velocity: None,
         body_force: sw.body_force,
     };
     let mut r = Rates {
