@@ -27,6 +27,7 @@ pub mod run;
 pub mod sampling;
 pub mod signal;
 pub mod snapshot;
+pub mod swimmer;
 pub mod taylor_green;
 pub mod validate;
 pub mod validation;

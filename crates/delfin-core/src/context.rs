@@ -12,7 +12,7 @@
 //! positions → bring the neighbour lists up to date. The scheme then fills the values and runs
 //! its passes (see each scheme's module header).
 
-use crate::boundary::{Boundary, Ghosts};
+use crate::boundary::{Boundary, Ghosts, SeparationScratch};
 use crate::counters::Counters;
 use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
@@ -69,6 +69,10 @@ pub struct Evaluation<const D: usize> {
     skin_fraction: f64,
     /// The scheme's nominal smoothing length and spacing.
     nominal: (f64, f64),
+    /// The lists without the pairs a thin body comes between, where a body separates pairs
+    /// (`boundary/separation.rs`); the passes then read these.
+    separated: Option<NeighbourList>,
+    separation_scratch: SeparationScratch<D>,
 }
 
 impl<const D: usize> Evaluation<D> {
@@ -85,6 +89,8 @@ impl<const D: usize> Evaluation<D> {
             support_factor: parameters.kernel.support(),
             skin_fraction: parameters.skin,
             nominal: (parameters.h(), parameters.dx),
+            separated: None,
+            separation_scratch: SeparationScratch::default(),
         }
     }
 
@@ -153,7 +159,8 @@ impl<const D: usize> Evaluation<D> {
     }
 
     /// The first steps of every evaluation: places the walls and bodies at `time`, gathers the
-    /// positions (fluid, then ghosts) and brings the neighbour lists up to date.
+    /// positions (fluid, then ghosts) and brings the neighbour lists up to date, leaving out the
+    /// pairs a thin body comes between.
     pub fn prepare(
         &mut self,
         fluid: &ParticleSet<D>,
@@ -179,6 +186,22 @@ impl<const D: usize> Evaluation<D> {
         if self.search.update(positions, domain)? {
             self.counters.neighbour_builds += 1;
             self.counters.time("neighbour lists", start);
+        }
+        if self.has_ghosts() && boundary.has_separations() {
+            let start = Instant::now();
+            let out = self.separated.get_or_insert_with(NeighbourList::default);
+            boundary.separate(
+                &mut self.separation_scratch,
+                &self.sources.x,
+                self.n_fluid,
+                domain,
+                time,
+                &self.search.list,
+                out,
+            );
+            self.counters.time("separation", start);
+        } else {
+            self.separated = None;
         }
         Ok(())
     }
@@ -234,7 +257,7 @@ impl<const D: usize> Evaluation<D> {
 
     /// The current neighbour lists (radius `support + skin`), one row per source.
     pub fn list(&self) -> &NeighbourList {
-        &self.search.list
+        self.separated.as_ref().unwrap_or(&self.search.list)
     }
 
     /// Forces the lists to be rebuilt at the next evaluation. The simulation does this after a
@@ -256,12 +279,14 @@ impl<const D: usize> Evaluation<D> {
 
     /// Records one pair pass over the current lists named `name` that started at `start`.
     pub(crate) fn count_pass(&mut self, name: &'static str, start: Instant) {
-        self.counters.timed_pass(name, &self.search.list, start);
+        let list = self.separated.as_ref().unwrap_or(&self.search.list);
+        self.counters.timed_pass(name, list, start);
     }
 
     /// Records one pair pass over the current lists without timing it.
     pub(crate) fn count_untimed_pass(&mut self) {
-        self.counters.pass(&self.search.list);
+        let list = self.separated.as_ref().unwrap_or(&self.search.list);
+        self.counters.pass(list);
     }
 
     /// Bytes held, measured from the capacities of every array.
@@ -273,6 +298,7 @@ impl<const D: usize> Evaluation<D> {
             + crate::footprint::bytes(&s.p)
             + crate::footprint::bytes(&s.mass)
             + self.search.bytes()
+            + self.separated.as_ref().map_or(0, NeighbourList::bytes)
             + self.lengths.bytes()
     }
 }

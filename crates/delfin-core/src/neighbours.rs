@@ -269,6 +269,32 @@ impl NeighbourList {
         crate::footprint::bytes(&self.count) + crate::footprint::bytes(&self.index)
     }
 
+    /// Writes into `out` the pairs `(i, j)` of these lists for which `keep(i, j)`, in the same
+    /// order (the stride is kept, so `out` allocates only when it grows).
+    pub fn filter_into(&self, out: &mut NeighbourList, keep: impl Fn(usize, usize) -> bool + Sync) {
+        let n = self.count.len();
+        let stride = self.stride;
+        out.stride = stride;
+        out.count.resize(n, 0);
+        if out.index.len() < n * stride {
+            out.index.resize(n * stride, 0);
+        }
+        out.index[..n * stride]
+            .par_chunks_mut(stride.max(1))
+            .zip(out.count.par_iter_mut())
+            .enumerate()
+            .for_each(|(i, (slots, count))| {
+                let mut c = 0;
+                for &j in self.of(i) {
+                    if keep(i, j as usize) {
+                        slots[c] = j;
+                        c += 1;
+                    }
+                }
+                *count = c as u32;
+            });
+    }
+
     /// Fills the lists of `destinations` with the `sources` within `radius`, using `grid` (built
     /// over `sources`). When `same_set`, a particle is not its own neighbour.
     pub fn build<const D: usize>(

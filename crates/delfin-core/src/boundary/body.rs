@@ -3,6 +3,7 @@
 
 use super::deformation::{Deformation, MassProperties};
 use super::motion::{BodyState, RigidMotion};
+use super::separation::Separation;
 use crate::dimension::{Angular, Dim, Rotations};
 use crate::vector::Vector;
 use std::ops::Range;
@@ -140,6 +141,8 @@ where
     pub surface_pressure: f64,
     /// A deforming body's mass distribution at the latest placing.
     pub mass_properties: Option<MassProperties<D>>,
+    /// What keeps the fluid on its two sides apart, for a thin body (`separation.rs`).
+    pub separation: Option<Box<dyn Separation<D>>>,
     pub(super) ghosts: Range<usize>,
     pub(super) integration: Integration<D>,
 }

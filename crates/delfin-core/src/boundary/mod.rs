@@ -15,7 +15,8 @@
 //! The loads on a body are minus the pair forces its ghosts exert on the fluid (equations.md
 //! §5), summed per ghost and then over the body's ghosts in index order, so they are
 //! independent of the thread count. Files: `body.rs` (a body), `ghosts.rs` (the ghosts and
-//! their placing), `dynamics.rs` (free bodies), `extrapolation.rs` and `loads.rs` (the passes).
+//! their placing), `dynamics.rs` (free bodies), `extrapolation.rs` and `loads.rs` (the passes),
+//! `separation.rs` (pairs left out across a thin body).
 
 mod body;
 pub mod deformation;
@@ -24,6 +25,7 @@ mod extrapolation;
 mod ghosts;
 mod loads;
 pub mod motion;
+mod separation;
 
 pub use body::{Body, GhostPoint, Loads, Shape, Slip};
 pub use deformation::{Deformation, DeformedPoint, MassProperties};
@@ -31,6 +33,8 @@ pub(crate) use extrapolation::{extrapolate, ExtrapolationInputs};
 pub use ghosts::Ghosts;
 pub(crate) use loads::{ghost_loads, LoadInputs};
 pub use motion::{BodyState, FreeDofs, Kinematics, RigidMotion, Towed};
+pub use separation::Separation;
+pub(crate) use separation::SeparationScratch;
 
 use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
@@ -129,6 +133,7 @@ where
             closed: false,
             surface_pressure: 0.0,
             mass_properties: None,
+            separation: None,
             ghosts: start..self.ghosts.len(),
             integration: Integration::new(state),
         });
@@ -146,6 +151,11 @@ where
             *inertia = reference_inertia(mass_points, *mass);
         }
         body.shape = shape;
+    }
+
+    /// Gives body `b` a [`Separation`]: pairs it comes between are left out of every pass.
+    pub fn set_separation(&mut self, b: usize, separation: Box<dyn Separation<D>>) {
+        self.bodies[b].separation = Some(separation);
     }
 
     /// Marks body `b` as closed ([`Body::closed`]).

@@ -1,0 +1,225 @@
+//! The NACA0012 foil and its particles (seed §3.1, Eq. 1–2; equations.md §6).
+//!
+//! Half-thickness `y_t = 5 T_k L [0.2969 √ξ' − 0.1260 ξ' − 0.3516 ξ'² + 0.2843 ξ'³ − 0.1015 ξ'⁴]`,
+//! `ξ' = ξ/L`, `T_k = 0.12`, with ξ the chord coordinate from the head (ξ = 0) to the tail
+//! (ξ = L; the open form, thickness 0.0025 L there, is closed to a point by the lattice).
+//!
+//! Frames: the body frame has its origin at the head on the centre line and its x axis pointing
+//! from the tail to the head, `x_b = −ξ`, so that the foil, unrotated, swims in +x.
+//!
+//! Particles sit on the fluid's lattice (spacing Δx, cell centres; the head on a cell edge and
+//! the centre line on a cell edge, so that no particle lies on the centre line). The fluid keeps
+//! the lattice points outside the foil. The boundary particles are **per side**: each side of
+//! the foil (upper, s = +1; lower, s = −1) has its own layers, the lattice points below its
+//! surface `s y < y_t(ξ)` down to the kernel support `s y > y_t(ξ) − 2h`, so that where the foil
+//! is thinner than the support (the trailing edge; the whole foil below about 70 particles per
+//! chord) a side's layers reach across the centre line, and its fluid still sees a full support.
+//! Each side's particles are seen only by the fluid on that side of the centre line (the pair
+//! exclusion of `kinematics.rs`); a particle with no visible fluid lattice point inside the
+//! support is dropped, so none is orphaned. Their normals are those of their side's surface at
+//! the same ξ, `(−y_t', s)/√(1 + y_t'²)` in (ξ, y).
+
+use delfin_core::GhostPoint;
+
+/// Maximum thickness as a fraction of the chord (NACA 0012).
+pub const THICKNESS: f64 = 0.12;
+
+/// NACA 4-digit coefficients of Eq. 1 (open trailing edge).
+const A: [f64; 5] = [0.2969, -0.1260, -0.3516, 0.2843, -0.1015];
+
+/// Half-thickness `y_t(ξ)` of a NACA0012 foil of chord `l` (0 outside the chord).
+pub fn half_thickness(xi: f64, l: f64) -> f64 {
+    if !(0.0..=l).contains(&xi) {
+        return 0.0;
+    }
+    let s = xi / l;
+    5.0 * THICKNESS * l * (A[0] * s.sqrt() + s * (A[1] + s * (A[2] + s * (A[3] + s * A[4]))))
+}
+
+/// Its slope `dy_t/dξ` (unbounded at the head: ξ is kept ≥ 10⁻⁶ L).
+pub fn half_thickness_slope(xi: f64, l: f64) -> f64 {
+    let s = (xi / l).clamp(1e-6, 1.0);
+    5.0 * THICKNESS
+        * (0.5 * A[0] / s.sqrt() + A[1] + s * (2.0 * A[2] + s * (3.0 * A[3] + s * 4.0 * A[4])))
+}
+
+/// The foil's area `2 ∫ y_t dξ` (Gauss–Legendre in √ξ, exact for the polynomial in √ξ).
+pub fn area(l: f64) -> f64 {
+    // with ξ = L u², dξ = 2 L u du: 2 ∫₀¹ y_t(L u²) 2 L u du, a polynomial of degree 9 in u
+    let (nodes, weights) = (
+        [
+            -0.906_179_845_938_664,
+            -0.538_469_310_105_683,
+            0.0,
+            0.538_469_310_105_683,
+            0.906_179_845_938_664,
+        ],
+        [
+            0.236_926_885_056_189,
+            0.478_628_670_499_366,
+            0.568_888_888_888_889,
+            0.478_628_670_499_366,
+            0.236_926_885_056_189,
+        ],
+    );
+    let mut sum = 0.0;
+    for (x, w) in nodes.iter().zip(weights) {
+        let u = 0.5 * (x + 1.0);
+        sum += 0.5 * w * 2.0 * half_thickness(l * u * u, l) * 2.0 * l * u;
+    }
+    sum
+}
+
+/// The foil on the lattice: its chord, spacing and kernel support.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FoilLattice {
+    /// Chord L.
+    pub chord: f64,
+    /// Lattice spacing Δx (L/Δx an integer).
+    pub dx: f64,
+    /// Kernel support 2h: the depth of each side's layers.
+    pub support: f64,
+    /// Smoothing length of the boundary particles.
+    pub h: f64,
+}
+
+/// One side's boundary particle: its point, and its side (+1 upper, −1 lower) and chord
+/// position for the pair exclusion.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SidedPoint {
+    /// The particle, in the body frame (`x_b = −ξ`).
+    pub point: GhostPoint<2>,
+    /// Side of the centre line whose fluid sees it.
+    pub side: f64,
+}
+
+impl FoilLattice {
+    /// Lattice points per chord.
+    pub fn per_chord(&self) -> usize {
+        (self.chord / self.dx).round() as usize
+    }
+
+    /// True where a lattice point (body frame) lies inside the undeformed foil.
+    pub fn inside(&self, x_b: f64, y: f64) -> bool {
+        y.abs() < half_thickness(-x_b, self.chord)
+    }
+
+    /// The lattice points inside the foil with their volumes: the mass points of a free body.
+    pub fn mass_points(&self) -> Vec<([f64; 2], f64)> {
+        let (n, dx) = (self.per_chord() as i64, self.dx);
+        let rows = (0.5 * THICKNESS * self.chord / dx).ceil() as i64 + 1;
+        let mut points = Vec::new();
+        for m in 0..n {
+            let x_b = -(m as f64 + 0.5) * dx;
+            for j in -rows..rows {
+                let y = (j as f64 + 0.5) * dx;
+                if self.inside(x_b, y) {
+                    points.push(([x_b, y], dx * dx));
+                }
+            }
+        }
+        points
+    }
+
+    /// Both sides' boundary particles, upper side first, in the body frame.
+    pub fn boundary_points(&self) -> Vec<SidedPoint> {
+        let (n, dx, l) = (self.per_chord() as i64, self.dx, self.chord);
+        let reach = (self.support / dx).ceil() as i64 + 1;
+        let rows = (0.5 * THICKNESS * l / dx).ceil() as i64 + reach + 1;
+        let mut out = Vec::new();
+        for side in [1.0, -1.0] {
+            for m in 0..n {
+                let xi = (m as f64 + 0.5) * dx;
+                let yt = half_thickness(xi, l);
+                let slope = half_thickness_slope(xi, l);
+                let norm = slope.hypot(1.0);
+                // (−y_t', s) in (ξ, y); x_b = −ξ flips the first component
+                let normal = [slope / norm, side / norm];
+                for j in -rows..rows {
+                    let y = (j as f64 + 0.5) * dx;
+                    let depth = yt - side * y;
+                    if depth <= 0.0 || depth > self.support {
+                        continue;
+                    }
+                    if !self.sees_fluid(xi, y, side) {
+                        continue;
+                    }
+                    out.push(SidedPoint {
+                        point: GhostPoint {
+                            position: [-xi, y],
+                            normal,
+                            volume: dx * dx,
+                            smoothing_length: self.h,
+                        },
+                        side,
+                    });
+                }
+            }
+        }
+        out
+    }
+
+    /// True when a fluid lattice point on `side` of the centre line lies within the support
+    /// of the point (ξ, y).
+    fn sees_fluid(&self, xi: f64, y: f64, side: f64) -> bool {
+        let dx = self.dx;
+        let k = (self.support / dx).ceil() as i64;
+        for a in -k..=k {
+            for b in -k..=k {
+                let (fx, fy) = (xi + a as f64 * dx, y + b as f64 * dx);
+                let d = (a as f64 * dx).hypot(b as f64 * dx);
+                if d < self.support && fy * side > 0.0 && !self.inside(-fx, fy) {
+                    return true;
+                }
+            }
+        }
+        false
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn naca0012_thickness_and_area() {
+        // maximum thickness 0.12 L near ξ = 0.3 L
+        let l = 1.0;
+        let max = (0..=1000)
+            .map(|k| 2.0 * half_thickness(k as f64 / 1000.0, l))
+            .fold(0.0, f64::max);
+        assert!((max - 0.12).abs() < 2e-4, "{max}");
+        // the tabulated NACA0012 area, 0.0822 L² (open trailing edge)
+        let a = area(l);
+        assert!((a - 0.08220).abs() < 1e-4, "{a}");
+        // slope by finite differences
+        let (x, e) = (0.4, 1e-6);
+        let fd = (half_thickness(x + e, l) - half_thickness(x - e, l)) / (2.0 * e);
+        assert!((fd - half_thickness_slope(x, l)).abs() < 1e-8);
+    }
+
+    #[test]
+    fn the_lattice_fills_the_foil_with_its_area_at_every_resolution() {
+        for nx in [30, 60, 100, 200, 400] {
+            let dx = 1.0 / nx as f64;
+            let f = FoilLattice {
+                chord: 1.0,
+                dx,
+                support: 4.0 * dx,
+                h: 2.0 * dx,
+            };
+            let m: f64 = f.mass_points().iter().map(|p| p.1).sum();
+            assert!((m - area(1.0)).abs() < 0.05 * area(1.0), "nx {nx}: {m}");
+            let b = f.boundary_points();
+            assert!(!b.is_empty());
+            // every particle lies below its side's surface, within the support, normal outward
+            for p in &b {
+                let [x, y] = p.point.position;
+                let yt = half_thickness(-x, 1.0);
+                assert!(yt - p.side * y > 0.0 && yt - p.side * y <= 4.0 * dx);
+                assert!((p.point.normal[0].hypot(p.point.normal[1]) - 1.0).abs() < 1e-12);
+                assert!(p.point.normal[1] * p.side > 0.0);
+            }
+        }
+    }
+}
