@@ -212,10 +212,12 @@ impl Separation<2> for ThinFoil {
         if xi < -self.reach || xi > l + self.reach {
             return false;
         }
-        // a segment no longer than the reach that crosses the centre line starts within
-        // (1 + its steepest slope) reaches of it, vertically
+        // a boundary particle is tested at its anchor on the centre line, up to the support
+        // (< the reach) and the thickness (< 0.06 L) from its position; a segment no longer
+        // than the reach from there that crosses the centre line starts within
+        // (2 reaches + 0.06 L)(1 + the steepest slope) of it, vertically
         let (dy, _) = self.offset(p, t);
-        dy.abs() < self.reach * (1.0 + self.slope)
+        dy.abs() < (2.0 * self.reach + 0.5 * super::geometry::THICKNESS * l) * (1.0 + self.slope)
     }
 
     fn anchor(&self, k: usize, _position: &[f64; 2], t: f64) -> [f64; 2] {

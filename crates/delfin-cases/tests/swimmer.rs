@@ -1,0 +1,195 @@
+//! The undulating NACA0012 swimmer (issue 13; `delfin_cases::swimmer`): the foil's particles,
+//! the pair exclusion across the thin foil, and small runs of both set-ups.
+
+mod common;
+
+use delfin_cases::swimmer::geometry::FoilLattice;
+use delfin_cases::swimmer::kinematics::{ThinFoil, Undulation};
+use delfin_cases::walls::geometry::{fluid_lattice, wall_ghosts, Side};
+use delfin_core::{
+    BodyState, Boundary, Domain, RigidMotion, SchemeKind, SchemeParameters, Simulation, Slip,
+};
+
+/// The middle of a foil held still (ξ from 0.3 L to 0.7 L, 30 particles per chord) spans a
+/// closed box from wall to wall, so the fluid above and the fluid below meet only through the
+/// foil (0.12 L thick at most: under the kernel support 4Δx = 0.13 L at this resolution). The
+/// fluid above has `rho_above`, the fluid below ρ0; both at rest. Returns the simulation after
+/// `steps` steps and whether each fluid particle started below.
+fn two_pressures(rho_above: f64, separated: bool, steps: usize) -> (Simulation<2>, Vec<bool>) {
+    let nx = 30;
+    let dx = 1.0 / nx as f64;
+    // δ-SPH without shifting: the shifts' prefactor reads the largest speed of the whole fluid
+    let prm = SchemeParameters::preset(SchemeKind::DeltaSph, dx, 1.0, 15.6, 1e-3, 1.04);
+    let head = [0.7, 0.2];
+    let (lo, hi) = ([0.0, 0.0], [0.4, 0.4]);
+    let lattice = FoilLattice {
+        chord: 1.0,
+        dx,
+        support: prm.support(),
+        h: prm.h(),
+    };
+    let fluid = fluid_lattice(
+        lo,
+        hi,
+        dx,
+        prm.h(),
+        |_, y| if y > head[1] { rho_above } else { 1.0 },
+        |x, y| !lattice.inside(x - head[0], y - head[1]),
+    );
+    let below: Vec<bool> = fluid.position.iter().map(|x| x[1] < head[1]).collect();
+    let layers = 4;
+    let mut tank = Vec::new();
+    for (side, corners) in [
+        (Side::Bottom, true),
+        (Side::Top, true),
+        (Side::Left, false),
+        (Side::Right, false),
+    ] {
+        tank.extend(wall_ghosts(lo, hi, dx, prm.h(), layers, side, corners));
+    }
+    let mut boundary = Boundary::new();
+    let id = fluid.len() as u64;
+    boundary.add_body(
+        "tank",
+        RigidMotion::Fixed,
+        Slip::FreeSlip,
+        BodyState::at_rest([0.0, 0.0]),
+        &tank,
+        id,
+    );
+    let sided = lattice.boundary_points();
+    let points: Vec<_> = sided
+        .iter()
+        .map(|s| {
+            let mut p = s.point;
+            p.position = [head[0] + p.position[0], head[1] + p.position[1]];
+            p
+        })
+        .collect();
+    let b = boundary.add_body(
+        "foil",
+        RigidMotion::Fixed,
+        Slip::NoSlip,
+        BodyState::at_rest(head),
+        &points,
+        id + tank.len() as u64,
+    );
+    if separated {
+        let still = Undulation::paper(1.0, 0.0, 1.04, 1.0, 1.0);
+        let anchors = sided
+            .iter()
+            .map(|s| (-s.point.position[0], s.side))
+            .collect();
+        let reach = prm.support() * (1.0 + prm.skin);
+        boundary.set_separation(b, Box::new(ThinFoil::new(still, anchors, reach)));
+    }
+    let domain = Domain {
+        lower: [-1.0, -1.0],
+        upper: [1.5, 1.5],
+        periodic: [false, false],
+    };
+    let mut sim = Simulation::with_boundary(prm, fluid, boundary, domain).expect("set-up");
+    let dt = 0.1 * prm.h() / prm.c0;
+    for _ in 0..steps {
+        sim.step(dt).expect("step");
+    }
+    (sim, below)
+}
+
+fn side_bits(sim: &Simulation<2>, side: &[bool]) -> Vec<u64> {
+    let f = &sim.fluid;
+    let mut v = Vec::new();
+    for i in 0..f.len() {
+        // the fluid is not re-sorted within 50 steps: index i is the particle that started at i
+        if side[i] {
+            v.extend(f.position[i].iter().map(|x| x.to_bits()));
+            v.extend(f.velocity[i].iter().map(|x| x.to_bits()));
+            v.push(f.density[i].to_bits());
+        }
+    }
+    v
+}
+
+/// Fluid at rest on both sides of a foil held still, at different pressures, exchanges no
+/// momentum through it: the fluid below evolves to the bit whatever the pressure above (here
+/// 0 and 0.05 ρ0 c0²), while without the exclusion the two runs differ.
+#[test]
+fn no_momentum_crosses_a_foil_held_still_between_two_pressures() {
+    let steps = 20;
+    let (equal, below) = two_pressures(1.0, true, steps);
+    let (higher, below2) = two_pressures(1.05, true, steps);
+    assert_eq!(below, below2);
+    assert_eq!(side_bits(&equal, &below), side_bits(&higher, &below));
+    // the pressure above acts on the fluid above: it is not at rest in the higher run ...
+    let above: Vec<bool> = below.iter().map(|b| !b).collect();
+    assert_ne!(side_bits(&equal, &above), side_bits(&higher, &above));
+    // ... and, without the exclusion, reaches the fluid below through the thin foil
+    let (a, _) = two_pressures(1.0, false, steps);
+    let (b, _) = two_pressures(1.05, false, steps);
+    assert_ne!(side_bits(&a, &below), side_bits(&b, &below));
+    // the foil's two sides carry the two pressures: the side below exactly ρ0's (p = 0), the
+    // side above that of the fluid above (after 20 steps, within the first acoustic crossing
+    // of the box, the fluid above is still settling against the foil's lattice surface)
+    let g = &higher.boundary.ghosts;
+    let foil = higher.boundary.bodies()[1].ghost_range();
+    let mean = |upper: bool| {
+        let k: Vec<usize> = foil
+            .clone()
+            .filter(|&k| (g.normal[k][1] > 0.0) == upper && g.support[k] > 0.0)
+            .collect();
+        k.iter().map(|&k| g.pressure[k]).sum::<f64>() / k.len() as f64
+    };
+    let dp = 0.05 * 15.6 * 15.6;
+    assert!((mean(true) - dp).abs() < 0.25 * dp, "{} {dp}", mean(true));
+    assert_eq!(mean(false), 0.0);
+}
+
+/// No fluid particle sees through the foil at t = 0, and every boundary particle of the foil
+/// sees fluid: none is orphaned.
+#[test]
+fn every_boundary_particle_sees_fluid_and_no_pair_crosses_the_foil() {
+    let (sim, below) = two_pressures(1.0, true, 0);
+    let n = sim.fluid.len();
+    let list = sim.neighbours();
+    let support = sim.scheme().parameters().support();
+    let x = |k: usize| {
+        if k < n {
+            sim.fluid.position[k]
+        } else {
+            sim.boundary.ghosts.position[k - n]
+        }
+    };
+    for i in 0..n {
+        for &j in list.of(i) {
+            let j = j as usize;
+            if j < n {
+                assert_eq!(
+                    below[i], below[j],
+                    "fluid {i} sees fluid {j} across the foil"
+                );
+            }
+        }
+    }
+    let foil = sim.boundary.bodies()[1].ghost_range();
+    let g = &sim.boundary.ghosts;
+    for k in foil {
+        // the middle of the foil, inside the box
+        let p = g.position[k];
+        if !(0.0..0.4).contains(&p[0]) {
+            continue;
+        }
+        let sees = list.of(n + k).iter().any(|&j| {
+            let j = j as usize;
+            let d = [x(j)[0] - p[0], x(j)[1] - p[1]];
+            j < n && d[0].hypot(d[1]) < support
+        });
+        assert!(sees, "boundary particle {k} at {p:?} sees no fluid");
+        // and it sees only its own side's fluid
+        for &j in list.of(n + k) {
+            let j = j as usize;
+            if j < n {
+                assert_eq!(below[j], g.normal[k][1] < 0.0);
+            }
+        }
+    }
+}
