@@ -99,9 +99,9 @@ fn two_pressures(rho_above: f64, separated: bool, steps: usize) -> (Simulation<2
 fn side_bits(sim: &Simulation<2>, side: &[bool]) -> Vec<u64> {
     let f = &sim.fluid;
     let mut v = Vec::new();
-    for i in 0..f.len() {
-        // the fluid is not re-sorted within 50 steps: index i is the particle that started at i
-        if side[i] {
+    // the fluid is not re-sorted within 50 steps: index i is the particle that started at i
+    for (i, &on) in side.iter().enumerate() {
+        if on {
             v.extend(f.position[i].iter().map(|x| x.to_bits()));
             v.extend(f.velocity[i].iter().map(|x| x.to_bits()));
             v.push(f.density[i].to_bits());
