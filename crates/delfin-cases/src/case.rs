@@ -84,6 +84,12 @@ pub trait Case: Send + Sync {
         Map::new()
     }
 
+    /// Writes the case's own end-of-run files into the run directory `dir` (after `run.json`;
+    /// e.g. the swimmer's `summary.json`). Nothing by default.
+    fn finish(&self, _dir: &Path, _sim: &Simulation<2>) -> Result<(), CaseError> {
+        Ok(())
+    }
+
     /// The resolution: particles across the case's reference length.
     fn resolution(&self) -> usize;
 

@@ -19,12 +19,14 @@ pub struct Entry {
 }
 
 /// Every case, in the order `delfin presets` lists them.
-pub const CASES: [Entry; 6] = [
+pub const CASES: [Entry; 8] = [
     crate::walls::cavity::ENTRY,
     crate::walls::channel::POISEUILLE,
     crate::walls::channel::COUETTE,
     crate::walls::hydrostatic::ENTRY,
     crate::walls::cylinder::ENTRY,
+    crate::swimmer::fixed::ENTRY,
+    crate::swimmer::free::ENTRY,
     crate::taylor_green::ENTRY,
 ];
 

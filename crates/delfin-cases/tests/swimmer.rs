@@ -3,6 +3,8 @@
 
 mod common;
 
+use delfin_cases::swimmer::fixed::SwimmerFixed;
+use delfin_cases::swimmer::free::Swimmer;
 use delfin_cases::swimmer::geometry::FoilLattice;
 use delfin_cases::swimmer::kinematics::{ThinFoil, Undulation};
 use delfin_cases::walls::geometry::{fluid_lattice, wall_ghosts, Side};
@@ -192,4 +194,65 @@ fn every_boundary_particle_sees_fluid_and_no_pair_crosses_the_foil() {
             }
         }
     }
+}
+
+fn small_fixed() -> SwimmerFixed {
+    SwimmerFixed {
+        nx: 30,
+        cycles: 0.04,
+        length: 2.5,
+        width: 1.0,
+        start: 1.3,
+        output_interval: 0.01,
+        ..Default::default()
+    }
+}
+
+fn small_free() -> Swimmer {
+    Swimmer {
+        nx: 30,
+        cycles: 0.04,
+        length: 2.5,
+        width: 1.0,
+        start: 1.3,
+        output_interval: 0.01,
+        ..Default::default()
+    }
+}
+
+/// A few steps of the towed swimmer through the driver: its series, bodies and summary.
+#[test]
+fn the_towed_swimmer_runs_and_writes_its_series_and_summary() {
+    let case = small_fixed();
+    let o = common::options("swimmer-fixed", 2);
+    let started = std::time::Instant::now();
+    let f = common::run(&case, &o);
+    println!("{} steps in {:?}", f.sim.steps(), started.elapsed());
+    let series = std::fs::read_to_string(o.out.join("series.csv")).unwrap();
+    assert!(series.starts_with("t,x,u,fx,fy,cx,power"));
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(o.out.join("summary.json")).unwrap())
+            .unwrap();
+    assert!((s["phase_speed"].as_f64().unwrap() - 1.04).abs() < 1e-12);
+    assert_eq!(s["cycles"], 0);
+    assert!(o.out.join("bodies.csv").exists());
+    // the foil moves with the tow
+    let body = &f.sim.boundary.bodies()[1];
+    assert!(body.state.velocity[0] > 0.0);
+}
+
+/// A few steps of the free swimmer: it starts from rest, held in sway and yaw.
+#[test]
+fn the_free_swimmer_runs_held_in_sway_and_yaw() {
+    let case = small_free();
+    let o = common::options("swimmer-free", 2);
+    let f = common::run(&case, &o);
+    let body = &f.sim.boundary.bodies()[1];
+    assert_eq!(body.state.velocity[1], 0.0);
+    assert_eq!(body.state.orientation, 0.0);
+    assert!(body.state.velocity[0].is_finite());
+    let s: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(o.out.join("summary.json")).unwrap())
+            .unwrap();
+    assert!(s["terminal_velocity"].is_null());
 }

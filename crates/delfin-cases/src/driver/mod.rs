@@ -224,6 +224,7 @@ fn run_in_pool(
     };
     record::end(&mut record, case, &sim, &outputs.last_row, end);
     record::write(out, &record)?;
+    case.finish(out, &sim)?;
     Ok(Finished {
         sim,
         record,

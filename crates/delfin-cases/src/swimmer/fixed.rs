@@ -1,1 +1,258 @@
-//! placeholder
+//! `swimmer-fixed` — Approach 1 of Sun, Colagrossi & Zhang 2018 (TAML 8:115; seed §2): the
+//! undulating NACA0012 foil (equations.md §6) towed head first at a constant speed U (after a
+//! smooth ramp) through a closed tank of fluid at rest with free-slip walls, the Galilean
+//! equivalent of a foil held in a uniform stream U. Thrust when U is below the speed the foil
+//! would swim at, drag above: the stream-wise force coefficient `c_x = −2 F_x/(ρ U² L)` (drag
+//! positive, as the cylinder's `cd`) and its cycle means in `summary.json`.
+
+use super::summary::{self, Kinematics, Series};
+use super::{foil_index, geometry, power, Foil};
+use crate::case::{Case, Figures, Monitor, Setup, StudyRuns};
+use crate::case_file::CaseInput;
+use crate::driver::Finished;
+use crate::registry::{typed, Entry};
+use crate::walls::{check_positive, check_range};
+use crate::{CaseError, ParameterError};
+use delfin_core::boundary::Towed;
+use delfin_core::{RigidMotion, Simulation};
+use serde::{Deserialize, Serialize};
+use serde_json::{json, Value};
+use std::path::Path;
+
+/// The registry entry.
+pub const ENTRY: Entry = Entry {
+    name: "swimmer-fixed",
+    description: "the undulating NACA0012 foil towed at constant speed: thrust or drag per cycle",
+    parse: typed::<SwimmerFixed>,
+};
+
+/// Parameters of the towed swimmer (L = T = ρ0 = 1 unless `period` changes T).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct SwimmerFixed {
+    /// Particles per chord L/Δx.
+    pub nx: usize,
+    /// Run length in undulation periods.
+    pub cycles: f64,
+    /// Reynolds number L²/(T ν) (the paper's is not known: 1000, cases.md §5).
+    pub re: f64,
+    /// Wavelength λ in L (1.04, seed §3.2).
+    pub lambda: f64,
+    /// Tail half-amplitude h_max in L (0.083, seed §3.2).
+    pub h_max: f64,
+    /// Period T (the time unit).
+    pub period: f64,
+    /// Start-up ramp of the body wave t0 (= T, seed §3.2).
+    pub t0: f64,
+    /// Tow speed U in L/T.
+    pub speed: f64,
+    /// Duration of the tow's smooth start.
+    pub ramp: f64,
+    /// Tank length in L (the head must stay 0.5 L from the far end).
+    pub length: f64,
+    /// Tank width in L.
+    pub width: f64,
+    /// The head's distance from the tank's left end at t = 0, in L.
+    pub start: f64,
+    /// Time between outputs.
+    pub output_interval: f64,
+    /// Scheme (δ family).
+    pub scheme: String,
+}
+
+impl Default for SwimmerFixed {
+    fn default() -> Self {
+        SwimmerFixed {
+            nx: 40,
+            cycles: 6.0,
+            re: 1000.0,
+            lambda: 1.04,
+            h_max: 0.083,
+            period: 1.0,
+            t0: 1.0,
+            speed: 0.5,
+            ramp: 1.0,
+            length: 6.0,
+            width: 3.0,
+            start: 1.5,
+            output_interval: 0.025,
+            scheme: "delta-plus".into(),
+        }
+    }
+}
+
+impl SwimmerFixed {
+    fn foil(&self) -> Foil {
+        Foil {
+            nx: self.nx,
+            re: self.re,
+            lambda: self.lambda,
+            h_max: self.h_max,
+            period: self.period,
+            t0: self.t0,
+            length: self.length,
+            width: self.width,
+            start: self.start,
+            reference_speed: self.speed,
+            scheme: self.scheme.clone(),
+        }
+    }
+
+    fn tf(&self) -> f64 {
+        self.cycles * self.period
+    }
+
+    /// The distance the tow covers by `t = tf`: `U (tf − ramp/2)` past the ramp.
+    fn travel(&self) -> f64 {
+        let tf = self.tf();
+        if tf >= self.ramp {
+            self.speed * (tf - 0.5 * self.ramp)
+        } else {
+            self.speed * tf
+        }
+    }
+
+    fn kinematics(&self) -> Kinematics {
+        Kinematics {
+            period: self.period,
+            h_max: self.h_max,
+            phase_speed: self.lambda / self.period,
+            mass: geometry::area(1.0),
+            output_interval: self.output_interval,
+        }
+    }
+}
+
+impl Case for SwimmerFixed {
+    fn name(&self) -> &'static str {
+        ENTRY.name
+    }
+
+    fn validate(&self) -> Result<(), ParameterError> {
+        self.foil().validate()?;
+        check_range(
+            "cycles",
+            self.cycles,
+            0.001,
+            1000.0,
+            "0.001 to 1000 periods",
+        )?;
+        check_range("speed", self.speed, 0.01, 5.0, "0.01 to 5 L/T")?;
+        check_range("ramp", self.ramp, 0.0, 100.0, "0 (impulsive) to 100 T")?;
+        check_positive("output_interval", self.output_interval)?;
+        if self.start + self.travel() + 0.5 > self.length {
+            return Err(ParameterError {
+                field: "length",
+                value: self.length.to_string(),
+                allowed: "at least start + the tow's travel + 0.5 body lengths (the head must stay inside the tank)",
+            });
+        }
+        Ok(())
+    }
+
+    fn resolved(&self) -> String {
+        CaseInput::resolved(ENTRY.name, self).expect("parameters serialise to TOML")
+    }
+
+    fn setup(&self) -> Result<Setup, ParameterError> {
+        self.validate()?;
+        let foil = self.foil();
+        let tow = Towed {
+            start: foil.head(),
+            velocity: [self.speed, 0.0],
+            ramp: self.ramp,
+        };
+        let built = foil.build(RigidMotion::Prescribed(Box::new(tow)))?;
+        Ok(Setup {
+            parameters: built.parameters,
+            fluid: built.fluid,
+            boundary: built.boundary,
+            domain: built.domain,
+            tf: self.tf(),
+            output_interval: self.output_interval,
+        })
+    }
+
+    fn monitor(&self) -> Box<dyn Monitor + Send> {
+        Box::new(FixedMonitor { speed: self.speed })
+    }
+
+    fn finish(&self, dir: &Path, _sim: &Simulation<2>) -> Result<(), CaseError> {
+        let series = Series::read(&dir.join("series.csv"))?;
+        summary::write(
+            dir,
+            &summary::fixed(&series, &self.kinematics(), self.speed),
+        )
+    }
+
+    fn resolution(&self) -> usize {
+        self.nx
+    }
+
+    fn with_resolution(&self, nx: usize) -> Box<dyn Case> {
+        Box::new(SwimmerFixed { nx, ..self.clone() })
+    }
+
+    fn study(&self) -> Box<dyn Case> {
+        Box::new(self.clone())
+    }
+
+    fn resolutions(&self) -> Vec<usize> {
+        vec![30, 50]
+    }
+
+    fn measure(&self, _finished: &Finished, dir: &Path) -> Result<Figures, CaseError> {
+        let series = Series::read(&dir.join("series.csv"))?;
+        let s = summary::fixed(&series, &self.kinematics(), self.speed);
+        let get = |k: &str| s[k].as_f64().unwrap_or(f64::NAN);
+        Ok(vec![
+            ("mean_cx".into(), get("mean_cx")),
+            ("mean_power".into(), get("mean_power")),
+        ])
+    }
+
+    fn references(&self) -> Value {
+        json!({
+            "note": "no published force history for this set-up; the study shows the cycle-mean stream-wise force's convergence in L/Δx",
+            "source": "Sun, Colagrossi & Zhang 2018, TAML 8:115 (Approach 1, seed §2)",
+            "speed": self.speed,
+        })
+    }
+
+    fn figures(&self, _runs: &StudyRuns, _out: &Path) -> Result<(), CaseError> {
+        Ok(())
+    }
+}
+
+/// `series.csv` of the towed swimmer: the foil's head position and speed, the stream-wise and
+/// lateral force (means since the last output), `c_x = −2 F_x/(ρ U² L)` and the power the foil
+/// spends on the fluid at the last evaluation.
+pub struct FixedMonitor {
+    speed: f64,
+}
+
+impl Monitor for FixedMonitor {
+    fn header(&self) -> Vec<String> {
+        ["t", "x", "u", "fx", "fy", "cx", "power"]
+            .map(String::from)
+            .to_vec()
+    }
+
+    fn row(&mut self, sim: &Simulation<2>) -> Vec<f64> {
+        let Some(b) = foil_index(sim) else {
+            return vec![f64::NAN; 7];
+        };
+        let body = &sim.boundary.bodies()[b];
+        let loads = sim.boundary.interval_loads(b);
+        let u2 = self.speed * self.speed;
+        vec![
+            sim.time(),
+            body.state.centre[0],
+            body.state.velocity[0],
+            loads.force[0],
+            loads.force[1],
+            -2.0 * loads.force[0] / u2,
+            power(sim, b),
+        ]
+    }
+}

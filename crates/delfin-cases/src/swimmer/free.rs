@@ -1,1 +1,253 @@
-//! placeholder
+//! `swimmer` — Approach 2 of Sun, Colagrossi & Zhang 2018 (TAML 8:115; seed §2): the
+//! undulating NACA0012 foil (equations.md §6) free to surge from rest in a closed tank of fluid
+//! at rest with free-slip walls, neutrally buoyant (M = ρ0 × foil area), moved by the fluid's
+//! loads through `M dV_c/dt = F` (equations.md §5; the deforming body's centre of mass, inertia
+//! and internal angular momentum from its mass points, `delfin_core::boundary::MassProperties`).
+//! Sway and yaw are held as in the paper; `free_sway` and `free_yaw` release them. The
+//! terminal velocity is the cycle-mean speed once it changes less than 1 % over two cycles
+//! (`summary.json`, null until then).
+
+use super::summary::{self, Kinematics, Series};
+use super::{foil_index, geometry, power, Foil};
+use crate::case::{Case, Figures, Monitor, Setup, StudyRuns};
+use crate::case_file::CaseInput;
+use crate::driver::Finished;
+use crate::registry::{typed, Entry};
+use crate::walls::{check_positive, check_range};
+use crate::{CaseError, ParameterError};
+use delfin_core::boundary::FreeDofs;
+use delfin_core::{RigidMotion, Simulation};
+use serde::{Deserialize, Serialize};
+use serde_json::{json, Value};
+use std::path::Path;
+
+/// The registry entry.
+pub const ENTRY: Entry = Entry {
+    name: "swimmer",
+    description:
+        "the undulating NACA0012 foil swimming free from rest: terminal velocity, St, power",
+    parse: typed::<Swimmer>,
+};
+
+/// Parameters of the free swimmer (L = T = ρ0 = 1 unless `period` changes T).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Swimmer {
+    /// Particles per chord L/Δx.
+    pub nx: usize,
+    /// Run length in undulation periods.
+    pub cycles: f64,
+    /// Reynolds number L²/(T ν) (the paper's is not known: 1000, cases.md §5).
+    pub re: f64,
+    /// Wavelength λ in L (1.04, seed §3.2).
+    pub lambda: f64,
+    /// Tail half-amplitude h_max in L (0.083, seed §3.2).
+    pub h_max: f64,
+    /// Period T (the time unit).
+    pub period: f64,
+    /// Start-up ramp of the body wave t0 (= T, seed §3.2).
+    pub t0: f64,
+    /// Free to move sideways (held in the paper).
+    pub free_sway: bool,
+    /// Free to turn (held in the paper).
+    pub free_yaw: bool,
+    /// Tank length in L (long enough for the distance swum: the run stops being meaningful
+    /// once the head nears the far wall).
+    pub length: f64,
+    /// Tank width in L.
+    pub width: f64,
+    /// The head's distance from the tank's left end at t = 0, in L.
+    pub start: f64,
+    /// Time between outputs.
+    pub output_interval: f64,
+    /// Scheme (δ family).
+    pub scheme: String,
+}
+
+impl Default for Swimmer {
+    fn default() -> Self {
+        Swimmer {
+            nx: 40,
+            cycles: 6.0,
+            re: 1000.0,
+            lambda: 1.04,
+            h_max: 0.083,
+            period: 1.0,
+            t0: 1.0,
+            free_sway: false,
+            free_yaw: false,
+            length: 8.0,
+            width: 4.0,
+            start: 2.0,
+            output_interval: 0.025,
+            scheme: "delta-plus".into(),
+        }
+    }
+}
+
+impl Swimmer {
+    fn foil(&self) -> Foil {
+        Foil {
+            nx: self.nx,
+            re: self.re,
+            lambda: self.lambda,
+            h_max: self.h_max,
+            period: self.period,
+            t0: self.t0,
+            length: self.length,
+            width: self.width,
+            start: self.start,
+            reference_speed: 0.0,
+            scheme: self.scheme.clone(),
+        }
+    }
+
+    fn tf(&self) -> f64 {
+        self.cycles * self.period
+    }
+
+    fn kinematics(&self) -> Kinematics {
+        Kinematics {
+            period: self.period,
+            h_max: self.h_max,
+            phase_speed: self.lambda / self.period,
+            mass: geometry::area(1.0),
+            output_interval: self.output_interval,
+        }
+    }
+}
+
+impl Case for Swimmer {
+    fn name(&self) -> &'static str {
+        ENTRY.name
+    }
+
+    fn validate(&self) -> Result<(), ParameterError> {
+        self.foil().validate()?;
+        check_range(
+            "cycles",
+            self.cycles,
+            0.001,
+            1000.0,
+            "0.001 to 1000 periods",
+        )?;
+        check_positive("output_interval", self.output_interval)?;
+        Ok(())
+    }
+
+    fn resolved(&self) -> String {
+        CaseInput::resolved(ENTRY.name, self).expect("parameters serialise to TOML")
+    }
+
+    fn setup(&self) -> Result<Setup, ParameterError> {
+        self.validate()?;
+        let motion = RigidMotion::Free {
+            mass: geometry::area(1.0),
+            // the deforming shape's inertia comes from its mass points (`set_shape`)
+            inertia: 0.0,
+            dofs: FreeDofs {
+                translation: [true, self.free_sway],
+                rotation: self.free_yaw,
+            },
+        };
+        let built = self.foil().build(motion)?;
+        Ok(Setup {
+            parameters: built.parameters,
+            fluid: built.fluid,
+            boundary: built.boundary,
+            domain: built.domain,
+            tf: self.tf(),
+            output_interval: self.output_interval,
+        })
+    }
+
+    fn monitor(&self) -> Box<dyn Monitor + Send> {
+        Box::new(FreeMonitor)
+    }
+
+    fn finish(&self, dir: &Path, _sim: &Simulation<2>) -> Result<(), CaseError> {
+        let series = Series::read(&dir.join("series.csv"))?;
+        summary::write(dir, &summary::free(&series, &self.kinematics()))
+    }
+
+    fn resolution(&self) -> usize {
+        self.nx
+    }
+
+    fn with_resolution(&self, nx: usize) -> Box<dyn Case> {
+        Box::new(Swimmer { nx, ..self.clone() })
+    }
+
+    fn study(&self) -> Box<dyn Case> {
+        Box::new(self.clone())
+    }
+
+    fn resolutions(&self) -> Vec<usize> {
+        vec![30, 50]
+    }
+
+    fn measure(&self, _finished: &Finished, dir: &Path) -> Result<Figures, CaseError> {
+        let series = Series::read(&dir.join("series.csv"))?;
+        let s = summary::free(&series, &self.kinematics());
+        let get = |k: &str| s[k].as_f64().unwrap_or(f64::NAN);
+        let last = s["cycle_mean_speed"]
+            .as_array()
+            .and_then(|a| a.last())
+            .and_then(Value::as_f64)
+            .unwrap_or(f64::NAN);
+        Ok(vec![
+            ("last_cycle_mean_speed".into(), last),
+            ("strouhal".into(), get("strouhal")),
+            ("mean_power".into(), get("mean_power")),
+            ("cost_of_transport".into(), get("cost_of_transport")),
+        ])
+    }
+
+    fn references(&self) -> Value {
+        json!({
+            "note": "the paper's terminal velocity could not be checked here (seed §2); 2D self-propelled anguilliform swimmers cruise near U/c_p = 0.77",
+            "slip_ratio_reference": 0.77,
+            "source": "Carling, Williams & Bowtell 1998, JEB 201:3143",
+        })
+    }
+
+    fn figures(&self, _runs: &StudyRuns, _out: &Path) -> Result<(), CaseError> {
+        Ok(())
+    }
+}
+
+/// `series.csv` of the free swimmer: the foil's head position and velocity, its angle, the
+/// force and torque on it (means since the last output) and the power it spends on the fluid
+/// at the last evaluation.
+pub struct FreeMonitor;
+
+impl Monitor for FreeMonitor {
+    fn header(&self) -> Vec<String> {
+        [
+            "t", "x", "y", "u", "v", "angle", "fx", "fy", "torque", "power",
+        ]
+        .map(String::from)
+        .to_vec()
+    }
+
+    fn row(&mut self, sim: &Simulation<2>) -> Vec<f64> {
+        let Some(b) = foil_index(sim) else {
+            return vec![f64::NAN; 10];
+        };
+        let body = &sim.boundary.bodies()[b];
+        let loads = sim.boundary.interval_loads(b);
+        let s = &body.state;
+        vec![
+            sim.time(),
+            s.centre[0],
+            s.centre[1],
+            s.velocity[0],
+            s.velocity[1],
+            s.orientation,
+            loads.force[0],
+            loads.force[1],
+            loads.torque,
+            power(sim, b),
+        ]
+    }
+}

@@ -1,1 +1,209 @@
-//! placeholder
+//! The swimmer's figures from its time series (cases.md §5; equations.md §6): cycle means,
+//! the terminal velocity, the Strouhal number `2 h_max f / U`, the slip ratio `U/c_p`, the
+//! mean power `−Σ F_g·u_g` and the cost of transport `P̄/(M U)` (energy per unit mass and
+//! distance). They are computed from `series.csv` at the end of a run, so a resumed run (whose
+//! series continues the stopped one's) gives the same summary as an uninterrupted one.
+
+use crate::error::CaseError;
+use serde_json::{json, Value};
+use std::path::Path;
+
+/// A time series read back from its CSV file.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    /// Column names.
+    pub header: Vec<String>,
+    /// Rows.
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl Series {
+    /// Reads `path` (a header line, then rows of numbers).
+    pub fn read(path: &Path) -> Result<Series, CaseError> {
+        let text = std::fs::read_to_string(path).map_err(CaseError::io(path))?;
+        let mut lines = text.lines();
+        let header = lines
+            .next()
+            .unwrap_or("")
+            .split(',')
+            .map(str::to_string)
+            .collect();
+        let rows = lines
+            .filter(|l| !l.trim().is_empty())
+            .map(|l| {
+                l.split(',')
+                    .map(|v| v.trim().parse::<f64>().unwrap_or(f64::NAN))
+                    .collect()
+            })
+            .collect();
+        Ok(Series { header, rows })
+    }
+
+    /// The column `name` (empty if absent).
+    pub fn column(&self, name: &str) -> Vec<f64> {
+        match self.header.iter().position(|h| h == name) {
+            Some(k) => self.rows.iter().map(|r| r[k]).collect(),
+            None => Vec::new(),
+        }
+    }
+}
+
+/// The mean of `y` over each complete cycle `[kT, (k+1)T]` of the samples `(t, y)`, by the
+/// trapezoidal rule over the samples inside it (a cycle is complete when samples reach its
+/// end within `tolerance`).
+pub fn cycle_means(t: &[f64], y: &[f64], period: f64, tolerance: f64) -> Vec<f64> {
+    let mut means = Vec::new();
+    let end = t.last().copied().unwrap_or(0.0);
+    let mut k = 0usize;
+    loop {
+        let (a, b) = (k as f64 * period, (k + 1) as f64 * period);
+        if end < b - tolerance {
+            break;
+        }
+        let (mut area, mut span) = (0.0, 0.0);
+        for i in 1..t.len() {
+            if t[i - 1] >= a - tolerance && t[i] <= b + tolerance {
+                let dt = t[i] - t[i - 1];
+                area += 0.5 * dt * (y[i] + y[i - 1]);
+                span += dt;
+            }
+        }
+        means.push(if span > 0.0 { area / span } else { f64::NAN });
+        k += 1;
+    }
+    means
+}
+
+/// The terminal value of cycle means: the last one, once it differs by less than 1 % from
+/// each of the two before it (so it changed less than 1 % over two cycles); `None` before.
+pub fn terminal(means: &[f64]) -> Option<f64> {
+    let n = means.len();
+    if n < 3 {
+        return None;
+    }
+    let last = means[n - 1];
+    let steady = (last - means[n - 2]).abs() < 0.01 * last.abs()
+        && (last - means[n - 3]).abs() < 0.01 * last.abs();
+    steady.then_some(last)
+}
+
+/// What the summary needs besides the series.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Kinematics {
+    /// Period T.
+    pub period: f64,
+    /// Tail half-amplitude.
+    pub h_max: f64,
+    /// Phase speed c_p = λ/T.
+    pub phase_speed: f64,
+    /// Body mass.
+    pub mass: f64,
+    /// Time between outputs (the cycles' tolerance is half of it).
+    pub output_interval: f64,
+}
+
+fn finite(x: f64) -> Value {
+    if x.is_finite() {
+        json!(x)
+    } else {
+        Value::Null
+    }
+}
+
+/// The speed-derived figures at speed `u`: Strouhal number, slip ratio and cost of transport.
+fn at_speed(k: &Kinematics, u: f64, power: f64) -> (Value, Value, Value) {
+    let f = 1.0 / k.period;
+    (
+        finite(2.0 * k.h_max * f / u),
+        finite(u / k.phase_speed),
+        finite(power / (k.mass * u)),
+    )
+}
+
+/// The free swimmer's summary from its series (`t`, `u`, `power`).
+pub fn free(series: &Series, k: &Kinematics) -> Value {
+    let t = series.column("t");
+    let tol = 0.5 * k.output_interval;
+    let speeds = cycle_means(&t, &series.column("u"), k.period, tol);
+    let powers = cycle_means(&t, &series.column("power"), k.period, tol);
+    let terminal_velocity = terminal(&speeds);
+    let last_speed = speeds.last().copied().unwrap_or(f64::NAN);
+    let mean_power = powers.last().copied().unwrap_or(f64::NAN);
+    let (speed, basis) = match terminal_velocity {
+        Some(u) => (u, "terminal_velocity"),
+        None => (last_speed, "last_cycle_mean_speed"),
+    };
+    let (strouhal, slip, cot) = at_speed(k, speed, mean_power);
+    json!({
+        "phase_speed": k.phase_speed,
+        "cycles": speeds.len(),
+        "cycle_mean_speed": speeds.iter().map(|&v| finite(v)).collect::<Vec<_>>(),
+        "terminal_velocity": terminal_velocity,
+        "terminal_velocity_over_phase_speed": terminal_velocity.map(|u| u / k.phase_speed),
+        "speed_basis": basis,
+        "strouhal": strouhal,
+        "slip_ratio": slip,
+        "mean_power": finite(mean_power),
+        "cost_of_transport": cot,
+    })
+}
+
+/// The towed swimmer's summary at tow speed `u` from its series (`t`, `fx`, `cx`, `power`):
+/// the stream-wise force's cycle means, `mean_thrust` where the last is forward,
+/// `mean_drag` where it is backward.
+pub fn fixed(series: &Series, k: &Kinematics, u: f64) -> Value {
+    let t = series.column("t");
+    let tol = 0.5 * k.output_interval;
+    let forces = cycle_means(&t, &series.column("fx"), k.period, tol);
+    let cx = cycle_means(&t, &series.column("cx"), k.period, tol);
+    let powers = cycle_means(&t, &series.column("power"), k.period, tol);
+    let force = forces.last().copied().unwrap_or(f64::NAN);
+    let mean_power = powers.last().copied().unwrap_or(f64::NAN);
+    let (strouhal, slip, cot) = at_speed(k, u, mean_power);
+    json!({
+        "phase_speed": k.phase_speed,
+        "speed": u,
+        "cycles": forces.len(),
+        "cycle_mean_fx": forces.iter().map(|&v| finite(v)).collect::<Vec<_>>(),
+        "cycle_mean_cx": cx.iter().map(|&v| finite(v)).collect::<Vec<_>>(),
+        "mean_cx": finite(cx.last().copied().unwrap_or(f64::NAN)),
+        "mean_thrust": if force > 0.0 { json!(force) } else { Value::Null },
+        "mean_drag": if force < 0.0 { json!(-force) } else { Value::Null },
+        "strouhal": strouhal,
+        "slip_ratio": slip,
+        "mean_power": finite(mean_power),
+        "cost_of_transport": cot,
+    })
+}
+
+/// Writes `summary` to `dir/summary.json`.
+pub fn write(dir: &Path, summary: &Value) -> Result<(), CaseError> {
+    let path = dir.join("summary.json");
+    let text = serde_json::to_string_pretty(summary).expect("json");
+    delfin_io::atomic_write(&path, text.as_bytes()).map_err(CaseError::io(&path))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cycle_means_and_the_terminal_value() {
+        // u = 1 − e^{−t} + 0.1 sin 2πt sampled at T/40
+        let t: Vec<f64> = (0..=400).map(|k| k as f64 / 40.0).collect();
+        let u: Vec<f64> = t
+            .iter()
+            .map(|&t| 1.0 - (-t).exp() + 0.1 * (2.0 * std::f64::consts::PI * t).sin())
+            .collect();
+        let m = cycle_means(&t, &u, 1.0, 0.0125);
+        assert_eq!(m.len(), 10);
+        // the mean of 1 − e^{−t} over [k, k+1]
+        for (k, v) in m.iter().enumerate() {
+            let exact = 1.0 - ((-(k as f64)).exp() - (-(k as f64 + 1.0)).exp());
+            assert!((v - exact).abs() < 1e-3, "{k}: {v} {exact}");
+        }
+        assert_eq!(terminal(&m[..3]), None);
+        assert!(terminal(&m).is_some());
+        assert_eq!(terminal(&[1.0, 2.0]), None);
+    }
+}
