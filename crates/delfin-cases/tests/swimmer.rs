@@ -256,3 +256,40 @@ fn the_free_swimmer_runs_held_in_sway_and_yaw() {
             .unwrap();
     assert!(s["terminal_velocity"].is_null());
 }
+
+/// The free swimmer gives the same bits on one thread and on two.
+#[test]
+fn the_free_swimmer_does_not_depend_on_the_thread_count() {
+    let case = small_free();
+    let a = common::run(&case, &common::options("swimmer-threads1", 1));
+    let b = common::run(&case, &common::options("swimmer-threads2", 2));
+    assert_eq!(common::fluid_bits(&a.sim), common::fluid_bits(&b.sim));
+}
+
+/// A free swimmer stopped after a checkpoint and resumed ends bitwise identical to one that
+/// ran through: fluid, body, series, bodies and summary.
+#[test]
+fn a_resumed_free_swimmer_is_bitwise_identical() {
+    let case = Swimmer {
+        cycles: 0.05,
+        ..small_free()
+    };
+    let mut through = common::options("swimmer-through", 2);
+    through.checkpoint_every = Some(0.02);
+    let a = common::run(&case, &through);
+    let mut stopped = common::options("swimmer-stopped", 2);
+    stopped.checkpoint_every = Some(0.02);
+    stopped.stop_at = Some(0.03);
+    let s = common::run(&case, &stopped);
+    assert!(s.sim.time() < 0.05);
+    let mut resumed = stopped.clone();
+    resumed.stop_at = None;
+    let b = delfin_cases::driver::run(&case, &resumed, true, &mut delfin_cases::driver::Silent)
+        .expect("resume");
+    assert_eq!(common::fluid_bits(&a.sim), common::fluid_bits(&b.sim));
+    for file in ["bodies.csv", "series.csv", "summary.json"] {
+        let x = std::fs::read_to_string(through.out.join(file)).unwrap();
+        let y = std::fs::read_to_string(stopped.out.join(file)).unwrap();
+        assert_eq!(x, y, "{file}");
+    }
+}
