@@ -229,7 +229,7 @@ fn the_towed_swimmer_runs_and_writes_its_series_and_summary() {
     let f = common::run(&case, &o);
     println!("{} steps in {:?}", f.sim.steps(), started.elapsed());
     let series = std::fs::read_to_string(o.out.join("series.csv")).unwrap();
-    assert!(series.starts_with("t,x,u,fx,fy,cx,power"));
+    assert!(series.starts_with("t,x,u,fx,fy,cx,power,fx_pressure,fx_viscous"));
     let s: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(o.out.join("summary.json")).unwrap())
             .unwrap();

@@ -225,26 +225,44 @@ impl Case for SwimmerFixed {
 }
 
 /// `series.csv` of the towed swimmer: the foil's head position and speed, the stream-wise and
-/// lateral force (means since the last output), `c_x = −2 F_x/(ρ U² L)` and the power the foil
-/// spends on the fluid at the last evaluation.
+/// lateral force (means since the last output), `c_x = −2 F_x/(ρ U² L)`, the power the foil
+/// spends on the fluid, the stream-wise force's pressure and viscous parts (these three at the
+/// last evaluation) and the surface pressure p̄ the loads remove ([`delfin_core::Body`]).
 pub struct FixedMonitor {
     speed: f64,
 }
 
 impl Monitor for FixedMonitor {
     fn header(&self) -> Vec<String> {
-        ["t", "x", "u", "fx", "fy", "cx", "power"]
-            .map(String::from)
-            .to_vec()
+        [
+            "t",
+            "x",
+            "u",
+            "fx",
+            "fy",
+            "cx",
+            "power",
+            "fx_pressure",
+            "fx_viscous",
+            "surface_pressure",
+        ]
+        .map(String::from)
+        .to_vec()
     }
 
     fn row(&mut self, sim: &Simulation<2>) -> Vec<f64> {
         let Some(b) = foil_index(sim) else {
-            return vec![f64::NAN; 7];
+            return vec![f64::NAN; 10];
         };
         let body = &sim.boundary.bodies()[b];
         let loads = sim.boundary.interval_loads(b);
         let u2 = self.speed * self.speed;
+        let g = &sim.boundary.ghosts;
+        let (mut fx_pressure, mut fx_viscous) = (0.0, 0.0);
+        for k in body.ghost_range() {
+            fx_pressure += g.pressure_force[k][0];
+            fx_viscous += g.viscous_force[k][0];
+        }
         vec![
             sim.time(),
             body.state.centre[0],
@@ -253,6 +271,9 @@ impl Monitor for FixedMonitor {
             loads.force[1],
             -2.0 * loads.force[0] / u2,
             power(sim, b),
+            fx_pressure,
+            fx_viscous,
+            body.surface_pressure,
         ]
     }
 }
