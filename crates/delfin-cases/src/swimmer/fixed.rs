@@ -212,11 +212,9 @@ impl Case for SwimmerFixed {
     }
 
     fn references(&self) -> Value {
-        json!({
-            "note": "no published force history for this set-up; the study shows the cycle-mean stream-wise force's convergence in L/Δx",
-            "source": "Sun, Colagrossi & Zhang 2018, TAML 8:115 (Approach 1, seed §2)",
-            "speed": self.speed,
-        })
+        let mut m = crate::references::of(ENTRY.name);
+        m.insert("speed".into(), json!(self.speed));
+        Value::Object(m)
     }
 
     fn figures(&self, _runs: &StudyRuns, _out: &Path) -> Result<(), CaseError> {

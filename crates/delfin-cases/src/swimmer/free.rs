@@ -18,7 +18,7 @@ use crate::{CaseError, ParameterError};
 use delfin_core::boundary::FreeDofs;
 use delfin_core::{RigidMotion, Simulation};
 use serde::{Deserialize, Serialize};
-use serde_json::{json, Value};
+use serde_json::Value;
 use std::path::Path;
 
 /// The registry entry.
@@ -204,11 +204,7 @@ impl Case for Swimmer {
     }
 
     fn references(&self) -> Value {
-        json!({
-            "note": "the paper's terminal velocity could not be checked here (seed §2); 2D self-propelled anguilliform swimmers cruise near U/c_p = 0.77",
-            "slip_ratio_reference": 0.77,
-            "source": "Carling, Williams & Bowtell 1998, JEB 201:3143",
-        })
+        Value::Object(crate::references::of(ENTRY.name))
     }
 
     fn figures(&self, _runs: &StudyRuns, _out: &Path) -> Result<(), CaseError> {
