@@ -293,3 +293,18 @@ fn a_resumed_free_swimmer_is_bitwise_identical() {
         assert_eq!(x, y, "{file}");
     }
 }
+
+/// With `free_sway` and `free_yaw` the foil may move sideways and turn: a few steps stay finite
+/// and it leaves its line (the body wave pushes it sideways as it starts).
+#[test]
+fn the_free_swimmer_may_sway_and_yaw() {
+    let case = Swimmer {
+        free_sway: true,
+        free_yaw: true,
+        ..small_free()
+    };
+    let f = common::run(&case, &common::options("swimmer-sway", 2));
+    let s = &f.sim.boundary.bodies()[1].state;
+    assert!(s.velocity[1].is_finite() && s.angular_velocity.is_finite());
+    assert!(s.velocity[1] != 0.0 && s.angular_velocity != 0.0);
+}
