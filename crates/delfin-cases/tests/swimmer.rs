@@ -308,3 +308,36 @@ fn the_free_swimmer_may_sway_and_yaw() {
     assert!(s.velocity[1].is_finite() && s.angular_velocity.is_finite());
     assert!(s.velocity[1] != 0.0 && s.angular_velocity != 0.0);
 }
+
+/// The pictures of the particle layout at the nose and the tail are drawn (into
+/// `DELFIN_FIGURES` when set, e.g. docs/figures/swimmer, else a temporary directory).
+#[test]
+fn the_layout_pictures_are_drawn() {
+    let dir = std::env::var("DELFIN_FIGURES")
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|_| common::out_dir("swimmer-layout"));
+    std::fs::create_dir_all(&dir).unwrap();
+    let case = Swimmer {
+        nx: 100,
+        length: 1.8,
+        width: 1.0,
+        start: 1.3,
+        ..small_free()
+    };
+    let foil = delfin_cases::swimmer::Foil {
+        nx: case.nx,
+        re: case.re,
+        lambda: case.lambda,
+        h_max: case.h_max,
+        period: case.period,
+        t0: case.t0,
+        length: case.length,
+        width: case.width,
+        start: case.start,
+        reference_speed: 0.0,
+        scheme: case.scheme.clone(),
+    };
+    for p in delfin_cases::swimmer::picture::layout(&foil, &dir).unwrap() {
+        assert!(std::fs::metadata(&p).unwrap().len() > 1000, "{p:?}");
+    }
+}

@@ -10,8 +10,8 @@
 //! Particles sit on the fluid's lattice (spacing Δx, cell centres; the head on a cell edge and
 //! the centre line on a cell edge, so that no particle lies on the centre line). The fluid keeps
 //! the lattice points outside the foil. The boundary particles are **per side**: each side of
-//! the foil (upper, s = +1; lower, s = −1) has its own layers, the lattice points below its
-//! surface `s y < y_t(ξ)` down to the kernel support `s y > y_t(ξ) − 2h`, so that where the foil
+//! the foil (upper, s = +1; lower, s = −1) has its own layers, the lattice points of the chord
+//! below its surface, `s y < y_t(ξ)`, within the kernel support 2h of it, so that where the foil
 //! is thinner than the support (the trailing edge; the whole foil below about 70 particles per
 //! chord) a side's layers reach across the centre line, and its fluid still sees a full support.
 //! Each side's particles are seen only by the fluid on that side of the centre line (the pair
@@ -137,8 +137,7 @@ impl FoilLattice {
                 let normal = [slope / norm, side / norm];
                 for j in -rows..rows {
                     let y = (j as f64 + 0.5) * dx;
-                    let depth = yt - side * y;
-                    if depth <= 0.0 || depth > self.support {
+                    if yt - side * y <= 0.0 || self.distance_to_side(xi, y, side) > self.support {
                         continue;
                     }
                     if !self.sees_fluid(xi, y, side) {
@@ -157,6 +156,23 @@ impl FoilLattice {
             }
         }
         out
+    }
+
+    /// Distance from (ξ, y) to `side`'s surface `y = side · y_t(ξ')`, 0 ≤ ξ' ≤ L (sampled every
+    /// Δx/8 within a support of ξ, and at the head), so that round the nose a side's layers
+    /// reach into the other half as deep as the support.
+    fn distance_to_side(&self, xi: f64, y: f64, side: f64) -> f64 {
+        let l = self.chord;
+        let step = self.dx / 8.0;
+        let n = (self.support / step).ceil() as i64;
+        let mut d = xi.hypot(y);
+        for k in -n..=n {
+            let x = xi + k as f64 * step;
+            if (0.0..=l).contains(&x) {
+                d = d.min((x - xi).hypot(side * half_thickness(x, l) - y));
+            }
+        }
+        d
     }
 
     /// True when a fluid lattice point on `side` of the centre line lies within the support
@@ -212,11 +228,11 @@ mod tests {
             assert!((m - area(1.0)).abs() < 0.05 * area(1.0), "nx {nx}: {m}");
             let b = f.boundary_points();
             assert!(!b.is_empty());
-            // every particle lies below its side's surface, within the support, normal outward
+            // every particle lies below its side's surface, normal outward
             for p in &b {
                 let [x, y] = p.point.position;
                 let yt = half_thickness(-x, 1.0);
-                assert!(yt - p.side * y > 0.0 && yt - p.side * y <= 4.0 * dx);
+                assert!(yt - p.side * y > 0.0);
                 assert!((p.point.normal[0].hypot(p.point.normal[1]) - 1.0).abs() < 1e-12);
                 assert!(p.point.normal[1] * p.side > 0.0);
             }

@@ -18,6 +18,7 @@ pub mod fixed;
 pub mod free;
 pub mod geometry;
 pub mod kinematics;
+pub mod picture;
 pub mod summary;
 
 use crate::walls::geometry::{fluid_lattice, wall_ghosts, Side};
