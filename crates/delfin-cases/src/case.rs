@@ -36,6 +36,10 @@ pub trait Monitor {
     fn header(&self) -> Vec<String>;
     /// One row for the current state (its pressure refreshed from its density).
     fn row(&mut self, sim: &Simulation<2>) -> Vec<f64>;
+    /// Called after each output's row with the run directory: a case's own pictures.
+    fn after_output(&mut self, _dir: &Path, _sim: &Simulation<2>) -> Result<(), CaseError> {
+        Ok(())
+    }
 }
 
 /// One resolution's measured figures, in order.

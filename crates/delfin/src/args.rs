@@ -10,23 +10,42 @@ pub struct Cli {
     /// Print nothing but errors.
     #[arg(long, global = true)]
     pub quiet: bool,
-    /// The command (none: `compare taylor-green`).
+    /// The command (none: the main job, a coarse free swimmer; see [`MAIN_JOB`]).
     #[command(subcommand)]
     pub command: Option<Command>,
 }
 
 impl Cli {
-    /// The command to run: the one given or, with none, the main job: `compare taylor-green`
-    /// on its defaults.
+    /// The command to run: the one given or, with none, the main job: a coarse free swimmer
+    /// (30 particles per chord, 6 periods, a 6 L × 2 L tank with the head 3 L from its left
+    /// end; a few minutes on 2 cores) into `out/swimmer`, with its speed history and vorticity
+    /// pictures (no ParaView frames: `delfin run swimmer` writes them). The Taylor–Green
+    /// comparison is `delfin compare taylor-green`.
     pub fn command_or_default(self) -> Command {
         match self.command {
             Some(c) => c,
-            None => Cli::parse_from(["delfin", "compare", "taylor-green"])
-                .command
-                .expect("subcommand"),
+            None => Cli::parse_from(MAIN_JOB).command.expect("subcommand"),
         }
     }
 }
+
+/// The main job, as a command line (README, "Quick start").
+pub const MAIN_JOB: [&str; 14] = [
+    "delfin",
+    "run",
+    "swimmer",
+    "--set",
+    "nx=30",
+    "--set",
+    "cycles=6",
+    "--set",
+    "length=6",
+    "--set",
+    "width=2",
+    "--set",
+    "start=3",
+    "--no-snapshots",
+];
 
 /// The commands.
 #[derive(Subcommand, Debug)]
@@ -49,7 +68,7 @@ pub enum Command {
     },
     /// List the schemes.
     Schemes,
-    /// Run a preset (cavity, poiseuille, couette, hydrostatic, cylinder) or a case file.
+    /// Run a registered case (see the list below and `delfin presets`) or a case file.
     Run(RunArgs),
     /// Check a case file (and --set values) without running it.
     Check {
@@ -288,4 +307,22 @@ pub struct BenchArgs {
     /// Where to write the JSON results.
     #[arg(long, default_value = "bench.json")]
     pub out: PathBuf,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn main_job_is_a_free_swimmer_run_without_snapshots() {
+        let cli = Cli::try_parse_from(["delfin"]).expect("no arguments parse");
+        match cli.command_or_default() {
+            Command::Run(a) => {
+                assert_eq!(a.case, "swimmer");
+                assert!(a.no_snapshots);
+                assert!(a.sets.iter().any(|s| s == "nx=30"), "{:?}", a.sets);
+            }
+            other => panic!("the main job is {other:?}"),
+        }
+    }
 }

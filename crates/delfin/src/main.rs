@@ -1,6 +1,6 @@
 //! `delfin`: the command-line front end. Parses flags into typed case parameters, validates
-//! them, and hands them to `delfin-cases`. With no arguments it runs the Taylor–Green
-//! comparison at nx = 50 into `out/taylor-green`.
+//! them, and hands them to `delfin-cases`. With no arguments it runs the main job, a coarse
+//! free swimmer into `out/swimmer` (`args::MAIN_JOB`).
 
 mod args;
 mod checks;
@@ -44,7 +44,7 @@ fn command() -> clap::Command {
     use clap::CommandFactory;
     let cases: Vec<String> = delfin_cases::registry::CASES
         .iter()
-        .map(|e| format!("  {:<12} {}", e.name, e.description))
+        .map(|e| format!("  {:<14} {}", e.name, e.description))
         .collect();
     let list = format!("Cases:\n{}", cases.join("\n"));
     Cli::command()

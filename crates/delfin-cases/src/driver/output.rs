@@ -170,6 +170,7 @@ impl Outputs {
             }
         }
         self.last_row = monitor.row(sim);
+        monitor.after_output(out, sim)?;
         self.series
             .append_row(&self.last_row)
             .map_err(CaseError::io(out.join(self.series_file)))?;
@@ -211,6 +212,19 @@ pub(super) fn clear_previous_run(out: &Path, bodies: &[String]) -> Result<(), Ca
     bodies.extend(previous_bodies(out));
     remove_matching(out, |name| {
         owned(name, &bodies) || stale_temporary(name, &bodies)
+    })?;
+    // a case's picture sequence (`frames/vorticity_NNNN.png`) and the summary and figures
+    // a case writes at the end
+    let frames = out.join("frames");
+    if frames.is_dir() {
+        remove_matching(&frames, |name| {
+            name.strip_prefix("vorticity_")
+                .and_then(|r| r.strip_suffix(".png"))
+                .is_some_and(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()))
+        })?;
+    }
+    remove_matching(out, |name| {
+        matches!(name, "summary.json" | "velocity.png" | "vorticity.png")
     })
 }
 

@@ -7,8 +7,9 @@
 //! terminal velocity is the cycle-mean speed once it changes less than 1 % over two cycles
 //! (`summary.json`, null until then).
 
+use super::kinematics::Undulation;
 use super::summary::{self, Kinematics, Series};
-use super::{foil_index, geometry, power, Foil};
+use super::{foil_index, geometry, pictures, power, Foil};
 use crate::case::{Case, Figures, Monitor, Setup, StudyRuns};
 use crate::case_file::CaseInput;
 use crate::driver::Finished;
@@ -60,6 +61,9 @@ pub struct Swimmer {
     pub start: f64,
     /// Time between outputs.
     pub output_interval: f64,
+    /// Time between vorticity pictures in `frames/` (0: none; `vorticity.png` is drawn at the
+    /// end either way).
+    pub picture_interval: f64,
     /// Scheme (δ family).
     pub scheme: String,
 }
@@ -80,6 +84,7 @@ impl Default for Swimmer {
             width: 4.0,
             start: 2.0,
             output_interval: 0.025,
+            picture_interval: 0.5,
             scheme: "delta-plus".into(),
         }
     }
@@ -104,6 +109,11 @@ impl Swimmer {
 
     fn tf(&self) -> f64 {
         self.cycles * self.period
+    }
+
+    /// The fluid's tank, `([0, 0], [length, width])`.
+    fn tank(&self) -> ([f64; 2], [f64; 2]) {
+        ([0.0, 0.0], [self.length, self.width])
     }
 
     fn kinematics(&self) -> Kinematics {
@@ -132,6 +142,13 @@ impl Case for Swimmer {
             "0.001 to 1000 periods",
         )?;
         check_positive("output_interval", self.output_interval)?;
+        check_range(
+            "picture_interval",
+            self.picture_interval,
+            0.0,
+            1000.0,
+            "0 (none) to 1000 periods",
+        )?;
         Ok(())
     }
 
@@ -162,12 +179,37 @@ impl Case for Swimmer {
     }
 
     fn monitor(&self) -> Box<dyn Monitor + Send> {
-        Box::new(FreeMonitor)
+        Box::new(FreeMonitor {
+            wave: self.foil().wave(),
+            tank: self.tank(),
+            picture_interval: self.picture_interval,
+            last: None,
+        })
     }
 
-    fn finish(&self, dir: &Path, _sim: &Simulation<2>) -> Result<(), CaseError> {
+    fn finish(&self, dir: &Path, sim: &Simulation<2>) -> Result<(), CaseError> {
         let series = Series::read(&dir.join("series.csv"))?;
-        summary::write(dir, &summary::free(&series, &self.kinematics()))
+        let k = self.kinematics();
+        let summary = summary::free(&series, &k);
+        summary::write(dir, &summary)?;
+        let means: Vec<f64> = summary["cycle_mean_speed"]
+            .as_array()
+            .map(|a| a.iter().map(|v| v.as_f64().unwrap_or(f64::NAN)).collect())
+            .unwrap_or_default();
+        pictures::velocity(
+            &dir.join("velocity.png"),
+            &series.column("t"),
+            &series.column("u"),
+            &means,
+            self.period,
+            k.phase_speed,
+        )?;
+        pictures::vorticity(
+            &dir.join("vorticity.png"),
+            sim,
+            &self.foil().wave(),
+            self.tank(),
+        )
     }
 
     fn resolution(&self) -> usize {
@@ -215,7 +257,13 @@ impl Case for Swimmer {
 /// `series.csv` of the free swimmer: the foil's head position and velocity, its angle, the
 /// force and torque on it (means since the last output) and the power it spends on the fluid
 /// at the last evaluation.
-pub struct FreeMonitor;
+pub struct FreeMonitor {
+    wave: Undulation,
+    tank: ([f64; 2], [f64; 2]),
+    picture_interval: f64,
+    /// The time of the previous output (None before the first of this process).
+    last: Option<f64>,
+}
 
 impl Monitor for FreeMonitor {
     fn header(&self) -> Vec<String> {
@@ -245,5 +293,30 @@ impl Monitor for FreeMonitor {
             loads.torque,
             power(sim, b),
         ]
+    }
+
+    /// A vorticity picture `frames/vorticity_NNNN.png` at the first output at or after each
+    /// multiple N of the picture interval (named by N, so a resumed run continues the
+    /// sequence; its first output is drawn only if it falls on a multiple).
+    fn after_output(&mut self, dir: &Path, sim: &Simulation<2>) -> Result<(), CaseError> {
+        let interval = self.picture_interval;
+        if interval <= 0.0 {
+            return Ok(());
+        }
+        let eps = 1e-6 * interval;
+        let t = sim.time();
+        let k = ((t + eps) / interval).floor();
+        let crossed = match self.last {
+            Some(last) => k > ((last + eps) / interval).floor(),
+            None => (t - k * interval).abs() < eps,
+        };
+        self.last = Some(t);
+        if !crossed {
+            return Ok(());
+        }
+        let frames = dir.join("frames");
+        std::fs::create_dir_all(&frames).map_err(CaseError::io(&frames))?;
+        let path = frames.join(format!("vorticity_{:04}.png", k as u64));
+        pictures::vorticity(&path, sim, &self.wave, self.tank)
     }
 }

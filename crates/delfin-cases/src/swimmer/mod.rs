@@ -19,6 +19,7 @@ pub mod free;
 pub mod geometry;
 pub mod kinematics;
 pub mod picture;
+pub mod pictures;
 pub mod summary;
 
 use crate::walls::geometry::{fluid_lattice, wall_ghosts, Side};
@@ -146,7 +147,7 @@ impl Foil {
             prm.h(),
             |_, _| 1.0,
             |x, y| !lattice.inside(x - head[0], y - head[1]),
-        );
+        )?;
         let layers = ghost_layers(&prm);
         let mut tank = wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Bottom, true);
         tank.extend(wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Top, true));

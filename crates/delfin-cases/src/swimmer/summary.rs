@@ -111,12 +111,15 @@ fn finite(x: f64) -> Value {
 }
 
 /// The speed-derived figures at speed `u`: Strouhal number, slip ratio and cost of transport.
+/// The Strouhal number and the cost of transport are defined for a body moving forward
+/// (u > 0); at u ≤ 0 they are null (the slip ratio keeps its sign).
 fn at_speed(k: &Kinematics, u: f64, power: f64) -> (Value, Value, Value) {
     let f = 1.0 / k.period;
+    let forward = |v: f64| if u > 0.0 { finite(v) } else { Value::Null };
     (
-        finite(2.0 * k.h_max * f / u),
+        forward(2.0 * k.h_max * f / u),
         finite(u / k.phase_speed),
-        finite(power / (k.mass * u)),
+        forward(power / (k.mass * u)),
     )
 }
 

@@ -101,7 +101,7 @@ impl Case for Cavity {
         let dx = 1.0 / self.nx as f64;
         let prm = wall_parameters(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
         let (lo, hi) = ([0.0, 0.0], [1.0, 1.0]);
-        let fluid = fluid_lattice(lo, hi, dx, prm.h(), |_, _| 1.0, |_, _| true);
+        let fluid = fluid_lattice(lo, hi, dx, prm.h(), |_, _| 1.0, |_, _| true)?;
         let layers = ghost_layers(&prm);
         let mut walls = wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Bottom, true);
         walls.extend(wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Left, false));

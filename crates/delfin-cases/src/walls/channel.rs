@@ -151,7 +151,7 @@ impl Channel {
             ((2.2 * prm.support() * (1.0 + prm.skin) / dx).ceil() as usize).max(self.nx / 2);
         let lx = cells as f64 * dx;
         let (lo, hi) = ([0.0, 0.0], [lx, l]);
-        let fluid = fluid_lattice(lo, hi, dx, prm.h(), |_, _| Self::RHO0, |_, _| true);
+        let fluid = fluid_lattice(lo, hi, dx, prm.h(), |_, _| Self::RHO0, |_, _| true)?;
         let mut boundary = Boundary::new();
         let mut id = fluid.len() as u64;
         let bottom = wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Bottom, false);

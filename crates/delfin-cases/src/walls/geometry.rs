@@ -5,10 +5,30 @@
 //! surface), in as many layers as the kernel support needs, and each carries the unit normal of
 //! its wall pointing into the fluid (equations.md §4).
 
+use crate::ParameterError;
 use delfin_core::{GhostPoint, ParticleSet};
 
+/// The most lattice points a builder makes (the resource guard's hard limit, 2³¹).
+pub const MAX_LATTICE_POINTS: usize = 1 << 31;
+
+/// The number of lattice cells of width `dx` along `extent`, refused (not cast) when it is not
+/// a finite count within [`MAX_LATTICE_POINTS`].
+pub fn lattice_count(extent: f64, dx: f64) -> Result<usize, ParameterError> {
+    let n = (extent / dx).round();
+    if n.is_finite() && (0.0..=MAX_LATTICE_POINTS as f64).contains(&n) {
+        Ok(n as usize)
+    } else {
+        Err(ParameterError {
+            field: "nx",
+            value: format!("{extent:e} / {dx:e} lattice cells"),
+            allowed: "a lattice of at most 2^31 particles",
+        })
+    }
+}
+
 /// Particles on a lattice with spacing `dx` filling the box `[lower, upper]` (cell centres),
-/// with masses `ρ Δx²` for the density `rho(x, y)`, at rest.
+/// with masses `ρ Δx²` for the density `rho(x, y)`, at rest. The counts are checked
+/// ([`lattice_count`]), their product too.
 pub fn fluid_lattice(
     lower: [f64; 2],
     upper: [f64; 2],
@@ -16,10 +36,18 @@ pub fn fluid_lattice(
     h: f64,
     rho: impl Fn(f64, f64) -> f64,
     keep: impl Fn(f64, f64) -> bool,
-) -> ParticleSet<2> {
-    let nx = ((upper[0] - lower[0]) / dx).round() as usize;
-    let ny = ((upper[1] - lower[1]) / dx).round() as usize;
-    let mut fluid = ParticleSet::with_capacity(nx * ny);
+) -> Result<ParticleSet<2>, ParameterError> {
+    let nx = lattice_count(upper[0] - lower[0], dx)?;
+    let ny = lattice_count(upper[1] - lower[1], dx)?;
+    let total = nx
+        .checked_mul(ny)
+        .filter(|&n| n <= MAX_LATTICE_POINTS)
+        .ok_or(ParameterError {
+            field: "nx",
+            value: format!("{nx} × {ny} particles"),
+            allowed: "a lattice of at most 2^31 particles",
+        })?;
+    let mut fluid = ParticleSet::with_capacity(total);
     let mut id = 0u64;
     for j in 0..ny {
         for i in 0..nx {
@@ -33,7 +61,7 @@ pub fn fluid_lattice(
             id += 1;
         }
     }
-    fluid
+    Ok(fluid)
 }
 
 /// A side of a rectangular container.
@@ -162,7 +190,7 @@ mod tests {
     #[test]
     fn lattice_and_walls_tile_the_plane() {
         let (lo, hi, dx) = ([0.0, 0.0], [1.0, 0.5], 0.1);
-        let f = fluid_lattice(lo, hi, dx, 0.2, |_, _| 1.0, |_, _| true);
+        let f = fluid_lattice(lo, hi, dx, 0.2, |_, _| 1.0, |_, _| true).unwrap();
         assert_eq!(f.len(), 50);
         let mut all: Vec<[f64; 2]> = f.position.clone();
         for (side, corners) in [

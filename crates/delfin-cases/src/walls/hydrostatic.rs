@@ -142,7 +142,7 @@ impl Case for Hydrostatic {
         let (g, h0, rho0) = (self.gravity, self.depth, Self::RHO0);
         let hydrostatic = move |_x: f64, y: f64| rho0 + rho0 * g * (h0 - y) / (c0 * c0);
         let outside = move |x: f64, y: f64| r == 0.0 || (x - centre[0]).hypot(y - centre[1]) >= r;
-        let mut fluid = fluid_lattice(lo, hi, dx, prm.h(), hydrostatic, outside);
+        let mut fluid = fluid_lattice(lo, hi, dx, prm.h(), hydrostatic, outside)?;
         let eos = prm
             .equation_of_state()
             .expect("the free-surface schemes have an equation of state");

@@ -5,6 +5,6 @@ use delfin_cases::registry::CASES;
 /// Prints every case and its description.
 pub fn run() {
     for e in CASES {
-        println!("{:<12} {}", e.name, e.description);
+        println!("{:<14} {}", e.name, e.description);
     }
 }

@@ -120,7 +120,7 @@ impl Case for Cylinder {
             prm.h(),
             |_, _| 1.0,
             |x, y| (x - centre[0]).hypot(y - centre[1]) >= radius,
-        );
+        )?;
         let layers = ghost_layers(&prm);
         let mut tank = wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Bottom, true);
         tank.extend(wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Top, true));
