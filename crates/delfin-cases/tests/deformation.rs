@@ -95,7 +95,8 @@ fn run(deforming: bool) -> Run {
         prm.h(),
         |_, _| 1.0,
         |x, y| !inside(x, y),
-    );
+    )
+    .expect("lattice");
     let mass = points.len() as f64 * dx * dx;
     let mut state = BodyState::at_rest(centre);
     if !deforming {

@@ -37,7 +37,8 @@ fn two_pressures(rho_above: f64, separated: bool, steps: usize) -> (Simulation<2
         prm.h(),
         |_, y| if y > head[1] { rho_above } else { 1.0 },
         |x, y| !lattice.inside(x - head[0], y - head[1]),
-    );
+    )
+    .expect("lattice");
     let below: Vec<bool> = fluid.position.iter().map(|x| x[1] < head[1]).collect();
     let layers = 4;
     let mut tank = Vec::new();

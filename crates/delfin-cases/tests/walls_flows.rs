@@ -226,7 +226,8 @@ fn spinning_disc_feels_the_circular_couette_torque() {
             let r = x.hypot(y);
             r >= r1 && r < r2
         },
-    );
+    )
+    .expect("lattice");
     let mut ring = Vec::new();
     for k in 0..layers {
         let r = r2 + (k as f64 + 0.5) * dx;

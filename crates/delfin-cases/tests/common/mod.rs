@@ -35,6 +35,7 @@ pub fn unit_box_around_disc(dx: f64, h: f64, c: [f64; 2], r: f64) -> delfin_core
         |_, _| 1.0,
         |x, y| (x - c[0]).hypot(y - c[1]) >= r,
     )
+    .expect("lattice")
 }
 
 pub fn run(case: &dyn Case, o: &DriverOptions) -> Finished {
