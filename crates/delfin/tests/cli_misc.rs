@@ -13,6 +13,7 @@ fn schemes_lists_every_scheme() {
         list,
         [
             "delta-plus",
+            "delta-plus-consistent",
             "delta-sph",
             "iteration1",
             "iteration2",
