@@ -9,7 +9,7 @@ use std::fs;
 use std::path::{Path, PathBuf};
 
 /// The schemes that shift particles and therefore write `shift.csv`.
-const SHIFTING: [&str; 2] = ["delta-plus", "iteration3"];
+const SHIFTING: [&str; 3] = ["delta-plus", "delta-plus-consistent", "iteration3"];
 
 #[test]
 fn taylor_green_runs_every_scheme_and_writes_a_consistent_run_directory() {
