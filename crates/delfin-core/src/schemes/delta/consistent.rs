@@ -7,7 +7,8 @@
 //! the default φ = 2 gives the particles the same displacement per step as the classic
 //! default (docs/validation-taylor-green.md §5 and §8 measure both). δu is capped at
 //! `cap × U_max`, with `U_max` the largest particle speed of the stage. Next to a free
-//! surface it keeps only its component along the surface (`surface.rs`, as the classic shift).
+//! surface it keeps only its component along the surface and updates λ (`surface.rs`, the same
+//! pass as the classic shift, `shift_step::shift_pass`).
 //! The ghosts sum into δu_i, and carry the mirror image of the fluid's δu Shepard-interpolated
 //! at their position (the normal component reversed, `δu_g = δũ − 2(δũ·n)n`, as the free-slip
 //! velocity), so that the flux ∇·(ρδu) through a wall cancels pair by pair and a closed box
@@ -15,8 +16,8 @@
 //! flux `2ρ_i δu_i·∇W V_g`, and a lid-driven cavity at Re = 100 grew 0.14 % in volume per unit
 //! time and went unstable at t = 9.8 (docs/validation-taylor-green.md §8).
 
-use super::shifting::{shifts, ShiftInputs};
-use super::{surface, DeltaSph};
+use super::shift_step::shift_pass;
+use super::DeltaSph;
 use crate::boundary::Boundary;
 use crate::context::Evaluation;
 use crate::dimension::{Dim, Rotations};
@@ -53,33 +54,18 @@ where
         let prm = self.parameters;
         let u_max = fluid.velocity.iter().map(norm).fold(0.0, f64::max);
         let src = context.view(fluid);
-        let list = context.list();
-        let inputs = ShiftInputs {
-            domain,
-            list,
-            lengths,
-            x: src.x,
-            rho: src.rho,
-            mass: src.mass,
-            volume: &self.volume,
-            dt_u_max: u_max,
-            factor: prm.shift_factor,
-            r: prm.shift_r,
-            n: prm.shift_n,
-        };
         let start = Instant::now();
-        shifts::<K, D, L>(&inputs, &mut self.shift_velocity[..n]);
-        if prm.free_surface {
-            let surface = surface::SurfaceInputs {
-                domain,
-                list,
-                lengths,
-                x: src.x,
-                volume: &self.volume,
-                lambda: &self.lambda,
-            };
-            surface::correct_near_surface::<K, D, L>(&surface, &mut self.shift_velocity[..n]);
-        }
+        shift_pass::<K, D, L>(
+            &prm,
+            domain,
+            context.list(),
+            lengths,
+            (src.x, src.rho, src.mass),
+            &self.volume,
+            &mut self.lambda,
+            u_max,
+            &mut self.shift_velocity[..n],
+        );
         context.count_pass("shift velocity", start);
         let cap = prm.shift_velocity_cap * u_max;
         for s in self.shift_velocity[..n].iter_mut() {

@@ -50,38 +50,20 @@ where
         dt: f64,
     ) {
         let src = context.view(fluid);
-        let list = context.list();
         let prm = self.parameters;
         let u_max = fluid.velocity.iter().map(norm).fold(0.0, f64::max);
-        let inputs = ShiftInputs {
-            domain,
-            list,
-            lengths,
-            x: src.x,
-            rho: src.rho,
-            mass: src.mass,
-            volume: &self.volume,
-            dt_u_max: dt * u_max,
-            factor: prm.shift_factor,
-            r: prm.shift_r,
-            n: prm.shift_n,
-        };
         let start = Instant::now();
-        if prm.free_surface {
-            let n = fluid.len();
-            shifts_and_lambda::<K, D, L>(&inputs, &mut self.shift, &mut self.lambda[..n]);
-            let surface = surface::SurfaceInputs {
-                domain,
-                list,
-                lengths,
-                x: src.x,
-                volume: &self.volume,
-                lambda: &self.lambda,
-            };
-            surface::correct_near_surface::<K, D, L>(&surface, &mut self.shift);
-        } else {
-            shifts::<K, D, L>(&inputs, &mut self.shift);
-        }
+        shift_pass::<K, D, L>(
+            &prm,
+            domain,
+            context.list(),
+            lengths,
+            (src.x, src.rho, src.mass),
+            &self.volume,
+            &mut self.lambda,
+            dt * u_max,
+            &mut self.shift,
+        );
         context.count_pass("shifting", start);
         // |δr|/Δx at each particle's own spacing
         let clamp = prm.shift_clamp;
@@ -112,5 +94,52 @@ where
                 }
                 domain.wrap(x);
             });
+    }
+}
+
+/// The shifting pass of the fluid into `out` (R, n and φ from `prm`; `dt_u_max` is Δt U_max for
+/// the classic displacement δr, U_max for the consistent velocity δu). With a free surface it
+/// also fills the fluid's λ (the first `out.len()` of `lambda`, which goes on with the ghosts'
+/// λ = 1) from the same pairs and keeps only the tangential shift near the surface
+/// (`surface.rs`); without, `lambda` is not read.
+#[allow(clippy::too_many_arguments)]
+pub(super) fn shift_pass<K: Kernel<D>, const D: usize, L: Lengths>(
+    prm: &crate::SchemeParameters,
+    domain: &Domain<D>,
+    list: &crate::neighbours::NeighbourList,
+    lengths: L,
+    (x, rho, mass): (&[crate::vector::Vector<D>], &[f64], &[f64]),
+    volume: &[f64],
+    lambda: &mut [f64],
+    dt_u_max: f64,
+    out: &mut [crate::vector::Vector<D>],
+) {
+    let inputs = ShiftInputs {
+        domain,
+        list,
+        lengths,
+        x,
+        rho,
+        mass,
+        volume,
+        dt_u_max,
+        factor: prm.shift_factor,
+        r: prm.shift_r,
+        n: prm.shift_n,
+    };
+    if prm.free_surface {
+        let n = out.len();
+        shifts_and_lambda::<K, D, L>(&inputs, out, &mut lambda[..n]);
+        let surface = surface::SurfaceInputs {
+            domain,
+            list,
+            lengths,
+            x,
+            volume,
+            lambda: &*lambda,
+        };
+        surface::correct_near_surface::<K, D, L>(&surface, out);
+    } else {
+        shifts::<K, D, L>(&inputs, out);
     }
 }
