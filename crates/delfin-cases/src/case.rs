@@ -106,6 +106,12 @@ pub trait Case: Send + Sync {
         Ok(())
     }
 
+    /// The figures `delfin sweep` draws against each varied parameter (scalars of the
+    /// run's `summary.json`); empty, the default: every number the run reports.
+    fn sweep_quantities(&self) -> &'static [&'static str] {
+        &[]
+    }
+
     /// The resolution: particles across the case's reference length.
     fn resolution(&self) -> usize;
 
@@ -120,6 +126,19 @@ pub trait Case: Send + Sync {
 
     /// The figures the study measures on one finished run (its directory is `dir`).
     fn measure(&self, finished: &Finished, dir: &Path) -> Result<Figures, CaseError>;
+
+    /// A study of the case's own that `delfin validate` runs instead of the resolution study
+    /// (e.g. the towed swimmer's search for its zero-force speed), returning its report as
+    /// Markdown; `None`, the default: the resolution study.
+    fn own_study(
+        &self,
+        _nx: Option<&[usize]>,
+        _out: &Path,
+        _threads: usize,
+        _progress: &mut (dyn crate::driver::Progress + Send),
+    ) -> Option<Result<String, CaseError>> {
+        None
+    }
 
     /// The reference values (with their sources) and the inputs that define them, for
     /// `validation.json`.

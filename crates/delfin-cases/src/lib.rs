@@ -28,6 +28,7 @@ pub mod run;
 pub mod sampling;
 pub mod signal;
 pub mod snapshot;
+pub mod sweep;
 pub mod swimmer;
 pub mod taylor_green;
 pub mod validate;

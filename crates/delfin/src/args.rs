@@ -83,6 +83,8 @@ pub enum Command {
     },
     /// List the presets with one-line descriptions.
     Presets,
+    /// Run a case over the product of parameter values, with a table and figures.
+    Sweep(SweepArgs),
     /// Continue a run from the latest checkpoint in its directory.
     Resume {
         /// The run directory.
@@ -134,6 +136,34 @@ pub struct RunArgs {
     /// Do not write ParaView snapshots.
     #[arg(long)]
     pub no_snapshots: bool,
+    /// Overrides of the resource guards.
+    #[command(flatten)]
+    pub guards: GuardArgs,
+}
+
+/// Options of `sweep`.
+#[derive(Args, Debug)]
+pub struct SweepArgs {
+    /// A preset name (see `delfin presets`) or a case file ending in .toml.
+    pub case: String,
+    /// A parameter and its values, KEY=V1,V2,… (repeatable: the runs are every combination).
+    #[arg(long = "vary", value_name = "KEY=V1,V2,...", required = true)]
+    pub vary: Vec<String>,
+    /// Override a parameter in every run: key=value (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub sets: Vec<String>,
+    /// Runs at once, each its own process (default 1: in sequence).
+    #[arg(long, default_value_t = 1)]
+    pub jobs: usize,
+    /// Worker threads of each run (default: the cores divided by --jobs).
+    #[arg(long, allow_negative_numbers = true)]
+    pub threads: Option<usize>,
+    /// Output directory (default: out/sweep-<case>); each run in a subdirectory KEY=V_….
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Write each run's ParaView snapshots (off by default in a sweep).
+    #[arg(long)]
+    pub snapshots: bool,
     /// Overrides of the resource guards.
     #[command(flatten)]
     pub guards: GuardArgs,

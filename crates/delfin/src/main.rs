@@ -35,6 +35,7 @@ fn dispatch(command: Command, quiet: bool) -> Result<(), Failure> {
             commands::presets::run();
             Ok(())
         }
+        Command::Sweep(a) => commands::sweep::run(&a, quiet),
         Command::Resume { dir, threads } => commands::resume::run(&dir, threads, quiet),
     }
 }
@@ -50,6 +51,7 @@ fn command() -> clap::Command {
     Cli::command()
         .mut_subcommand("run", |c| c.after_help(list.clone()))
         .mut_subcommand("validate", |c| c.after_help(list.clone()))
+        .mut_subcommand("sweep", |c| c.after_help(list.clone()))
 }
 
 fn main() -> ExitCode {

@@ -58,6 +58,14 @@ pub struct SwimmerFixed {
     pub output_interval: f64,
     /// Scheme (δ family).
     pub scheme: String,
+    /// `validate swimmer-fixed`: the lower end of the speed range searched for zero force.
+    pub search_low: f64,
+    /// `validate swimmer-fixed`: the upper end of the range.
+    pub search_high: f64,
+    /// `validate swimmer-fixed`: the search stops once its bracket is narrower than this.
+    pub search_tolerance: f64,
+    /// `validate swimmer-fixed`: the most runs per resolution.
+    pub search_runs: usize,
 }
 
 impl Default for SwimmerFixed {
@@ -77,6 +85,10 @@ impl Default for SwimmerFixed {
             start: 1.5,
             output_interval: 0.025,
             scheme: "delta-plus".into(),
+            search_low: 0.1,
+            search_high: 0.8,
+            search_tolerance: 0.01,
+            search_runs: 6,
         }
     }
 }
@@ -103,7 +115,7 @@ impl SwimmerFixed {
     }
 
     /// The distance the tow covers by `t = tf`: `U (tf − ramp/2)` past the ramp.
-    fn travel(&self) -> f64 {
+    pub(super) fn travel(&self) -> f64 {
         let tf = self.tf();
         if tf >= self.ramp {
             self.speed * (tf - 0.5 * self.ramp)
@@ -140,6 +152,22 @@ impl Case for SwimmerFixed {
         check_range("speed", self.speed, 0.01, 5.0, "0.01 to 5 L/T")?;
         check_range("ramp", self.ramp, 0.0, 100.0, "0 (impulsive) to 100 T")?;
         check_positive("output_interval", self.output_interval)?;
+        check_range("search_low", self.search_low, 0.01, 5.0, "0.01 to 5 L/T")?;
+        if !(self.search_high > self.search_low && self.search_high <= 5.0) {
+            return Err(ParameterError {
+                field: "search_high",
+                value: self.search_high.to_string(),
+                allowed: "above search_low, at most 5 L/T",
+            });
+        }
+        check_range(
+            "search_tolerance",
+            self.search_tolerance,
+            1e-6,
+            1.0,
+            "1e-6 to 1 L/T",
+        )?;
+        check_range("search_runs", self.search_runs, 2, 50, "2 to 50 runs")?;
         if self.start + self.travel() + 0.5 > self.length {
             return Err(ParameterError {
                 field: "length",
@@ -193,6 +221,10 @@ impl Case for SwimmerFixed {
         Box::new(SwimmerFixed { nx, ..self.clone() })
     }
 
+    fn sweep_quantities(&self) -> &'static [&'static str] {
+        &["mean_fx", "mean_cx", "mean_power"]
+    }
+
     fn study(&self) -> Box<dyn Case> {
         Box::new(self.clone())
     }
@@ -209,6 +241,16 @@ impl Case for SwimmerFixed {
             ("mean_cx".into(), get("mean_cx")),
             ("mean_power".into(), get("mean_power")),
         ])
+    }
+
+    fn own_study(
+        &self,
+        nx: Option<&[usize]>,
+        out: &Path,
+        threads: usize,
+        progress: &mut (dyn crate::driver::Progress + Send),
+    ) -> Option<Result<String, CaseError>> {
+        Some(super::search::study(self, nx, out, threads, progress))
     }
 
     fn references(&self) -> Value {

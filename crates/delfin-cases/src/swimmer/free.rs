@@ -220,6 +220,16 @@ impl Case for Swimmer {
         Box::new(Swimmer { nx, ..self.clone() })
     }
 
+    fn sweep_quantities(&self) -> &'static [&'static str] {
+        &[
+            "swimming_speed",
+            "terminal_velocity",
+            "strouhal",
+            "cost_of_transport",
+            "mean_power",
+        ]
+    }
+
     fn study(&self) -> Box<dyn Case> {
         Box::new(self.clone())
     }

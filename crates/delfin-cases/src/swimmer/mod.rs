@@ -20,6 +20,7 @@ pub mod geometry;
 pub mod kinematics;
 pub mod picture;
 pub mod pictures;
+pub mod search;
 pub mod summary;
 
 use crate::walls::geometry::{fluid_lattice, wall_ghosts, Side};

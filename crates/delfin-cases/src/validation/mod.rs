@@ -21,6 +21,9 @@ pub fn validate(
     threads: usize,
     progress: &mut (dyn Progress + Send),
 ) -> Result<String, CaseError> {
+    if let Some(report) = case.own_study(nx, out, threads, progress) {
+        return report;
+    }
     let case = case.study();
     let resolutions = nx
         .map(<[usize]>::to_vec)

@@ -8,6 +8,7 @@ pub mod presets;
 pub mod resume;
 pub mod run;
 pub mod schemes;
+pub mod sweep;
 pub mod taylor_green;
 pub mod validate;
 
