@@ -203,3 +203,64 @@ fn quadratic_fields_give_the_continuum_laplacian() {
         assert!(count > 20 && deep > 20, "{count} {deep}");
     }
 }
+
+/// A square lattice of spacing `DX` turned by `theta` about (0.75, 0.75), the points within
+/// [0, 1.5]².
+fn turned_lattice(theta: f64) -> Vec<[f64; 2]> {
+    let (s, c) = theta.sin_cos();
+    let mut x = Vec::new();
+    for a in -40i32..=40 {
+        for b in -40i32..=40 {
+            let (px, py) = ((a as f64 + 0.5) * DX, (b as f64 + 0.5) * DX);
+            let p = [0.75 + c * px - s * py, 0.75 + s * px + c * py];
+            if p.iter().all(|&v| (0.0..1.5).contains(&v)) {
+                x.push(p);
+            }
+        }
+    }
+    x
+}
+
+#[test]
+fn the_viscous_terms_lattice_bias_is_the_lattices_anisotropy() {
+    // The 4.1 % shear deficit above is the square lattice's fourth-moment anisotropy (its
+    // cos 4θ part), not a bias of the operator: the isotropic part of the fourth moment is
+    // the second moment, exact to 8.0e-4. Turned by 22.5° (cos 4θ = 0) the lattice gives the
+    // continuum shear viscosity; turned by 45° it gives 4.0 % too much (computed from the
+    // moments: 1.0401), the opposite of the unturned lattice's 4.0 % too little (0.9599).
+    let a = 2.0;
+    let continuum = 2.0 * a * NU;
+    for (theta, expected) in [
+        (0.0, 0.9599),
+        (std::f64::consts::PI / 8.0, 1.0),
+        (std::f64::consts::PI / 4.0, 1.0401),
+    ] {
+        let x = turned_lattice(theta);
+        let s = State::new(
+            open_box::<2>(),
+            x,
+            |_, x| [a * x[1] * x[1], 0.0],
+            |_, _| RHO0,
+            |_, _| 0.0,
+        );
+        let r = evaluate(&s, PLAIN);
+        let mut count = 0;
+        for i in 0..s.x.len() {
+            if !interior(&s.x[i], 0.0, 1.5, SUPPORT) {
+                continue;
+            }
+            count += 1;
+            let v = r.viscous[i];
+            let ratio = v[0] / continuum;
+            assert!(
+                (ratio - expected).abs() < 1e-3,
+                "θ = {theta}: ν_eff/ν = {ratio}, expected {expected}"
+            );
+            // and no lateral rate: at 45° the lattice is symmetric about the shear's axes
+            if theta != std::f64::consts::PI / 8.0 {
+                assert!(v[1].abs() < 1e-9 * continuum, "θ = {theta}: {v:?}");
+            }
+        }
+        assert!(count > 100, "{count}");
+    }
+}
