@@ -21,6 +21,7 @@ pub mod dimension;
 pub mod domain;
 pub mod eos;
 mod footprint;
+pub mod ftle;
 pub mod integrator;
 pub mod kernel;
 pub mod lanes;

@@ -23,6 +23,12 @@ pub struct ParticleSet<const D: usize> {
     pub smoothing_length: Vec<f64>,
     /// Stable identifiers, kept through re-ordering.
     pub id: Vec<u64>,
+    /// The displacement particle shifting has added to each position since tracking began
+    /// ([`track_shifts`](Self::track_shifts)), so that `r − S` moves with the fluid velocity
+    /// alone (the material trajectories an FTLE field needs). `None` (the default): not
+    /// tracked, no array and no work. The δ family's schemes add to it; the others never shift
+    /// a particle off its velocity in this sense and leave it at zero.
+    pub accumulated_shift: Option<Vec<Vector<D>>>,
 }
 
 impl<const D: usize> ParticleSet<D> {
@@ -36,7 +42,13 @@ impl<const D: usize> ParticleSet<D> {
             mass: Vec::with_capacity(n),
             smoothing_length: Vec::with_capacity(n),
             id: Vec::with_capacity(n),
+            accumulated_shift: None,
         }
+    }
+
+    /// Starts accumulating the shift displacement of every particle, from zero.
+    pub fn track_shifts(&mut self) {
+        self.accumulated_shift = Some(vec![[0.0; D]; self.len()]);
     }
 
     /// Number of particles.
@@ -68,6 +80,9 @@ impl<const D: usize> ParticleSet<D> {
         self.mass.push(mass);
         self.smoothing_length.push(smoothing_length);
         self.id.push(id);
+        if let Some(s) = self.accumulated_shift.as_mut() {
+            s.push([0.0; D]);
+        }
         self.len() - 1
     }
 
@@ -80,6 +95,9 @@ impl<const D: usize> ParticleSet<D> {
         self.mass.swap_remove(i);
         self.smoothing_length.swap_remove(i);
         self.id.swap_remove(i);
+        if let Some(s) = self.accumulated_shift.as_mut() {
+            s.swap_remove(i);
+        }
     }
 
     /// Re-orders every field so that new index `k` holds old particle `order[k]`, through
@@ -92,6 +110,9 @@ impl<const D: usize> ParticleSet<D> {
         gather(&mut self.mass, order, &mut scratch.scalars);
         gather(&mut self.smoothing_length, order, &mut scratch.scalars);
         gather(&mut self.id, order, &mut scratch.ids);
+        if let Some(s) = self.accumulated_shift.as_mut() {
+            gather(s, order, &mut scratch.vectors);
+        }
     }
 
     /// Bytes held by the fields of the set, measured from their capacities.
@@ -104,6 +125,7 @@ impl<const D: usize> ParticleSet<D> {
             + bytes(&self.mass)
             + bytes(&self.smoothing_length)
             + bytes(&self.id)
+            + self.accumulated_shift.as_ref().map_or(0, |s| bytes(s))
     }
 
     /// Total mass.
@@ -165,5 +187,24 @@ mod tests {
         assert_eq!(s.id, vec![1, 0]);
         assert_eq!(s.total_mass(), 4.0);
         assert_eq!(s.linear_momentum(), [0.0, 4.0]);
+    }
+
+    #[test]
+    fn tracked_shifts_follow_their_particles() {
+        let mut s = ParticleSet::<2>::with_capacity(3);
+        for k in 0..2 {
+            s.push([k as f64, 0.0], [0.0; 2], 1.0, 0.0, 1.0, 0.1, k as u64);
+        }
+        s.track_shifts();
+        s.push([2.0, 0.0], [0.0; 2], 1.0, 0.0, 1.0, 0.1, 2);
+        let shifts = s.accumulated_shift.as_mut().expect("tracked");
+        for (k, v) in shifts.iter_mut().enumerate() {
+            *v = [k as f64, -(k as f64)];
+        }
+        s.reorder(&[2, 0, 1], &mut ReorderScratch::default());
+        assert_eq!(s.accumulated_shift.as_ref().unwrap()[0], [2.0, -2.0]);
+        s.swap_remove(0);
+        assert_eq!(s.id, vec![1, 0]);
+        assert_eq!(s.accumulated_shift.as_ref().unwrap()[0], [1.0, -1.0]);
     }
 }

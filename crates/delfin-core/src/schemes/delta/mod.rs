@@ -126,6 +126,25 @@ where
         self.stages.stage(target, &rates, c, w, first, domain);
     }
 
+    /// Consistent shifting, where the fluid's shifts are tracked: adds `c δu` of the latest
+    /// evaluation to the accumulated shift, `c` the weight with which the stage's transport
+    /// velocity `u + δu` enters the step's position update (Δt/6 × 1, 2, 2, 1 for RK4, Δt for
+    /// Euler), so that `r − S` is the same update with `u` alone.
+    fn accumulate_shift_velocity(&self, fluid: &mut ParticleSet<D>, c: f64) {
+        if !self.consistent() {
+            return;
+        }
+        let Some(total) = fluid.accumulated_shift.as_mut() else {
+            return;
+        };
+        let n = total.len();
+        for (t, s) in total.iter_mut().zip(&self.shift_velocity[..n]) {
+            for k in 0..D {
+                t[k] += c * s[k];
+            }
+        }
+    }
+
     /// The shift statistics of a consistent step: |δu| Δt / Δx of the last evaluation's δu
     /// (at the nominal spacing).
     fn record_shift_velocity(&mut self, dt: f64) {
@@ -239,24 +258,30 @@ where
                 self.evaluate(fluid, boundary, domain, context, time, true)?;
                 self.record_max_acceleration();
                 self.stage_update(fluid, domain, dt, 1.0, true);
+                self.accumulate_shift_velocity(fluid, dt);
                 boundary.stage(&f, dt, 1.0, true);
                 boundary.finish_step(dt);
             }
             IntegratorKind::RungeKutta4 => {
                 let freeze = self.parameters.frozen_diffusion;
                 let half = time + 0.5 * dt;
+                let sixth = dt / 6.0;
                 self.evaluate(fluid, boundary, domain, context, time, true)?;
                 self.record_max_acceleration();
                 self.stage_update(fluid, domain, 0.5 * dt, 1.0, true);
+                self.accumulate_shift_velocity(fluid, sixth);
                 boundary.stage(&f, 0.5 * dt, 1.0, true);
                 self.evaluate(fluid, boundary, domain, context, half, !freeze)?;
                 self.stage_update(fluid, domain, 0.5 * dt, 2.0, false);
+                self.accumulate_shift_velocity(fluid, 2.0 * sixth);
                 boundary.stage(&f, 0.5 * dt, 2.0, false);
                 self.evaluate(fluid, boundary, domain, context, half, !freeze)?;
                 self.stage_update(fluid, domain, dt, 2.0, false);
+                self.accumulate_shift_velocity(fluid, 2.0 * sixth);
                 boundary.stage(&f, dt, 2.0, false);
                 self.evaluate(fluid, boundary, domain, context, time + dt, !freeze)?;
                 self.stage_update(fluid, domain, 0.0, 1.0, false);
+                self.accumulate_shift_velocity(fluid, sixth);
                 boundary.stage(&f, 0.0, 1.0, false);
                 let target = StageTarget {
                     x: &mut fluid.position,

@@ -1,6 +1,7 @@
 //! The particle shifting step of δ⁺-SPH after each integration step: the shifts of
 //! `shifting.rs` (along a free surface only, `surface.rs`), the optional clamp, the run's shift
-//! statistics, and the move of the positions.
+//! statistics, and the move of the positions (added to the fluid's accumulated shift where it
+//! is tracked, `ParticleSet::accumulated_shift`).
 
 use super::shifting::{shifts, shifts_and_lambda, ShiftInputs};
 use super::{surface, DeltaSph};
@@ -84,6 +85,16 @@ where
                 .map(|(i, s)| norm(s) * (1.0 / lengths.spacing(i))),
         );
         let shift = &self.shift;
+        if let Some(total) = fluid.accumulated_shift.as_mut() {
+            total
+                .par_iter_mut()
+                .zip(shift.par_iter())
+                .for_each(|(t, s)| {
+                    for k in 0..D {
+                        t[k] += s[k];
+                    }
+                });
+        }
         fluid
             .position
             .par_iter_mut()
