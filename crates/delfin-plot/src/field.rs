@@ -1,7 +1,9 @@
 //! Field pictures: one value per particle, rasterised on the pixel grid of a
-//! window with equal scaling in x and y, a diverging colour map and a colour bar.
+//! window with equal scaling in x and y, a diverging or sequential colour map
+//! (`colour.rs`) and a colour bar.
 
 use crate::axis::Axis;
+pub use crate::colour::ColourMap;
 use crate::frame::TICK_PT;
 use crate::render::{font, px, render_png, Area, INK};
 use crate::stroke::stroke;
@@ -34,21 +36,18 @@ pub struct FieldImage<'a> {
     /// Lower and upper corner of the region shown. Both axes have the same
     /// scale; the plot area is as large as the figure allows for that shape.
     pub window: ([f64; 2], [f64; 2]),
-    /// Colour range (values outside are clamped); `None`: symmetric
-    /// ±(99th percentile of |value|) over the particles in the window.
+    /// Colour range (values outside are clamped); `None`: the map's default over
+    /// the particles in the window ([`ColourMap`]: ±(99th percentile of |value|)
+    /// for the diverging map, 1st to 99th percentile for the sequential one).
     pub range: Option<(f64, f64)>,
     /// Closed polylines (body outlines) drawn in black on top, clipped to the window.
     pub outlines: Vec<Vec<[f64; 2]>>,
+    /// The colour map (diverging by default).
+    pub colours: ColourMap,
 }
 
 /// Colour of pixels that no particle covers (walls, bodies, empty space).
 const BACKGROUND: RGBColor = RGBColor(215, 215, 215);
-/// Ends and middle of the diverging colour map (blue, near white, red).
-const MAP: [(f64, f64, f64); 3] = [
-    (59.0, 76.0, 192.0),
-    (247.0, 247.0, 247.0),
-    (180.0, 4.0, 38.0),
-];
 /// Splat half-width in units of the particle spacing.
 const SPLAT: f64 = 0.75;
 
@@ -57,7 +56,7 @@ const SPLAT: f64 = 0.75;
 /// Each particle inside the window paints the pixels around it; pixels that
 /// several particles reach get the weighted mean of their values, pixels that
 /// none reaches stay light grey. Colours run from blue (low) through near
-/// white to red (high). Axes carry ticks in data units, a vertical colour bar
+/// white to red (high), or on the sequential map from dark violet to yellow. Axes carry ticks in data units, a vertical colour bar
 /// on the right shows the range.
 ///
 /// Fails with [`PlotError::Input`] when there are no particles, positions and
@@ -101,47 +100,22 @@ pub fn field_image(path: &Path, image: &FieldImage) -> Result<(), PlotError> {
     let range = match image.range {
         Some((a, b)) if ok(a, b) => (a, b),
         Some(_) => return bad("the colour range must be increasing"),
-        None => symmetric_range(image),
+        None => image.colours.range(values_in_window(image)),
     };
     render_png(path, |root| draw(root, image, range))
 }
 
-/// ±(99th percentile of |value|) over the finite values in the window.
-fn symmetric_range(image: &FieldImage) -> (f64, f64) {
+/// The finite values of the particles inside the window.
+fn values_in_window(image: &FieldImage) -> Vec<f64> {
     let (lo, hi) = image.window;
     let inside = |p: &[f64; 2]| p[0] >= lo[0] && p[0] <= hi[0] && p[1] >= lo[1] && p[1] <= hi[1];
-    let mut mags: Vec<f64> = image
+    image
         .positions
         .iter()
         .zip(image.values)
         .filter(|(p, v)| v.is_finite() && inside(p))
-        .map(|(_, v)| v.abs())
-        .collect();
-    if mags.is_empty() {
-        return (-1.0, 1.0);
-    }
-    let k = ((0.99 * mags.len() as f64).ceil() as usize).clamp(1, mags.len()) - 1;
-    let mut m = *mags.select_nth_unstable_by(k, f64::total_cmp).1;
-    if m == 0.0 {
-        m = mags.iter().copied().fold(0.0, f64::max);
-    }
-    if m > 0.0 && m.is_finite() {
-        (-m, m)
-    } else {
-        (-1.0, 1.0)
-    }
-}
-
-/// The colour of `v` on the map over `lo..hi` (clamped).
-fn colour_of(v: f64, (lo, hi): (f64, f64)) -> RGBColor {
-    let t = ((v - lo) / (hi - lo)).clamp(0.0, 1.0) * 2.0;
-    let (a, b, s) = if t <= 1.0 {
-        (MAP[0], MAP[1], t)
-    } else {
-        (MAP[1], MAP[2], t - 1.0)
-    };
-    let mix = |x: f64, y: f64| (x + (y - x) * s).round() as u8;
-    RGBColor(mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
+        .map(|(_, v)| *v)
+        .collect()
 }
 
 /// Rasterises the particles on a `w` × `h` pixel grid over `window` (row 0 at
@@ -255,7 +229,7 @@ fn draw(root: &Area, image: &FieldImage, range: (f64, f64)) -> Result<(), PlotEr
         let c = if v.is_nan() {
             BACKGROUND
         } else {
-            colour_of(v, range)
+            image.colours.colour(v, range)
         };
         root.draw_pixel((x0 + (k % w) as i32, y0 + (k / w) as i32), &c)?;
     }
@@ -292,7 +266,7 @@ fn draw(root: &Area, image: &FieldImage, range: (f64, f64)) -> Result<(), PlotEr
         let v = range.1 - (range.1 - range.0) * (f64::from(row) + 0.5) / f64::from(ph);
         let r = Rectangle::new(
             [(bx, y0 + row), (bx + bar, y0 + row + 1)],
-            colour_of(v, range).filled(),
+            image.colours.colour(v, range).filled(),
         );
         root.draw(&r)?;
     }
@@ -409,9 +383,14 @@ mod tests {
 
     #[test]
     fn colour_map_and_range() {
-        assert_eq!(colour_of(-5.0, (-1.0, 1.0)), RGBColor(59, 76, 192));
-        assert_eq!(colour_of(0.0, (-1.0, 1.0)), RGBColor(247, 247, 247));
-        assert_eq!(colour_of(1.0, (-1.0, 1.0)), RGBColor(180, 4, 38));
+        let d = ColourMap::Diverging;
+        assert_eq!(d.colour(-5.0, (-1.0, 1.0)), RGBColor(59, 76, 192));
+        assert_eq!(d.colour(0.0, (-1.0, 1.0)), RGBColor(247, 247, 247));
+        assert_eq!(d.colour(1.0, (-1.0, 1.0)), RGBColor(180, 4, 38));
+        let s = ColourMap::Sequential;
+        assert_eq!(s.colour(-1.0, (0.0, 1.0)), RGBColor(68, 1, 84));
+        assert_eq!(s.colour(0.5, (0.0, 1.0)), RGBColor(33, 145, 140));
+        assert_eq!(s.colour(2.0, (0.0, 1.0)), RGBColor(253, 231, 37));
         let pos: Vec<[f64; 2]> = (0..1000).map(|i| [i as f64 * 1e-3, 0.5]).collect();
         let vals: Vec<f64> = (0..1000).map(|i| if i == 7 { -1e9 } else { 1.0 }).collect();
         let img = FieldImage {
@@ -421,7 +400,9 @@ mod tests {
             window: ([0.0, 0.0], [1.0, 1.0]),
             ..Default::default()
         };
-        assert_eq!(symmetric_range(&img), (-1.0, 1.0));
+        assert_eq!(d.range(values_in_window(&img)), (-1.0, 1.0));
+        let ramp: Vec<f64> = (0..1000).map(|i| i as f64).collect();
+        assert_eq!(s.range(ramp), (9.0, 989.0));
     }
 
     #[test]

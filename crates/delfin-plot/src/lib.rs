@@ -26,6 +26,7 @@
 
 mod axis;
 mod bar;
+mod colour;
 mod field;
 mod format;
 mod frame;
@@ -35,7 +36,7 @@ mod render;
 mod stroke;
 
 pub use bar::bar_chart;
-pub use field::{field_image, FieldImage};
+pub use field::{field_image, ColourMap, FieldImage};
 pub use line::line_chart;
 
 /// Width of every figure in pixels.
