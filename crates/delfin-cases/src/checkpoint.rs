@@ -71,6 +71,9 @@ pub fn write(
     c.put_f64("mass", &f.mass);
     c.put_f64("smoothing_length", &f.smoothing_length);
     c.put_u64("id", &f.id);
+    if let Some(shift) = &f.accumulated_shift {
+        c.put_f64("accumulated_shift", &flat(shift));
+    }
     let mut bodies = Vec::new();
     for b in sim.boundary.bodies() {
         let s = &b.state;
@@ -244,6 +247,31 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
             "{}: fluid arrays of unequal length",
             path.display()
         )));
+    }
+    // the shifts are tracked where the case asks for them (the same case file)
+    let stored = c.names().any(|name| name == "accumulated_shift");
+    match (f.accumulated_shift.is_some(), stored) {
+        (true, true) => {
+            let raw = c.f64s("accumulated_shift").map_err(err)?;
+            all(path, raw, "accumulated_shift", "finite", &finite)?;
+            let shift = unflat::<2>(raw, "accumulated_shift")?;
+            if shift.len() != n {
+                return Err(CaseError::Checkpoint(format!(
+                    "{}: fluid arrays of unequal length",
+                    path.display()
+                )));
+            }
+            f.accumulated_shift = Some(shift);
+        }
+        (false, false) => {}
+        (tracked, _) => {
+            return Err(CaseError::Checkpoint(format!(
+                "{}: the case {} the fluid's shifts but the checkpoint {} them",
+                path.display(),
+                if tracked { "tracks" } else { "does not track" },
+                if tracked { "lacks" } else { "holds" },
+            )));
+        }
     }
     // size the work arrays for the checkpoint's particles and their smoothing lengths
     sim.resize()

@@ -213,8 +213,8 @@ pub(super) fn clear_previous_run(out: &Path, bodies: &[String]) -> Result<(), Ca
     remove_matching(out, |name| {
         owned(name, &bodies) || stale_temporary(name, &bodies)
     })?;
-    // a case's picture sequence (`frames/vorticity_NNNN.png`) and the summary and figures
-    // a case writes at the end
+    // a case's picture sequence (`frames/vorticity_NNNN.png`), the summary and figures
+    // a case writes at the end and the swimmer's FTLE fields
     let frames = out.join("frames");
     if frames.is_dir() {
         remove_matching(&frames, |name| {
@@ -225,6 +225,7 @@ pub(super) fn clear_previous_run(out: &Path, bodies: &[String]) -> Result<(), Ca
     }
     remove_matching(out, |name| {
         matches!(name, "summary.json" | "velocity.png" | "vorticity.png")
+            || crate::swimmer::ftle::FILES.contains(&name)
     })
 }
 

@@ -6,7 +6,7 @@
 //! positive, as the cylinder's `cd`) and its cycle means in `summary.json`.
 
 use super::summary::{self, Kinematics, Series};
-use super::{foil_index, geometry, power, Foil};
+use super::{foil_index, ftle, geometry, power, Foil};
 use crate::case::{Case, Figures, Monitor, Setup, StudyRuns};
 use crate::case_file::CaseInput;
 use crate::driver::Finished;
@@ -58,6 +58,10 @@ pub struct SwimmerFixed {
     pub output_interval: f64,
     /// Scheme (δ family).
     pub scheme: String,
+    /// Start t0 of the FTLE window (`ftle.rs`).
+    pub ftle_start: f64,
+    /// Length τ of the FTLE window (0: no FTLE fields and no shift bookkeeping).
+    pub ftle_interval: f64,
 }
 
 impl Default for SwimmerFixed {
@@ -77,6 +81,8 @@ impl Default for SwimmerFixed {
             start: 1.5,
             output_interval: 0.025,
             scheme: "delta-plus".into(),
+            ftle_start: 3.0,
+            ftle_interval: 0.0,
         }
     }
 }
@@ -147,6 +153,7 @@ impl Case for SwimmerFixed {
                 allowed: "at least start + the tow's travel + 0.5 body lengths (the head must stay inside the tank)",
             });
         }
+        ftle::validate(self.ftle_start, self.ftle_interval, self.tf())?;
         Ok(())
     }
 
@@ -162,7 +169,10 @@ impl Case for SwimmerFixed {
             velocity: [self.speed, 0.0],
             ramp: self.ramp,
         };
-        let built = foil.build(RigidMotion::Prescribed(Box::new(tow)))?;
+        let mut built = foil.build(RigidMotion::Prescribed(Box::new(tow)))?;
+        if self.ftle_interval > 0.0 {
+            built.fluid.track_shifts();
+        }
         Ok(Setup {
             parameters: built.parameters,
             fluid: built.fluid,
@@ -174,7 +184,15 @@ impl Case for SwimmerFixed {
     }
 
     fn monitor(&self) -> Box<dyn Monitor + Send> {
-        Box::new(FixedMonitor { speed: self.speed })
+        Box::new(FixedMonitor {
+            speed: self.speed,
+            ftle: ftle::Window::new(
+                self.ftle_start,
+                self.ftle_interval,
+                self.foil().wave(),
+                ([0.0, 0.0], [self.length, self.width]),
+            ),
+        })
     }
 
     fn finish(&self, dir: &Path, _sim: &Simulation<2>) -> Result<(), CaseError> {
@@ -228,6 +246,8 @@ impl Case for SwimmerFixed {
 /// last evaluation) and the surface pressure p̄ the loads remove ([`delfin_core::Body`]).
 pub struct FixedMonitor {
     speed: f64,
+    /// The FTLE window, where there is one.
+    ftle: Option<ftle::Window>,
 }
 
 impl Monitor for FixedMonitor {
@@ -273,5 +293,13 @@ impl Monitor for FixedMonitor {
             fx_viscous,
             body.surface_pressure,
         ]
+    }
+
+    /// The FTLE window's reference and fields.
+    fn after_output(&mut self, dir: &Path, sim: &Simulation<2>) -> Result<(), CaseError> {
+        match self.ftle.as_mut() {
+            Some(window) => window.after_output(dir, sim),
+            None => Ok(()),
+        }
     }
 }

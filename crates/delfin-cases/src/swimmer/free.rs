@@ -9,7 +9,7 @@
 
 use super::kinematics::Undulation;
 use super::summary::{self, Kinematics, Series};
-use super::{foil_index, geometry, pictures, power, Foil};
+use super::{foil_index, ftle, geometry, pictures, power, Foil};
 use crate::case::{Case, Figures, Monitor, Setup, StudyRuns};
 use crate::case_file::CaseInput;
 use crate::driver::Finished;
@@ -66,6 +66,10 @@ pub struct Swimmer {
     pub picture_interval: f64,
     /// Scheme (δ family).
     pub scheme: String,
+    /// Start t0 of the FTLE window (`ftle.rs`).
+    pub ftle_start: f64,
+    /// Length τ of the FTLE window (0: no FTLE fields and no shift bookkeeping).
+    pub ftle_interval: f64,
 }
 
 impl Default for Swimmer {
@@ -86,6 +90,8 @@ impl Default for Swimmer {
             output_interval: 0.025,
             picture_interval: 0.5,
             scheme: "delta-plus".into(),
+            ftle_start: 3.0,
+            ftle_interval: 0.0,
         }
     }
 }
@@ -149,6 +155,7 @@ impl Case for Swimmer {
             1000.0,
             "0 (none) to 1000 periods",
         )?;
+        ftle::validate(self.ftle_start, self.ftle_interval, self.tf())?;
         Ok(())
     }
 
@@ -167,7 +174,10 @@ impl Case for Swimmer {
                 rotation: self.free_yaw,
             },
         };
-        let built = self.foil().build(motion)?;
+        let mut built = self.foil().build(motion)?;
+        if self.ftle_interval > 0.0 {
+            built.fluid.track_shifts();
+        }
         Ok(Setup {
             parameters: built.parameters,
             fluid: built.fluid,
@@ -184,6 +194,12 @@ impl Case for Swimmer {
             tank: self.tank(),
             picture_interval: self.picture_interval,
             last: None,
+            ftle: ftle::Window::new(
+                self.ftle_start,
+                self.ftle_interval,
+                self.foil().wave(),
+                self.tank(),
+            ),
         })
     }
 
@@ -263,6 +279,8 @@ pub struct FreeMonitor {
     picture_interval: f64,
     /// The time of the previous output (None before the first of this process).
     last: Option<f64>,
+    /// The FTLE window, where there is one.
+    ftle: Option<ftle::Window>,
 }
 
 impl Monitor for FreeMonitor {
@@ -297,8 +315,12 @@ impl Monitor for FreeMonitor {
 
     /// A vorticity picture `frames/vorticity_NNNN.png` at the first output at or after each
     /// multiple N of the picture interval (named by N, so a resumed run continues the
-    /// sequence; its first output is drawn only if it falls on a multiple).
+    /// sequence; its first output is drawn only if it falls on a multiple); and the FTLE
+    /// window's reference and fields.
     fn after_output(&mut self, dir: &Path, sim: &Simulation<2>) -> Result<(), CaseError> {
+        if let Some(window) = self.ftle.as_mut() {
+            window.after_output(dir, sim)?;
+        }
         let interval = self.picture_interval;
         if interval <= 0.0 {
             return Ok(());

@@ -16,6 +16,7 @@
 
 pub mod fixed;
 pub mod free;
+pub mod ftle;
 pub mod geometry;
 pub mod kinematics;
 pub mod picture;

@@ -70,6 +70,7 @@ pub fn layout(foil: &Foil, dir: &Path) -> Result<Vec<PathBuf>, CaseError> {
                 ),
                 range: Some((-1.0, 1.0)),
                 outlines: vec![outline.clone()],
+                ..Default::default()
             };
             field_image(&path, &image).map_err(|e| CaseError::Plot {
                 path: path.clone(),

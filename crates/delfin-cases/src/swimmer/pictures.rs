@@ -1,7 +1,8 @@
 //! The free swimmer's pictures: the body's speed against time (`velocity.png`, with its cycle
 //! means and the body-wave speed c_p for scale) and vorticity fields with the deformed foil's
 //! outline (`vorticity.png` at the end of the run, and `frames/vorticity_NNNN.png` every
-//! `picture_interval`, numbered by time so that a resumed run continues the sequence).
+//! `picture_interval`, numbered by time so that a resumed run continues the sequence); and
+//! the FTLE fields of `ftle.rs` (`ftle_forward.png`, `ftle_backward.png`).
 
 use super::foil_index;
 use super::geometry::half_thickness;
@@ -10,7 +11,7 @@ use crate::error::CaseError;
 use crate::validation::plots::{plot, vorticity_picture};
 use delfin_core::boundary::Deformation;
 use delfin_core::Simulation;
-use delfin_plot::{Chart, LineStyle, Series};
+use delfin_plot::{field_image, Chart, ColourMap, FieldImage, LineStyle, Series};
 use std::path::Path;
 
 /// The deformed foil's outline in the world frame at the simulation's time: the upper surface
@@ -42,9 +43,9 @@ pub fn outline(sim: &Simulation<2>, wave: &Undulation) -> Vec<[f64; 2]> {
         .collect()
 }
 
-/// A window of `half_width` × (`half_width`/2)·2 around the foil's mid-chord, clipped to the
-/// tank `([x0, y0], [x1, y1])`.
-fn window(
+/// A window of 3 L × 1.5 L around the foil's mid-chord, clipped to the tank
+/// `([x0, y0], [x1, y1])`.
+pub fn window(
     sim: &Simulation<2>,
     wave: &Undulation,
     tank: ([f64; 2], [f64; 2]),
@@ -77,6 +78,53 @@ pub fn vorticity(
         vec![outline(sim, wave)],
         "(1/T)",
     )
+}
+
+/// Draws an FTLE field (`positions`, `values`; particle spacing `spacing`) in `window` with
+/// the foil's `outline` into `path`, on the sequential colour map from 0 to the 99th
+/// percentile of the field in the window; σ in units of 1/`period`.
+pub fn ftle(
+    path: &Path,
+    title: String,
+    (positions, values): (&[[f64; 2]], &[f64]),
+    spacing: f64,
+    window: ([f64; 2], [f64; 2]),
+    outline: Vec<[f64; 2]>,
+    period: f64,
+) -> Result<(), CaseError> {
+    let scaled: Vec<f64> = values.iter().map(|v| v * period).collect();
+    let (lo, hi) = window;
+    let mut inside: Vec<f64> = positions
+        .iter()
+        .zip(&scaled)
+        .filter(|(p, v)| {
+            v.is_finite() && p[0] >= lo[0] && p[0] <= hi[0] && p[1] >= lo[1] && p[1] <= hi[1]
+        })
+        .map(|(_, v)| *v)
+        .collect();
+    let top = if inside.is_empty() {
+        1.0
+    } else {
+        let k = ((0.99 * inside.len() as f64).ceil() as usize).clamp(1, inside.len()) - 1;
+        *inside.select_nth_unstable_by(k, f64::total_cmp).1
+    };
+    let image = FieldImage {
+        title,
+        x_label: "x / L".into(),
+        y_label: "y / L".into(),
+        label: "FTLE σ T".into(),
+        positions,
+        values: &scaled,
+        spacing,
+        window,
+        range: Some((0.0, if top > 0.0 { top } else { 1.0 })),
+        outlines: vec![outline],
+        colours: ColourMap::Sequential,
+    };
+    field_image(path, &image).map_err(|e| CaseError::Plot {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    })
 }
 
 /// Draws the body's speed `u(t)` (from `series.csv`'s `t` and `u` columns) with its cycle means

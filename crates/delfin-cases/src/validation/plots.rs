@@ -36,6 +36,7 @@ pub fn vorticity_picture(
         window,
         range: None,
         outlines,
+        ..Default::default()
     };
     delfin_plot::field_image(path, &image).map_err(|e| CaseError::Plot {
         path: path.to_path_buf(),
