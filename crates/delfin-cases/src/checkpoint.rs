@@ -253,7 +253,7 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
     match (f.accumulated_shift.is_some(), stored) {
         (true, true) => {
             let raw = c.f64s("accumulated_shift").map_err(err)?;
-            all(path, raw, "accumulated_shift", "finite", &finite)?;
+            all(path, raw, "accumulated_shift", "finite", finite)?;
             let shift = unflat::<2>(raw, "accumulated_shift")?;
             if shift.len() != n {
                 return Err(CaseError::Checkpoint(format!(

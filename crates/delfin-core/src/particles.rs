@@ -125,7 +125,7 @@ impl<const D: usize> ParticleSet<D> {
             + bytes(&self.mass)
             + bytes(&self.smoothing_length)
             + bytes(&self.id)
-            + self.accumulated_shift.as_ref().map_or(0, |s| bytes(s))
+            + self.accumulated_shift.as_ref().map_or(0, bytes)
     }
 
     /// Total mass.

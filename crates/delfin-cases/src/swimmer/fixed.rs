@@ -187,8 +187,8 @@ impl Case for SwimmerFixed {
         Box::new(FixedMonitor {
             speed: self.speed,
             ftle: ftle::Window::new(
-                self.ftle_start,
-                self.ftle_interval,
+                (self.ftle_start, self.ftle_interval),
+                self.output_interval,
                 self.foil().wave(),
                 ([0.0, 0.0], [self.length, self.width]),
             ),

@@ -195,8 +195,8 @@ impl Case for Swimmer {
             picture_interval: self.picture_interval,
             last: None,
             ftle: ftle::Window::new(
-                self.ftle_start,
-                self.ftle_interval,
+                (self.ftle_start, self.ftle_interval),
+                self.output_interval,
                 self.foil().wave(),
                 self.tank(),
             ),

@@ -11,8 +11,9 @@
 //! configurations are the shifted, regular particle distributions the solver keeps, where the
 //! renormalised gradient is accurate.
 //!
-//! The window opens at the first output at or after `ftle_start` and closes at the first at or
-//! after `ftle_start + ftle_interval`; τ is the time between those two outputs. It writes
+//! The window opens at the output scheduled first at or after `ftle_start` and closes at the
+//! one scheduled first at or after `ftle_start + ftle_interval` (an output is written at the
+//! first step at or after its scheduled time); τ is the time between those two outputs. It writes
 //! `ftle_forward.vtu` (the particles at t0 with `ftle_forward`), `ftle_backward.vtu` (at t1
 //! with `ftle_backward`), both with the particles' ids, and the pictures `ftle_forward.png`
 //! and `ftle_backward.png` around the foil. The reference configuration is held in memory,
@@ -71,6 +72,8 @@ pub struct Window {
     interval: f64,
     wave: Undulation,
     tank: ([f64; 2], [f64; 2]),
+    /// The run's time between outputs.
+    output_interval: f64,
     reference: Option<Reference>,
     /// The time of the previous output of this process.
     last: Option<f64>,
@@ -78,11 +81,11 @@ pub struct Window {
 }
 
 impl Window {
-    /// The window `[start, start + interval]` of a swimmer with body wave `wave` in `tank`;
-    /// `None` when `interval` is 0 (off).
+    /// The window `[start, start + interval]` of a swimmer with body wave `wave` in `tank`,
+    /// whose run writes an output every `output_interval`; `None` when `interval` is 0 (off).
     pub fn new(
-        start: f64,
-        interval: f64,
+        (start, interval): (f64, f64),
+        output_interval: f64,
         wave: Undulation,
         tank: ([f64; 2], [f64; 2]),
     ) -> Option<Window> {
@@ -91,6 +94,7 @@ impl Window {
             interval,
             wave,
             tank,
+            output_interval,
             reference: None,
             last: None,
             done: false,
@@ -101,23 +105,26 @@ impl Window {
     pub fn after_output(&mut self, dir: &Path, sim: &Simulation<2>) -> Result<(), CaseError> {
         let t = sim.time();
         let eps = 1e-9 * t.abs().max(1.0);
-        let last = self.last.replace(t);
+        // an output is written at the first step at or after its scheduled time
+        let every = self.output_interval;
+        let scheduled = |t: f64| ((t + eps) / every).floor() * every;
+        let previous = match self.last.replace(t) {
+            Some(l) => scheduled(l),
+            // the first output of a resumed process: the one before it was scheduled
+            None => scheduled(t) - every,
+        };
         if self.done {
             return Ok(());
         }
-        if self.reference.is_none() {
-            // the first output at or after the start, seen by this process
-            let opens = t >= self.start - eps
-                && match last {
-                    Some(l) => l < self.start - eps,
-                    None => t <= self.start + eps,
-                };
-            if opens {
-                self.reference = Some(self.take_reference(sim)?);
-            }
+        if self.reference.is_none()
+            && scheduled(t) >= self.start - eps
+            && previous < self.start - eps
+        {
+            self.reference = Some(self.take_reference(sim)?);
         }
+        let end = self.start + self.interval - eps;
         if let Some(reference) = &self.reference {
-            if t >= self.start + self.interval - eps && t > reference.time {
+            if (scheduled(t) >= end || t >= end) && t > reference.time {
                 let reference = self.reference.take().expect("reference");
                 self.done = true;
                 return self.write(dir, sim, &reference);
