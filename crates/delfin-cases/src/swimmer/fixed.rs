@@ -6,7 +6,7 @@
 //! positive, as the cylinder's `cd`) and its cycle means in `summary.json`.
 
 use super::summary::{self, Kinematics, Series};
-use super::{foil_index, geometry, power, Foil};
+use super::{foil_index, ftle, geometry, power, Foil};
 use crate::case::{Case, Figures, Monitor, Setup, StudyRuns};
 use crate::case_file::CaseInput;
 use crate::driver::Finished;
@@ -66,6 +66,10 @@ pub struct SwimmerFixed {
     pub search_tolerance: f64,
     /// `validate swimmer-fixed`: the most runs per resolution.
     pub search_runs: usize,
+    /// Start t0 of the FTLE window (`ftle.rs`).
+    pub ftle_start: f64,
+    /// Length τ of the FTLE window (0: no FTLE fields and no shift bookkeeping).
+    pub ftle_interval: f64,
 }
 
 impl Default for SwimmerFixed {
@@ -89,6 +93,8 @@ impl Default for SwimmerFixed {
             search_high: 0.8,
             search_tolerance: 0.01,
             search_runs: 6,
+            ftle_start: 3.0,
+            ftle_interval: 0.0,
         }
     }
 }
@@ -175,6 +181,7 @@ impl Case for SwimmerFixed {
                 allowed: "at least start + the tow's travel + 0.5 body lengths (the head must stay inside the tank)",
             });
         }
+        ftle::validate(self.ftle_start, self.ftle_interval, self.tf())?;
         Ok(())
     }
 
@@ -190,7 +197,10 @@ impl Case for SwimmerFixed {
             velocity: [self.speed, 0.0],
             ramp: self.ramp,
         };
-        let built = foil.build(RigidMotion::Prescribed(Box::new(tow)))?;
+        let mut built = foil.build(RigidMotion::Prescribed(Box::new(tow)))?;
+        if self.ftle_interval > 0.0 {
+            built.fluid.track_shifts();
+        }
         Ok(Setup {
             parameters: built.parameters,
             fluid: built.fluid,
@@ -202,7 +212,15 @@ impl Case for SwimmerFixed {
     }
 
     fn monitor(&self) -> Box<dyn Monitor + Send> {
-        Box::new(FixedMonitor { speed: self.speed })
+        Box::new(FixedMonitor {
+            speed: self.speed,
+            ftle: ftle::Window::new(
+                (self.ftle_start, self.ftle_interval),
+                self.output_interval,
+                self.foil().wave(),
+                ([0.0, 0.0], [self.length, self.width]),
+            ),
+        })
     }
 
     fn finish(&self, dir: &Path, _sim: &Simulation<2>) -> Result<(), CaseError> {
@@ -270,6 +288,8 @@ impl Case for SwimmerFixed {
 /// last evaluation) and the surface pressure p̄ the loads remove ([`delfin_core::Body`]).
 pub struct FixedMonitor {
     speed: f64,
+    /// The FTLE window, where there is one.
+    ftle: Option<ftle::Window>,
 }
 
 impl Monitor for FixedMonitor {
@@ -315,5 +335,13 @@ impl Monitor for FixedMonitor {
             fx_viscous,
             body.surface_pressure,
         ]
+    }
+
+    /// The FTLE window's reference and fields.
+    fn after_output(&mut self, dir: &Path, sim: &Simulation<2>) -> Result<(), CaseError> {
+        match self.ftle.as_mut() {
+            Some(window) => window.after_output(dir, sim),
+            None => Ok(()),
+        }
     }
 }
