@@ -337,6 +337,8 @@ fn the_layout_pictures_are_drawn() {
         start: case.start,
         reference_speed: 0.0,
         scheme: case.scheme.clone(),
+        tic: case.tic,
+        closed: case.closed,
     };
     for p in delfin_cases::swimmer::picture::layout(&foil, &dir).unwrap() {
         assert!(std::fs::metadata(&p).unwrap().len() > 1000, "{p:?}");

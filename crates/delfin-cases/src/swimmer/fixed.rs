@@ -58,6 +58,15 @@ pub struct SwimmerFixed {
     pub output_interval: f64,
     /// Scheme (δ family).
     pub scheme: String,
+    /// Tensile-instability control, and with it the closed foil's load correction (off by
+    /// default: with it on, the foil's loads are not the reaction of the fluid's pressure
+    /// forces where the fluid is in tension, and the foil swims backward; docs/swimmer.md).
+    /// Off, the symmetric pressure term makes the loads exactly the fluid's momentum change.
+    pub tic: bool,
+    /// Remove a negative surface pressure from the foil's pair loads where TIC is on (the
+    /// cylinder's closed-body treatment, `delfin_core::Body::closed`; on by default, and
+    /// without effect while `tic` is off).
+    pub closed: bool,
     /// `validate swimmer-fixed`: the lower end of the speed range searched for zero force.
     pub search_low: f64,
     /// `validate swimmer-fixed`: the upper end of the range.
@@ -89,6 +98,8 @@ impl Default for SwimmerFixed {
             start: 1.5,
             output_interval: 0.025,
             scheme: "delta-plus".into(),
+            tic: false,
+            closed: true,
             search_low: 0.1,
             search_high: 0.8,
             search_tolerance: 0.01,
@@ -113,6 +124,8 @@ impl SwimmerFixed {
             start: self.start,
             reference_speed: self.speed,
             scheme: self.scheme.clone(),
+            tic: self.tic,
+            closed: self.closed,
         }
     }
 

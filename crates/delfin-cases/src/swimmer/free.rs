@@ -66,6 +66,15 @@ pub struct Swimmer {
     pub picture_interval: f64,
     /// Scheme (δ family).
     pub scheme: String,
+    /// Tensile-instability control, and with it the closed foil's load correction (off by
+    /// default: with it on, the foil's loads are not the reaction of the fluid's pressure
+    /// forces where the fluid is in tension, and the foil swims backward; docs/swimmer.md).
+    /// Off, the symmetric pressure term makes the loads exactly the fluid's momentum change.
+    pub tic: bool,
+    /// Remove a negative surface pressure from the foil's pair loads where TIC is on (the
+    /// cylinder's closed-body treatment, `delfin_core::Body::closed`; on by default, and
+    /// without effect while `tic` is off).
+    pub closed: bool,
     /// Start t0 of the FTLE window (`ftle.rs`).
     pub ftle_start: f64,
     /// Length τ of the FTLE window (0: no FTLE fields and no shift bookkeeping).
@@ -90,6 +99,8 @@ impl Default for Swimmer {
             output_interval: 0.025,
             picture_interval: 0.5,
             scheme: "delta-plus".into(),
+            tic: false,
+            closed: true,
             ftle_start: 3.0,
             ftle_interval: 0.0,
         }
@@ -110,6 +121,8 @@ impl Swimmer {
             start: self.start,
             reference_speed: 0.0,
             scheme: self.scheme.clone(),
+            tic: self.tic,
+            closed: self.closed,
         }
     }
 

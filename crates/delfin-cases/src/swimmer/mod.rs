@@ -5,7 +5,9 @@
 //! - `swimmer` (Approach 2, `free.rs`): the foil free to surge from rest (sway and yaw as
 //!   options), neutrally buoyant, `M dV/dt = F` (equations.md §5).
 //!
-//! Both use δ⁺-SPH with its defaults (TIC and shifting as the cylinder uses them) in a closed
+//! Both use δ⁺-SPH with its defaults but without tensile-instability control (`tic = false`:
+//! with TIC the loads are not the reaction of the fluid's pressure forces where the fluid is in
+//! tension, and that mismatch alone drives the foil backward; docs/swimmer.md) in a closed
 //! tank with free-slip walls; the foil is a no-slip body of per-side boundary particles
 //! (`geometry.rs`) that follow the body wave through a [`delfin_core::boundary::Deformation`]
 //! (`kinematics.rs`), with the pairs across the thin foil left out of every pass (the
@@ -57,6 +59,10 @@ pub struct Foil {
     pub reference_speed: f64,
     /// Scheme.
     pub scheme: String,
+    /// Tensile-instability control.
+    pub tic: bool,
+    /// The closed-body load correction.
+    pub closed: bool,
 }
 
 /// What the set-up builds: the scheme parameters, fluid, walls and body, box, and the foil's
@@ -133,7 +139,8 @@ impl Foil {
         let wave = self.wave();
         let c0 = 15.0 * self.reference_speed.max(wave.phase_speed());
         let nu = 1.0 / (self.period * self.re);
-        let prm = wall_parameters(kind, dx, 1.0, c0, nu, wave.phase_speed());
+        let mut prm = wall_parameters(kind, dx, 1.0, c0, nu, wave.phase_speed());
+        prm.tic = prm.tic && self.tic;
         let lattice = FoilLattice {
             chord: 1.0,
             dx,
@@ -195,7 +202,7 @@ impl Foil {
         );
         let reach = prm.support() * (1.0 + prm.skin);
         boundary.set_separation(b, Box::new(ThinFoil::new(wave, anchors, reach)));
-        boundary.set_closed(b, true);
+        boundary.set_closed(b, self.closed);
         let domain = Domain {
             lower: [-1.0, -1.0],
             upper: [self.length + 1.0, self.width + 1.0],
