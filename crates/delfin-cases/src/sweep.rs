@@ -8,6 +8,7 @@
 
 use crate::error::CaseError;
 use crate::validation::plots::plot;
+use crate::validation::write_text;
 use delfin_plot::{Chart, LineStyle, Series};
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
@@ -223,10 +224,7 @@ pub fn write_sweep(
             "figures": row,
         }));
     }
-    let write = |name: &str, text: &str| {
-        let path = out.join(name);
-        delfin_io::atomic_write(&path, text.as_bytes()).map_err(CaseError::io(&path))
-    };
+    let write = |name: &str, text: &str| write_text(out, name, text);
     write("sweep.md", &md)?;
     write("sweep.csv", &csv)?;
     let record = json!({

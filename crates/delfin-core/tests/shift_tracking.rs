@@ -2,37 +2,24 @@
 //! bookkeeping): tracking it changes no bit of the flow, through re-sorts, for the classic
 //! and the consistent shift; and `r − S` is the position the fluid velocity alone gives.
 
+mod common;
+
+use common::vortex;
 use delfin_core::schemes::{IntegratorKind, SchemeKind};
 use delfin_core::{Domain, ParticleSet, SchemeParameters, Simulation};
 
-/// A periodic unit box of 20 × 20 particles, perturbed by a fixed irregular fifth of the
-/// spacing, carrying the Taylor–Green field at Re = 100.
-fn vortex(h: f64) -> ParticleSet<2> {
-    let nx = 20;
-    let dx = 1.0 / nx as f64;
-    let two_pi = 2.0 * std::f64::consts::PI;
-    let mut set = ParticleSet::with_capacity(nx * nx);
-    for j in 0..nx {
-        for i in 0..nx {
-            let e = ((i * 7 + j * 13) % 11) as f64 / 11.0 - 0.5;
-            let x = [
-                (i as f64 + 0.5 + 0.2 * e) * dx,
-                (j as f64 + 0.5 - 0.2 * e) * dx,
-            ];
-            let u = [
-                -(two_pi * x[0]).cos() * (two_pi * x[1]).sin(),
-                (two_pi * x[0]).sin() * (two_pi * x[1]).cos(),
-            ];
-            let p = -0.25 * ((2.0 * two_pi * x[0]).cos() + (2.0 * two_pi * x[1]).cos());
-            let rho = 1.0 + p / 100.0;
-            set.push(x, u, rho, p, rho * dx * dx, h, (j * nx + i) as u64);
-        }
-    }
-    set
+/// The positions the fluid velocity alone gives, `r − S`.
+fn material(sim: &Simulation<2>) -> Vec<[f64; 2]> {
+    let s = sim.fluid.accumulated_shift.as_ref().expect("tracked");
+    let r = &sim.fluid.position;
+    r.iter()
+        .zip(s)
+        .map(|(r, s)| [r[0] - s[0], r[1] - s[1]])
+        .collect()
 }
 
 fn simulation(prm: SchemeParameters, track: bool) -> Simulation<2> {
-    let mut fluid = vortex(prm.h());
+    let mut fluid = vortex(20, prm.h());
     if track {
         fluid.track_shifts();
     }
@@ -96,14 +83,7 @@ fn classic_shifts_come_off_an_unshifted_step() {
     let dt = 0.5 * on.time_step().min(plain.time_step());
     on.step(dt).unwrap();
     plain.step(dt).unwrap();
-    let s = on.fluid.accumulated_shift.as_ref().expect("tracked");
-    let material: Vec<[f64; 2]> = on
-        .fluid
-        .position
-        .iter()
-        .zip(s)
-        .map(|(r, s)| [r[0] - s[0], r[1] - s[1]])
-        .collect();
+    let material = material(&on);
     let largest = largest_difference(&material, &plain.fluid.position);
     assert!(largest < 1e-15, "largest |r − S − r_unshifted| {largest}");
     assert!(largest_difference(&on.fluid.position, &plain.fluid.position) > 1e-6);
@@ -118,14 +98,7 @@ fn consistent_shifts_leave_the_velocity_update() {
     let (x0, u0) = (sim.fluid.position.clone(), sim.fluid.velocity.clone());
     let dt = 0.5 * sim.time_step();
     sim.step(dt).unwrap();
-    let s = sim.fluid.accumulated_shift.as_ref().expect("tracked");
-    let material: Vec<[f64; 2]> = sim
-        .fluid
-        .position
-        .iter()
-        .zip(s)
-        .map(|(r, s)| [r[0] - s[0], r[1] - s[1]])
-        .collect();
+    let material = material(&sim);
     let advected: Vec<[f64; 2]> = x0
         .iter()
         .zip(&u0)

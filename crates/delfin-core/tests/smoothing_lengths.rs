@@ -3,36 +3,14 @@
 //! half spacing and half h stays at rest and carries a uniform translation unchanged; and the
 //! renormalised gradient of a linear field is exact on both sides of the resolution change.
 
+mod common;
+
+use common::vortex;
 use delfin_core::neighbours::NeighbourSearch;
 use delfin_core::schemes::delta::renormalised_density_gradient;
 use delfin_core::schemes::SchemeKind;
 use delfin_core::smoothing::PerParticle;
 use delfin_core::{Domain, ParticleSet, SchemeParameters, Simulation, WendlandC2};
-
-/// A periodic unit box of `nx × nx` particles, perturbed by a fixed irregular fifth of the
-/// spacing, carrying the Taylor–Green velocity and pressure field at Re = 100.
-fn vortex(nx: usize, h: f64) -> ParticleSet<2> {
-    let dx = 1.0 / nx as f64;
-    let two_pi = 2.0 * std::f64::consts::PI;
-    let mut set = ParticleSet::with_capacity(nx * nx);
-    for j in 0..nx {
-        for i in 0..nx {
-            let e = ((i * 7 + j * 13) % 11) as f64 / 11.0 - 0.5;
-            let x = [
-                (i as f64 + 0.5 + 0.2 * e) * dx,
-                (j as f64 + 0.5 - 0.2 * e) * dx,
-            ];
-            let u = [
-                -(two_pi * x[0]).cos() * (two_pi * x[1]).sin(),
-                (two_pi * x[0]).sin() * (two_pi * x[1]).cos(),
-            ];
-            let p = -0.25 * ((2.0 * two_pi * x[0]).cos() + (2.0 * two_pi * x[1]).cos());
-            let rho = 1.0 + p / 100.0;
-            set.push(x, u, rho, p, rho * dx * dx, h, (j * nx + i) as u64);
-        }
-    }
-    set
-}
 
 fn bits(set: &ParticleSet<2>) -> Vec<u64> {
     let mut v = Vec::new();

@@ -7,9 +7,11 @@
 //! cannot send it outside the range) and converges superlinearly on a smooth one.
 
 use super::fixed::SwimmerFixed;
+use super::summary::finite;
 use crate::case::Case;
 use crate::driver::{prepare_output, DriverOptions, Progress};
 use crate::error::CaseError;
+use crate::validation::write_text;
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -183,20 +185,17 @@ pub fn study(
             case.search_tolerance,
             case.search_runs,
         )?;
-        let zero = search.zero.map_or(Value::Null, |z| json!(z));
-        flat.insert(format!("zero_force_speed_nx{n}"), zero.clone());
+        flat.insert(format!("zero_force_speed_nx{n}"), json!(search.zero));
         if let Some((a, b)) = search.bracket {
             flat.insert(format!("bracket_nx{n}"), json!([a, b]));
         }
-        finest = Some((n, zero, search));
+        finest = Some((n, search));
     }
-    let (n, zero, search) = finest.expect("at least one resolution");
-    flat.insert("zero_force_speed".into(), zero.clone());
+    let (n, search) = finest.expect("at least one resolution");
+    flat.insert("zero_force_speed".into(), json!(search.zero));
     flat.insert(
         "zero_force_speed_over_phase_speed".into(),
-        search
-            .zero
-            .map_or(Value::Null, |z| json!(z * case.period / case.lambda)),
+        json!(search.zero.map(|z| z * case.period / case.lambda)),
     );
     flat.insert("nx".into(), json!(n));
     flat.insert("resolutions".into(), json!(resolutions));
@@ -214,10 +213,7 @@ pub fn study(
             ),
         }
     );
-    let write = |name: &str, text: &str| {
-        let path = out.join(name);
-        delfin_io::atomic_write(&path, text.as_bytes()).map_err(CaseError::io(&path))
-    };
+    let write = |name: &str, text: &str| write_text(out, name, text);
     write("search.md", &md)?;
     write("search.csv", &csv)?;
     write(
@@ -225,14 +221,6 @@ pub fn study(
         &serde_json::to_string_pretty(&Value::Object(flat)).expect("json"),
     )?;
     Ok(md)
-}
-
-fn finite(x: f64) -> Value {
-    if x.is_finite() {
-        json!(x)
-    } else {
-        Value::Null
-    }
 }
 
 fn read_summary(dir: &Path) -> Result<Map<String, Value>, CaseError> {

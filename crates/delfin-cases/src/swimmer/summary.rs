@@ -102,7 +102,8 @@ pub struct Kinematics {
     pub output_interval: f64,
 }
 
-fn finite(x: f64) -> Value {
+/// `x` as JSON, null where it is not finite.
+pub(crate) fn finite(x: f64) -> Value {
     if x.is_finite() {
         json!(x)
     } else {

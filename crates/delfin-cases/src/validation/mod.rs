@@ -54,6 +54,12 @@ pub fn validate(
     write_summary(case.as_ref(), &rows, out)
 }
 
+/// Writes `text` to `dir/name` atomically (a study's tables and records).
+pub fn write_text(dir: &Path, name: &str, text: &str) -> Result<(), CaseError> {
+    let path = dir.join(name);
+    delfin_io::atomic_write(&path, text.as_bytes()).map_err(CaseError::io(&path))
+}
+
 /// Reads a numeric CSV written by the driver.
 pub fn read_csv(path: &Path) -> Result<(Vec<String>, Vec<Vec<f64>>), CaseError> {
     let text = std::fs::read_to_string(path).map_err(CaseError::io(path))?;
@@ -124,10 +130,7 @@ fn write_summary(
     );
     flat.insert("program_version".into(), json!(env!("CARGO_PKG_VERSION")));
     flat.insert("resolved_case".into(), json!(case.resolved()));
-    let write = |name: &str, text: &str| {
-        let path = out.join(name);
-        delfin_io::atomic_write(&path, text.as_bytes()).map_err(CaseError::io(&path))
-    };
+    let write = |name: &str, text: &str| write_text(out, name, text);
     write("summary.md", &md)?;
     write("summary.csv", &csv)?;
     write(

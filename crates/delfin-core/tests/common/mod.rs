@@ -7,7 +7,7 @@
 pub mod delta;
 
 use delfin_core::neighbours::{NeighbourList, NeighbourSearch};
-use delfin_core::{Domain, Kernel};
+use delfin_core::{Domain, Kernel, ParticleSet};
 
 /// xorshift64* (Vigna 2016): a fixed, platform-independent sequence, so every test sees the
 /// same "random" lattice on every machine.
@@ -36,6 +36,7 @@ impl Rng {
 /// `n^D` particles at the cell centres of the box `[lower, lower + n Δx)^D`, each coordinate
 /// moved by a uniform random amount in `±perturb Δx` (and wrapped into the box when it is
 /// periodic).
+#[allow(clippy::needless_range_loop)] // the axis c also picks the index digit
 pub fn lattice<const D: usize>(
     n: usize,
     dx: f64,
@@ -122,4 +123,29 @@ pub fn max_abs<const D: usize>(v: &[[f64; D]]) -> f64 {
 /// True for a lattice point at least `margin` inside the square `[lower, upper]^D`.
 pub fn interior<const D: usize>(x: &[f64; D], lower: f64, upper: f64, margin: f64) -> bool {
     x.iter().all(|&c| c > lower + margin && c < upper - margin)
+}
+
+/// A periodic unit box of `nx × nx` particles, perturbed by a fixed irregular fifth of the
+/// spacing, carrying the Taylor–Green velocity and pressure field at Re = 100.
+pub fn vortex(nx: usize, h: f64) -> ParticleSet<2> {
+    let dx = 1.0 / nx as f64;
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let mut set = ParticleSet::with_capacity(nx * nx);
+    for j in 0..nx {
+        for i in 0..nx {
+            let e = ((i * 7 + j * 13) % 11) as f64 / 11.0 - 0.5;
+            let x = [
+                (i as f64 + 0.5 + 0.2 * e) * dx,
+                (j as f64 + 0.5 - 0.2 * e) * dx,
+            ];
+            let u = [
+                -(two_pi * x[0]).cos() * (two_pi * x[1]).sin(),
+                (two_pi * x[0]).sin() * (two_pi * x[1]).cos(),
+            ];
+            let p = -0.25 * ((2.0 * two_pi * x[0]).cos() + (2.0 * two_pi * x[1]).cos());
+            let rho = 1.0 + p / 100.0;
+            set.push(x, u, rho, p, rho * dx * dx, h, (j * nx + i) as u64);
+        }
+    }
+    set
 }
