@@ -26,8 +26,8 @@ fn main() {
     let case = Cylinder {
         re,
         nx,
-        tf,
-        length: tf + 2.0 * Cylinder::START,
+        tf: Some(tf),
+        length: Some(tf + 2.0 * Cylinder::START),
         ..Default::default()
     };
     let mut setup = case.setup().expect("parameters");

@@ -51,6 +51,22 @@ pub fn window_mean(t: &[f64], y: &[f64], t_start: f64) -> Option<f64> {
     Some(integral / (t[t.len() - 1] - t[0]))
 }
 
+/// How far the window has settled: the mean of `y` over the second half (in time) of the
+/// window `t ≥ t_start` minus its mean over the first half. Near zero where the signal is
+/// steady or periodic about a constant mean; of the order of the drift where a transient is
+/// still decaying.
+///
+/// `None` if either half has fewer than two samples, or under the conditions of
+/// [`window_mean`].
+pub fn half_window_change(t: &[f64], y: &[f64], t_start: f64) -> Option<f64> {
+    let (tw, _) = window(t, y, t_start, 4)?;
+    let middle = 0.5 * (tw[0] + tw[tw.len() - 1]);
+    let end = t.iter().position(|&ti| ti > middle).unwrap_or(t.len());
+    let first = window_mean(&t[..end], &y[..end], t_start)?;
+    let second = window_mean(t, y, middle)?;
+    Some(second - first)
+}
+
 /// Half the range, (max − min)/2, of `y` over the samples with `t ≥ t_start`.
 ///
 /// `None` under the same conditions as [`window_mean`].

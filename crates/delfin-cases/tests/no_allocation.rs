@@ -75,8 +75,8 @@ fn time_steps_do_not_allocate() {
     let presets: [Box<dyn Case>; 2] = [
         Box::new(Cylinder {
             nx: 6,
-            tf: 4.0,
-            length: 14.0,
+            tf: Some(4.0),
+            length: Some(14.0),
             width: 6.0,
             ..Default::default()
         }),

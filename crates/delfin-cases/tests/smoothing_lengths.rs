@@ -61,8 +61,8 @@ fn equal_lengths_stored_per_particle_give_the_uniform_bits_with_walls_and_bodies
     }));
     presets.push(Box::new(Cylinder {
         nx: 6,
-        tf: 4.0,
-        length: 14.0,
+        tf: Some(4.0),
+        length: Some(14.0),
         width: 6.0,
         ..Default::default()
     }));

@@ -57,8 +57,8 @@ fn cavity_approaches_ghia() {
 fn towed_cylinder_feels_drag() {
     let c = Cylinder {
         nx: 6,
-        tf: 4.0,
-        length: 14.0,
+        tf: Some(4.0),
+        length: Some(14.0),
         width: 6.0,
         ..Default::default()
     };
@@ -75,9 +75,9 @@ fn towed_cylinder_feels_drag() {
 fn bodies_csv_holds_the_loads_averaged_over_each_interval() {
     let c = Cylinder {
         nx: 6,
-        tf: 2.0,
+        tf: Some(2.0),
         output_interval: 0.5,
-        length: 12.0,
+        length: Some(12.0),
         width: 6.0,
         ..Default::default()
     };

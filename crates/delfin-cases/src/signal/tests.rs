@@ -175,3 +175,17 @@ fn a_band_below_leaves_out_stronger_noise_above_it() {
     let low = dominant_frequency_below(&t, &y, 0.0, 0.5).unwrap();
     assert!((low - 0.2).abs() < 0.002, "{low}");
 }
+
+#[test]
+fn half_window_change_is_the_drift_of_a_ramp_and_zero_for_a_sine() {
+    let t: Vec<f64> = (0..=120).map(|i| 0.25 * i as f64).collect();
+    // y = 1 + 0.1 t over [10, 30]: the halves' means are 2.5 and 3.5
+    let ramp: Vec<f64> = t.iter().map(|t| 1.0 + 0.1 * t).collect();
+    let change = half_window_change(&t, &ramp, 10.0).unwrap();
+    assert!((change - 1.0).abs() < 1e-12, "{change}");
+    // five whole periods in each half: the two means agree to the trapezoid's error
+    let sine: Vec<f64> = t.iter().map(|t| 1.3 + (2.0 * PI * t / 2.0).sin()).collect();
+    let change = half_window_change(&t, &sine, 10.0).unwrap();
+    assert!(change.abs() < 1e-3, "{change}");
+    assert!(half_window_change(&t[..3], &sine[..3], 0.0).is_none());
+}

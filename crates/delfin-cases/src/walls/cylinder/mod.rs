@@ -38,12 +38,13 @@ pub struct Cylinder {
     pub re: f64,
     /// Particles across the diameter.
     pub nx: usize,
-    /// End time in D/U.
-    pub tf: f64,
+    /// End time in D/U; unset, it follows the Reynolds number ([`Cylinder::run_length`]).
+    pub tf: Option<f64>,
     /// Time between outputs.
     pub output_interval: f64,
-    /// Tank length in D (at least U tf + 10, so the cylinder stays 5D from the far end).
-    pub length: f64,
+    /// Tank length in D (at least U tf + 10, so the cylinder stays 5D from the far end);
+    /// unset, tf + 10.
+    pub length: Option<f64>,
     /// Tank width in D (blockage D/W).
     pub width: f64,
     /// Sound speed in U.
@@ -60,9 +61,9 @@ impl Default for Cylinder {
         Cylinder {
             re: 40.0,
             nx: 10,
-            tf: 30.0,
+            tf: None,
             output_interval: 0.25,
-            length: 40.0,
+            length: None,
             width: 10.0,
             c0: 10.0,
             ramp: 1.0,
@@ -79,7 +80,7 @@ impl Case for Cylinder {
     fn validate(&self) -> Result<(), ParameterError> {
         check_range("re", self.re, 1.0, 1000.0, "1 to 1000")?;
         check_range("nx", self.nx, 4, 200, "4 to 200")?;
-        check_positive("tf", self.tf)?;
+        check_positive("tf", self.tf())?;
         check_positive("output_interval", self.output_interval)?;
         check_range("width", self.width, 3.0, 100.0, "3 to 100 diameters")?;
         check_range(
@@ -90,10 +91,11 @@ impl Case for Cylinder {
             "5 to 100 (in units of the tow speed)",
         )?;
         check_range("ramp", self.ramp, 0.0, 50.0, "0 (impulsive) to 50 D/U")?;
-        if !(self.length >= self.tf + 2.0 * Self::START && self.length <= 2000.0) {
+        let length = self.length();
+        if !(length >= self.tf() + 2.0 * Self::START && length <= 2000.0) {
             return Err(ParameterError {
                 field: "length",
-                value: self.length.to_string(),
+                value: length.to_string(),
                 allowed: "at least tf + 10 diameters (the cylinder must stay 5 D from the far end), at most 2000",
             });
         }
@@ -102,7 +104,13 @@ impl Case for Cylinder {
     }
 
     fn resolved(&self) -> String {
-        CaseInput::resolved(ENTRY.name, self).expect("parameters serialise to TOML")
+        // the run length and tank as used, so that case.toml reruns the same flow
+        let resolved = Cylinder {
+            tf: Some(self.tf()),
+            length: Some(self.length()),
+            ..self.clone()
+        };
+        CaseInput::resolved(ENTRY.name, &resolved).expect("parameters serialise to TOML")
     }
 
     fn setup(&self) -> Result<Setup, ParameterError> {
@@ -110,7 +118,7 @@ impl Case for Cylinder {
         let kind = scheme(&self.scheme)?;
         let dx = 1.0 / self.nx as f64;
         let prm = wall_parameters(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
-        let (lo, hi) = ([0.0, 0.0], [self.length, self.width]);
+        let (lo, hi) = ([0.0, 0.0], [self.length(), self.width]);
         let centre = [Self::START, 0.5 * self.width];
         let radius = 0.5;
         let fluid = fluid_lattice(
@@ -153,7 +161,7 @@ impl Case for Cylinder {
         boundary.set_closed(cylinder, true);
         let domain = Domain {
             lower: [-1.0, -1.0],
-            upper: [self.length + 1.0, self.width + 1.0],
+            upper: [self.length() + 1.0, self.width + 1.0],
             periodic: [false, false],
         };
         Ok(Setup {
@@ -161,7 +169,7 @@ impl Case for Cylinder {
             fluid,
             boundary,
             domain,
-            tf: self.tf,
+            tf: self.tf(),
             output_interval: self.output_interval,
         })
     }
@@ -177,7 +185,7 @@ impl Case for Cylinder {
     fn footprint(&self) -> crate::guard::Footprint {
         let n = self.nx as f64;
         crate::guard::Footprint {
-            particles: (self.length * n + 8.0) * (self.width * n + 8.0),
+            particles: (self.length() * n + 8.0) * (self.width * n + 8.0),
             parameters: "nx, length and width",
         }
     }
@@ -210,6 +218,35 @@ impl Case for Cylinder {
 impl Cylinder {
     /// Start of the cylinder's centre, in D from the tank's left end.
     pub const START: f64 = 5.0;
+
+    /// The default end time in D/U for a Reynolds number: the run lengths of the results
+    /// recorded in docs/validation.md, so that a study run with its defaults reproduces them.
+    /// 30 below Re = 47, where the wake is steady (Williamson 1996); 60 from there to
+    /// Re = 150, because at Re = 100 the shedding takes until t ≈ 35 to settle (a window from
+    /// t = 15 of 30 gave Cd 1.245 and St 0.158, outside the published bands, where t ≥ 30 of
+    /// 60 gives 1.35 and 0.172); 50 from Re = 150 (the recorded Re = 200 run, whose faster
+    /// growing instability has settled by t = 25). `cd_half_window_change` in the study's
+    /// figures says whether a window had settled.
+    pub fn run_length(re: f64) -> f64 {
+        if re < 47.0 {
+            30.0
+        } else if re < 150.0 {
+            60.0
+        } else {
+            50.0
+        }
+    }
+
+    /// The end time: `tf` where set, [`Cylinder::run_length`] of `re` otherwise.
+    pub fn tf(&self) -> f64 {
+        self.tf.unwrap_or_else(|| Self::run_length(self.re))
+    }
+
+    /// The tank length: `length` where set, tf + 10 D otherwise (the cylinder ends 5 D from
+    /// the far wall).
+    pub fn length(&self) -> f64 {
+        self.length.unwrap_or_else(|| self.tf() + 2.0 * Self::START)
+    }
 
     /// Drag and lift coefficients from the loads averaged since the last output
     /// ([`delfin_core::Boundary::interval_loads`]): `Cd = −2F_x/(ρU²D)` (the tow is in +x),
@@ -298,5 +335,44 @@ impl Monitor for CylinderMonitor {
             body.state.centre[0],
             body.surface_pressure,
         ]
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn with_sets(sets: &[&str]) -> Cylinder {
+        let mut input = CaseInput::from_preset("cylinder");
+        let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+        input.apply_sets(&sets).expect("sets");
+        input.typed().expect("parameters")
+    }
+
+    #[test]
+    fn the_run_length_and_tank_follow_the_reynolds_number_unless_set() {
+        let steady = with_sets(&[]);
+        assert_eq!((steady.tf(), steady.length()), (30.0, 40.0));
+        let shedding = with_sets(&["re=100"]);
+        assert_eq!((shedding.tf(), shedding.length()), (60.0, 70.0));
+        let fast = with_sets(&["re=200"]);
+        assert_eq!((fast.tf(), fast.length()), (50.0, 60.0));
+        let short = with_sets(&["re=100", "tf=20"]);
+        assert_eq!((short.tf(), short.length()), (20.0, 30.0));
+        let long = with_sets(&["re=100", "tf=20", "length=45"]);
+        assert_eq!(long.length(), 45.0);
+        // a tank too short for the set run length names the field
+        let e = with_sets(&["re=100", "length=50"]).validate().unwrap_err();
+        assert_eq!(e.field, "length");
+    }
+
+    #[test]
+    fn the_resolved_case_records_the_run_length_it_used() {
+        let text = with_sets(&["re=100"]).resolved();
+        assert!(text.contains("tf = 60"), "{text}");
+        assert!(text.contains("length = 70"), "{text}");
+        let input = CaseInput::from_text(Path::new("case.toml"), &text, &["cylinder"]);
+        let again: Cylinder = input.expect("resolved text parses").typed().expect("typed");
+        assert_eq!(again, with_sets(&["re=100", "tf=60", "length=70"]));
     }
 }

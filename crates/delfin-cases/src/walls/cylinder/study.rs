@@ -6,7 +6,8 @@ use super::Cylinder;
 use crate::case::{Figures, StudyRuns};
 use crate::driver::Finished;
 use crate::signal::{
-    amplitude, dominant_frequency, dominant_frequency_below, rms_amplitude, window_mean,
+    amplitude, dominant_frequency, dominant_frequency_below, half_window_change, rms_amplitude,
+    window_mean,
 };
 use crate::validation::plots::{circle, plot, vorticity_picture};
 use crate::validation::{column, read_csv};
@@ -22,10 +23,15 @@ pub(super) fn measure(c: &Cylinder, finished: &Finished, dir: &Path) -> Result<F
     let t = column(&h, &rows, "t");
     let cd = column(&h, &rows, "cd");
     let cl = column(&h, &rows, "cl");
-    let start = 0.5 * c.tf;
+    let start = 0.5 * c.tf();
     let mut f = Figures::new();
     let or_nan = |v: Option<f64>| v.unwrap_or(f64::NAN);
     f.push(("cd_mean".into(), or_nan(window_mean(&t, &cd, start))));
+    // whether the window had settled: the drift of Cd between its halves
+    f.push((
+        "cd_half_window_change".into(),
+        or_nan(half_window_change(&t, &cd, start)),
+    ));
     f.push(("cl_amplitude".into(), or_nan(amplitude(&t, &cl, start))));
     f.push((
         "cl_rms_amplitude".into(),
@@ -71,7 +77,7 @@ pub(super) fn references(c: &Cylinder) -> Value {
     m.insert("density".into(), json!(1.0));
     m.insert("velocity".into(), json!(1.0));
     m.insert("diameter".into(), json!(1.0));
-    m.insert("tank_length".into(), json!(c.length));
+    m.insert("tank_length".into(), json!(c.length()));
     m.insert("tank_width".into(), json!(c.width));
     m.insert("blockage".into(), json!(1.0 / c.width));
     for key in [
@@ -91,7 +97,7 @@ pub(super) fn references(c: &Cylinder) -> Value {
     }
     m.insert(
         "averaging_window".into(),
-        json!(format!("t ≥ {} D/U", 0.5 * c.tf)),
+        json!(format!("t ≥ {} D/U", 0.5 * c.tf())),
     );
     m.insert(
         "loads".into(),
