@@ -40,6 +40,12 @@ pub trait Monitor {
     fn after_output(&mut self, _dir: &Path, _sim: &Simulation<2>) -> Result<(), CaseError> {
         Ok(())
     }
+    /// A case's own reason to end the run at this output (a body about to leave its tank,
+    /// say): the run then stops as an unstable one does, with its outputs kept, its summary
+    /// written, this diagnostic in `run.json` and the status `halted`.
+    fn halt(&self, _sim: &Simulation<2>) -> Option<String> {
+        None
+    }
 }
 
 /// One resolution's measured figures, in order.

@@ -1,7 +1,7 @@
 //! FTLE fields of the free swimmer (`delfin_cases::swimmer::ftle`): a small run writes both
 //! fields, finite and non-negative, the backward field differs from the forward one, the
-//! bookkeeping changes no bit of the flow, and a run stopped and resumed before the window (on
-//! another thread count) writes the same fields to the bit.
+//! bookkeeping changes no bit of the flow, and a run stopped and resumed before or inside the
+//! window (on another thread count) writes the same fields to the bit.
 
 mod common;
 
@@ -101,18 +101,30 @@ fn a_resumed_run_writes_the_same_fields() {
     let mut through = common::options("ftle-through", 2);
     through.checkpoint_every = Some(0.01);
     common::run(&c, &through);
-    let mut stopped = common::options("ftle-stopped", 1);
-    stopped.checkpoint_every = Some(0.01);
-    stopped.stop_at = Some(0.015);
-    common::run(&c, &stopped);
-    let mut resumed = stopped.clone();
-    resumed.stop_at = None;
-    let r = delfin_cases::driver::run(&c, &resumed, true, &mut delfin_cases::driver::Silent)
-        .expect("resume");
-    assert!(r.failure.is_none());
-    for file in ["ftle_forward.vtu", "ftle_backward.vtu"] {
-        let a = std::fs::read(through.out.join(file)).expect(file);
-        let b = std::fs::read(resumed.out.join(file)).expect(file);
-        assert!(a == b, "{file} differs after the resume");
+    // stopped before the window opens (t0 = 0.02), and inside it: the second resume reads
+    // the reference configuration saved when the window opened
+    for (name, stop) in [
+        ("ftle-stopped-before", 0.015),
+        ("ftle-stopped-inside", 0.035),
+    ] {
+        let mut stopped = common::options(name, 1);
+        stopped.checkpoint_every = Some(0.01);
+        stopped.stop_at = Some(stop);
+        common::run(&c, &stopped);
+        let saved = stopped
+            .out
+            .join(delfin_cases::swimmer::ftle::REFERENCE_FILE);
+        assert_eq!(saved.is_file(), stop > 0.02, "{name}: the saved reference");
+        assert!(!stopped.out.join("ftle_forward.vtu").exists(), "{name}");
+        let mut resumed = stopped.clone();
+        resumed.stop_at = None;
+        let r = delfin_cases::driver::run(&c, &resumed, true, &mut delfin_cases::driver::Silent)
+            .expect("resume");
+        assert!(r.failure.is_none());
+        for file in ["ftle_forward.vtu", "ftle_backward.vtu"] {
+            let a = std::fs::read(through.out.join(file)).expect(file);
+            let b = std::fs::read(resumed.out.join(file)).expect(file);
+            assert!(a == b, "{name}: {file} differs after the resume");
+        }
     }
 }

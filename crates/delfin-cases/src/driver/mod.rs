@@ -228,6 +228,7 @@ fn run_in_pool(
     let start_steps = sim.steps();
     let mut failure = None;
     let mut stopped = false;
+    let mut halted = false;
     let mut first_dt = None;
     while tf - sim.time() > tolerance {
         match sim.step(tf - sim.time()) {
@@ -244,6 +245,15 @@ fn run_in_pool(
         if sim.time() >= next_output - tolerance || last {
             or_fail!(outputs.write(&mut sim, monitor.as_mut()));
             next_output = next_after(sim.time(), output_interval);
+            if let Some(reason) = monitor.halt(&sim) {
+                failure = Some(format!(
+                    "halted at step {}, t = {}: {reason}",
+                    sim.steps(),
+                    sim.time()
+                ));
+                halted = true;
+                break;
+            }
         }
         if let (Some(every), Some(next)) = (options.checkpoint_every, next_checkpoint) {
             if sim.time() >= next - tolerance && !last {
@@ -264,7 +274,9 @@ fn run_in_pool(
         }
     }
     progress.finish();
-    let status = if failure.is_some() {
+    let status = if halted {
+        "halted"
+    } else if failure.is_some() {
         "unstable"
     } else if stopped {
         "stopped"

@@ -169,6 +169,22 @@ impl Case for Swimmer {
             "0 (none) to 1000 periods",
         )?;
         ftle::validate(self.ftle_start, self.ftle_interval, self.tf())?;
+        // the foil must start clear of the walls by more than the clearance the run keeps
+        // (its tail at start − 1; its half-thickness 0.06 L plus the wave's reach sideways)
+        if self.start < 1.05 + WALL_CLEARANCE - 1e-9 {
+            return Err(ParameterError {
+                field: "start",
+                value: crate::error::number(self.start),
+                allowed: "at least 1.3 body lengths for the free swimmer (the tail clear of the left wall by more than 0.25 L)",
+            });
+        }
+        if self.width < 2.0 * (self.h_max + 0.06 + WALL_CLEARANCE) + 0.02 {
+            return Err(ParameterError {
+                field: "width",
+                value: crate::error::number(self.width),
+                allowed: "at least 2 (h_max + 0.33) body lengths for the free swimmer (the foil clear of the side walls by more than 0.25 L)",
+            });
+        }
         Ok(())
     }
 
@@ -306,7 +322,39 @@ pub struct FreeMonitor {
     ftle: Option<ftle::Window>,
 }
 
+/// The closest a free foil's boundary particles may come to a tank wall, in L, before the run
+/// halts: the body does not collide with the walls (it would pass through the wall's boundary
+/// particles), and the wall's blockage grows as the gap closes. A quarter body length is a
+/// margin (several kernel supports at the resolutions used), not a measured onset of the
+/// wall's effect.
+pub const WALL_CLEARANCE: f64 = 0.25;
+
 impl Monitor for FreeMonitor {
+    /// Halts once a boundary particle of the foil is within [`WALL_CLEARANCE`] of a wall.
+    fn halt(&self, sim: &Simulation<2>) -> Option<String> {
+        let b = foil_index(sim)?;
+        let (lo, hi) = self.tank;
+        let x = &sim.boundary.ghosts.position;
+        let (gap, side) = sim.boundary.bodies()[b]
+            .ghost_range()
+            .flat_map(|k| {
+                [
+                    (x[k][0] - lo[0], "left"),
+                    (hi[0] - x[k][0], "right"),
+                    (x[k][1] - lo[1], "bottom"),
+                    (hi[1] - x[k][1], "top"),
+                ]
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0))?;
+        (gap < WALL_CLEARANCE).then(|| {
+            format!(
+                "the foil is {gap:.3} L from the tank's {side} wall (at least {WALL_CLEARANCE} L \
+                 kept): lengthen or widen the tank (`length`, `width`, `start`) or shorten the \
+                 run (`cycles`)"
+            )
+        })
+    }
+
     fn header(&self) -> Vec<String> {
         [
             "t", "x", "y", "u", "v", "angle", "fx", "fy", "torque", "power",
@@ -363,5 +411,65 @@ impl Monitor for FreeMonitor {
         std::fs::create_dir_all(&frames).map_err(CaseError::io(&frames))?;
         let path = frames.join(format!("vorticity_{:04}.png", k as u64));
         pictures::vorticity(&path, sim, &self.wave, self.tank)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at_start(case: &Swimmer) -> Simulation<2> {
+        let s = case.setup().expect("setup");
+        Simulation::with_boundary(s.parameters, s.fluid, s.boundary, s.domain).expect("sim")
+    }
+
+    #[test]
+    fn the_run_halts_once_the_foil_nears_a_wall() {
+        let case = Swimmer {
+            nx: 30,
+            length: 3.0,
+            width: 1.0,
+            start: 1.5,
+            ..Default::default()
+        };
+        let sim = at_start(&case);
+        let monitor = |tank| FreeMonitor {
+            wave: case.foil().wave(),
+            tank,
+            picture_interval: 0.0,
+            last: None,
+            ftle: None,
+        };
+        assert_eq!(monitor(case.tank()).halt(&sim), None);
+        // the same foil in a tank whose right wall is 0.2 L ahead of the head
+        let head = sim.boundary.bodies()[foil_index(&sim).unwrap()]
+            .state
+            .centre[0];
+        let why = monitor(([0.0, 0.0], [head + 0.2, 1.0]))
+            .halt(&sim)
+            .expect("halt");
+        assert!(
+            why.contains("right wall") && why.contains("`length`"),
+            "{why}"
+        );
+        let why = monitor(([head - 1.1, 0.0], [case.length, 1.0]))
+            .halt(&sim)
+            .expect("halt");
+        assert!(why.contains("left wall"), "{why}");
+    }
+
+    #[test]
+    fn a_foil_starting_too_close_to_a_wall_is_refused() {
+        let close = Swimmer {
+            start: 1.2,
+            ..Default::default()
+        };
+        assert_eq!(close.validate().unwrap_err().field, "start");
+        let narrow = Swimmer {
+            width: 1.0,
+            h_max: 0.2,
+            ..Default::default()
+        };
+        assert_eq!(narrow.validate().unwrap_err().field, "width");
     }
 }

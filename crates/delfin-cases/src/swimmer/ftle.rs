@@ -16,9 +16,10 @@
 //! first step at or after its scheduled time); τ is the time between those two outputs. It writes
 //! `ftle_forward.vtu` (the particles at t0 with `ftle_forward`), `ftle_backward.vtu` (at t1
 //! with `ftle_backward`), both with the particles' ids, and the pictures `ftle_forward.png`
-//! and `ftle_backward.png` around the foil. The reference configuration is held in memory,
-//! not in the checkpoint: a run resumed from a checkpoint inside the window writes no FTLE
-//! files (the flow and the accumulated shifts themselves resume bit for bit).
+//! and `ftle_backward.png` around the foil. The reference configuration (with its neighbour
+//! list) is also saved, when the window opens, to `ftle_reference.bin` in the run directory
+//! (the checkpoint's versioned, checksummed format, written atomically): a run resumed from a
+//! checkpoint inside the window reads it back and writes the same fields to the bit.
 
 use super::kinematics::Undulation;
 use super::pictures;
@@ -27,9 +28,13 @@ use crate::walls::check_range;
 use crate::ParameterError;
 use delfin_core::ftle::{ftle_field_with, material_neighbours, Configuration};
 use delfin_core::{NeighbourList, Simulation};
+use delfin_io::checkpoint::Checkpoint;
 use delfin_io::vtk::PointData;
 use std::collections::HashMap;
 use std::path::Path;
+
+/// The reference configuration saved when the window opens, read by a resumed run.
+pub const REFERENCE_FILE: &str = "ftle_reference.bin";
 
 /// The files a window writes.
 pub const FILES: [&str; 4] = [
@@ -108,6 +113,7 @@ impl Window {
         // an output is written at the first step at or after its scheduled time
         let every = self.output_interval;
         let scheduled = |t: f64| ((t + eps) / every).floor() * every;
+        let first_of_process = self.last.is_none();
         let previous = match self.last.replace(t) {
             Some(l) => scheduled(l),
             // the first output of a resumed process: the one before it was scheduled
@@ -116,13 +122,26 @@ impl Window {
         if self.done {
             return Ok(());
         }
+        let end = self.start + self.interval - eps;
         if self.reference.is_none()
             && scheduled(t) >= self.start - eps
             && previous < self.start - eps
         {
-            self.reference = Some(self.take_reference(sim)?);
+            let reference = self.take_reference(sim)?;
+            save(&dir.join(REFERENCE_FILE), &reference)?;
+            self.reference = Some(reference);
+        } else if self.reference.is_none()
+            && first_of_process
+            && previous >= self.start - eps
+            && previous < end
+        {
+            // resumed inside the window: the reference saved when it opened (none from a run
+            // of an earlier version: then no FTLE files)
+            let path = dir.join(REFERENCE_FILE);
+            if path.is_file() {
+                self.reference = Some(load(&path)?);
+            }
         }
-        let end = self.start + self.interval - eps;
         if let Some(reference) = &self.reference {
             if (scheduled(t) >= end || t >= end) && t > reference.time {
                 let reference = self.reference.take().expect("reference");
@@ -249,6 +268,83 @@ impl Window {
             period,
         )
     }
+}
+
+fn flat(v: &[[f64; 2]]) -> Vec<f64> {
+    v.iter().flat_map(|x| x.iter().copied()).collect()
+}
+
+fn pairs(v: &[f64]) -> Vec<[f64; 2]> {
+    v.chunks_exact(2).map(|c| [c[0], c[1]]).collect()
+}
+
+/// Writes the reference configuration to `path`.
+fn save(path: &Path, r: &Reference) -> Result<(), CaseError> {
+    let mut c = Checkpoint::new(&crate::checkpoint::program());
+    c.put_f64("time", &[r.time]);
+    c.put_u64("id", &r.id);
+    c.put_f64("position", &flat(&r.position));
+    c.put_f64("shift", &flat(&r.shift));
+    c.put_f64("volume", &r.volume);
+    c.put_f64("smoothing_length", &r.smoothing_length);
+    let counts: Vec<u32> = (0..r.list.len())
+        .map(|i| r.list.of(i).len() as u32)
+        .collect();
+    let rows: Vec<u32> = (0..r.list.len())
+        .flat_map(|i| r.list.of(i).to_vec())
+        .collect();
+    c.put_u32("neighbour_count", &counts);
+    c.put_u32("neighbours", &rows);
+    c.put_f64("outline", &flat(&r.outline));
+    let (lo, hi) = r.window;
+    c.put_f64("window", &[lo[0], lo[1], hi[0], hi[1]]);
+    c.write(path)
+        .map_err(|e| CaseError::Checkpoint(format!("FTLE reference: {e}")))
+}
+
+/// Reads the reference configuration saved by [`save`], checking that its arrays agree.
+fn load(path: &Path) -> Result<Reference, CaseError> {
+    let bad = |e: String| CaseError::Checkpoint(format!("FTLE reference {}: {e}", path.display()));
+    let c =
+        Checkpoint::read(path, &crate::checkpoint::program()).map_err(|e| bad(e.to_string()))?;
+    let f = |name: &str| {
+        c.f64s(name)
+            .map(|v| v.to_vec())
+            .map_err(|e| bad(e.to_string()))
+    };
+    let id = c.u64s("id").map_err(|e| bad(e.to_string()))?.to_vec();
+    let counts = c.u32s("neighbour_count").map_err(|e| bad(e.to_string()))?;
+    let rows = c.u32s("neighbours").map_err(|e| bad(e.to_string()))?;
+    let (position, shift) = (pairs(&f("position")?), pairs(&f("shift")?));
+    let (volume, smoothing_length) = (f("volume")?, f("smoothing_length")?);
+    let (time, window) = (f("time")?, f("window")?);
+    let n = id.len();
+    let total: usize = counts.iter().map(|&k| k as usize).sum();
+    let sizes = [
+        position.len(),
+        shift.len(),
+        volume.len(),
+        smoothing_length.len(),
+        counts.len(),
+    ];
+    if sizes.iter().any(|&k| k != n) || total != rows.len() || time.len() != 1 || window.len() != 4
+    {
+        return Err(bad("its sections disagree in length".into()));
+    }
+    if rows.iter().any(|&j| j as usize >= n) {
+        return Err(bad("a neighbour index is out of range".into()));
+    }
+    Ok(Reference {
+        time: time[0],
+        id,
+        position,
+        shift,
+        volume,
+        smoothing_length,
+        list: NeighbourList::from_rows(counts, rows),
+        outline: pairs(&f("outline")?),
+        window: ([window[0], window[1]], [window[2], window[3]]),
+    })
 }
 
 /// The fluid's volumes m/ρ.

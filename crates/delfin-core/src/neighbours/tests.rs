@@ -139,3 +139,25 @@ proptest! {
         check(&x, &d, radius);
     }
 }
+
+#[test]
+fn a_list_rebuilt_from_its_rows_walks_the_same_pairs() {
+    // an open box: the counts differ near the edges, so the rows have different lengths
+    let x = lattice(12, 1.0);
+    let d = Domain {
+        lower: [0.0, 0.0],
+        upper: [1.0, 1.0],
+        periodic: [false, false],
+    };
+    let mut grid = CellGrid::default();
+    grid.build(&x, &d, 0.2).unwrap();
+    let mut list = NeighbourList::default();
+    list.build(&x, &x, &grid, &d, 0.2, true);
+    let counts: Vec<u32> = (0..list.len()).map(|i| list.of(i).len() as u32).collect();
+    let rows: Vec<u32> = (0..list.len()).flat_map(|i| list.of(i).to_vec()).collect();
+    assert!(counts.iter().min() < counts.iter().max());
+    let rebuilt = NeighbourList::from_rows(&counts, &rows);
+    assert_eq!(rebuilt.len(), list.len());
+    assert_eq!(rebuilt.pairs(), list.pairs());
+    assert!((0..list.len()).all(|i| rebuilt.of(i) == list.of(i)));
+}
