@@ -96,8 +96,8 @@ fn bodies_csv_holds_the_loads_averaged_over_each_interval() {
         Simulation::with_boundary(setup.parameters, setup.fluid, setup.boundary, setup.domain)
             .unwrap();
     let (mut impulse, mut samples, mut steps) = ([0.0f64; 2], Vec::new(), 0);
-    while c.tf - sim.time() > 1e-12 * c.tf {
-        let dt = sim.step(c.tf - sim.time()).unwrap();
+    while c.tf() - sim.time() > 1e-12 * c.tf() {
+        let dt = sim.step(c.tf() - sim.time()).unwrap();
         let loads = sim.boundary.bodies()[1].loads;
         for (i, f) in impulse.iter_mut().zip(loads.force) {
             *i += dt * f;
