@@ -87,6 +87,29 @@ pub fn terminal(means: &[f64]) -> Option<f64> {
     steady.then_some(last)
 }
 
+/// Cycles in the plateau window of [`plateau`].
+pub const PLATEAU_CYCLES: usize = 6;
+
+/// The plateau of the cycle means: the mean, the sample standard deviation and the
+/// least-squares slope per cycle of the last [`PLATEAU_CYCLES`] means; `None` with fewer. The
+/// cycle means scatter by 1–3 % from cycle to cycle (docs/swimmer.md), so [`terminal`]'s three
+/// consecutive means within 1 % depends on where a run ends; a slope that is small next to the
+/// standard deviation says the speed has levelled off.
+pub fn plateau(means: &[f64]) -> Option<(f64, f64, f64)> {
+    let n = PLATEAU_CYCLES;
+    let last = means.get(means.len().checked_sub(n)?..)?;
+    let mean = last.iter().sum::<f64>() / n as f64;
+    let sd = (last.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1) as f64).sqrt();
+    let centre = 0.5 * (n - 1) as f64;
+    let (mut sxy, mut sxx) = (0.0, 0.0);
+    for (k, v) in last.iter().enumerate() {
+        let x = k as f64 - centre;
+        sxy += x * (v - mean);
+        sxx += x * x;
+    }
+    Some((mean, sd, sxy / sxx))
+}
+
 /// What the summary needs besides the series.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Kinematics {
@@ -138,6 +161,8 @@ pub fn free(series: &Series, k: &Kinematics) -> Value {
         None => (last_speed, "last_cycle_mean_speed"),
     };
     let (strouhal, slip, cot) = at_speed(k, speed, mean_power);
+    let level = plateau(&speeds);
+    let part = |pick: fn((f64, f64, f64)) -> f64| level.map(pick).map_or(Value::Null, finite);
     json!({
         "phase_speed": k.phase_speed,
         "cycles": speeds.len(),
@@ -146,6 +171,10 @@ pub fn free(series: &Series, k: &Kinematics) -> Value {
         "terminal_velocity_over_phase_speed": terminal_velocity.map(|u| u / k.phase_speed),
         "speed_basis": basis,
         "swimming_speed": finite(speed),
+        "plateau_cycles": PLATEAU_CYCLES,
+        "plateau_speed": part(|p| p.0),
+        "plateau_speed_sd": part(|p| p.1),
+        "plateau_slope_per_cycle": part(|p| p.2),
         "strouhal": strouhal,
         "slip_ratio": slip,
         "mean_power": finite(mean_power),
@@ -211,5 +240,21 @@ mod tests {
         assert_eq!(terminal(&m[..3]), None);
         assert!(terminal(&m).is_some());
         assert_eq!(terminal(&[1.0, 2.0]), None);
+    }
+
+    #[test]
+    fn the_plateau_is_the_last_six_cycles_mean_scatter_and_trend() {
+        // a ramp of slope 0.01 per cycle after an early transient the window leaves out
+        let ramp = [9.0, 9.0, 1.0, 1.01, 1.02, 1.03, 1.04, 1.05];
+        let (mean, sd, slope) = plateau(&ramp).expect("six cycles");
+        assert!((mean - 1.025).abs() < 1e-12, "{mean}");
+        // the sample standard deviation of 0, 0.01, …, 0.05 about their mean: 0.01 √3.5
+        assert!((sd - 0.01 * 3.5f64.sqrt()).abs() < 1e-12, "{sd}");
+        assert!((slope - 0.01).abs() < 1e-12, "{slope}");
+        // a level signal scattering about 0.3: no trend, the scatter as its spread
+        let level = [0.31, 0.29, 0.31, 0.29, 0.29, 0.31];
+        let (mean, sd, slope) = plateau(&level).unwrap();
+        assert!((mean - 0.3).abs() < 1e-12 && sd > 0.009 && slope.abs() < 0.002);
+        assert_eq!(plateau(&ramp[..5]), None);
     }
 }
