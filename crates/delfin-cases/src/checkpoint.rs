@@ -22,11 +22,11 @@ pub fn program() -> String {
     format!("delfin {}", env!("CARGO_PKG_VERSION"))
 }
 
-fn flat<const D: usize>(v: &[[f64; D]]) -> Vec<f64> {
+pub(crate) fn flat<const D: usize>(v: &[[f64; D]]) -> Vec<f64> {
     v.iter().flat_map(|x| x.iter().copied()).collect()
 }
 
-fn unflat<const D: usize>(v: &[f64], name: &str) -> Result<Vec<[f64; D]>, CaseError> {
+pub(crate) fn unflat<const D: usize>(v: &[f64], name: &str) -> Result<Vec<[f64; D]>, CaseError> {
     if !v.len().is_multiple_of(D) {
         return Err(CaseError::Checkpoint(format!(
             "section `{name}` has {} values, not a multiple of {D}",

@@ -23,6 +23,7 @@
 
 use super::kinematics::Undulation;
 use super::pictures;
+use crate::checkpoint::{flat, unflat};
 use crate::error::CaseError;
 use crate::walls::check_range;
 use crate::ParameterError;
@@ -270,14 +271,6 @@ impl Window {
     }
 }
 
-fn flat(v: &[[f64; 2]]) -> Vec<f64> {
-    v.iter().flat_map(|x| x.iter().copied()).collect()
-}
-
-fn pairs(v: &[f64]) -> Vec<[f64; 2]> {
-    v.chunks_exact(2).map(|c| [c[0], c[1]]).collect()
-}
-
 /// Writes the reference configuration to `path`.
 fn save(path: &Path, r: &Reference) -> Result<(), CaseError> {
     let mut c = Checkpoint::new(&crate::checkpoint::program());
@@ -315,7 +308,8 @@ fn load(path: &Path) -> Result<Reference, CaseError> {
     let id = c.u64s("id").map_err(|e| bad(e.to_string()))?.to_vec();
     let counts = c.u32s("neighbour_count").map_err(|e| bad(e.to_string()))?;
     let rows = c.u32s("neighbours").map_err(|e| bad(e.to_string()))?;
-    let (position, shift) = (pairs(&f("position")?), pairs(&f("shift")?));
+    let position = unflat(&f("position")?, "position")?;
+    let shift = unflat(&f("shift")?, "shift")?;
     let (volume, smoothing_length) = (f("volume")?, f("smoothing_length")?);
     let (time, window) = (f("time")?, f("window")?);
     let n = id.len();
@@ -342,7 +336,7 @@ fn load(path: &Path) -> Result<Reference, CaseError> {
         volume,
         smoothing_length,
         list: NeighbourList::from_rows(counts, rows),
-        outline: pairs(&f("outline")?),
+        outline: unflat(&f("outline")?, "outline")?,
         window: ([window[0], window[1]], [window[2], window[3]]),
     })
 }
