@@ -1,5 +1,6 @@
-//! Command-line tests across commands: `delfin schemes`, the global `--quiet`, and a run that
-//! goes unstable (exit code 1, a precise message, consistent files).
+//! Command-line tests across commands: `delfin schemes`, the global `--quiet`, a run that
+//! goes unstable (exit code 1, a precise message, consistent files) and a free swimmer that
+//! halts before it reaches a tank wall.
 
 mod common;
 
@@ -160,4 +161,70 @@ fn unstable_run_stops_with_a_precise_message_and_consistent_files() {
         record.get("error").and_then(Value::as_str).is_some(),
         "run.json has no error message"
     );
+}
+
+/// A fast free swimmer (a quarter-period body wave of tail amplitude 0.2 L, ramped over one
+/// period) with the far wall 0.5 L ahead of its head: the run halts once the foil comes within
+/// `WALL_CLEARANCE` (0.25 L) of it, exits 1 with a one-line message naming the wall and what to
+/// change, and leaves `run.json` (status `halted`), its series and `summary.json` behind.
+#[test]
+fn a_free_swimmer_nearing_the_far_wall_halts_and_keeps_its_output() {
+    let tmp = tempdir();
+    let dir = tmp.path().join("halted");
+    let o = run(&[
+        "run",
+        "swimmer",
+        "--set",
+        "nx=30",
+        "--set",
+        "period=0.25",
+        "--set",
+        "t0=0.25",
+        "--set",
+        "h_max=0.2",
+        "--set",
+        "cycles=8",
+        "--set",
+        "length=1.8",
+        "--set",
+        "width=1.2",
+        "--set",
+        "start=1.3",
+        "--set",
+        "picture_interval=0",
+        "--threads",
+        "2",
+        "--no-snapshots",
+        "--out",
+        &path_arg(&dir),
+    ]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(1), "exit code; stderr:\n{err}");
+    let message = err.trim_end();
+    assert_eq!(message.lines().count(), 1, "one-line error, got:\n{err}");
+    for fragment in ["halted at step ", "right wall", "`length`"] {
+        assert!(
+            message.contains(fragment),
+            "`{fragment}` missing: {message}"
+        );
+    }
+    let time = number_after(message, "t = ").expect("a time");
+    assert!(time > 0.0 && time < 2.0, "halted at t = {time}");
+    let record = read_json(&dir.join("run.json"));
+    assert_eq!(json_str(&record, "status"), "halted", "run.json status");
+    let (header, rows) = read_csv(&dir.join("series.csv"));
+    assert!(header.starts_with("t,x,"), "series header {header}");
+    // the head started 0.5 L from the right wall and halts within 0.25 L of it
+    let x: Vec<f64> = rows.iter().map(|r| r[1]).collect();
+    assert!(
+        x[x.len() - 1] - x[0] > 0.25,
+        "the foil swam {:?}",
+        (x[0], x[x.len() - 1])
+    );
+    assert!(
+        rows.iter().all(|r| r[0] <= time + 1e-12),
+        "a row after the halt"
+    );
+    let summary = read_json(&dir.join("summary.json"));
+    assert!(summary["cycle_mean_speed"].is_array(), "summary: {summary}");
 }

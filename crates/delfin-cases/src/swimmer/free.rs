@@ -4,8 +4,8 @@
 //! loads through `M dV_c/dt = F` (equations.md §5; the deforming body's centre of mass, inertia
 //! and internal angular momentum from its mass points, `delfin_core::boundary::MassProperties`).
 //! Sway and yaw are held as in the paper; `free_sway` and `free_yaw` release them. The
-//! terminal velocity is the cycle-mean speed once it changes less than 1 % over two cycles
-//! (`summary.json`, null until then).
+//! terminal velocity is the cycle-mean speed once its trend over the last six cycles changes
+//! it by less than 1 % over two cycles (`summary::terminal`; `summary.json`, null until then).
 
 use super::kinematics::Undulation;
 use super::summary::{self, Kinematics, Series};

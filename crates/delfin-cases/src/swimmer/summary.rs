@@ -74,27 +74,28 @@ pub fn cycle_means(t: &[f64], y: &[f64], period: f64, tolerance: f64) -> Vec<f64
     means
 }
 
-/// The terminal value of cycle means: the last one, once it differs by less than 1 % from
-/// each of the two before it (so it changed less than 1 % over two cycles); `None` before.
-pub fn terminal(means: &[f64]) -> Option<f64> {
-    let n = means.len();
-    if n < 3 {
-        return None;
-    }
-    let last = means[n - 1];
-    let steady = (last - means[n - 2]).abs() < 0.01 * last.abs()
-        && (last - means[n - 3]).abs() < 0.01 * last.abs();
-    steady.then_some(last)
-}
-
-/// Cycles in the plateau window of [`plateau`].
+/// Cycles in the plateau window of [`plateau`] and [`terminal`].
 pub const PLATEAU_CYCLES: usize = 6;
 
+/// The terminal value of cycle means: the plateau mean of the last [`PLATEAU_CYCLES`] means
+/// once their least-squares trend changes the speed by less than 1 % over two cycles
+/// (`2 |slope| < 0.01 |mean|`, the rule "the cycle-mean speed changes less than 1 % over two
+/// cycles" read off the trend); `None` before. The trend rather than the last three means:
+/// those scatter by 1–3 % from cycle to cycle (the wake does not shed identically each
+/// period, docs/swimmer.md), so three consecutive means within 1 % of each other happen, or
+/// not, by where a run ends, while the six-cycle trend averages the scatter out.
+pub fn terminal(means: &[f64]) -> Option<f64> {
+    let (mean, _, slope) = plateau(means)?;
+    (2.0 * slope.abs() < 0.01 * mean.abs()).then_some(mean)
+}
+
+/// The rule of [`terminal`], as `summary.json`'s `terminal_rule` states it.
+pub const TERMINAL_RULE: &str =
+    "least-squares trend of the last 6 cycle-mean speeds changes less than 1 % over two cycles";
+
 /// The plateau of the cycle means: the mean, the sample standard deviation and the
-/// least-squares slope per cycle of the last [`PLATEAU_CYCLES`] means; `None` with fewer. The
-/// cycle means scatter by 1–3 % from cycle to cycle (docs/swimmer.md), so [`terminal`]'s three
-/// consecutive means within 1 % depends on where a run ends; a slope that is small next to the
-/// standard deviation says the speed has levelled off.
+/// least-squares slope per cycle of the last [`PLATEAU_CYCLES`] means; `None` with fewer. A
+/// slope small next to the standard deviation says the speed has levelled off.
 pub fn plateau(means: &[f64]) -> Option<(f64, f64, f64)> {
     let n = PLATEAU_CYCLES;
     let last = means.get(means.len().checked_sub(n)?..)?;
@@ -169,6 +170,7 @@ pub fn free(series: &Series, k: &Kinematics) -> Value {
         "cycle_mean_speed": speeds.iter().map(|&v| finite(v)).collect::<Vec<_>>(),
         "terminal_velocity": terminal_velocity,
         "terminal_velocity_over_phase_speed": terminal_velocity.map(|u| u / k.phase_speed),
+        "terminal_rule": TERMINAL_RULE,
         "speed_basis": basis,
         "swimming_speed": finite(speed),
         "plateau_cycles": PLATEAU_CYCLES,
@@ -237,9 +239,34 @@ mod tests {
             let exact = 1.0 - ((-(k as f64)).exp() - (-(k as f64 + 1.0)).exp());
             assert!((v - exact).abs() < 1e-3, "{k}: {v} {exact}");
         }
-        assert_eq!(terminal(&m[..3]), None);
-        assert!(terminal(&m).is_some());
-        assert_eq!(terminal(&[1.0, 2.0]), None);
+        // still rising 3 % a cycle at the end: not terminal
+        assert_eq!(terminal(&m[..6]), None);
+        // the last six cycles' trend changes the speed by 0.4 % over two: terminal, their mean
+        let (mean, _, _) = plateau(&m).unwrap();
+        assert_eq!(terminal(&m), Some(mean));
+        assert_eq!(terminal(&[1.0, 1.0, 1.0, 1.0, 1.0]), None);
+    }
+
+    #[test]
+    fn the_terminal_rule_reads_the_trend_through_the_scatter() {
+        // ±2 % scatter without a trend: the last mean is never within 1 % of both before it
+        let level = [0.1, 0.2, 0.306, 0.294, 0.306, 0.306, 0.294, 0.306];
+        let u = terminal(&level).expect("level within the scatter");
+        assert!((u - 0.302).abs() < 1e-12, "{u}");
+        // the same scatter on a rise of 0.6 % a cycle (1.2 % over two): not terminal
+        let rising: Vec<f64> = level
+            .iter()
+            .enumerate()
+            .map(|(k, v)| v + 0.0018 * k as f64)
+            .collect();
+        assert_eq!(terminal(&rising), None);
+        // a rise of 0.4 % a cycle (0.8 % over two) is terminal
+        let slow: Vec<f64> = level
+            .iter()
+            .enumerate()
+            .map(|(k, v)| v + 0.0012 * k as f64)
+            .collect();
+        assert!(terminal(&slow).is_some());
     }
 
     #[test]
