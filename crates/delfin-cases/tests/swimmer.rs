@@ -201,7 +201,7 @@ fn small_fixed() -> SwimmerFixed {
     SwimmerFixed {
         nx: 30,
         cycles: 0.04,
-        length: 2.5,
+        length: Some(2.5),
         width: 1.0,
         start: 1.3,
         output_interval: 0.01,
@@ -219,6 +219,32 @@ fn small_free() -> Swimmer {
         output_interval: 0.01,
         ..Default::default()
     }
+}
+
+/// The towed tank is 6 L unless the tow travels further; an explicit `length` is kept and
+/// checked, and `case.toml` records the length used.
+#[test]
+fn the_towed_tank_is_as_long_as_the_tow_needs() {
+    use delfin_cases::case::Case;
+    let default = SwimmerFixed::default();
+    assert_eq!(default.length(), 6.0);
+    // 12 periods at 0.5 L/T travel 0.5 (12 − 0.5) = 5.75 L from a start at 1.5 L
+    let long = SwimmerFixed {
+        cycles: 12.0,
+        ..Default::default()
+    };
+    assert!(long.validate().is_ok());
+    assert!((long.length() - (1.5 + 5.75 + 0.75)).abs() < 1e-12);
+    assert!(
+        long.resolved().contains("length = 8.0"),
+        "{}",
+        long.resolved()
+    );
+    let short = SwimmerFixed {
+        length: Some(6.0),
+        ..long
+    };
+    assert_eq!(short.validate().unwrap_err().field, "length");
 }
 
 /// A few steps of the towed swimmer through the driver: its series, bodies and summary.

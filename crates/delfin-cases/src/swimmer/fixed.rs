@@ -48,8 +48,9 @@ pub struct SwimmerFixed {
     pub speed: f64,
     /// Duration of the tow's smooth start.
     pub ramp: f64,
-    /// Tank length in L (the head must stay 0.5 L from the far end).
-    pub length: f64,
+    /// Tank length in L (the head must stay 0.5 L from the far end); unset, long enough for the
+    /// tow ([`SwimmerFixed::length`]).
+    pub length: Option<f64>,
     /// Tank width in L.
     pub width: f64,
     /// The head's distance from the tank's left end at t = 0, in L.
@@ -93,7 +94,7 @@ impl Default for SwimmerFixed {
             t0: 1.0,
             speed: 0.5,
             ramp: 1.0,
-            length: 6.0,
+            length: None,
             width: 3.0,
             start: 1.5,
             output_interval: 0.025,
@@ -119,7 +120,7 @@ impl SwimmerFixed {
             h_max: self.h_max,
             period: self.period,
             t0: self.t0,
-            length: self.length,
+            length: self.length(),
             width: self.width,
             start: self.start,
             reference_speed: self.speed,
@@ -131,6 +132,14 @@ impl SwimmerFixed {
 
     fn tf(&self) -> f64 {
         self.cycles * self.period
+    }
+
+    /// The tank length: `length` where set; otherwise 6 L, or more where the tow needs it
+    /// (`start + travel + 0.75`, the head ending 0.75 L from the far wall), so that a longer
+    /// or faster tow, or `validate swimmer-fixed` whatever `speed` says, needs no `length`.
+    pub fn length(&self) -> f64 {
+        self.length
+            .unwrap_or_else(|| (self.start + self.travel() + 0.75).max(6.0))
     }
 
     /// The distance the tow covers by `t = tf`: `U (tf − ramp/2)` past the ramp.
@@ -187,10 +196,10 @@ impl Case for SwimmerFixed {
             "1e-6 to 1 L/T",
         )?;
         check_range("search_runs", self.search_runs, 2, 50, "2 to 50 runs")?;
-        if self.start + self.travel() + 0.5 > self.length {
+        if self.start + self.travel() + 0.5 > self.length() {
             return Err(ParameterError {
                 field: "length",
-                value: self.length.to_string(),
+                value: self.length().to_string(),
                 allowed: "at least start + the tow's travel + 0.5 body lengths (the head must stay inside the tank)",
             });
         }
@@ -199,7 +208,12 @@ impl Case for SwimmerFixed {
     }
 
     fn resolved(&self) -> String {
-        CaseInput::resolved(ENTRY.name, self).expect("parameters serialise to TOML")
+        // the tank as used, so that case.toml reruns the same flow
+        let resolved = SwimmerFixed {
+            length: Some(self.length()),
+            ..self.clone()
+        };
+        CaseInput::resolved(ENTRY.name, &resolved).expect("parameters serialise to TOML")
     }
 
     fn setup(&self) -> Result<Setup, ParameterError> {
@@ -231,7 +245,7 @@ impl Case for SwimmerFixed {
                 (self.ftle_start, self.ftle_interval),
                 self.output_interval,
                 self.foil().wave(),
-                ([0.0, 0.0], [self.length, self.width]),
+                ([0.0, 0.0], [self.length(), self.width]),
             ),
         })
     }

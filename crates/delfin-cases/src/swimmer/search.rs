@@ -114,7 +114,7 @@ pub fn towed_at(case: &SwimmerFixed, u: f64) -> SwimmerFixed {
         speed: u,
         ..case.clone()
     };
-    c.length = c.length.max(c.start + c.travel() + 0.75);
+    c.length = Some(c.length().max(c.start + c.travel() + 0.75));
     c
 }
 
@@ -174,7 +174,7 @@ pub fn study(
             let _ = writeln!(csv, "{n},{u:e},{fx:e},{cx:e},{}", dir.display());
             runs_json.push(json!({
                 "nx": n, "speed": u, "mean_fx": finite(fx), "mean_cx": finite(cx),
-                "length": c.length, "status": finished.failure.clone().unwrap_or_else(|| "completed".into()),
+                "length": c.length(), "status": finished.failure.clone().unwrap_or_else(|| "completed".into()),
             }));
             Ok(fx)
         };
