@@ -148,5 +148,11 @@ fn the_zero_force_search_brackets_the_sign_change_of_the_cycle_mean_force() {
             "no zero reported across a sign change: {v}"
         ),
     }
+    // the settled figures are reported beside the last cycle's (null where a run is too short)
+    assert!(v.get("zero_force_speed_settled").is_some(), "{v}");
+    for r in runs {
+        let s = &r["settled_mean_fx"];
+        assert!(s.is_null() || s.is_f64(), "{r}");
+    }
     assert!(out.join("search.csv").exists());
 }

@@ -118,6 +118,28 @@ pub fn towed_at(case: &SwimmerFixed, u: f64) -> SwimmerFixed {
     c
 }
 
+/// The speed where the runs' settled forces ([`super::summary::settled_mean`]) change sign,
+/// by linear interpolation between the two neighbouring speeds that bracket it; `None` unless
+/// the samples, taken in order of speed, change sign exactly once (noise can make them change
+/// more often near the zero).
+pub fn settled_zero(samples: &[Sample]) -> Option<f64> {
+    let mut s: Vec<Sample> = samples
+        .iter()
+        .copied()
+        .filter(|s| s.force.is_finite())
+        .collect();
+    s.sort_by(|a, b| a.speed.total_cmp(&b.speed));
+    let mut changes = s
+        .windows(2)
+        .filter(|w| (w[0].force > 0.0) != (w[1].force > 0.0));
+    let w = changes.next()?;
+    if changes.next().is_some() {
+        return None;
+    }
+    let (a, b) = (w[0], w[1]);
+    Some(a.speed + a.force / (a.force - b.force) * (b.speed - a.speed))
+}
+
 /// Runs the search at each resolution of `nx` (default: the case's) into `out/nxN/U=…`, writes
 /// `search.csv` and `validation.json` and returns the report as Markdown.
 pub fn study(
@@ -141,9 +163,12 @@ pub fn study(
         }
     }
     prepare_output(out)?;
-    let mut md =
-        String::from("| nx | U | cycle-mean F_x | cycle-mean c_x |\n|---:|---:|---:|---:|\n");
-    let mut csv = String::from("nx,speed,mean_fx,mean_cx,dir\n");
+    let mut md = String::from(
+        "| nx | U | cycle-mean F_x (last cycle) | cycle-mean c_x | F_x, second half's mean |\n\
+         |---:|---:|---:|---:|---:|\n",
+    );
+    let mut csv = String::from("nx,speed,mean_fx,mean_cx,dir,settled_mean_fx\n");
+    let mut settled_zeros = Vec::new();
     let mut flat: Map<String, Value> = crate::references::of("swimmer-fixed");
     let mut runs_json = Vec::new();
     let mut finest = None;
@@ -152,6 +177,7 @@ pub fn study(
             nx: n,
             ..case.clone()
         };
+        let mut settled = Vec::new();
         let mut force = |u: f64| -> Result<f64, CaseError> {
             let c = towed_at(&at_n, u);
             let dir = out.join(format!("nx{n}")).join(format!("U={u:.6}"));
@@ -165,15 +191,20 @@ pub fn study(
             let finished = crate::driver::run(&c, &options, false, progress)?;
             let s = read_summary(&dir)?;
             let get = |k: &str| s.get(k).and_then(Value::as_f64).unwrap_or(f64::NAN);
-            let (fx, cx) = if finished.failure.is_some() {
-                (f64::NAN, f64::NAN)
+            let (fx, cx, fs) = if finished.failure.is_some() {
+                (f64::NAN, f64::NAN, f64::NAN)
             } else {
-                (get("mean_fx"), get("mean_cx"))
+                (get("mean_fx"), get("mean_cx"), get("settled_mean_fx"))
             };
-            let _ = writeln!(md, "| {n} | {u:.5} | {fx:.5e} | {cx:.4} |");
-            let _ = writeln!(csv, "{n},{u:e},{fx:e},{cx:e},{}", dir.display());
+            settled.push(Sample {
+                speed: u,
+                force: fs,
+            });
+            let _ = writeln!(md, "| {n} | {u:.5} | {fx:.5e} | {cx:.4} | {fs:.5e} |");
+            let _ = writeln!(csv, "{n},{u:e},{fx:e},{cx:e},{},{fs:e}", dir.display());
             runs_json.push(json!({
                 "nx": n, "speed": u, "mean_fx": finite(fx), "mean_cx": finite(cx),
+                "settled_mean_fx": finite(fs),
                 "length": c.length(), "status": finished.failure.clone().unwrap_or_else(|| "completed".into()),
             }));
             Ok(fx)
@@ -185,7 +216,13 @@ pub fn study(
             case.search_tolerance,
             case.search_runs,
         )?;
+        let zero_settled = settled_zero(&settled);
         flat.insert(format!("zero_force_speed_nx{n}"), json!(search.zero));
+        flat.insert(
+            format!("zero_force_speed_settled_nx{n}"),
+            json!(zero_settled),
+        );
+        settled_zeros.push((n, zero_settled));
         if let Some((a, b)) = search.bracket {
             flat.insert(format!("bracket_nx{n}"), json!([a, b]));
         }
@@ -193,6 +230,8 @@ pub fn study(
     }
     let (n, search) = finest.expect("at least one resolution");
     flat.insert("zero_force_speed".into(), json!(search.zero));
+    let zero_settled = settled_zeros.last().and_then(|z| z.1);
+    flat.insert("zero_force_speed_settled".into(), json!(zero_settled));
     flat.insert(
         "zero_force_speed_over_phase_speed".into(),
         json!(search.zero.map(|z| z * case.period / case.lambda)),
@@ -211,6 +250,14 @@ pub fn study(
                 "none: no sign change of the force between U = {} and {}",
                 case.search_low, case.search_high
             ),
+        }
+    );
+    let _ = writeln!(
+        md,
+        "zero of the runs' second-half mean forces (nx = {n}): {}",
+        match zero_settled {
+            Some(z) => format!("{z:.5} L/T = {:.4} c_p", z * case.period / case.lambda),
+            None => "none: they do not change sign exactly once".into(),
         }
     );
     let write = |name: &str, text: &str| write_text(out, name, text);
@@ -267,6 +314,34 @@ mod tests {
         assert_eq!(s.samples.len(), 2);
         let s = search(|_| f64::NAN, 0.1, 1.0, 6);
         assert_eq!(s.zero, None);
+    }
+
+    #[test]
+    fn the_settled_zero_needs_exactly_one_sign_change() {
+        let at = |pairs: &[(f64, f64)]| -> Vec<Sample> {
+            pairs
+                .iter()
+                .map(|&(speed, force)| Sample { speed, force })
+                .collect()
+        };
+        // out of order, one change between 0.2 (+0.001) and 0.25 (−0.004): zero at 0.21
+        let z = settled_zero(&at(&[(0.25, -0.004), (0.1, 0.008), (0.2, 0.001)])).unwrap();
+        assert!((z - 0.21).abs() < 1e-12, "{z}");
+        // noise that changes sign twice, no change at all, or too few samples: no zero
+        assert_eq!(
+            settled_zero(&at(&[
+                (0.1, 0.01),
+                (0.2, -0.001),
+                (0.21, 0.001),
+                (0.3, -0.01)
+            ])),
+            None
+        );
+        assert_eq!(settled_zero(&at(&[(0.1, 0.01), (0.2, 0.001)])), None);
+        assert_eq!(settled_zero(&at(&[(0.1, 0.01)])), None);
+        // a failed run (NaN) is left out
+        let z = settled_zero(&at(&[(0.1, 0.01), (0.15, f64::NAN), (0.3, -0.01)])).unwrap();
+        assert!((z - 0.2).abs() < 1e-12);
     }
 
     #[test]

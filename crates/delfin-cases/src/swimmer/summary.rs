@@ -111,6 +111,18 @@ pub fn plateau(means: &[f64]) -> Option<(f64, f64, f64)> {
     Some((mean, sd, sxy / sxx))
 }
 
+/// The mean of the second half of the cycle means (`means[n/2..]`, the cycles after the
+/// start-up has mostly decayed), `None` with fewer than two. The towed foil's force scatters
+/// by about ±0.001 ρL³/T² from cycle to cycle near its zero (docs/swimmer.md), so this mean is
+/// steadier than the last cycle's.
+pub fn settled_mean(means: &[f64]) -> Option<f64> {
+    let n = means.len();
+    (n >= 2).then(|| {
+        let half = &means[n / 2..];
+        half.iter().sum::<f64>() / half.len() as f64
+    })
+}
+
 /// What the summary needs besides the series.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Kinematics {
@@ -204,6 +216,7 @@ pub fn fixed(series: &Series, k: &Kinematics, u: f64) -> Value {
         "cycle_mean_cx": cx.iter().map(|&v| finite(v)).collect::<Vec<_>>(),
         "mean_cx": finite(cx.last().copied().unwrap_or(f64::NAN)),
         "mean_fx": finite(force),
+        "settled_mean_fx": settled_mean(&forces).map_or(Value::Null, finite),
         "mean_thrust": if force > 0.0 { json!(force) } else { Value::Null },
         "mean_drag": if force < 0.0 { json!(-force) } else { Value::Null },
         "strouhal": strouhal,
@@ -245,6 +258,14 @@ mod tests {
         let (mean, _, _) = plateau(&m).unwrap();
         assert_eq!(terminal(&m), Some(mean));
         assert_eq!(terminal(&[1.0, 1.0, 1.0, 1.0, 1.0]), None);
+    }
+
+    #[test]
+    fn the_settled_mean_is_the_second_half_of_the_cycles() {
+        assert_eq!(settled_mean(&[1.0]), None);
+        assert_eq!(settled_mean(&[9.0, 1.0]), Some(1.0));
+        assert_eq!(settled_mean(&[9.0, 9.0, 9.0, 1.0, 2.0, 3.0]), Some(2.0));
+        assert_eq!(settled_mean(&[9.0, 9.0, 1.0, 2.0, 3.0]), Some(2.0));
     }
 
     #[test]
