@@ -168,7 +168,7 @@ pub fn study(
          |---:|---:|---:|---:|---:|\n",
     );
     let mut csv = String::from("nx,speed,mean_fx,mean_cx,dir,settled_mean_fx\n");
-    let mut settled_zeros = Vec::new();
+    let mut zero_settled = None;
     let mut flat: Map<String, Value> = crate::references::of("swimmer-fixed");
     let mut runs_json = Vec::new();
     let mut finest = None;
@@ -216,13 +216,12 @@ pub fn study(
             case.search_tolerance,
             case.search_runs,
         )?;
-        let zero_settled = settled_zero(&settled);
+        zero_settled = settled_zero(&settled);
         flat.insert(format!("zero_force_speed_nx{n}"), json!(search.zero));
         flat.insert(
             format!("zero_force_speed_settled_nx{n}"),
             json!(zero_settled),
         );
-        settled_zeros.push((n, zero_settled));
         if let Some((a, b)) = search.bracket {
             flat.insert(format!("bracket_nx{n}"), json!([a, b]));
         }
@@ -230,7 +229,6 @@ pub fn study(
     }
     let (n, search) = finest.expect("at least one resolution");
     flat.insert("zero_force_speed".into(), json!(search.zero));
-    let zero_settled = settled_zeros.last().and_then(|z| z.1);
     flat.insert("zero_force_speed_settled".into(), json!(zero_settled));
     flat.insert(
         "zero_force_speed_over_phase_speed".into(),

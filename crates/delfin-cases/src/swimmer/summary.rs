@@ -85,7 +85,12 @@ pub const PLATEAU_CYCLES: usize = 6;
 /// period, docs/swimmer.md), so three consecutive means within 1 % of each other happen, or
 /// not, by where a run ends, while the six-cycle trend averages the scatter out.
 pub fn terminal(means: &[f64]) -> Option<f64> {
-    let (mean, _, slope) = plateau(means)?;
+    terminal_of(plateau(means))
+}
+
+/// [`terminal`] from a [`plateau`] already computed.
+fn terminal_of(level: Option<(f64, f64, f64)>) -> Option<f64> {
+    let (mean, _, slope) = level?;
     (2.0 * slope.abs() < 0.01 * mean.abs()).then_some(mean)
 }
 
@@ -166,7 +171,8 @@ pub fn free(series: &Series, k: &Kinematics) -> Value {
     let tol = 0.5 * k.output_interval;
     let speeds = cycle_means(&t, &series.column("u"), k.period, tol);
     let powers = cycle_means(&t, &series.column("power"), k.period, tol);
-    let terminal_velocity = terminal(&speeds);
+    let level = plateau(&speeds);
+    let terminal_velocity = terminal_of(level);
     let last_speed = speeds.last().copied().unwrap_or(f64::NAN);
     let mean_power = powers.last().copied().unwrap_or(f64::NAN);
     let (speed, basis) = match terminal_velocity {
@@ -174,7 +180,6 @@ pub fn free(series: &Series, k: &Kinematics) -> Value {
         None => (last_speed, "last_cycle_mean_speed"),
     };
     let (strouhal, slip, cot) = at_speed(k, speed, mean_power);
-    let level = plateau(&speeds);
     let part = |pick: fn((f64, f64, f64)) -> f64| level.map(pick).map_or(Value::Null, finite);
     json!({
         "phase_speed": k.phase_speed,
