@@ -114,6 +114,7 @@ fn the_zero_force_search_brackets_the_sign_change_of_the_cycle_mean_force() {
     args.extend(SMALL.map(String::from));
     for s in [
         "period=0.1",
+        "cycles=2.05",
         "re=10000",
         "t0=0.1",
         "ramp=0.1",
@@ -130,7 +131,12 @@ fn the_zero_force_search_brackets_the_sign_change_of_the_cycle_mean_force() {
     let v = json(&out.join("validation.json"));
     let runs = v["runs"].as_array().expect("runs");
     assert_eq!(runs.len(), 2, "{v}");
-    let force = |k: usize| runs[k]["mean_fx"].as_f64().expect("a measured force");
+    // the search is driven by each run's second-half mean force (here its second cycle)
+    let force = |k: usize| {
+        runs[k]["settled_mean_fx"]
+            .as_f64()
+            .expect("a measured force")
+    };
     assert_eq!(runs[0]["speed"], 0.5);
     assert_eq!(runs[1]["speed"], 3.0);
     match v["zero_force_speed"].as_f64() {
@@ -148,11 +154,33 @@ fn the_zero_force_search_brackets_the_sign_change_of_the_cycle_mean_force() {
             "no zero reported across a sign change: {v}"
         ),
     }
-    // the settled figures are reported beside the last cycle's (null where a run is too short)
-    assert!(v.get("zero_force_speed_settled").is_some(), "{v}");
+    // the last cycle's figures are reported beside the searched ones
+    assert_eq!(
+        v["force_basis"].as_str().map(|s| s.contains("second half")),
+        Some(true)
+    );
+    assert!(v.get("zero_force_speed_last_cycle").is_some(), "{v}");
     for r in runs {
-        let s = &r["settled_mean_fx"];
-        assert!(s.is_null() || s.is_f64(), "{r}");
+        assert!(r["mean_fx"].is_f64(), "{r}");
     }
     assert!(out.join("search.csv").exists());
+}
+
+#[test]
+fn a_zero_force_search_with_runs_too_short_to_settle_is_refused() {
+    let dir = tempdir();
+    let out = dir.path().join("never");
+    let o = run(&[
+        "validate",
+        "swimmer-fixed",
+        "--set",
+        "cycles=1.5",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let e = stderr(&o);
+    assert!(e.contains("cycles") && e.contains("at least 2"), "{e}");
+    assert_eq!(e.trim().lines().count(), 1, "{e}");
+    assert!(!out.exists(), "wrote {out:?}");
 }

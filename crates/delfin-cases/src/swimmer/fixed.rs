@@ -32,7 +32,9 @@ pub const ENTRY: Entry = Entry {
 pub struct SwimmerFixed {
     /// Particles per chord L/Δx.
     pub nx: usize,
-    /// Run length in undulation periods.
+    /// Run length in undulation periods (12: at Re = 500 the towed foil's cycle-mean force is
+    /// still drifting in cycles 4–6 and has settled by cycle 7, docs/swimmer.md, so the
+    /// second half of 12 cycles is settled).
     pub cycles: f64,
     /// Reynolds number L²/(T ν) (the paper's is not known: 1000, cases.md §5).
     pub re: f64,
@@ -86,7 +88,7 @@ impl Default for SwimmerFixed {
     fn default() -> Self {
         SwimmerFixed {
             nx: 40,
-            cycles: 6.0,
+            cycles: 12.0,
             re: 1000.0,
             lambda: 1.04,
             h_max: 0.083,

@@ -1,7 +1,9 @@
 //! The study of `delfin validate swimmer-fixed`: the tow speed at which the undulating foil's
 //! cycle-mean stream-wise force crosses zero (thrust below it, drag above), the speed the foil
 //! would swim at (Sun, Colagrossi & Zhang 2018, TAML 8:115, Approach 1; seed §2). The force at
-//! a speed is the last complete cycle's mean of `fx` (`summary.json`'s `mean_fx`, thrust > 0).
+//! a speed is the mean of `fx` over the second half of the run's complete cycles
+//! (`summary.json`'s `settled_mean_fx`, thrust > 0): near the zero the last cycle alone
+//! scatters by about ±0.001 ρL³/T², which moves the root by about ±0.01 L/T (docs/swimmer.md).
 //! The root is bracketed by `search_low` and `search_high` and found by the Illinois variant of
 //! regula falsi (Dowell & Jarratt 1971, BIT 11:168), which keeps a bracket (so a noisy force
 //! cannot send it outside the range) and converges superlinearly on a smooth one.
@@ -15,6 +17,10 @@ use crate::validation::write_text;
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 use std::path::Path;
+
+/// The force the search is driven by, as `validation.json`'s `force_basis` states it.
+pub const FORCE_BASIS: &str = "each run's mean of the cycle-mean F_x over the second half of its \
+    complete cycles (settled_mean_fx)";
 
 /// One evaluation of the force at a speed.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -118,11 +124,10 @@ pub fn towed_at(case: &SwimmerFixed, u: f64) -> SwimmerFixed {
     c
 }
 
-/// The speed where the runs' settled forces ([`super::summary::settled_mean`]) change sign,
-/// by linear interpolation between the two neighbouring speeds that bracket it; `None` unless
-/// the samples, taken in order of speed, change sign exactly once (noise can make them change
-/// more often near the zero).
-pub fn settled_zero(samples: &[Sample]) -> Option<f64> {
+/// The speed where the samples' forces change sign, by linear interpolation between the two
+/// neighbouring speeds that bracket it; `None` unless the samples, taken in order of speed,
+/// change sign exactly once (noise can make them change more often near the zero).
+pub fn single_crossing(samples: &[Sample]) -> Option<f64> {
     let mut s: Vec<Sample> = samples
         .iter()
         .copied()
@@ -149,6 +154,15 @@ pub fn study(
     threads: usize,
     progress: &mut (dyn Progress + Send),
 ) -> Result<String, CaseError> {
+    if case.cycles < 2.0 {
+        return Err(crate::ParameterError {
+            field: "cycles",
+            value: case.cycles.to_string(),
+            allowed: "at least 2 periods for `validate swimmer-fixed` (it averages the force \
+                      over the second half of each run's complete cycles)",
+        }
+        .into());
+    }
     let resolutions = nx.map(<[usize]>::to_vec).unwrap_or_else(|| vec![case.nx]);
     for &n in &resolutions {
         for u in [case.search_low, case.search_high] {
@@ -164,11 +178,11 @@ pub fn study(
     }
     prepare_output(out)?;
     let mut md = String::from(
-        "| nx | U | cycle-mean F_x (last cycle) | cycle-mean c_x | F_x, second half's mean |\n\
+        "| nx | U | F_x, second half's cycle mean (searched) | F_x, last cycle | c_x, last cycle |\n\
          |---:|---:|---:|---:|---:|\n",
     );
     let mut csv = String::from("nx,speed,mean_fx,mean_cx,dir,settled_mean_fx\n");
-    let mut zero_settled = None;
+    let (mut zero_settled, mut zero_last) = (None, None);
     let mut flat: Map<String, Value> = crate::references::of("swimmer-fixed");
     let mut runs_json = Vec::new();
     let mut finest = None;
@@ -177,7 +191,7 @@ pub fn study(
             nx: n,
             ..case.clone()
         };
-        let mut settled = Vec::new();
+        let (mut settled, mut last) = (Vec::new(), Vec::new());
         let mut force = |u: f64| -> Result<f64, CaseError> {
             let c = towed_at(&at_n, u);
             let dir = out.join(format!("nx{n}")).join(format!("U={u:.6}"));
@@ -200,14 +214,18 @@ pub fn study(
                 speed: u,
                 force: fs,
             });
-            let _ = writeln!(md, "| {n} | {u:.5} | {fx:.5e} | {cx:.4} | {fs:.5e} |");
+            last.push(Sample {
+                speed: u,
+                force: fx,
+            });
+            let _ = writeln!(md, "| {n} | {u:.5} | {fs:.5e} | {fx:.5e} | {cx:.4} |");
             let _ = writeln!(csv, "{n},{u:e},{fx:e},{cx:e},{},{fs:e}", dir.display());
             runs_json.push(json!({
                 "nx": n, "speed": u, "mean_fx": finite(fx), "mean_cx": finite(cx),
                 "settled_mean_fx": finite(fs),
                 "length": c.length(), "status": finished.failure.clone().unwrap_or_else(|| "completed".into()),
             }));
-            Ok(fx)
+            Ok(fs)
         };
         let search = zero_force(
             &mut force,
@@ -216,11 +234,16 @@ pub fn study(
             case.search_tolerance,
             case.search_runs,
         )?;
-        zero_settled = settled_zero(&settled);
+        zero_settled = single_crossing(&settled);
+        zero_last = single_crossing(&last);
         flat.insert(format!("zero_force_speed_nx{n}"), json!(search.zero));
         flat.insert(
             format!("zero_force_speed_settled_nx{n}"),
             json!(zero_settled),
+        );
+        flat.insert(
+            format!("zero_force_speed_last_cycle_nx{n}"),
+            json!(zero_last),
         );
         if let Some((a, b)) = search.bracket {
             flat.insert(format!("bracket_nx{n}"), json!([a, b]));
@@ -230,6 +253,8 @@ pub fn study(
     let (n, search) = finest.expect("at least one resolution");
     flat.insert("zero_force_speed".into(), json!(search.zero));
     flat.insert("zero_force_speed_settled".into(), json!(zero_settled));
+    flat.insert("zero_force_speed_last_cycle".into(), json!(zero_last));
+    flat.insert("force_basis".into(), json!(FORCE_BASIS));
     flat.insert(
         "zero_force_speed_over_phase_speed".into(),
         json!(search.zero.map(|z| z * case.period / case.lambda)),
@@ -250,14 +275,19 @@ pub fn study(
             ),
         }
     );
-    let _ = writeln!(
-        md,
-        "zero of the runs' second-half mean forces (nx = {n}): {}",
-        match zero_settled {
-            Some(z) => format!("{z:.5} L/T = {:.4} c_p", z * case.period / case.lambda),
-            None => "none: they do not change sign exactly once".into(),
-        }
-    );
+    for (what, zero) in [
+        ("second-half mean forces", zero_settled),
+        ("last-cycle forces", zero_last),
+    ] {
+        let _ = writeln!(
+            md,
+            "interpolated zero of the runs' {what} (nx = {n}): {}",
+            match zero {
+                Some(z) => format!("{z:.5} L/T = {:.4} c_p", z * case.period / case.lambda),
+                None => "none: they do not change sign exactly once".into(),
+            }
+        );
+    }
     let write = |name: &str, text: &str| write_text(out, name, text);
     write("search.md", &md)?;
     write("search.csv", &csv)?;
@@ -315,7 +345,7 @@ mod tests {
     }
 
     #[test]
-    fn the_settled_zero_needs_exactly_one_sign_change() {
+    fn the_single_crossing_needs_exactly_one_sign_change() {
         let at = |pairs: &[(f64, f64)]| -> Vec<Sample> {
             pairs
                 .iter()
@@ -323,11 +353,11 @@ mod tests {
                 .collect()
         };
         // out of order, one change between 0.2 (+0.001) and 0.25 (−0.004): zero at 0.21
-        let z = settled_zero(&at(&[(0.25, -0.004), (0.1, 0.008), (0.2, 0.001)])).unwrap();
+        let z = single_crossing(&at(&[(0.25, -0.004), (0.1, 0.008), (0.2, 0.001)])).unwrap();
         assert!((z - 0.21).abs() < 1e-12, "{z}");
         // noise that changes sign twice, no change at all, or too few samples: no zero
         assert_eq!(
-            settled_zero(&at(&[
+            single_crossing(&at(&[
                 (0.1, 0.01),
                 (0.2, -0.001),
                 (0.21, 0.001),
@@ -335,10 +365,10 @@ mod tests {
             ])),
             None
         );
-        assert_eq!(settled_zero(&at(&[(0.1, 0.01), (0.2, 0.001)])), None);
-        assert_eq!(settled_zero(&at(&[(0.1, 0.01)])), None);
+        assert_eq!(single_crossing(&at(&[(0.1, 0.01), (0.2, 0.001)])), None);
+        assert_eq!(single_crossing(&at(&[(0.1, 0.01)])), None);
         // a failed run (NaN) is left out
-        let z = settled_zero(&at(&[(0.1, 0.01), (0.15, f64::NAN), (0.3, -0.01)])).unwrap();
+        let z = single_crossing(&at(&[(0.1, 0.01), (0.15, f64::NAN), (0.3, -0.01)])).unwrap();
         assert!((z - 0.2).abs() < 1e-12);
     }
 
