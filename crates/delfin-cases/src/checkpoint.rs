@@ -95,11 +95,20 @@ pub fn write(
     }
     c.put_f64("impulses", &impulses);
     c.put_f64("scheme", &state);
+    // the positions the neighbour lists were built from: a resume rebuilds the same lists,
+    // so writing a checkpoint leaves the run as it is
+    if let Some(reference) = sim.neighbour_reference() {
+        c.put_f64(NEIGHBOUR_REFERENCE, &flat(reference));
+    }
     c.write(path)
         .map_err(|e| CaseError::Checkpoint(e.to_string()))?;
-    sim.invalidate_neighbours();
     Ok(())
 }
+
+/// The section holding the positions the neighbour lists were built from (absent where the
+/// lists were due to be rebuilt, and in checkpoints of earlier builds, which forced a rebuild
+/// after writing: both resume with fresh lists).
+const NEIGHBOUR_REFERENCE: &str = "neighbour_reference";
 
 const BODY_VALUES: usize = 12;
 /// Per body: impulse (force, torque) and the time it was summed over.
@@ -309,7 +318,15 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
         )));
     }
     sim.set_clock(time, steps);
-    sim.invalidate_neighbours();
+    if c.names().any(|name| name == NEIGHBOUR_REFERENCE) {
+        let raw = c.f64s(NEIGHBOUR_REFERENCE).map_err(err)?;
+        all(path, raw, NEIGHBOUR_REFERENCE, "finite", finite)?;
+        let reference = unflat::<2>(raw, NEIGHBOUR_REFERENCE)?;
+        sim.restore_neighbours(&reference)
+            .map_err(|e| CaseError::Checkpoint(format!("{}: {e}", path.display())))?;
+    } else {
+        sim.invalidate_neighbours();
+    }
     let domain = sim.domain;
     sim.boundary.place(&domain, time);
     Ok(time)

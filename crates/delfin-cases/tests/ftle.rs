@@ -97,9 +97,8 @@ fn the_bookkeeping_changes_no_bit_of_the_flow() {
 #[test]
 fn a_resumed_run_writes_the_same_fields() {
     let c = case(0.04);
-    // checkpoints rebuild the neighbour lists: both runs write them
-    let mut through = common::options("ftle-through", 2);
-    through.checkpoint_every = Some(0.01);
+    // the run through writes no checkpoints
+    let through = common::options("ftle-through", 2);
     common::run(&c, &through);
     // stopped before the window opens (t0 = 0.02), and inside it: the second resume reads
     // the reference configuration saved when the window opened

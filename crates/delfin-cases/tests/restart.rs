@@ -81,8 +81,9 @@ fn resumed_runs_are_bitwise_identical() {
     for (preset, every, stop) in cases {
         let preset = preset.as_ref();
         let label = preset.resolved().replace('\n', "; ");
+        // the run through writes no checkpoints: writing one changes nothing in a run
         let mut through = options("through", 2);
-        through.checkpoint_every = Some(every);
+        through.checkpoint_every = None;
         through.snapshots = true;
         let a = run(preset, &through);
         let mut stopped = options("stopped", 2);

@@ -260,11 +260,26 @@ impl<const D: usize> Evaluation<D> {
         self.separated.as_ref().unwrap_or(&self.search.list)
     }
 
-    /// Forces the lists to be rebuilt at the next evaluation. The simulation does this after a
-    /// re-sort and at every checkpoint, so that a resumed run (which starts with fresh lists)
-    /// visits the neighbours in the same order as the uninterrupted one.
+    /// Forces the lists to be rebuilt at the next evaluation (the simulation does this after a
+    /// re-sort).
     pub fn invalidate(&mut self) {
         self.search.invalidate();
+    }
+
+    /// The positions (fluid, then ghosts) the current lists were built from; `None` when the
+    /// next evaluation rebuilds them anyway.
+    pub fn neighbour_reference(&self) -> Option<&[Vector<D>]> {
+        self.search.reference()
+    }
+
+    /// Rebuilds the lists from `reference` (see
+    /// [`NeighbourSearch::rebuild_from`](crate::neighbours::NeighbourSearch::rebuild_from)).
+    pub fn restore_neighbours(
+        &mut self,
+        reference: &[Vector<D>],
+        domain: &Domain<D>,
+    ) -> Result<(), GridError> {
+        self.search.rebuild_from(reference, domain)
     }
 
     /// The work counters.

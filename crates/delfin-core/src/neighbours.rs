@@ -440,6 +440,33 @@ impl<const D: usize> NeighbourSearch<D> {
         self.built = false;
     }
 
+    /// The positions the current lists were built from (`None` before a build and after an
+    /// invalidation). With them a restart rebuilds the very same lists
+    /// ([`rebuild_from`](Self::rebuild_from)), so a checkpoint need not force a rebuild.
+    pub fn reference(&self) -> Option<&[Vector<D>]> {
+        self.built.then_some(&self.reference[..])
+    }
+
+    /// Builds the lists from `reference` (the positions a previous build used, saved by
+    /// [`reference`](Self::reference)) and keeps them as the reference of the next
+    /// [`update`](Self::update), so that the rebuilds that follow are those of the run that
+    /// saved them.
+    pub fn rebuild_from(
+        &mut self,
+        reference: &[Vector<D>],
+        domain: &Domain<D>,
+    ) -> Result<(), GridError> {
+        let radius = self.list_radius();
+        self.grid.build(reference, domain, radius)?;
+        self.list
+            .build(reference, reference, &self.grid, domain, radius, true);
+        self.reference.clear();
+        self.reference.extend_from_slice(reference);
+        self.builds += 1;
+        self.built = true;
+        Ok(())
+    }
+
     /// Rebuilds the lists if some particle moved more than half the skin since the last build.
     /// Returns whether it rebuilt.
     pub fn update(

@@ -243,11 +243,37 @@ where
         self.context.list()
     }
 
-    /// Forces the neighbour lists to be rebuilt at the next evaluation. A run does this at
-    /// every checkpoint, so that a resumed run (which starts with fresh lists) visits the
-    /// neighbours in the same order as the uninterrupted one.
+    /// Forces the neighbour lists to be rebuilt at the next evaluation.
     pub fn invalidate_neighbours(&mut self) {
         self.context.invalidate();
+    }
+
+    /// The positions (fluid, then ghosts) the current neighbour lists were built from, `None`
+    /// when the next evaluation rebuilds them anyway. A checkpoint saves them, so that a
+    /// resumed run rebuilds the same lists ([`restore_neighbours`](Self::restore_neighbours))
+    /// and visits the neighbours in the same order as a run that never stopped, and writing a
+    /// checkpoint changes nothing in the run.
+    pub fn neighbour_reference(&self) -> Option<&[crate::vector::Vector<D>]> {
+        self.context.neighbour_reference()
+    }
+
+    /// Rebuilds the neighbour lists from positions saved by
+    /// [`neighbour_reference`](Self::neighbour_reference) (after [`resize`](Self::resize));
+    /// refused when their count is not that of the fluid and the ghosts.
+    pub fn restore_neighbours(
+        &mut self,
+        reference: &[crate::vector::Vector<D>],
+    ) -> Result<(), String> {
+        let expected = self.fluid.len() + self.boundary.ghosts.len();
+        if reference.len() != expected {
+            return Err(format!(
+                "{} neighbour reference positions for {expected} particles and ghosts",
+                reference.len()
+            ));
+        }
+        self.context
+            .restore_neighbours(reference, &self.domain)
+            .map_err(|e| e.to_string())
     }
 
     /// Bytes held per fluid particle by the particle set, the context and the scheme, measured
