@@ -221,18 +221,19 @@ fn small_free() -> Swimmer {
     }
 }
 
-/// The towed tank is 6 L unless the tow travels further; an explicit `length` is kept and
+/// The towed tank is 6 L unless the tow travels further (as it does at the defaults); an explicit `length` is kept and
 /// checked, and `case.toml` records the length used.
 #[test]
 fn the_towed_tank_is_as_long_as_the_tow_needs() {
     use delfin_cases::case::Case;
-    let default = SwimmerFixed::default();
-    assert_eq!(default.length(), 6.0);
-    // 12 periods at 0.5 L/T travel 0.5 (12 − 0.5) = 5.75 L from a start at 1.5 L
-    let long = SwimmerFixed {
-        cycles: 12.0,
+    let short = SwimmerFixed {
+        cycles: 6.0,
         ..Default::default()
     };
+    assert_eq!(short.length(), 6.0);
+    // the default 12 periods at 0.5 L/T travel 0.5 (12 − 0.5) = 5.75 L from a start at 1.5 L
+    let long = SwimmerFixed::default();
+    assert_eq!(long.cycles, 12.0);
     assert!(long.validate().is_ok());
     assert!((long.length() - (1.5 + 5.75 + 0.75)).abs() < 1e-12);
     assert!(
@@ -240,11 +241,11 @@ fn the_towed_tank_is_as_long_as_the_tow_needs() {
         "{}",
         long.resolved()
     );
-    let short = SwimmerFixed {
+    let too_short = SwimmerFixed {
         length: Some(6.0),
         ..long
     };
-    assert_eq!(short.validate().unwrap_err().field, "length");
+    assert_eq!(too_short.validate().unwrap_err().field, "length");
 }
 
 /// A few steps of the towed swimmer through the driver: its series, bodies and summary.
@@ -294,15 +295,14 @@ fn the_free_swimmer_does_not_depend_on_the_thread_count() {
 }
 
 /// A free swimmer stopped after a checkpoint and resumed ends bitwise identical to one that
-/// ran through: fluid, body, series, bodies and summary.
+/// ran through without checkpoints: fluid, body, series, bodies and summary.
 #[test]
 fn a_resumed_free_swimmer_is_bitwise_identical() {
     let case = Swimmer {
         cycles: 0.05,
         ..small_free()
     };
-    let mut through = common::options("swimmer-through", 2);
-    through.checkpoint_every = Some(0.02);
+    let through = common::options("swimmer-through", 2);
     let a = common::run(&case, &through);
     let mut stopped = common::options("swimmer-stopped", 2);
     stopped.checkpoint_every = Some(0.02);

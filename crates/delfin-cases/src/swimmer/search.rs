@@ -44,8 +44,9 @@ pub struct Search {
 }
 
 /// Finds a zero of `force` in `[low, high]` with at most `runs` evaluations (at least 2),
-/// stopping once the bracket is narrower than `tolerance`. A non-finite force ends the search
-/// without a zero.
+/// stopping once the bracket is narrower than `tolerance`; the estimate is the linear
+/// interpolation of the forces measured at the final bracket's ends. A non-finite force ends
+/// the search without a zero.
 pub fn zero_force<E>(
     mut force: impl FnMut(f64) -> Result<f64, E>,
     low: f64,
@@ -62,7 +63,10 @@ pub fn zero_force<E>(
     let (mut a, mut b) = (low, high);
     let fa0 = eval(a, &mut samples)?;
     let fb0 = eval(b, &mut samples)?;
+    // (fa, fb) choose the next speed and are halved by the Illinois step; (ma, mb) are the
+    // forces measured at a and b, from which the final estimate is interpolated
     let (mut fa, mut fb) = (fa0, fb0);
+    let (mut ma, mut mb) = (fa0, fb0);
     if !(fa.is_finite() && fb.is_finite()) || fa * fb > 0.0 {
         return Ok(Search {
             zero: None,
@@ -89,23 +93,24 @@ pub fn zero_force<E>(
         }
         if fc == 0.0 {
             (a, fa, b, fb) = (c, fc, c, fc);
+            (ma, mb) = (fc, fc);
             break;
         }
         if fc * fb < 0.0 {
-            (a, fa) = (b, fb);
-            (b, fb) = (c, fc);
+            (a, fa, ma) = (b, fb, mb);
+            (b, fb, mb) = (c, fc, fc);
         } else {
             // Illinois: the end kept again counts half, so that it is not kept for ever
-            (b, fb) = (c, fc);
+            (b, fb, mb) = (c, fc, fc);
             fa *= 0.5;
         }
     }
-    let zero = if fa == 0.0 {
+    let zero = if ma == 0.0 {
         a
-    } else if fb == 0.0 {
+    } else if mb == 0.0 {
         b
     } else {
-        interpolate(a, fa, b, fb)
+        interpolate(a, ma, b, mb)
     };
     Ok(Search {
         zero: Some(zero),
@@ -333,6 +338,58 @@ mod tests {
         let (a, b) = s.bracket.unwrap();
         let z = s.zero.unwrap();
         assert!(a <= z && z <= b, "{a} {z} {b}");
+    }
+
+    #[test]
+    fn the_estimate_interpolates_the_forces_measured_at_the_bracket_ends() {
+        // the Illinois step halves a kept end's force to choose the next speed; the final
+        // estimate must use the forces measured there (the Re = 500 towed search, whose
+        // settled forces were +0.00125 at 0.19 and −0.00013 at 0.2011 after four runs)
+        let measured = [
+            (0.19, 1.25194e-3),
+            (0.25, -4.73836e-3),
+            (0.20254, -8.21647e-5),
+        ];
+        let mut k = 0;
+        let s = zero_force(
+            |u: f64| {
+                let f = measured.get(k).map_or(-1.31722e-4, |&(v, f)| {
+                    assert!((u - v).abs() < 1e-3, "{u} {v}");
+                    f
+                });
+                k += 1;
+                Ok::<f64, ()>(f)
+            },
+            0.19,
+            0.25,
+            1e-6,
+            4,
+        )
+        .unwrap();
+        assert_eq!(s.samples.len(), 4);
+        let (a, b) = s.bracket.unwrap();
+        let force_at = |u: f64| s.samples.iter().find(|x| x.speed == u).unwrap().force;
+        let (fa, fb) = (force_at(a), force_at(b));
+        assert!(fa * fb < 0.0);
+        let expected = a - fa * (b - a) / (fb - fa);
+        assert!(
+            (s.zero.unwrap() - expected).abs() < 1e-12,
+            "{:?} {expected}",
+            s.zero
+        );
+        // and for an analytic force stopped by its budget after Illinois steps
+        for runs in 3..8 {
+            let s = search(|u| (0.4 - u).powi(3) + 0.01 * (0.4 - u), 0.0, 2.0, runs);
+            let (a, b) = s.bracket.unwrap();
+            let force_at = |u: f64| s.samples.iter().find(|x| x.speed == u).unwrap().force;
+            let (fa, fb) = (force_at(a), force_at(b));
+            let expected = if fa == fb {
+                0.5 * (a + b)
+            } else {
+                a - fa * (b - a) / (fb - fa)
+            };
+            assert!((s.zero.unwrap() - expected).abs() < 1e-12, "{runs} runs");
+        }
     }
 
     #[test]
