@@ -92,8 +92,7 @@ pub fn zero_force<E>(
             });
         }
         if fc == 0.0 {
-            (a, fa, b, fb) = (c, fc, c, fc);
-            (ma, mb) = (fc, fc);
+            (a, b, ma, mb) = (c, c, fc, fc);
             break;
         }
         if fc * fb < 0.0 {
