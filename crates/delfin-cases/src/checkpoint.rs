@@ -94,6 +94,13 @@ pub fn write(
         impulses.push(b.impulse_duration);
     }
     c.put_f64("impulses", &impulses);
+    let powers: Vec<f64> = sim
+        .boundary
+        .bodies()
+        .iter()
+        .flat_map(|b| [b.loads.power, b.impulse.power])
+        .collect();
+    c.put_f64(POWERS, &powers);
     c.put_f64("scheme", &state);
     // the positions the neighbour lists were built from: a resume rebuilds the same lists,
     // so writing a checkpoint leaves the run as it is
@@ -109,6 +116,10 @@ pub fn write(
 /// lists were due to be rebuilt, and in checkpoints of earlier builds, which forced a rebuild
 /// after writing: both resume with fresh lists).
 const NEIGHBOUR_REFERENCE: &str = "neighbour_reference";
+
+/// Per body: the step power and the work summed since the last output (absent in
+/// checkpoints of earlier builds, whose runs resume with both zero).
+const POWERS: &str = "powers";
 
 const BODY_VALUES: usize = 12;
 /// Per body: impulse (force, torque) and the time it was summed over.
@@ -287,6 +298,13 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
         .map_err(|e| CaseError::Checkpoint(format!("{}: {e}", path.display())))?;
     let count = sim.boundary.bodies().len();
     let bodies = per_body(path, &c, "bodies", BODY_VALUES, count)?;
+    let powers = if c.names().any(|name| name == POWERS) {
+        let p = per_body(path, &c, POWERS, 2, count)?;
+        all(path, p, POWERS, "finite", finite)?;
+        p.to_vec()
+    } else {
+        vec![0.0; 2 * count]
+    };
     for (k, v) in bodies.chunks_exact(BODY_VALUES).enumerate() {
         let state = BodyState {
             centre: [v[0], v[1]],
@@ -299,6 +317,7 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
         let loads = Loads {
             force: [v[9], v[10]],
             torque: v[11],
+            power: powers[2 * k],
         };
         sim.boundary.restore_state(k, state, loads);
     }
@@ -307,6 +326,7 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
         let impulse = Loads {
             force: [v[0], v[1]],
             torque: v[2],
+            power: powers[2 * k + 1],
         };
         sim.boundary.restore_impulse(k, impulse, v[3]);
     }

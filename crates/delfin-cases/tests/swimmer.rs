@@ -269,6 +269,40 @@ fn the_towed_swimmer_runs_and_writes_its_series_and_summary() {
     assert!(body.state.velocity[0] > 0.0);
 }
 
+/// The power column is the work done step by step over each output interval: for a rigid
+/// foil towed at constant speed U every boundary particle moves at U, so it is −U × the
+/// interval-mean stream-wise force, row by row, to rounding.
+#[test]
+fn a_rigid_tow_spends_the_power_of_its_drag() {
+    let case = SwimmerFixed {
+        h_max: 0.0,
+        ramp: 0.0,
+        speed: 0.3,
+        ..small_fixed()
+    };
+    let o = common::options("swimmer-fixed-rigid", 2);
+    common::run(&case, &o);
+    let series = std::fs::read_to_string(o.out.join("series.csv")).unwrap();
+    let mut lines = series.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    let col = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    let (fx, power) = (col("fx"), col("power"));
+    let mut rows = 0;
+    for line in lines.skip(1) {
+        let v: Vec<f64> = line.split(',').map(|x| x.parse().unwrap()).collect();
+        // F_x > 0 is thrust, against the tow: the body works on the fluid at −U F_x
+        let expected = -0.3 * v[fx];
+        assert!(v[power].abs() > 0.0, "{line}");
+        assert!(
+            (v[power] - expected).abs() <= 1e-9 * expected.abs(),
+            "{line}: {} against {expected}",
+            v[power]
+        );
+        rows += 1;
+    }
+    assert!(rows >= 3, "{series}");
+}
+
 /// A few steps of the free swimmer: it starts from rest, held in sway and yaw.
 #[test]
 fn the_free_swimmer_runs_held_in_sway_and_yaw() {

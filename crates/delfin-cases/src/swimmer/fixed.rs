@@ -6,7 +6,7 @@
 //! positive, as the cylinder's `cd`) and its cycle means in `summary.json`.
 
 use super::summary::{self, Kinematics, Series};
-use super::{foil_index, ftle, geometry, power, Foil};
+use super::{foil_index, ftle, geometry, Foil};
 use crate::case::{Case, Figures, Monitor, Setup, StudyRuns};
 use crate::case_file::CaseInput;
 use crate::driver::Finished;
@@ -312,9 +312,9 @@ impl Case for SwimmerFixed {
 }
 
 /// `series.csv` of the towed swimmer: the foil's head position and speed, the stream-wise and
-/// lateral force (means since the last output), `c_x = −2 F_x/(ρ U² L)`, the power the foil
-/// spends on the fluid, the stream-wise force's pressure and viscous parts (these three at the
-/// last evaluation) and the surface pressure p̄ the loads remove ([`delfin_core::Body`]).
+/// lateral force and the power the foil spends on the fluid (means since the last output,
+/// summed step by step), `c_x = −2 F_x/(ρ U² L)`, the stream-wise force's pressure and viscous
+/// parts (these two at the last evaluation) and the surface pressure p̄ the loads remove ([`delfin_core::Body`]).
 pub struct FixedMonitor {
     speed: f64,
     /// The FTLE window, where there is one.
@@ -359,7 +359,7 @@ impl Monitor for FixedMonitor {
             loads.force[0],
             loads.force[1],
             -2.0 * loads.force[0] / u2,
-            power(sim, b),
+            loads.power,
             fx_pressure,
             fx_viscous,
             body.surface_pressure,

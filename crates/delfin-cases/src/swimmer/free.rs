@@ -9,7 +9,7 @@
 
 use super::kinematics::Undulation;
 use super::summary::{self, Kinematics, Series};
-use super::{foil_index, ftle, geometry, pictures, power, Foil};
+use super::{foil_index, ftle, geometry, pictures, Foil};
 use crate::case::{Case, Figures, Monitor, Setup, StudyRuns};
 use crate::case_file::CaseInput;
 use crate::driver::Finished;
@@ -310,8 +310,8 @@ impl Case for Swimmer {
 }
 
 /// `series.csv` of the free swimmer: the foil's head position and velocity, its angle, the
-/// force and torque on it (means since the last output) and the power it spends on the fluid
-/// at the last evaluation.
+/// force and torque on it and the power it spends on the fluid (all three means since the last
+/// output, summed step by step).
 pub struct FreeMonitor {
     wave: Undulation,
     tank: ([f64; 2], [f64; 2]),
@@ -380,7 +380,7 @@ impl Monitor for FreeMonitor {
             loads.force[0],
             loads.force[1],
             loads.torque,
-            power(sim, b),
+            loads.power,
         ]
     }
 

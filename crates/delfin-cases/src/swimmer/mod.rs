@@ -221,16 +221,3 @@ impl Foil {
 pub fn foil_index(sim: &delfin_core::Simulation<2>) -> Option<usize> {
     sim.boundary.bodies().iter().position(|b| b.name == FOIL)
 }
-
-/// The power the foil spends on the fluid at the last evaluation, `−Σ_g F_g · u_g` over its
-/// boundary particles (F_g the fluid's force on particle g, u_g its velocity).
-pub fn power(sim: &delfin_core::Simulation<2>, body: usize) -> f64 {
-    let g = &sim.boundary.ghosts;
-    let mut p = 0.0;
-    for k in sim.boundary.bodies()[body].ghost_range() {
-        for a in 0..2 {
-            p -= (g.pressure_force[k][a] + g.viscous_force[k][a]) * g.wall_velocity[k][a];
-        }
-    }
-    p
-}

@@ -40,17 +40,24 @@ where
     pub force: Vector<D>,
     /// Torque.
     pub torque: Angular<D>,
+    /// The power the body's surface spends on the fluid, `−Σ_g F_g·u_g` over its boundary
+    /// particles (F_g the fluid's force on particle g, u_g its velocity). Not a load, but
+    /// kept with them so that it is weighted over the integrator's stages and summed over the
+    /// steps of an output interval as they are: its interval mean is the work done over the
+    /// interval, step by step, divided by its length.
+    pub power: f64,
 }
 
 impl<const D: usize> Loads<D>
 where
     Dim<D>: Rotations<D>,
 {
-    /// No force, no torque.
+    /// No force, no torque, no power.
     pub fn zero() -> Self {
         Loads {
             force: [0.0; D],
             torque: Dim::<D>::zero(),
+            power: 0.0,
         }
     }
 
@@ -63,6 +70,7 @@ where
         Loads {
             force,
             torque: Dim::<D>::add_scaled(&self.torque, s, &other.torque),
+            power: self.power + s * other.power,
         }
     }
 
@@ -75,6 +83,7 @@ where
         Loads {
             force,
             torque: Dim::<D>::divide(&self.torque, d),
+            power: self.power / d,
         }
     }
 }

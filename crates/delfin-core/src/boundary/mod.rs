@@ -209,7 +209,7 @@ where
     }
 
     /// Sums the per-ghost forces into each body's stage loads, in ghost order, with the
-    /// torques about the body's reference point. The viscous part per ghost is the one of the
+    /// torques about the body's reference point and the power `−Σ F_g·u_g`. The viscous part per ghost is the one of the
     /// last evaluation of the diffusive terms, so it is frozen with them.
     pub(crate) fn sum_stage_loads(&mut self, domain: &Domain<D>) {
         let g = &self.ghosts;
@@ -221,6 +221,7 @@ where
                 for k in 0..D {
                     f[k] = g.pressure_force[i][k] + g.viscous_force[i][k];
                     loads.force[k] += f[k];
+                    loads.power -= f[k] * g.wall_velocity[i][k];
                 }
                 loads.torque =
                     Dim::<D>::add_scaled(&loads.torque, 1.0, &Dim::<D>::moment(&arm, &f));
