@@ -47,7 +47,7 @@ pub(crate) fn unflat<const D: usize>(v: &[f64], name: &str) -> Result<Vec<[f64; 
 /// them (the interval decides where the neighbour lists are rebuilt).
 pub fn write(
     path: &Path,
-    sim: &mut Simulation<2>,
+    sim: &Simulation<2>,
     resolved: &str,
     options: &DriverOptions,
 ) -> Result<(), CaseError> {
@@ -269,7 +269,7 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
         )));
     }
     // the shifts are tracked where the case asks for them (the same case file)
-    let stored = c.names().any(|name| name == "accumulated_shift");
+    let stored = c.has("accumulated_shift");
     match (f.accumulated_shift.is_some(), stored) {
         (true, true) => {
             let raw = c.f64s("accumulated_shift").map_err(err)?;
@@ -298,7 +298,7 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
         .map_err(|e| CaseError::Checkpoint(format!("{}: {e}", path.display())))?;
     let count = sim.boundary.bodies().len();
     let bodies = per_body(path, &c, "bodies", BODY_VALUES, count)?;
-    let powers = if c.names().any(|name| name == POWERS) {
+    let powers = if c.has(POWERS) {
         let p = per_body(path, &c, POWERS, 2, count)?;
         all(path, p, POWERS, "finite", finite)?;
         p.to_vec()
@@ -338,7 +338,7 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
         )));
     }
     sim.set_clock(time, steps);
-    if c.names().any(|name| name == NEIGHBOUR_REFERENCE) {
+    if c.has(NEIGHBOUR_REFERENCE) {
         let raw = c.f64s(NEIGHBOUR_REFERENCE).map_err(err)?;
         all(path, raw, NEIGHBOUR_REFERENCE, "finite", finite)?;
         let reference = unflat::<2>(raw, NEIGHBOUR_REFERENCE)?;

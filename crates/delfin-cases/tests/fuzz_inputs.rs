@@ -182,7 +182,7 @@ proptest! {
     ) {
         let dir = tempfile::tempdir().unwrap();
         let path = dir.path().join("checkpoint.bin");
-        let (case, mut sim) = cavity();
+        let (case, sim) = cavity();
         let options = DriverOptions {
             out: dir.path().to_path_buf(),
             threads: 1,
@@ -190,7 +190,7 @@ proptest! {
             checkpoint_every: Some(0.1),
             stop_at: None,
         };
-        delfin_cases::checkpoint::write(&path, &mut sim, &case.resolved(), &options).unwrap();
+        delfin_cases::checkpoint::write(&path, &sim, &case.resolved(), &options).unwrap();
         let program = delfin_cases::checkpoint::program();
         let mut c = Checkpoint::read(&path, &program).unwrap();
         c.put_f64(section, &data);

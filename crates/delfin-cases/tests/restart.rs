@@ -201,7 +201,7 @@ fn a_checkpoint_after_particles_changed_resumes_bit_for_bit() {
         checkpoint_every: Some(1.0),
         stop_at: None,
     };
-    delfin_cases::checkpoint::write(&path, &mut sim, &preset.resolved(), &options).unwrap();
+    delfin_cases::checkpoint::write(&path, &sim, &preset.resolved(), &options).unwrap();
     for _ in 0..6 {
         sim.step(f64::INFINITY).unwrap();
     }

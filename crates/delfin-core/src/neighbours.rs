@@ -447,10 +447,11 @@ impl<const D: usize> NeighbourSearch<D> {
         self.built.then_some(&self.reference[..])
     }
 
-    /// Builds the lists from `reference` (the positions a previous build used, saved by
-    /// [`reference`](Self::reference)) and keeps them as the reference of the next
-    /// [`update`](Self::update), so that the rebuilds that follow are those of the run that
-    /// saved them.
+    /// Builds the lists from `reference` and keeps it as the reference of the next
+    /// [`update`](Self::update). [`update`](Self::update) builds from the current positions
+    /// this way; a restart passes the positions a previous build used (saved by
+    /// [`reference`](Self::reference)), so that the rebuilds that follow are those of the run
+    /// that saved them.
     pub fn rebuild_from(
         &mut self,
         reference: &[Vector<D>],
@@ -484,14 +485,7 @@ impl<const D: usize> NeighbourSearch<D> {
                 return Ok(false);
             }
         }
-        let radius = self.list_radius();
-        self.grid.build(positions, domain, radius)?;
-        self.list
-            .build(positions, positions, &self.grid, domain, radius, true);
-        self.reference.clear();
-        self.reference.extend_from_slice(positions);
-        self.builds += 1;
-        self.built = true;
+        self.rebuild_from(positions, domain)?;
         Ok(true)
     }
 }

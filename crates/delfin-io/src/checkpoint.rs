@@ -189,6 +189,11 @@ impl Checkpoint {
         self.sections.iter().map(|(n, _)| n.as_str())
     }
 
+    /// Whether a section `name` is stored (for sections a later format added).
+    pub fn has(&self, name: &str) -> bool {
+        self.names().any(|n| n == name)
+    }
+
     fn put(&mut self, name: &str, data: Data) {
         match self.sections.iter_mut().find(|(n, _)| n == name) {
             Some((_, d)) => *d = data,

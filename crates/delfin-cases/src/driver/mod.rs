@@ -259,7 +259,7 @@ fn run_in_pool(
             if sim.time() >= next - tolerance && !last {
                 or_fail!(crate::checkpoint::write(
                     &out.join(crate::checkpoint::FILE),
-                    &mut sim,
+                    &sim,
                     &resolved,
                     options,
                 ));

@@ -314,7 +314,8 @@ impl Case for SwimmerFixed {
 /// `series.csv` of the towed swimmer: the foil's head position and speed, the stream-wise and
 /// lateral force and the power the foil spends on the fluid (means since the last output,
 /// summed step by step), `c_x = −2 F_x/(ρ U² L)`, the stream-wise force's pressure and viscous
-/// parts (these two at the last evaluation) and the surface pressure p̄ the loads remove ([`delfin_core::Body`]).
+/// parts (these two at the last evaluation) and the surface pressure p̄ the loads remove
+/// ([`delfin_core::Body`]).
 pub struct FixedMonitor {
     speed: f64,
     /// The FTLE window, where there is one.
