@@ -74,6 +74,35 @@ pub fn cycle_means(t: &[f64], y: &[f64], period: f64, tolerance: f64) -> Vec<f64
     means
 }
 
+/// The mean over each complete cycle `[kT, (k+1)T]` of a column of interval means: row `i`
+/// holds the mean of the quantity over `(t[i-1], t[i]]` (the impulse-summed `fx` and `power`
+/// of `series.csv`), so the cycle's mean is the duration-weighted sum of the rows whose
+/// intervals lie inside it; exact where outputs fall on the cycle's ends (within
+/// `tolerance`). The trapezoidal rule of [`cycle_means`] would weight the row before the
+/// cycle's start by half an interval and shift the window by half an output interval.
+pub fn interval_cycle_means(t: &[f64], y: &[f64], period: f64, tolerance: f64) -> Vec<f64> {
+    let mut means = Vec::new();
+    let end = t.last().copied().unwrap_or(0.0);
+    let mut k = 0usize;
+    loop {
+        let (a, b) = (k as f64 * period, (k + 1) as f64 * period);
+        if end < b - tolerance {
+            break;
+        }
+        let (mut sum, mut span) = (0.0, 0.0);
+        for i in 1..t.len() {
+            if t[i - 1] >= a - tolerance && t[i] <= b + tolerance {
+                let dt = t[i] - t[i - 1];
+                sum += dt * y[i];
+                span += dt;
+            }
+        }
+        means.push(if span > 0.0 { sum / span } else { f64::NAN });
+        k += 1;
+    }
+    means
+}
+
 /// Cycles in the plateau window of [`plateau`] and [`terminal`].
 pub const PLATEAU_CYCLES: usize = 6;
 
@@ -165,12 +194,13 @@ fn at_speed(k: &Kinematics, u: f64, power: f64) -> (Value, Value, Value) {
     )
 }
 
-/// The free swimmer's summary from its series (`t`, `u`, `power`).
+/// The free swimmer's summary from its series (`t`, `u`, `power`): the speed `u` is sampled
+/// (trapezoidal cycle means), the power an interval mean ([`interval_cycle_means`]).
 pub fn free(series: &Series, k: &Kinematics) -> Value {
     let t = series.column("t");
     let tol = 0.5 * k.output_interval;
     let speeds = cycle_means(&t, &series.column("u"), k.period, tol);
-    let powers = cycle_means(&t, &series.column("power"), k.period, tol);
+    let powers = interval_cycle_means(&t, &series.column("power"), k.period, tol);
     let level = plateau(&speeds);
     let terminal_velocity = terminal_of(level);
     let last_speed = speeds.last().copied().unwrap_or(f64::NAN);
@@ -202,14 +232,14 @@ pub fn free(series: &Series, k: &Kinematics) -> Value {
 }
 
 /// The towed swimmer's summary at tow speed `u` from its series (`t`, `fx`, `cx`, `power`):
-/// the stream-wise force's cycle means, `mean_thrust` where the last is forward,
-/// `mean_drag` where it is backward.
+/// the stream-wise force's cycle means (interval means, as the power), `mean_thrust` where
+/// the last is forward, `mean_drag` where it is backward.
 pub fn fixed(series: &Series, k: &Kinematics, u: f64) -> Value {
     let t = series.column("t");
     let tol = 0.5 * k.output_interval;
-    let forces = cycle_means(&t, &series.column("fx"), k.period, tol);
+    let forces = interval_cycle_means(&t, &series.column("fx"), k.period, tol);
     let cx = cycle_means(&t, &series.column("cx"), k.period, tol);
-    let powers = cycle_means(&t, &series.column("power"), k.period, tol);
+    let powers = interval_cycle_means(&t, &series.column("power"), k.period, tol);
     let force = forces.last().copied().unwrap_or(f64::NAN);
     let mean_power = powers.last().copied().unwrap_or(f64::NAN);
     let (strouhal, slip, cot) = at_speed(k, u, mean_power);
@@ -263,6 +293,22 @@ mod tests {
         let (mean, _, _) = plateau(&m).unwrap();
         assert_eq!(terminal(&m), Some(mean));
         assert_eq!(terminal(&[1.0, 1.0, 1.0, 1.0, 1.0]), None);
+    }
+
+    #[test]
+    fn interval_means_sum_to_the_cycle_impulse() {
+        // rows at T/4: row i holds the mean over (t[i-1], t[i]]; two cycles then half a one
+        let t = [0.0, 0.25, 0.5, 0.75, 1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5];
+        let y = [7.0, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0];
+        let m = interval_cycle_means(&t, &y, 1.0, 0.125);
+        assert_eq!(m, vec![2.5, 6.5]);
+        // the trapezoid weighs row 0 (before the cycle) and shifts the window by T/8
+        let trapezoid = cycle_means(&t, &y, 1.0, 0.125);
+        assert_eq!(trapezoid, vec![(0.5 * 7.0 + 1.0 + 2.0 + 3.0 + 0.5 * 4.0) / 4.0, 6.0]);
+        // uneven rows: the duration weights them
+        let t = [0.0, 0.5, 0.75, 1.0];
+        let m = interval_cycle_means(&t, &[0.0, 2.0, 4.0, 8.0], 1.0, 0.01);
+        assert_eq!(m, vec![0.5 * 2.0 + 0.25 * 4.0 + 0.25 * 8.0]);
     }
 
     #[test]
