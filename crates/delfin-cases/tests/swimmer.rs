@@ -399,6 +399,7 @@ fn the_layout_pictures_are_drawn() {
         scheme: case.scheme.clone(),
         tic: case.tic,
         closed: case.closed,
+        fixed_volume: case.fixed_volume,
     };
     for p in delfin_cases::swimmer::picture::layout(&foil, &dir).unwrap() {
         assert!(std::fs::metadata(&p).unwrap().len() > 1000, "{p:?}");

@@ -70,6 +70,10 @@ pub struct SwimmerFixed {
     /// cylinder's closed-body treatment, `delfin_core::Body::closed`; on by default, and
     /// without effect while `tic` is off).
     pub closed: bool,
+    /// Hold the fluid's total volume Σ m/ρ (off by default):
+    /// `delfin_core::SchemeParameters::fixed_volume`, measured in docs/validation.md.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub fixed_volume: bool,
     /// `validate swimmer-fixed`: the lower end of the speed range searched for zero force.
     pub search_low: f64,
     /// `validate swimmer-fixed`: the upper end of the range.
@@ -103,6 +107,7 @@ impl Default for SwimmerFixed {
             scheme: "delta-plus".into(),
             tic: false,
             closed: true,
+            fixed_volume: false,
             search_low: 0.1,
             search_high: 0.8,
             search_tolerance: 0.01,
@@ -129,6 +134,7 @@ impl SwimmerFixed {
             scheme: self.scheme.clone(),
             tic: self.tic,
             closed: self.closed,
+            fixed_volume: self.fixed_volume,
         }
     }
 

@@ -75,6 +75,10 @@ pub struct Swimmer {
     /// cylinder's closed-body treatment, `delfin_core::Body::closed`; on by default, and
     /// without effect while `tic` is off).
     pub closed: bool,
+    /// Hold the fluid's total volume Σ m/ρ (off by default):
+    /// `delfin_core::SchemeParameters::fixed_volume`, measured in docs/validation.md.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub fixed_volume: bool,
     /// Start t0 of the FTLE window (`ftle.rs`).
     pub ftle_start: f64,
     /// Length τ of the FTLE window (0: no FTLE fields and no shift bookkeeping).
@@ -101,6 +105,7 @@ impl Default for Swimmer {
             scheme: "delta-plus".into(),
             tic: false,
             closed: true,
+            fixed_volume: false,
             ftle_start: 3.0,
             ftle_interval: 0.0,
         }
@@ -123,6 +128,7 @@ impl Swimmer {
             scheme: self.scheme.clone(),
             tic: self.tic,
             closed: self.closed,
+            fixed_volume: self.fixed_volume,
         }
     }
 

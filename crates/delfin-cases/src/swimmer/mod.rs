@@ -63,6 +63,8 @@ pub struct Foil {
     pub tic: bool,
     /// The closed-body load correction.
     pub closed: bool,
+    /// Hold the fluid's total volume (`SchemeParameters::fixed_volume`).
+    pub fixed_volume: bool,
 }
 
 /// What the set-up builds: the scheme parameters, fluid, walls and body, box, and the foil's
@@ -141,6 +143,7 @@ impl Foil {
         let nu = 1.0 / (self.period * self.re);
         let mut prm = wall_parameters(kind, dx, 1.0, c0, nu, wave.phase_speed());
         prm.tic = prm.tic && self.tic;
+        prm.fixed_volume = self.fixed_volume;
         let lattice = FoilLattice {
             chord: 1.0,
             dx,

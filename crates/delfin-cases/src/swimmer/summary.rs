@@ -304,7 +304,10 @@ mod tests {
         assert_eq!(m, vec![2.5, 6.5]);
         // the trapezoid weighs row 0 (before the cycle) and shifts the window by T/8
         let trapezoid = cycle_means(&t, &y, 1.0, 0.125);
-        assert_eq!(trapezoid, vec![(0.5 * 7.0 + 1.0 + 2.0 + 3.0 + 0.5 * 4.0) / 4.0, 6.0]);
+        assert_eq!(
+            trapezoid,
+            vec![(0.5 * 7.0 + 1.0 + 2.0 + 3.0 + 0.5 * 4.0) / 4.0, 6.0]
+        );
         // uneven rows: the duration weights them
         let t = [0.0, 0.5, 0.75, 1.0];
         let m = interval_cycle_means(&t, &[0.0, 2.0, 4.0, 8.0], 1.0, 0.01);

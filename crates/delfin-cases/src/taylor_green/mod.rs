@@ -48,6 +48,10 @@ pub struct TaylorGreen {
     /// (default: the scheme's, every stage).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub frozen_shift_velocity: Option<bool>,
+    /// Hold the fluid's total volume Σ m/ρ (δ family only; default off):
+    /// `SchemeParameters::fixed_volume`, measured in docs/validation-taylor-green.md §8.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fixed_volume: Option<bool>,
 }
 
 impl Default for TaylorGreen {
@@ -64,6 +68,7 @@ impl Default for TaylorGreen {
             cfl: None,
             frozen_diffusion: None,
             frozen_shift_velocity: None,
+            fixed_volume: None,
         }
     }
 }
@@ -153,7 +158,7 @@ impl TaylorGreen {
                 "a positive number",
             );
         }
-        self.kind()?;
+        crate::walls::check_fixed_volume(self.kind()?, self.fixed_volume.unwrap_or(false))?;
         if let Some(f) = self.shift_factor {
             if !(f > 0.0 && f <= 4.0) {
                 return bad("shift-factor", crate::number(f), "a number in (0, 4]");
@@ -184,6 +189,7 @@ impl TaylorGreen {
             cfl: None,
             frozen_diffusion: None,
             frozen_shift_velocity: None,
+            fixed_volume: None,
             ..self.clone()
         }
     }
@@ -202,6 +208,9 @@ impl TaylorGreen {
         }
         if let Some(c) = self.frozen_shift_velocity {
             prm.frozen_shift_velocity = c;
+        }
+        if let Some(v) = self.fixed_volume {
+            prm.fixed_volume = v;
         }
         Ok(prm)
     }

@@ -3,7 +3,9 @@
 //! Ghia & Shin 1982 (JCP 48:387, Tables I–II): u(y) on x = 0.5 and v(x) on y = 0.5.
 
 use super::geometry::{fluid_lattice, wall_ghosts, Side};
-use super::{check_positive, check_range, ghost_layers, scheme, wall_parameters};
+use super::{
+    check_fixed_volume, check_positive, check_range, ghost_layers, scheme, wall_parameters,
+};
 use crate::case::{Case, Figures, Monitor, Setup, StudyRuns};
 use crate::case_file::CaseInput;
 use crate::driver::Finished;
@@ -42,6 +44,10 @@ pub struct Cavity {
     pub c0: f64,
     /// Scheme.
     pub scheme: String,
+    /// Hold the fluid's total volume Σ m/ρ (δ family only; off by default):
+    /// `delfin_core::SchemeParameters::fixed_volume`, measured in docs/validation.md.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub fixed_volume: bool,
 }
 
 impl Default for Cavity {
@@ -53,6 +59,7 @@ impl Default for Cavity {
             output_interval: 1.0,
             c0: 10.0,
             scheme: "delta-plus".into(),
+            fixed_volume: false,
         }
     }
 }
@@ -87,7 +94,7 @@ impl Case for Cavity {
             100.0,
             "5 to 100 (in units of the lid speed)",
         )?;
-        scheme(&self.scheme)?;
+        check_fixed_volume(scheme(&self.scheme)?, self.fixed_volume)?;
         Ok(())
     }
 
@@ -99,7 +106,8 @@ impl Case for Cavity {
         self.validate()?;
         let kind = scheme(&self.scheme)?;
         let dx = 1.0 / self.nx as f64;
-        let prm = wall_parameters(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
+        let mut prm = wall_parameters(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
+        prm.fixed_volume = self.fixed_volume;
         let (lo, hi) = ([0.0, 0.0], [1.0, 1.0]);
         let fluid = fluid_lattice(lo, hi, dx, prm.h(), |_, _| 1.0, |_, _| true)?;
         let layers = ghost_layers(&prm);

@@ -24,6 +24,22 @@ pub fn wall_parameters(
     p
 }
 
+/// Refuses `fixed_volume` for the schemes that do not implement it (WCSPH, TVF, EDAC).
+pub fn check_fixed_volume(
+    kind: delfin_core::SchemeKind,
+    on: bool,
+) -> Result<(), crate::ParameterError> {
+    use delfin_core::SchemeKind::{Edac, Tvf, Wcsph};
+    if on && matches!(kind, Wcsph | Tvf | Edac) {
+        return Err(crate::ParameterError {
+            field: "fixed_volume",
+            value: "true".into(),
+            allowed: "false with wcsph, tvf and edac (the δ family's schemes hold the volume)",
+        });
+    }
+    Ok(())
+}
+
 /// Number of ghost layers for a scheme: the kernel support in lattice spacings, rounded up.
 pub fn ghost_layers(parameters: &SchemeParameters) -> usize {
     (parameters.support() / parameters.dx - 1e-9).ceil() as usize

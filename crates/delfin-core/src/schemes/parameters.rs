@@ -184,6 +184,10 @@ pub struct SchemeParameters {
     /// Consistent shifting: compute δu once per step (with the diffusive terms, at the step's
     /// first stage) and keep it over the RK4 stages, instead of at every stage.
     pub frozen_shift_velocity: bool,
+    /// Hold the fluid's total volume Σ m/ρ (δ family; a fluid filling a closed or periodic
+    /// domain): the volume rate of the difference-form continuity is removed as a uniform
+    /// relative rate in every stage (`schemes/delta/volume.rs`; docs/validation.md).
+    pub fixed_volume: bool,
     /// Cap on |δu| as a fraction of the largest particle speed (consistent shifting; Sun et
     /// al. 2019: 1/2).
     pub shift_velocity_cap: f64,
@@ -239,6 +243,7 @@ impl SchemeParameters {
             shift_clamp: None,
             consistent_shifting: false,
             frozen_shift_velocity: false,
+            fixed_volume: false,
             shift_velocity_cap: 0.5,
             cfl: 1.5,
             gamma: 7.0,
@@ -391,6 +396,7 @@ impl SchemeParameters {
                 "frozen_shift_velocity",
                 format!("{}", self.frozen_shift_velocity),
             ),
+            ("fixed_volume", format!("{}", self.fixed_volume)),
             ("shift_velocity_cap", format!("{}", self.shift_velocity_cap)),
             ("cfl", format!("{}", self.cfl)),
             ("gamma", format!("{}", self.gamma)),

@@ -10,7 +10,9 @@
 mod study;
 
 use super::geometry::{disc_ghosts, fluid_lattice, wall_ghosts, Side};
-use super::{check_positive, check_range, ghost_layers, scheme, wall_parameters};
+use super::{
+    check_fixed_volume, check_positive, check_range, ghost_layers, scheme, wall_parameters,
+};
 use crate::case::{Case, Figures, Monitor, Setup, StudyRuns};
 use crate::case_file::CaseInput;
 use crate::driver::Finished;
@@ -54,6 +56,19 @@ pub struct Cylinder {
     pub ramp: f64,
     /// Scheme.
     pub scheme: String,
+    /// Hold the fluid's total volume Σ m/ρ (δ family only; off by default):
+    /// `delfin_core::SchemeParameters::fixed_volume`, measured in docs/validation.md.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub fixed_volume: bool,
+    /// Remove a negative surface pressure of the cylinder from its pair loads where TIC is
+    /// on (`delfin_core::Body::closed`; on by default).
+    #[serde(skip_serializing_if = "is_true")]
+    pub closed: bool,
+}
+
+/// For `skip_serializing_if`: a key at its default `true` is left out of the resolved case.
+fn is_true(b: &bool) -> bool {
+    *b
 }
 
 impl Default for Cylinder {
@@ -68,6 +83,8 @@ impl Default for Cylinder {
             c0: 10.0,
             ramp: 1.0,
             scheme: "delta-plus".into(),
+            fixed_volume: false,
+            closed: true,
         }
     }
 }
@@ -99,7 +116,7 @@ impl Case for Cylinder {
                 allowed: "at least tf + 10 diameters (the cylinder must stay 5 D from the far end), at most 2000",
             });
         }
-        scheme(&self.scheme)?;
+        check_fixed_volume(scheme(&self.scheme)?, self.fixed_volume)?;
         Ok(())
     }
 
@@ -117,7 +134,8 @@ impl Case for Cylinder {
         self.validate()?;
         let kind = scheme(&self.scheme)?;
         let dx = 1.0 / self.nx as f64;
-        let prm = wall_parameters(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
+        let mut prm = wall_parameters(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
+        prm.fixed_volume = self.fixed_volume;
         let (lo, hi) = ([0.0, 0.0], [self.length(), self.width]);
         let centre = [Self::START, 0.5 * self.width];
         let radius = 0.5;
@@ -158,7 +176,7 @@ impl Case for Cylinder {
             &disc,
             id + tank.len() as u64,
         );
-        boundary.set_closed(cylinder, true);
+        boundary.set_closed(cylinder, self.closed);
         let domain = Domain {
             lower: [-1.0, -1.0],
             upper: [self.length() + 1.0, self.width + 1.0],

@@ -2,6 +2,7 @@
 
 use super::rates::{rates, RateInputs, RateOutputs, Viscosity};
 use super::renormalisation::renormalised_density_gradient;
+use super::volume::hold_volume;
 use super::DeltaSph;
 use crate::boundary::{ghost_loads, Boundary, LoadInputs};
 use crate::context::Evaluation;
@@ -149,6 +150,15 @@ where
             rates::<K, D, false, L>(&inputs, outputs);
             context.count_pass("rates, frozen", start);
         }
+        if prm.fixed_volume {
+            hold_volume(
+                &fluid.density,
+                &fluid.mass,
+                &mut self.drho,
+                &self.diffusive_drho,
+            );
+        }
+        let prm = &self.parameters;
         if walls {
             boundary.update_load_references(prm.tic);
             let src = context.view(fluid);

@@ -7,7 +7,8 @@
 //! bodies, gathering of positions and neighbour update: pressure from the linear EOS → fluid
 //! values into the sources → ghost values from the fluid (`walls.rs`) → renormalised density
 //! gradient, tensor and gradient in one pass (only when the diffusive terms are evaluated and
-//! RDGC is on) → continuity + momentum → loads on the bodies. After the integration step,
+//! RDGC is on) → continuity + momentum → (with `fixed_volume`, the volume rate removed from
+//! continuity: `volume.rs`) → loads on the bodies. After the integration step,
 //! particle shifting (`shift_step.rs`; with a free surface, along it only: `surface.rs`).
 //!
 //! Integrators: classical RK4 with the diffusive terms optionally frozen over the stages
@@ -22,6 +23,7 @@ mod renormalisation;
 mod shift_step;
 mod shifting;
 pub mod surface;
+mod volume;
 mod walls;
 
 pub use rates::{rates, RateInputs, RateOutputs, Viscosity};
