@@ -72,7 +72,6 @@ pub struct SwimmerFixed {
     pub closed: bool,
     /// Hold the fluid's total volume Σ m/ρ (off by default):
     /// `delfin_core::SchemeParameters::fixed_volume`, measured in docs/validation.md.
-    #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub fixed_volume: bool,
     /// `validate swimmer-fixed`: the lower end of the speed range searched for zero force.
     pub search_low: f64,

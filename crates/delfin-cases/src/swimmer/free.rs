@@ -77,7 +77,6 @@ pub struct Swimmer {
     pub closed: bool,
     /// Hold the fluid's total volume Σ m/ρ (off by default):
     /// `delfin_core::SchemeParameters::fixed_volume`, measured in docs/validation.md.
-    #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub fixed_volume: bool,
     /// Start t0 of the FTLE window (`ftle.rs`).
     pub ftle_start: f64,

@@ -46,7 +46,6 @@ pub struct Cavity {
     pub scheme: String,
     /// Hold the fluid's total volume Σ m/ρ (δ family only; off by default):
     /// `delfin_core::SchemeParameters::fixed_volume`, measured in docs/validation.md.
-    #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub fixed_volume: bool,
 }
 

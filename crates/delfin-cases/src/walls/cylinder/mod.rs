@@ -58,17 +58,10 @@ pub struct Cylinder {
     pub scheme: String,
     /// Hold the fluid's total volume Σ m/ρ (δ family only; off by default):
     /// `delfin_core::SchemeParameters::fixed_volume`, measured in docs/validation.md.
-    #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub fixed_volume: bool,
     /// Remove a negative surface pressure of the cylinder from its pair loads where TIC is
     /// on (`delfin_core::Body::closed`; on by default).
-    #[serde(skip_serializing_if = "is_true")]
     pub closed: bool,
-}
-
-/// For `skip_serializing_if`: a key at its default `true` is left out of the resolved case.
-fn is_true(b: &bool) -> bool {
-    *b
 }
 
 impl Default for Cylinder {
