@@ -99,10 +99,12 @@ pub(super) fn references(c: &Cylinder) -> Value {
         "averaging_window".into(),
         json!(format!("t ≥ {} D/U", 0.5 * c.tf())),
     );
-    m.insert(
-        "loads".into(),
-        json!("mean over each output interval (impulse / interval), from program version 0.2.0; with a negative surface pressure of the cylinder removed from every pair (closed body under TIC, boundary/loads.rs), from commit 8712c35"),
-    );
+    let loads = if c.closed {
+        "mean over each output interval (impulse / interval), from program version 0.2.0; with a negative surface pressure of the cylinder removed from every pair (closed body under TIC, boundary/loads.rs), from commit 8712c35"
+    } else {
+        "mean over each output interval (impulse / interval), from program version 0.2.0; the plain pair loads (closed = false: no surface pressure removed)"
+    };
+    m.insert("loads".into(), json!(loads));
     Value::Object(m)
 }
 
