@@ -52,26 +52,7 @@ impl Series {
 /// trapezoidal rule over the samples inside it (a cycle is complete when samples reach its
 /// end within `tolerance`).
 pub fn cycle_means(t: &[f64], y: &[f64], period: f64, tolerance: f64) -> Vec<f64> {
-    let mut means = Vec::new();
-    let end = t.last().copied().unwrap_or(0.0);
-    let mut k = 0usize;
-    loop {
-        let (a, b) = (k as f64 * period, (k + 1) as f64 * period);
-        if end < b - tolerance {
-            break;
-        }
-        let (mut area, mut span) = (0.0, 0.0);
-        for i in 1..t.len() {
-            if t[i - 1] >= a - tolerance && t[i] <= b + tolerance {
-                let dt = t[i] - t[i - 1];
-                area += 0.5 * dt * (y[i] + y[i - 1]);
-                span += dt;
-            }
-        }
-        means.push(if span > 0.0 { area / span } else { f64::NAN });
-        k += 1;
-    }
-    means
+    windowed_means(t, period, tolerance, |i| 0.5 * (y[i] + y[i - 1]))
 }
 
 /// The mean over each complete cycle `[kT, (k+1)T]` of a column of interval means: row `i`
@@ -81,6 +62,18 @@ pub fn cycle_means(t: &[f64], y: &[f64], period: f64, tolerance: f64) -> Vec<f64
 /// `tolerance`). The trapezoidal rule of [`cycle_means`] would weight the row before the
 /// cycle's start by half an interval and shift the window by half an output interval.
 pub fn interval_cycle_means(t: &[f64], y: &[f64], period: f64, tolerance: f64) -> Vec<f64> {
+    windowed_means(t, period, tolerance, |i| y[i])
+}
+
+/// Per complete cycle, the duration-weighted mean of `value(i)` over the intervals
+/// `(t[i-1], t[i]]` inside it: the one loop behind [`cycle_means`] and
+/// [`interval_cycle_means`], which differ only in the value they give an interval.
+fn windowed_means(
+    t: &[f64],
+    period: f64,
+    tolerance: f64,
+    value: impl Fn(usize) -> f64,
+) -> Vec<f64> {
     let mut means = Vec::new();
     let end = t.last().copied().unwrap_or(0.0);
     let mut k = 0usize;
@@ -93,7 +86,7 @@ pub fn interval_cycle_means(t: &[f64], y: &[f64], period: f64, tolerance: f64) -
         for i in 1..t.len() {
             if t[i - 1] >= a - tolerance && t[i] <= b + tolerance {
                 let dt = t[i] - t[i - 1];
-                sum += dt * y[i];
+                sum += dt * value(i);
                 span += dt;
             }
         }
