@@ -319,6 +319,38 @@ fn the_free_swimmer_runs_held_in_sway_and_yaw() {
     assert!(s["terminal_velocity"].is_null());
 }
 
+/// The quadratic envelope reaches the head (Kern & Koumoutsakos's anguilliform
+/// `0.03125 + ξ`, scaled to h_max = 0.125 at the tail): after a few steps the nose's boundary
+/// particles have moved sideways, where the paper's envelope (zero on the front 20 % of the
+/// chord) leaves them on their line to the bit; both runs stay finite.
+#[test]
+fn an_anguilliform_envelope_moves_the_head() {
+    use delfin_cases::case::Case;
+    let paper = small_free();
+    let eel = Swimmer {
+        envelope: "quadratic".into(),
+        envelope_c0: 0.03125,
+        envelope_c1: 1.0,
+        envelope_c2: 0.0,
+        h_max: 0.125,
+        ..small_free()
+    };
+    let nose_sway = |case: &Swimmer, name: &str| {
+        let start = case.setup().expect("setup").boundary;
+        let f = common::run(case, &common::options(name, 2));
+        let body = &f.sim.boundary.bodies()[1];
+        let (g, g0) = (&f.sim.boundary.ghosts, &start.ghosts);
+        assert!(body.state.velocity[0].is_finite());
+        let head = body.state.centre[0];
+        body.ghost_range()
+            .filter(|&k| g.position[k][0] > head - 0.1)
+            .map(|k| (g.position[k][1] - g0.position[k][1]).abs())
+            .fold(0.0, f64::max)
+    };
+    assert_eq!(nose_sway(&paper, "swimmer-paper-nose"), 0.0);
+    assert!(nose_sway(&eel, "swimmer-eel-nose") > 0.0);
+}
+
 /// The free swimmer gives the same bits on one thread and on two.
 #[test]
 fn the_free_swimmer_does_not_depend_on_the_thread_count() {
@@ -385,22 +417,7 @@ fn the_layout_pictures_are_drawn() {
         start: 1.3,
         ..small_free()
     };
-    let foil = delfin_cases::swimmer::Foil {
-        nx: case.nx,
-        re: case.re,
-        lambda: case.lambda,
-        h_max: case.h_max,
-        period: case.period,
-        t0: case.t0,
-        length: case.length,
-        width: case.width,
-        start: case.start,
-        reference_speed: 0.0,
-        scheme: case.scheme.clone(),
-        tic: case.tic,
-        closed: case.closed,
-        fixed_volume: case.fixed_volume,
-    };
+    let foil = case.foil();
     for p in delfin_cases::swimmer::picture::layout(&foil, &dir).unwrap() {
         assert!(std::fs::metadata(&p).unwrap().len() > 1000, "{p:?}");
     }

@@ -157,6 +157,50 @@ fn check_accepts_a_good_file_and_names_the_bad_key() {
     );
 }
 
+/// The swimmer's envelope keys: an unknown envelope, coefficients without `quadratic`, and a
+/// shape whose tail value is 0 (it cannot be scaled to h_max) are refused with the field named.
+#[test]
+fn the_swimmer_envelope_keys_are_checked() {
+    for case in ["swimmer", "swimmer-fixed"] {
+        let out = ok(
+            &run(&[
+                "check",
+                case,
+                "--set",
+                "envelope=quadratic",
+                "--set",
+                "envelope_c0=0.03125",
+                "--set",
+                "envelope_c1=1",
+                "--set",
+                "envelope_c2=0",
+                "--set",
+                "h_max=0.125",
+            ]),
+            "check quadratic",
+        );
+        assert!(out.contains("ok"), "{out}");
+        let bad: [(&[&str], &[&str]); 3] = [
+            (
+                &["envelope=eel"],
+                &["envelope", "eel", "paper", "quadratic"],
+            ),
+            (&["envelope_c0=0.1"], &["envelope", "quadratic"]),
+            (
+                &["envelope=quadratic", "envelope_c1=-1", "envelope_c2=1"],
+                &["envelope_c2", "not 0"],
+            ),
+        ];
+        for (sets, fragments) in bad {
+            let mut args = vec!["check", case];
+            for s in sets {
+                args.extend(["--set", s]);
+            }
+            input_error(&run(&args), fragments);
+        }
+    }
+}
+
 #[test]
 fn bad_input_writes_nothing() {
     let dir = tempfile::tempdir().unwrap();

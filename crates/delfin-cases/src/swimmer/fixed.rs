@@ -5,6 +5,7 @@
 //! would swim at, drag above: the stream-wise force coefficient `c_x = −2 F_x/(ρ U² L)` (drag
 //! positive, as the cylinder's `cd`) and its cycle means in `summary.json`.
 
+use super::envelope::ENVELOPE_C;
 use super::summary::{self, Kinematics, Series};
 use super::{foil_index, ftle, geometry, Foil};
 use crate::case::{Case, Figures, Monitor, Setup, StudyRuns};
@@ -42,6 +43,15 @@ pub struct SwimmerFixed {
     pub lambda: f64,
     /// Tail half-amplitude h_max in L (0.083, seed §3.2).
     pub h_max: f64,
+    /// Amplitude envelope: `paper` (h_max a1(ξ), Eq. 4) or `quadratic`
+    /// (`envelope_c0 + envelope_c1 ξ + envelope_c2 ξ²`, scaled to h_max at the tail; `super::envelope`).
+    pub envelope: String,
+    /// The quadratic envelope's constant term (shape only: the envelope is scaled to h_max).
+    pub envelope_c0: f64,
+    /// The quadratic envelope's linear term.
+    pub envelope_c1: f64,
+    /// The quadratic envelope's quadratic term.
+    pub envelope_c2: f64,
     /// Period T (the time unit).
     pub period: f64,
     /// Start-up ramp of the body wave t0 (= T, seed §3.2).
@@ -95,6 +105,10 @@ impl Default for SwimmerFixed {
             re: 1000.0,
             lambda: 1.04,
             h_max: 0.083,
+            envelope: "paper".into(),
+            envelope_c0: ENVELOPE_C[0],
+            envelope_c1: ENVELOPE_C[1],
+            envelope_c2: ENVELOPE_C[2],
             period: 1.0,
             t0: 1.0,
             speed: 0.5,
@@ -124,6 +138,8 @@ impl SwimmerFixed {
             re: self.re,
             lambda: self.lambda,
             h_max: self.h_max,
+            envelope: self.envelope.clone(),
+            envelope_c: [self.envelope_c0, self.envelope_c1, self.envelope_c2],
             period: self.period,
             t0: self.t0,
             length: self.length(),

@@ -7,6 +7,7 @@
 //! terminal velocity is the cycle-mean speed once its trend over the last six cycles changes
 //! it by less than 1 % over two cycles (`summary::terminal`; `summary.json`, null until then).
 
+use super::envelope::ENVELOPE_C;
 use super::kinematics::Undulation;
 use super::summary::{self, Kinematics, Series};
 use super::{foil_index, ftle, geometry, pictures, Foil};
@@ -44,6 +45,15 @@ pub struct Swimmer {
     pub lambda: f64,
     /// Tail half-amplitude h_max in L (0.083, seed §3.2).
     pub h_max: f64,
+    /// Amplitude envelope: `paper` (h_max a1(ξ), Eq. 4) or `quadratic`
+    /// (`envelope_c0 + envelope_c1 ξ + envelope_c2 ξ²`, scaled to h_max at the tail; `super::envelope`).
+    pub envelope: String,
+    /// The quadratic envelope's constant term (shape only: the envelope is scaled to h_max).
+    pub envelope_c0: f64,
+    /// The quadratic envelope's linear term.
+    pub envelope_c1: f64,
+    /// The quadratic envelope's quadratic term.
+    pub envelope_c2: f64,
     /// Period T (the time unit).
     pub period: f64,
     /// Start-up ramp of the body wave t0 (= T, seed §3.2).
@@ -92,6 +102,10 @@ impl Default for Swimmer {
             re: 1000.0,
             lambda: 1.04,
             h_max: 0.083,
+            envelope: "paper".into(),
+            envelope_c0: ENVELOPE_C[0],
+            envelope_c1: ENVELOPE_C[1],
+            envelope_c2: ENVELOPE_C[2],
             period: 1.0,
             t0: 1.0,
             free_sway: false,
@@ -112,12 +126,15 @@ impl Default for Swimmer {
 }
 
 impl Swimmer {
-    fn foil(&self) -> Foil {
+    /// The body wave and tank these parameters describe.
+    pub fn foil(&self) -> Foil {
         Foil {
             nx: self.nx,
             re: self.re,
             lambda: self.lambda,
             h_max: self.h_max,
+            envelope: self.envelope.clone(),
+            envelope_c: [self.envelope_c0, self.envelope_c1, self.envelope_c2],
             period: self.period,
             t0: self.t0,
             length: self.length,
@@ -183,11 +200,11 @@ impl Case for Swimmer {
                 allowed: "at least 1.3 body lengths for the free swimmer (the tail clear of the left wall by more than 0.25 L)",
             });
         }
-        if self.width < 2.0 * (self.h_max + 0.06 + WALL_CLEARANCE) + 0.02 {
+        if self.width < 2.0 * (self.foil().reach() + 0.06 + WALL_CLEARANCE) + 0.02 {
             return Err(ParameterError {
                 field: "width",
                 value: crate::error::number(self.width),
-                allowed: "at least 2 (h_max + 0.33) body lengths for the free swimmer (the foil clear of the side walls by more than 0.25 L)",
+                allowed: "at least 2 (A + 0.33) body lengths, A the envelope's largest half-amplitude (h_max for the paper's), for the free swimmer (the foil clear of the side walls by more than 0.25 L)",
             });
         }
         Ok(())

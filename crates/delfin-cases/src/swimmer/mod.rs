@@ -16,6 +16,7 @@
 //! The swimming direction is +x: the body frame has `x_b = −ξ` (ξ from the head), so the
 //! body's x in `bodies.csv` (its head) grows as it swims.
 
+pub mod envelope;
 pub mod fixed;
 pub mod free;
 pub mod ftle;
@@ -31,6 +32,7 @@ use crate::walls::{check_positive, check_range, ghost_layers, scheme, wall_param
 use crate::ParameterError;
 use delfin_core::{BodyState, Boundary, Domain, ParticleSet, RigidMotion, Shape, Slip};
 use delfin_core::{SchemeKind, SchemeParameters};
+use envelope::{envelope, largest_amplitude};
 use geometry::FoilLattice;
 use kinematics::{ThinFoil, Undulation};
 
@@ -45,6 +47,10 @@ pub struct Foil {
     pub lambda: f64,
     /// Tail half-amplitude h_max.
     pub h_max: f64,
+    /// The amplitude envelope's name (`paper` or `quadratic`, [`ENVELOPES`]).
+    pub envelope: String,
+    /// The quadratic envelope's shape `(c0, c1, c2)`, scaled to `h_max` at the tail.
+    pub envelope_c: [f64; 3],
     /// Period T.
     pub period: f64,
     /// Ramp duration t0.
@@ -90,6 +96,7 @@ impl Foil {
         check_range("re", self.re, 10.0, 100_000.0, "10 to 100000")?;
         check_range("lambda", self.lambda, 0.3, 10.0, "0.3 to 10 body lengths")?;
         check_range("h_max", self.h_max, 0.0, 0.2, "0 to 0.2 body lengths")?;
+        envelope(&self.envelope, self.h_max, self.envelope_c)?;
         check_positive("period", self.period)?;
         check_range("t0", self.t0, 0.0, 100.0 * self.period, "0 to 100 periods")?;
         check_range("width", self.width, 1.0, 50.0, "1 to 50 body lengths")?;
@@ -113,9 +120,20 @@ impl Foil {
         Ok(())
     }
 
-    /// The paper's body wave (Eq. 3–5).
+    /// The body wave (Eq. 3–5, with the chosen envelope); the paper's envelope if the keys
+    /// have not been validated.
     pub fn wave(&self) -> Undulation {
-        Undulation::paper(1.0, self.h_max, self.lambda, self.period, self.t0)
+        let paper = Undulation::paper(1.0, self.h_max, self.lambda, self.period, self.t0);
+        Undulation {
+            envelope: envelope(&self.envelope, self.h_max, self.envelope_c)
+                .unwrap_or(paper.envelope),
+            ..paper
+        }
+    }
+
+    /// The largest half-amplitude along the chord (`h_max` for the paper's envelope).
+    pub fn reach(&self) -> f64 {
+        largest_amplitude(&self.wave().envelope)
     }
 
     /// Lattice spacing.
