@@ -65,13 +65,14 @@ pub fn envelope(name: &str, h_max: f64, c: [f64; 3]) -> Result<Envelope, Paramet
 
 /// The largest `|A(ξ)|` on the unit chord: at an end or at a quadratic's vertex.
 pub fn largest_amplitude(e: &Envelope) -> f64 {
-    let mut xs = vec![0.0, 1.0];
-    if let Envelope::Quadratic { c1, c2, .. } = *e {
-        if c2 != 0.0 {
-            xs.push((-c1 / (2.0 * c2)).clamp(0.0, 1.0));
-        }
-    }
-    xs.iter().map(|&x| e.at(x).0.abs()).fold(0.0, f64::max)
+    let vertex = match *e {
+        Envelope::Quadratic { c1, c2, .. } if c2 != 0.0 => (-c1 / (2.0 * c2)).clamp(0.0, 1.0),
+        _ => 0.0,
+    };
+    [0.0, 1.0, vertex]
+        .iter()
+        .map(|&x| e.at(x).0.abs())
+        .fold(0.0, f64::max)
 }
 
 #[cfg(test)]
