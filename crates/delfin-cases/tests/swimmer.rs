@@ -387,19 +387,44 @@ fn a_resumed_free_swimmer_is_bitwise_identical() {
     }
 }
 
-/// With `free_sway` and `free_yaw` the foil may move sideways and turn: a few steps stay finite
-/// and it leaves its line (the body wave pushes it sideways as it starts).
+/// With `free_sway` and `free_yaw` the foil may move sideways and turn. With the ghost
+/// pressure's lag on the body's acceleration left explicit, this run stopped at step 34
+/// (t = 0.125 T, a density of 0.42) as the yaw grew stage by stage; with the stage solve
+/// (`delfin_core::boundary`'s added-mass step) it runs the quarter period and the sway velocity
+/// changes smoothly from output to output (its largest second difference is 5 % of its range
+/// here; the check allows 20 %).
 #[test]
 fn the_free_swimmer_may_sway_and_yaw() {
     let case = Swimmer {
         free_sway: true,
         free_yaw: true,
+        cycles: 0.25,
+        output_interval: 0.025,
         ..small_free()
     };
-    let f = common::run(&case, &common::options("swimmer-sway", 2));
+    let options = common::options("swimmer-sway", 2);
+    let f = common::run(&case, &options);
+    assert!((f.sim.time() - 0.25).abs() < 1e-9);
     let s = &f.sim.boundary.bodies()[1].state;
     assert!(s.velocity[1].is_finite() && s.angular_velocity.is_finite());
     assert!(s.velocity[1] != 0.0 && s.angular_velocity != 0.0);
+    let series = std::fs::read_to_string(options.out.join("series.csv")).unwrap();
+    let v: Vec<f64> = series
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(4).unwrap().parse().unwrap())
+        .collect();
+    assert!(v.len() >= 10, "{} outputs", v.len());
+    let range =
+        v.iter().cloned().fold(f64::MIN, f64::max) - v.iter().cloned().fold(f64::MAX, f64::min);
+    let rough = v
+        .windows(3)
+        .map(|w| (w[2] - 2.0 * w[1] + w[0]).abs())
+        .fold(0.0, f64::max);
+    assert!(
+        range > 1e-3 && rough < 0.2 * range,
+        "range {range}, second difference {rough}"
+    );
 }
 
 /// The pictures of the particle layout at the nose and the tail are drawn (into

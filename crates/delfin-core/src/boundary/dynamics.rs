@@ -8,8 +8,10 @@
 //! their rates come from the shape's mass points (`deformation.rs`): the frame turns with
 //! `I α = T_c − İ ω − ḣ (− ω × (I ω + h) in 3D)`, `T_c = T − R c × F`, and its reference point
 //! accelerates with `f + F/M − [α × R c + ω × (ω × R c) + 2 ω × R ċ + R c̈]`. Locked degrees of
-//! freedom keep their rates.
+//! freedom keep their rates. The loads' dependence on the body's own acceleration through the
+//! ghost pressure is solved for in each stage (`added_mass.rs`).
 
+use super::added_mass::{self, MAX_DOFS};
 use super::body::{Body, Loads, Shape};
 use super::motion::RigidMotion;
 use super::Boundary;
@@ -31,12 +33,16 @@ where
     }
 
     /// One integrator stage for the bodies, mirroring the fluid's: evaluates each free body's
-    /// rates from its stage loads and `body_force`, accumulates `weight × rates`, and sets the
-    /// state to `saved + c × rates` (prescribed bodies take their state at `t0 + c` at the next
+    /// rates from its stage loads and `body_force` (the loads taken at the acceleration they
+    /// produce, `added_mass.rs`), accumulates `weight × rates`, and sets the state to
+    /// `saved + c × rates` (prescribed bodies take their state at `t0 + c` at the next
     /// [`place`](Self::place)).
     pub(crate) fn stage(&mut self, body_force: &Vector<D>, c: f64, weight: f64, first: bool) {
         for body in &mut self.bodies {
-            let (velocity, omega, acceleration, alpha) = rates(body, body_force);
+            if let RigidMotion::Free { .. } = body.motion {
+                body.stage_loads = implicit_loads(body, body_force);
+            }
+            let (velocity, omega, acceleration, alpha) = rates(body, &body.stage_loads, body_force);
             let i = &mut body.integration;
             i.sum_weights += weight;
             i.sum_loads = i.sum_loads.add_scaled(weight, &body.stage_loads);
@@ -90,9 +96,63 @@ where
     }
 }
 
-/// Rates of a body's frame: `(dx/dt, dθ/dt, dV/dt, dω/dt)`.
+/// The stage loads of a free body at the acceleration they produce: with `A₀` the
+/// acceleration its ghosts were placed with and `M_g` their lag mass, the loads
+/// `L(A₀) − M_g (A − A₀)` where `(1 + B M_g) A = R(L(A₀) + M_g A₀)` (`added_mass.rs`). The
+/// loads as evaluated where `M_g` is zero (the scheme's wall pass does not provide it).
+fn implicit_loads<const D: usize>(body: &Body<D>, body_force: &Vector<D>) -> Loads<D>
+where
+    Dim<D>: Rotations<D>,
+{
+    let m = &body.integration.ghost_mass;
+    let loads = &body.stage_loads;
+    let n = added_mass::dofs::<D>();
+    if m.iter().all(|row| row.iter().all(|v| *v == 0.0)) {
+        return *loads;
+    }
+    let s = &body.state;
+    let placed = added_mass::pack(&s.acceleration, &s.angular_acceleration);
+    let accel = |l: &Loads<D>| {
+        let (_, _, a, alpha) = rates(body, l, body_force);
+        added_mass::pack(&a, &alpha)
+    };
+    // the rates are affine in the loads: A = R₀ + B L, B's columns from unit loads
+    let r0 = accel(&Loads::zero());
+    let mut b = [[0.0; MAX_DOFS]; MAX_DOFS];
+    for j in 0..n {
+        let mut unit = [0.0; MAX_DOFS];
+        unit[j] = 1.0;
+        let r = accel(&added_mass::add_to_loads(&Loads::zero(), 1.0, &unit));
+        for i in 0..n {
+            b[i][j] = r[i] - r0[i];
+        }
+    }
+    let lagged = added_mass::add_to_loads(loads, 1.0, &added_mass::times(m, &placed, n));
+    let rhs = accel(&lagged);
+    let mut lhs = [[0.0; MAX_DOFS]; MAX_DOFS];
+    for i in 0..n {
+        for j in 0..n {
+            let mut bm = 0.0;
+            for k in 0..n {
+                bm += b[i][k] * m[k][j];
+            }
+            lhs[i][j] = bm + if i == j { 1.0 } else { 0.0 };
+        }
+    }
+    let Some(a) = added_mass::solve(lhs, rhs, n) else {
+        return *loads;
+    };
+    let mut change = [0.0; MAX_DOFS];
+    for k in 0..n {
+        change[k] = a[k] - placed[k];
+    }
+    added_mass::add_to_loads(loads, -1.0, &added_mass::times(m, &change, n))
+}
+
+/// Rates of a body's frame under `loads`: `(dx/dt, dθ/dt, dV/dt, dω/dt)`.
 fn rates<const D: usize>(
     body: &Body<D>,
+    loads: &Loads<D>,
     body_force: &Vector<D>,
 ) -> (Vector<D>, Angular<D>, Vector<D>, Angular<D>)
 where
@@ -107,7 +167,6 @@ where
         dofs,
     } = &body.motion
     {
-        let loads = &body.stage_loads;
         match (&body.shape, &body.mass_properties) {
             (Shape::Deforming { .. }, Some(m)) => {
                 // the centre of mass, at R c from the reference point, moving within the frame

@@ -7,7 +7,9 @@
 //! no-slip `u_g = 2 u_w − ũ_g`; free-slip mirrors only the normal component,
 //! `u_g = ũ_g + 2 [(u_w − ũ_g)·n] n` (Marrone et al. 2011, CMAME 200:1526). The ghost's density
 //! gradient is the one the extrapolation assumes, `∇ρ_g = ρ_g (f − a_g)/c0²` for the linear
-//! equation of state, so that the δ-term sees a consistent hydrostatic field.
+//! equation of state, so that the δ-term sees a consistent hydrostatic field. The pass also
+//! keeps `q_g = Σ_f ρ_f (r_g − r_f) W_gf / Σ_f W_gf`, by which `p_g` follows `a_g`, for the
+//! free bodies' stage solve (`added_mass.rs`).
 
 use super::{Ghosts, Slip};
 use crate::domain::Domain;
@@ -48,6 +50,7 @@ pub(crate) fn extrapolate<K: Kernel<D>, const D: usize, L: Lengths>(
         wall_velocity,
         wall_acceleration,
         pressure,
+        pressure_per_acceleration,
         density,
         velocity,
         density_gradient,
@@ -61,8 +64,9 @@ pub(crate) fn extrapolate<K: Kernel<D>, const D: usize, L: Lengths>(
         .zip(velocity.par_iter_mut())
         .zip(density_gradient.par_iter_mut())
         .zip(support.par_iter_mut())
+        .zip(pressure_per_acceleration.par_iter_mut())
         .enumerate()
-        .for_each(|(g, ((((p_g, rho_g), u_g), grad_g), support_g))| {
+        .for_each(|(g, (((((p_g, rho_g), u_g), grad_g), support_g), q_g))| {
             let xg = &position[g];
             let mut f_minus_a = [0.0; D];
             for k in 0..D {
@@ -71,6 +75,7 @@ pub(crate) fn extrapolate<K: Kernel<D>, const D: usize, L: Lengths>(
             let mut sum_w = 0.0;
             let mut sum_p = 0.0;
             let mut sum_u = [0.0; D];
+            let mut sum_q = [0.0; D];
             for &j in inp.list.of(inp.n_fluid + g) {
                 let j = j as usize;
                 if j >= inp.n_fluid {
@@ -82,6 +87,7 @@ pub(crate) fn extrapolate<K: Kernel<D>, const D: usize, L: Lengths>(
                 sum_p += w * (inp.p[j] + inp.rho[j] * dot(&f_minus_a, &r_gj));
                 for k in 0..D {
                     sum_u[k] += w * inp.u[j][k];
+                    sum_q[k] += w * inp.rho[j] * r_gj[k];
                 }
             }
             let uw = &wall_velocity[g];
@@ -90,9 +96,11 @@ pub(crate) fn extrapolate<K: Kernel<D>, const D: usize, L: Lengths>(
                 *p_g = sum_p / sum_w;
                 for k in 0..D {
                     sum_u[k] /= sum_w;
+                    q_g[k] = sum_q[k] / sum_w;
                 }
             } else {
                 *p_g = 0.0;
+                *q_g = [0.0; D];
                 sum_u = *uw;
             }
             *rho_g = inp.rho0 + *p_g / c2;

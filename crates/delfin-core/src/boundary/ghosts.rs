@@ -37,8 +37,15 @@ pub struct Ghosts<const D: usize> {
     pub velocity: Vec<Vector<D>>,
     /// Density gradient consistent with the extrapolation, ρ (f − a_w)/c0².
     pub density_gradient: Vec<Vector<D>>,
+    /// How the extrapolated pressure follows the wall's acceleration: `p_g` falls by
+    /// `q_g·δa_w` when `a_w` grows by `δa_w`, `q_g = Σ_f ρ_f (r_g − r_f) W_gf / Σ_f W_gf`
+    /// (`extrapolation.rs`).
+    pub pressure_per_acceleration: Vec<Vector<D>>,
     /// Force on the body from this ghost's pairs: pressure part.
     pub pressure_force: Vec<Vector<D>>,
+    /// How the pressure part follows the ghost's pressure: `∂F_g/∂p_g` (`loads.rs`); zero
+    /// where the scheme's own wall pass fills the forces.
+    pub force_per_pressure: Vec<Vector<D>>,
     /// Force on the body from this ghost's pairs: viscous part.
     pub viscous_force: Vec<Vector<D>>,
     /// With Morris et al.'s viscous term only (empty otherwise): the first moment
@@ -96,7 +103,9 @@ impl<const D: usize> Ghosts<D> {
         self.density.push(0.0);
         self.velocity.push(z);
         self.density_gradient.push(z);
+        self.pressure_per_acceleration.push(z);
         self.pressure_force.push(z);
+        self.force_per_pressure.push(z);
         self.viscous_force.push(z);
         self.support.push(0.0);
     }

@@ -58,6 +58,7 @@ pub(crate) fn ghost_loads<K: Kernel<D>, const D: usize, const VISCOUS: bool, L: 
 ) {
     let Ghosts {
         pressure_force,
+        force_per_pressure,
         viscous_force,
         viscous_lever,
         body,
@@ -66,6 +67,7 @@ pub(crate) fn ghost_loads<K: Kernel<D>, const D: usize, const VISCOUS: bool, L: 
     let body = &body[..];
     let forces = pressure_force
         .par_iter_mut()
+        .zip(force_per_pressure.par_iter_mut())
         .zip(viscous_force.par_iter_mut());
     if VISCOUS && inp.viscosity.is_morris() {
         // sized once: the ghosts' number is fixed
@@ -73,13 +75,15 @@ pub(crate) fn ghost_loads<K: Kernel<D>, const D: usize, const VISCOUS: bool, L: 
         forces
             .zip(viscous_lever.par_iter_mut())
             .enumerate()
-            .for_each(|(g, ((fp, fv), lever))| {
-                (*fp, *fv, *lever) = ghost_load::<K, D, true, true, L>(inp, reference, body, g);
+            .for_each(|(g, (((fp, dp), fv), lever))| {
+                (*fp, *dp, *fv, *lever) =
+                    ghost_load::<K, D, true, true, L>(inp, reference, body, g);
             });
     } else {
-        forces.enumerate().for_each(|(g, (fp, fv))| {
-            let (p, v, _) = ghost_load::<K, D, VISCOUS, false, L>(inp, reference, body, g);
+        forces.enumerate().for_each(|(g, ((fp, dp), fv))| {
+            let (p, d, v, _) = ghost_load::<K, D, VISCOUS, false, L>(inp, reference, body, g);
             *fp = p;
+            *dp = d;
             if VISCOUS {
                 *fv = v;
             }
@@ -87,15 +91,15 @@ pub(crate) fn ghost_loads<K: Kernel<D>, const D: usize, const VISCOUS: bool, L: 
     }
 }
 
-/// The pressure force, the viscous force and (with `MORRIS`) the viscous forces' first moment
-/// of ghost `g`'s pairs.
+/// The pressure force, its derivative by the ghost's pressure, the viscous force and (with
+/// `MORRIS`) the viscous forces' first moment of ghost `g`'s pairs.
 #[inline(always)]
 fn ghost_load<K: Kernel<D>, const D: usize, const VISCOUS: bool, const MORRIS: bool, L: Lengths>(
     inp: &LoadInputs<D, L>,
     reference: &[f64],
     body: &[u32],
     g: usize,
-) -> (Vector<D>, Vector<D>, [Vector<D>; D]) {
+) -> (Vector<D>, Vector<D>, Vector<D>, [Vector<D>; D]) {
     let n_fluid = inp.n_fluid;
     let a = n_fluid + g;
     let xg = &inp.x[a];
@@ -104,6 +108,7 @@ fn ghost_load<K: Kernel<D>, const D: usize, const VISCOUS: bool, const MORRIS: b
     let p_g = inp.p[a];
     let p_ref2 = 2.0 * reference[body[g] as usize];
     let mut pressure = [0.0; D];
+    let mut per_pressure = [0.0; D];
     let mut viscous = [0.0; D];
     let mut lever = [[0.0; D]; D];
     for &i in inp.list.of(a) {
@@ -121,6 +126,7 @@ fn ghost_load<K: Kernel<D>, const D: usize, const VISCOUS: bool, const MORRIS: b
         let pf = m_over_rho * (p_g + p_i_term) * fv;
         for k in 0..D {
             pressure[k] += pf * r_ig[k];
+            per_pressure[k] += m_over_rho * fv * r_ig[k];
         }
         if VISCOUS {
             let mut u_gi = [0.0; D];
@@ -157,5 +163,5 @@ fn ghost_load<K: Kernel<D>, const D: usize, const VISCOUS: bool, const MORRIS: b
             lever = lever.map(|row| row.map(|v| v * c));
         }
     }
-    (pressure, viscous, lever)
+    (pressure, per_pressure, viscous, lever)
 }

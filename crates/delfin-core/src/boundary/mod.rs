@@ -18,6 +18,7 @@
 //! their placing), `dynamics.rs` (free bodies), `extrapolation.rs` and `loads.rs` (the passes),
 //! `separation.rs` (pairs left out across a thin body).
 
+mod added_mass;
 mod body;
 pub mod deformation;
 mod dynamics;
@@ -236,6 +237,9 @@ where
                 }
             }
             body.stage_loads = loads;
+            if let RigidMotion::Free { .. } = body.motion {
+                body.integration.ghost_mass = added_mass::ghost_mass(body, g, domain);
+            }
         }
     }
 

@@ -93,6 +93,10 @@ pub trait Rotations<const D: usize> {
     ) -> Self::Angular;
     /// `a` with its locked components zeroed.
     fn lock(a: &Self::Angular, locks: &Self::Locks) -> Self::Angular;
+    /// Component `k` (below [`ANGULAR`](Self::ANGULAR)) of an angular quantity.
+    fn angular_component(a: &Self::Angular, k: usize) -> f64;
+    /// The angular quantity with component `k` 1 and the others 0.
+    fn angular_unit(k: usize) -> Self::Angular;
     /// The components, for files.
     fn angular_values(a: &Self::Angular) -> Vec<f64>;
     /// From [`angular_values`](Self::angular_values); `None` for the wrong count.

@@ -227,6 +227,16 @@ impl Rotations<3> for Dim<3> {
         r
     }
 
+    fn angular_component(a: &[f64; 3], k: usize) -> f64 {
+        a[k]
+    }
+
+    fn angular_unit(k: usize) -> [f64; 3] {
+        let mut e = [0.0; 3];
+        e[k] = 1.0;
+        e
+    }
+
     fn angular_values(a: &[f64; 3]) -> Vec<f64> {
         a.to_vec()
     }

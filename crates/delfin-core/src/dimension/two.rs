@@ -121,6 +121,14 @@ impl Rotations<2> for Dim<2> {
         }
     }
 
+    fn angular_component(a: &f64, _k: usize) -> f64 {
+        *a
+    }
+
+    fn angular_unit(_k: usize) -> f64 {
+        1.0
+    }
+
     fn angular_values(a: &f64) -> Vec<f64> {
         vec![*a]
     }
