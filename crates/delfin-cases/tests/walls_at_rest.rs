@@ -102,6 +102,40 @@ fn heavy_disc_sinks_with_its_added_mass() {
     assert!(disc.state.centre[1] < 0.5);
 }
 
+/// A disc ten times lighter than the water rises, and reaches the same fraction of the
+/// added-mass release acceleration as a disc of half the water's density (measured 0.69 and
+/// 0.70 of g(1 − ρ_b/ρ)/(1 + ρ_b/ρ); the check allows 5 %). The light disc's own mass is about
+/// a thirteenth of its inertia with the added mass, so a coupling that lost part of the added
+/// mass would move it far from the heavier disc's fraction. With the ghost pressure's dependence on the disc's acceleration
+/// taken from the previous stage the light disc's run stopped at step 4 (a density of 0.36 ρ0):
+/// the ghosts' share of the added mass is larger than the disc's own mass and the lag grew
+/// stage by stage; the stage solve (`delfin_core::boundary`, `added_mass.rs`) removes it.
+#[test]
+fn a_light_disc_rises_with_its_added_mass() {
+    let fraction = |density: f64| {
+        let h = Hydrostatic {
+            nx: 30,
+            re: 5000.0,
+            tf: 0.03,
+            output_interval: 0.03,
+            disc_radius: 0.15,
+            disc_free: true,
+            disc_density: density,
+            ..Default::default()
+        };
+        let f = run(&h, &options(&format!("rising-{density}"), 2));
+        let disc = &f.sim.boundary.bodies()[1];
+        assert!(disc.state.centre[1] > 0.5);
+        disc.state.velocity[1] / f.sim.time() / h.release_acceleration()
+    };
+    let (light, half) = (fraction(0.1), fraction(0.5));
+    assert!(light > 0.5 && light < 1.0, "light disc {light}");
+    assert!(
+        (light / half - 1.0).abs() < 0.05,
+        "light {light}, half {half}"
+    );
+}
+
 /// WCSPH with dynamic boundary particles keeps a tank at rest. Its pressure error near the walls
 /// is larger than with extrapolated ghosts (measured 5.9 % of ρ0 g H and 0.6 % of √(gH) at
 /// nx = 20, t = 1); the bounds are 1.5× those, a regression guard.
