@@ -62,6 +62,9 @@ pub struct Swimmer {
     pub free_sway: bool,
     /// Free to turn (held in the paper).
     pub free_yaw: bool,
+    /// The acoustic time-step factor, Δt = cfl h/c0 (unset: the scheme preset's, 1.5 for
+    /// δ⁺-SPH), for time-step studies.
+    pub cfl: Option<f64>,
     /// Tank length in L (long enough for the distance swum: the run stops being meaningful
     /// once the head nears the far wall).
     pub length: f64,
@@ -110,6 +113,7 @@ impl Default for Swimmer {
             t0: 1.0,
             free_sway: false,
             free_yaw: false,
+            cfl: None,
             length: 8.0,
             width: 4.0,
             start: 2.0,
@@ -191,6 +195,9 @@ impl Case for Swimmer {
             "0 (none) to 1000 periods",
         )?;
         ftle::validate(self.ftle_start, self.ftle_interval, self.tf())?;
+        if let Some(c) = self.cfl {
+            check_range("cfl", c, 1e-3, 1.5, "0.001 to 1.5 (the preset's)")?;
+        }
         // the foil must start clear of the walls by more than the clearance the run keeps
         // (its tail at start − 1; its half-thickness 0.06 L plus the wave's reach sideways)
         if self.start < 1.05 + WALL_CLEARANCE - 1e-9 {
@@ -226,6 +233,9 @@ impl Case for Swimmer {
             },
         };
         let mut built = self.foil().build(motion)?;
+        if let Some(c) = self.cfl {
+            built.parameters.cfl = c;
+        }
         if self.ftle_interval > 0.0 {
             built.fluid.track_shifts();
         }
@@ -437,61 +447,5 @@ impl Monitor for FreeMonitor {
 }
 
 #[cfg(test)]
-mod tests {
-    use super::*;
-
-    fn at_start(case: &Swimmer) -> Simulation<2> {
-        let s = case.setup().expect("setup");
-        Simulation::with_boundary(s.parameters, s.fluid, s.boundary, s.domain).expect("sim")
-    }
-
-    #[test]
-    fn the_run_halts_once_the_foil_nears_a_wall() {
-        let case = Swimmer {
-            nx: 30,
-            length: 3.0,
-            width: 1.0,
-            start: 1.5,
-            ..Default::default()
-        };
-        let sim = at_start(&case);
-        let monitor = |tank| FreeMonitor {
-            wave: case.foil().wave(),
-            tank,
-            picture_interval: 0.0,
-            last: None,
-            ftle: None,
-        };
-        assert_eq!(monitor(case.tank()).halt(&sim), None);
-        // the same foil in a tank whose right wall is 0.2 L ahead of the head
-        let head = sim.boundary.bodies()[foil_index(&sim).unwrap()]
-            .state
-            .centre[0];
-        let why = monitor(([0.0, 0.0], [head + 0.2, 1.0]))
-            .halt(&sim)
-            .expect("halt");
-        assert!(
-            why.contains("right wall") && why.contains("`length`"),
-            "{why}"
-        );
-        let why = monitor(([head - 1.1, 0.0], [case.length, 1.0]))
-            .halt(&sim)
-            .expect("halt");
-        assert!(why.contains("left wall"), "{why}");
-    }
-
-    #[test]
-    fn a_foil_starting_too_close_to_a_wall_is_refused() {
-        let close = Swimmer {
-            start: 1.2,
-            ..Default::default()
-        };
-        assert_eq!(close.validate().unwrap_err().field, "start");
-        let narrow = Swimmer {
-            width: 1.0,
-            h_max: 0.2,
-            ..Default::default()
-        };
-        assert_eq!(narrow.validate().unwrap_err().field, "width");
-    }
-}
+#[path = "free_tests.rs"]
+mod tests;
