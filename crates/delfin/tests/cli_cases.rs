@@ -201,6 +201,22 @@ fn the_swimmer_envelope_keys_are_checked() {
     }
 }
 
+/// The free swimmer's optional `cfl` (the time-step factor) is taken up to the preset's 1.5
+/// and refused above it or as text.
+#[test]
+fn the_swimmer_cfl_key_is_checked() {
+    let out = ok(&run(&["check", "swimmer", "--set", "cfl=0.75"]), "check cfl");
+    assert!(out.contains("ok"), "{out}");
+    input_error(
+        &run(&["check", "swimmer", "--set", "cfl=2"]),
+        &["cfl", "0.001 to 1.5"],
+    );
+    input_error(
+        &run(&["check", "swimmer", "--set", "cfl=fast"]),
+        &["cfl", "float"],
+    );
+}
+
 #[test]
 fn bad_input_writes_nothing() {
     let dir = tempfile::tempdir().unwrap();
