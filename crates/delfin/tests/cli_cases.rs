@@ -205,7 +205,10 @@ fn the_swimmer_envelope_keys_are_checked() {
 /// and refused above it or as text.
 #[test]
 fn the_swimmer_cfl_key_is_checked() {
-    let out = ok(&run(&["check", "swimmer", "--set", "cfl=0.75"]), "check cfl");
+    let out = ok(
+        &run(&["check", "swimmer", "--set", "cfl=0.75"]),
+        "check cfl",
+    );
     assert!(out.contains("ok"), "{out}");
     input_error(
         &run(&["check", "swimmer", "--set", "cfl=2"]),
