@@ -84,6 +84,15 @@ fn buoyancy_of_a_submerged_disc() {
 /// viscosity drag, both slowing it), and not much less (measured 0.93 of it at t = 0.03).
 #[test]
 fn heavy_disc_sinks_with_its_added_mass() {
+    let (ratio, height) = released_disc(2.0, "sinking");
+    assert!(ratio > 0.8 && ratio < 1.0, "acceleration ratio {ratio}");
+    assert!(height < 0.5);
+}
+
+/// A free disc of `density` (in ρ0) released at rest at the centre of the nx = 30 tank, run to
+/// t = 0.03: its mean acceleration as a fraction of the unbounded added-mass value, and its
+/// height at the end.
+fn released_disc(density: f64, name: &str) -> (f64, f64) {
     let h = Hydrostatic {
         nx: 30,
         re: 5000.0,
@@ -91,44 +100,32 @@ fn heavy_disc_sinks_with_its_added_mass() {
         output_interval: 0.03,
         disc_radius: 0.15,
         disc_free: true,
-        disc_density: 2.0,
+        disc_density: density,
         ..Default::default()
     };
-    let f = run(&h, &options("sinking", 2));
+    let f = run(&h, &options(name, 2));
     let disc = &f.sim.boundary.bodies()[1];
     let mean_acceleration = disc.state.velocity[1] / f.sim.time();
-    let ratio = mean_acceleration / h.release_acceleration();
-    assert!(ratio > 0.8 && ratio < 1.0, "acceleration ratio {ratio}");
-    assert!(disc.state.centre[1] < 0.5);
+    (
+        mean_acceleration / h.release_acceleration(),
+        disc.state.centre[1],
+    )
 }
 
 /// A disc ten times lighter than the water rises, and reaches the same fraction of the
 /// added-mass release acceleration as a disc of half the water's density (measured 0.69 and
 /// 0.70 of g(1 − ρ_b/ρ)/(1 + ρ_b/ρ); the check allows 5 %). The light disc's own mass is about
 /// a thirteenth of its inertia with the added mass, so a coupling that lost part of the added
-/// mass would move it far from the heavier disc's fraction. With the ghost pressure's dependence on the disc's acceleration
-/// taken from the previous stage the light disc's run stopped at step 4 (a density of 0.36 ρ0):
-/// the ghosts' share of the added mass is larger than the disc's own mass and the lag grew
-/// stage by stage; the stage solve (`delfin_core::boundary`, `added_mass.rs`) removes it.
+/// mass would move it far from the heavier disc's fraction. With the ghost pressure's
+/// dependence on the disc's acceleration taken from the previous stage, the light disc's run
+/// stopped at step 4 (a density of 0.36 ρ0): the ghosts' share of the added mass is larger
+/// than the disc's own mass, and the lag grew stage by stage. The stage solve
+/// (`delfin_core::boundary`, `added_mass.rs`) removes it.
 #[test]
 fn a_light_disc_rises_with_its_added_mass() {
-    let fraction = |density: f64| {
-        let h = Hydrostatic {
-            nx: 30,
-            re: 5000.0,
-            tf: 0.03,
-            output_interval: 0.03,
-            disc_radius: 0.15,
-            disc_free: true,
-            disc_density: density,
-            ..Default::default()
-        };
-        let f = run(&h, &options(&format!("rising-{density}"), 2));
-        let disc = &f.sim.boundary.bodies()[1];
-        assert!(disc.state.centre[1] > 0.5);
-        disc.state.velocity[1] / f.sim.time() / h.release_acceleration()
-    };
-    let (light, half) = (fraction(0.1), fraction(0.5));
+    let (light, light_height) = released_disc(0.1, "rising-light");
+    let (half, half_height) = released_disc(0.5, "rising-half");
+    assert!(light_height > 0.5 && half_height > 0.5);
     assert!(light > 0.5 && light < 1.0, "light disc {light}");
     assert!(
         (light / half - 1.0).abs() < 0.05,
