@@ -103,6 +103,18 @@ where
     v
 }
 
+/// The angular part of a generalised vector.
+pub(super) fn unpack_angular<const D: usize>(v: &[f64; MAX_DOFS]) -> Angular<D>
+where
+    Dim<D>: Rotations<D>,
+{
+    let mut a = Dim::<D>::zero();
+    for k in 0..<Dim<D> as Rotations<D>>::ANGULAR {
+        a = Dim::<D>::add_scaled(&a, v[D + k], &Dim::<D>::angular_unit(k));
+    }
+    a
+}
+
 /// `loads` with `s × (generalised vector v)` added to its force and torque.
 pub(super) fn add_to_loads<const D: usize>(
     loads: &Loads<D>,
@@ -238,6 +250,7 @@ mod tests {
             m[0][0] > 0.05 && m[1][1] > 0.05 && m[2][2] > 0.0001,
             "{m:?}"
         );
+        b.solve_free_bodies(&[0.0; 2], &domain);
         b.stage(&[0.0; 2], 0.1, 1.0, true);
         let body = &b.bodies()[0];
         let (a, alpha) = (body.state.acceleration, body.state.angular_acceleration);
@@ -259,6 +272,24 @@ mod tests {
         }
         // the lag changed them: the test is not of a body the correction leaves alone
         assert!((got[0] - base[0]).abs() > 1e-4);
+        // and the ghosts' pressure changes, pair by pair, give the fluid the opposite change
+        let g = &b.ghosts;
+        let mut from_ghosts = [0.0; 3];
+        for k in 0..8 {
+            let arm = domain.displacement(&g.position[k], &[1.0, 1.0]);
+            let df = g.force_per_pressure[k].map(|v| v * g.pressure_change[k]);
+            from_ghosts[0] += df[0];
+            from_ghosts[1] += df[1];
+            from_ghosts[2] += arm[0] * df[1] - arm[1] * df[0];
+        }
+        for i in 0..3 {
+            let d = got[i] - base[i];
+            assert!(
+                (from_ghosts[i] - d).abs() < 1e-14,
+                "{i}: {} vs {d}",
+                from_ghosts[i]
+            );
+        }
     }
 
     #[test]
@@ -268,8 +299,10 @@ mod tests {
         b.begin_step();
         b.sum_stage_loads(&domain);
         let evaluated = b.bodies()[0].stage_loads;
+        b.solve_free_bodies(&[0.0; 2], &domain);
         b.stage(&[0.0; 2], 0.1, 1.0, true);
         assert_eq!(b.bodies()[0].stage_loads, evaluated);
+        assert!(b.ghosts.pressure_change.iter().all(|d| *d == 0.0));
         assert_eq!(
             b.bodies()[0].state.acceleration[0],
             evaluated.force[0] / 0.05

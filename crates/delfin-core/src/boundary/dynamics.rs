@@ -16,7 +16,8 @@ use super::body::{Body, Loads, Shape};
 use super::motion::RigidMotion;
 use super::Boundary;
 use crate::dimension::{Angular, Dim, Rotations};
-use crate::vector::Vector;
+use crate::domain::Domain;
+use crate::vector::{dot, Vector};
 
 impl<const D: usize> Boundary<D>
 where
@@ -32,16 +33,38 @@ where
         }
     }
 
-    /// One integrator stage for the bodies, mirroring the fluid's: evaluates each free body's
-    /// rates from its stage loads and `body_force` (the loads taken at the acceleration they
-    /// produce, `added_mass.rs`), accumulates `weight × rates`, and sets the state to
-    /// `saved + c × rates` (prescribed bodies take their state at `t0 + c` at the next
-    /// [`place`](Self::place)).
-    pub(crate) fn stage(&mut self, body_force: &Vector<D>, c: f64, weight: f64, first: bool) {
+    /// After each evaluation's loads: each free body's stage loads taken at the acceleration
+    /// they produce (`added_mass.rs`), and the change this makes to each of its ghosts'
+    /// pressure in [`Ghosts::pressure_change`](super::Ghosts), for the fluid's rates.
+    pub(crate) fn solve_free_bodies(&mut self, body_force: &Vector<D>, domain: &Domain<D>) {
+        let ghosts = &mut self.ghosts;
         for body in &mut self.bodies {
             if let RigidMotion::Free { .. } = body.motion {
-                body.stage_loads = implicit_loads(body, body_force);
+                let (loads, change) = implicit_loads(body, body_force);
+                body.stage_loads = loads;
+                let s = &body.state;
+                let rotation = added_mass::unpack_angular::<D>(&change);
+                for g in body.ghost_range() {
+                    let arm = domain.displacement(&ghosts.position[g], &s.centre);
+                    let turning = Dim::<D>::cross(&rotation, &arm);
+                    let mut da = [0.0; D];
+                    for k in 0..D {
+                        da[k] = change[k] + turning[k];
+                    }
+                    ghosts.pressure_change[g] = -dot(&ghosts.pressure_per_acceleration[g], &da);
+                }
             }
+        }
+    }
+
+    /// One integrator stage for the bodies, mirroring the fluid's: evaluates each free body's
+    /// rates from its stage loads and `body_force` (the loads [`solve_free_bodies`] left),
+    /// accumulates `weight × rates`, and sets the state to `saved + c × rates` (prescribed
+    /// bodies take their state at `t0 + c` at the next [`place`](Self::place)).
+    ///
+    /// [`solve_free_bodies`]: Self::solve_free_bodies
+    pub(crate) fn stage(&mut self, body_force: &Vector<D>, c: f64, weight: f64, first: bool) {
+        for body in &mut self.bodies {
             let (velocity, omega, acceleration, alpha) = rates(body, &body.stage_loads, body_force);
             let i = &mut body.integration;
             i.sum_weights += weight;
@@ -99,16 +122,21 @@ where
 /// The stage loads of a free body at the acceleration they produce: with `A₀` the
 /// acceleration its ghosts were placed with and `M_g` their lag mass, the loads
 /// `L(A₀) − M_g (A − A₀)` where `(1 + B M_g) A = R(L(A₀) + M_g A₀)` (`added_mass.rs`). The
-/// loads as evaluated where `M_g` is zero (the scheme's wall pass does not provide it).
-fn implicit_loads<const D: usize>(body: &Body<D>, body_force: &Vector<D>) -> Loads<D>
+/// loads as evaluated where `M_g` is zero (the scheme's wall pass does not provide it). Also
+/// returns the change `A − A₀` (zero where the loads are kept).
+fn implicit_loads<const D: usize>(
+    body: &Body<D>,
+    body_force: &Vector<D>,
+) -> (Loads<D>, [f64; MAX_DOFS])
 where
     Dim<D>: Rotations<D>,
 {
     let m = &body.integration.ghost_mass;
     let loads = &body.stage_loads;
     let n = added_mass::dofs::<D>();
+    let unchanged = (*loads, [0.0; MAX_DOFS]);
     if m.iter().all(|row| row.iter().all(|v| *v == 0.0)) {
-        return *loads;
+        return unchanged;
     }
     let s = &body.state;
     let placed = added_mass::pack(&s.acceleration, &s.angular_acceleration);
@@ -140,13 +168,14 @@ where
         }
     }
     let Some(a) = added_mass::solve(lhs, rhs, n) else {
-        return *loads;
+        return unchanged;
     };
     let mut change = [0.0; MAX_DOFS];
     for k in 0..n {
         change[k] = a[k] - placed[k];
     }
-    added_mass::add_to_loads(loads, -1.0, &added_mass::times(m, &change, n))
+    let solved = added_mass::add_to_loads(loads, -1.0, &added_mass::times(m, &change, n));
+    (solved, change)
 }
 
 /// Rates of a body's frame under `loads`: `(dx/dt, dθ/dt, dV/dt, dω/dt)`.

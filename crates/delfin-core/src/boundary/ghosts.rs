@@ -41,6 +41,9 @@ pub struct Ghosts<const D: usize> {
     /// `q_g·δa_w` when `a_w` grows by `δa_w`, `q_g = Σ_f ρ_f (r_g − r_f) W_gf / Σ_f W_gf`
     /// (`extrapolation.rs`).
     pub pressure_per_acceleration: Vec<Vector<D>>,
+    /// The change of the ghost's pressure that the free bodies' stage solve makes,
+    /// `−q_g·δa_g` (`added_mass.rs`), 0 elsewhere; the fluid's rates take it up pair by pair.
+    pub pressure_change: Vec<f64>,
     /// Force on the body from this ghost's pairs: pressure part.
     pub pressure_force: Vec<Vector<D>>,
     /// How the pressure part follows the ghost's pressure: `∂F_g/∂p_g` (`loads.rs`); zero
@@ -104,6 +107,7 @@ impl<const D: usize> Ghosts<D> {
         self.velocity.push(z);
         self.density_gradient.push(z);
         self.pressure_per_acceleration.push(z);
+        self.pressure_change.push(0.0);
         self.pressure_force.push(z);
         self.force_per_pressure.push(z);
         self.viscous_force.push(z);

@@ -165,3 +165,37 @@ fn ghost_load<K: Kernel<D>, const D: usize, const VISCOUS: bool, const MORRIS: b
     }
     (pressure, per_pressure, viscous, lever)
 }
+
+/// Adds to the fluid's accelerations `du` the pair terms of the free bodies' stage solve:
+/// ghost `g`'s pressure changes by `δp_g` ([`Ghosts::pressure_change`]), so each fluid
+/// neighbour's acceleration changes by `−(δp_g/ρ_i) V_g ∇_i W_ig`, the same pair's part of the
+/// momentum equation, and the body's loads by minus its sum (`added_mass.rs`): fluid and body
+/// keep their total momentum. Ghost by ghost in order, so the sums do not depend on the
+/// thread count.
+pub(crate) fn take_up_pressure_changes<K: Kernel<D>, const D: usize, L: Lengths>(
+    inp: &LoadInputs<D, L>,
+    ghosts: &Ghosts<D>,
+    du: &mut [Vector<D>],
+) {
+    let n_fluid = inp.n_fluid;
+    for (g, &dp) in ghosts.pressure_change.iter().enumerate() {
+        if dp == 0.0 {
+            continue;
+        }
+        let a = n_fluid + g;
+        let xg = &inp.x[a];
+        let vg = inp.volume[a];
+        for &i in inp.list.of(a) {
+            let i = i as usize;
+            if i >= n_fluid {
+                continue;
+            }
+            let h = inp.lengths.pair(i, a);
+            let (r_ig, _r, _w, f) = pair_geometry::<K, D>(inp.domain, &inp.x[i], xg, h);
+            let c = -dp * f * vg / inp.rho[i];
+            for k in 0..D {
+                du[i][k] += c * r_ig[k];
+            }
+        }
+    }
+}

@@ -4,7 +4,7 @@ use super::rates::{rates, RateInputs, RateOutputs, Viscosity};
 use super::renormalisation::renormalised_density_gradient;
 use super::volume::hold_volume;
 use super::DeltaSph;
-use crate::boundary::{ghost_loads, Boundary, LoadInputs};
+use crate::boundary::{ghost_loads, take_up_pressure_changes, Boundary, LoadInputs};
 use crate::context::Evaluation;
 use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
@@ -194,6 +194,12 @@ where
                 ghost_loads::<K, D, false, L>(&loads, load_reference, ghosts);
             }
             boundary.sum_stage_loads(domain);
+            if boundary.has_free_bodies() {
+                let mut f = [0.0; D];
+                f.copy_from_slice(&prm.body_force[..D]);
+                boundary.solve_free_bodies(&f, domain);
+                take_up_pressure_changes::<K, D, L>(&loads, &boundary.ghosts, &mut self.du);
+            }
             context.count_pass("loads", start);
         }
         Ok(())
