@@ -113,7 +113,7 @@ fn released_disc(density: f64, name: &str) -> (f64, f64) {
 }
 
 /// A disc ten times lighter than the water rises, and reaches the same fraction of the
-/// added-mass release acceleration as a disc of half the water's density (measured 0.69 and
+/// added-mass release acceleration as a disc of half the water's density (measured 0.68 and
 /// 0.70 of g(1 − ρ_b/ρ)/(1 + ρ_b/ρ); the check allows 5 %). The light disc's own mass is about
 /// a thirteenth of its inertia with the added mass, so a coupling that lost part of the added
 /// mass would move it far from the heavier disc's fraction. With the ghost pressure's
