@@ -16,9 +16,11 @@
 //! `L(A) = L(A₀) − M_g (A − A₀)`, `M_g[i][j] = Σ_g (G_g, r_g × G_g)_i (q_g·∂a_g/∂A_j)`.
 //! The body's rates are affine in its loads, `A = R₀ + B L`, so each stage solves
 //! `(1 + B M_g) A = R₀ + B (L(A₀) + M_g A₀)` and the body moves with `L(A)`: the fixed point
-//! that the lagged stages would approach if they converged. Everything else in the ghost
-//! pressure (the fluid's pressure, the body force, the deformation's own acceleration) stays as
-//! evaluated.
+//! that the lagged stages would approach if they converged. The fluid takes up the same change
+//! of each ghost's pressure, `δp_g = −q_g·δa_g`, pair by pair (`loads.rs`,
+//! `take_up_pressure_changes`), so that fluid and body keep their total momentum. Everything
+//! else in the ghost pressure (the fluid's pressure, the body force, the deformation's own
+//! acceleration) stays as evaluated.
 
 use super::body::{Body, Loads};
 use super::Ghosts;
