@@ -42,15 +42,16 @@ where
             if let RigidMotion::Free { .. } = body.motion {
                 let (loads, change) = implicit_loads(body, body_force);
                 body.stage_loads = loads;
-                let s = &body.state;
+                let centre = &body.state.centre;
+                let mut translation = [0.0; D];
+                translation.copy_from_slice(&change[..D]);
                 let rotation = added_mass::unpack_angular::<D>(&change);
+                let still = Dim::<D>::zero();
                 for g in body.ghost_range() {
-                    let arm = domain.displacement(&ghosts.position[g], &s.centre);
-                    let turning = Dim::<D>::cross(&rotation, &arm);
-                    let mut da = [0.0; D];
-                    for k in 0..D {
-                        da[k] = change[k] + turning[k];
-                    }
+                    let arm = domain.displacement(&ghosts.position[g], centre);
+                    // the wall's acceleration change δa + δα × r (no velocity terms)
+                    let (_, da) =
+                        Dim::<D>::point_motion(&[0.0; D], &still, &translation, &rotation, &arm);
                     ghosts.pressure_change[g] = -dot(&ghosts.pressure_per_acceleration[g], &da);
                 }
             }
