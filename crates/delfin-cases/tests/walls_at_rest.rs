@@ -1,6 +1,6 @@
 //! Fluid at rest next to walls and bodies: the hydrostatic tank (with δ-SPH, δ⁺-SPH's free
-//! surface and WCSPH's dynamic boundaries), the buoyancy of a submerged disc, a heavy disc
-//! sinking with its added mass, and a closed body in a uniform pressure.
+//! surface and WCSPH's dynamic boundaries), the buoyancy of a submerged disc, heavy and light
+//! discs released with their added mass, and a closed body in a uniform pressure.
 
 mod common;
 
@@ -80,8 +80,9 @@ fn buoyancy_of_a_submerged_disc() {
 }
 
 /// A heavy free disc released from rest accelerates at most at the unbounded added-mass value
-/// g (ρ_b − ρ)/(ρ_b + ρ) (C_a = 1, Lamb 1932 §92; the tank's confinement adds mass and the
-/// viscosity drag, both slowing it), and not much less (measured 0.93 of it at t = 0.03).
+/// g (ρ_b − ρ)/(ρ_b + ρ) (C_a = 1, Lamb 1932 §92; at this resolution the effective added mass
+/// is 1.38 ρ A, which slows it, and the buoyancy 5 % short, which speeds it), and not much
+/// less (measured 0.93 of it at t = 0.03).
 #[test]
 fn heavy_disc_sinks_with_its_added_mass() {
     let (ratio, height) = released_disc(2.0, "sinking");
@@ -89,20 +90,26 @@ fn heavy_disc_sinks_with_its_added_mass() {
     assert!(height < 0.5);
 }
 
-/// A free disc of `density` (in ρ0) released at rest at the centre of the nx = 30 tank, run to
-/// t = 0.03: its mean acceleration as a fraction of the unbounded added-mass value, and its
-/// height at the end.
-fn released_disc(density: f64, name: &str) -> (f64, f64) {
-    let h = Hydrostatic {
+/// The nx = 30 tank of the released-disc tests, run to t = 0.03 with one output at the end:
+/// a disc of `density` (in ρ0) at its centre, free in heave or fixed.
+fn disc_tank(density: f64, free: bool) -> Hydrostatic {
+    Hydrostatic {
         nx: 30,
         re: 5000.0,
         tf: 0.03,
         output_interval: 0.03,
         disc_radius: 0.15,
-        disc_free: true,
+        disc_free: free,
         disc_density: density,
         ..Default::default()
-    };
+    }
+}
+
+/// A free disc of `density` (in ρ0) released at rest at the centre of the nx = 30 tank, run to
+/// t = 0.03: its mean acceleration as a fraction of the unbounded added-mass value, and its
+/// height at the end.
+fn released_disc(density: f64, name: &str) -> (f64, f64) {
+    let h = disc_tank(density, true);
     let f = run(&h, &options(name, 2));
     let disc = &f.sim.boundary.bodies()[1];
     let mean_acceleration = disc.state.velocity[1] / f.sim.time();
@@ -110,6 +117,39 @@ fn released_disc(density: f64, name: &str) -> (f64, f64) {
         mean_acceleration / h.release_acceleration(),
         disc.state.centre[1],
     )
+}
+
+/// With the buoyancy that the disc held fixed feels over the same 0.03 s (β = 0.948 of
+/// ρ0 g A at nx = 30, the lattice's discretisation error: 0.983 and 0.993 at nx = 40 and 60),
+/// a rising and a sinking disc share one added-mass coefficient `C_a = (β − ρ_b) g / a − ρ_b`:
+/// measured 1.433 (density 0.1) and 1.377 (density 2), 4 % apart. Taken with the full
+/// buoyancy (β = 1), the same two runs give 1.53 and 1.21, 23 % apart: the buoyancy deficit is
+/// why rising discs reach a smaller fraction of the added-mass acceleration (0.68) than
+/// sinking ones (0.93). Bound: 8 %, twice the measured spread (docs/validation.md, "Light
+/// bodies").
+#[test]
+fn rising_and_sinking_discs_share_one_added_mass() {
+    let fixed = disc_tank(1.0, false);
+    let o = options("held-disc", 2);
+    run(&fixed, &o);
+    let series = std::fs::read_to_string(o.out.join("series.csv")).unwrap();
+    let last = series.lines().last().unwrap();
+    let beta: f64 = last.rsplit(',').next().unwrap().parse().unwrap();
+    assert!(beta > 0.9 && beta < 1.0, "buoyancy ratio {beta}");
+    let coefficient = |density: f64, name: &str| {
+        let (ratio, _) = released_disc(density, name);
+        let a = ratio * disc_tank(density, true).release_acceleration();
+        (beta - density) * fixed.gravity / a - density
+    };
+    let (light, heavy) = (
+        coefficient(0.1, "shared-light"),
+        coefficient(2.0, "shared-heavy"),
+    );
+    assert!(light > 1.0 && heavy > 1.0, "C_a {light} and {heavy}");
+    assert!(
+        (light / heavy - 1.0).abs() < 0.08,
+        "C_a {light} rising, {heavy} sinking"
+    );
 }
 
 /// A disc ten times lighter than the water rises, and reaches the same fraction of the
