@@ -112,6 +112,12 @@ pub trait Case: Send + Sync {
         Ok(())
     }
 
+    /// The keys that set how long the run lasts: the only ones `delfin resume DIR --set` may
+    /// change ([`crate::driver::extend_with_limits`]).
+    fn end_keys(&self) -> &'static [&'static str] {
+        &["tf"]
+    }
+
     /// The figures `delfin sweep` draws against each varied parameter (scalars of the
     /// run's `summary.json`); empty, the default: every number the run reports.
     fn sweep_quantities(&self) -> &'static [&'static str] {

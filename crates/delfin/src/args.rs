@@ -92,6 +92,10 @@ pub enum Command {
         /// Worker threads (default: all cores; results do not depend on it).
         #[arg(long, allow_negative_numbers = true)]
         threads: Option<usize>,
+        /// Run to another end time: `tf=…` (`cycles=…` for the swimmers), the only keys a
+        /// resume may change (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        sets: Vec<String>,
     },
 }
 

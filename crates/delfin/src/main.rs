@@ -36,7 +36,9 @@ fn dispatch(command: Command, quiet: bool) -> Result<(), Failure> {
             Ok(())
         }
         Command::Sweep(a) => commands::sweep::run(&a, quiet),
-        Command::Resume { dir, threads } => commands::resume::run(&dir, threads, quiet),
+        Command::Resume { dir, threads, sets } => {
+            commands::resume::run(&dir, threads, &sets, quiet)
+        }
     }
 }
 

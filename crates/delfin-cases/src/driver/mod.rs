@@ -112,6 +112,52 @@ pub fn run_with_limits(
     limits: Limits,
     progress: &mut (dyn Progress + Send),
 ) -> Result<Finished, CaseError> {
+    let start = if resume { Start::Resume } else { Start::Fresh };
+    launch(case, options, start, limits, progress)
+}
+
+/// Resumes the run in `options.out` from its checkpoint with `case` in place of `saved`, the
+/// case the checkpoint was written with, where the two differ only in how long the run lasts:
+/// in the case's [`Case::end_keys`] and nothing its set-up is built from
+/// ([`resume::check_extension`]). The steps do not depend on the end time (only the last one is
+/// cut to land on it, and no checkpoint is written at the end), so the run continues exactly as
+/// one started with the new end time would have. `case.toml` is rewritten only once every file
+/// of the directory has been checked.
+pub fn extend_with_limits(
+    case: &dyn Case,
+    saved: &dyn Case,
+    options: &DriverOptions,
+    limits: Limits,
+    progress: &mut (dyn Progress + Send),
+) -> Result<Finished, CaseError> {
+    resume::check_extension(saved, case)?;
+    launch(
+        case,
+        options,
+        Start::Extend(saved.resolved()),
+        limits,
+        progress,
+    )
+}
+
+/// How a run begins.
+enum Start {
+    /// From the case's initial state.
+    Fresh,
+    /// From the checkpoint, with the case it was written with.
+    Resume,
+    /// From the checkpoint, with a later or earlier end time than the case it was written with
+    /// (that case's resolved file).
+    Extend(String),
+}
+
+fn launch(
+    case: &dyn Case,
+    options: &DriverOptions,
+    start: Start,
+    limits: Limits,
+    progress: &mut (dyn Progress + Send),
+) -> Result<Finished, CaseError> {
     crate::guard::check_size(case, limits)?;
     let setup = case.setup()?;
     let pool = rayon::ThreadPoolBuilder::new()
@@ -123,17 +169,18 @@ pub fn run_with_limits(
                 options.threads
             ))
         })?;
-    pool.install(|| run_in_pool(case, setup, options, resume, limits, progress))
+    pool.install(|| run_in_pool(case, setup, options, start, limits, progress))
 }
 
 fn run_in_pool(
     case: &dyn Case,
     setup: Setup,
     options: &DriverOptions,
-    resume: bool,
+    start: Start,
     limits: Limits,
     progress: &mut (dyn Progress + Send),
 ) -> Result<Finished, CaseError> {
+    let resume = !matches!(start, Start::Fresh);
     let out = &options.out;
     let Setup {
         parameters,
@@ -152,6 +199,11 @@ fn run_in_pool(
         .map(|b| b.name.clone())
         .collect();
     let resolved = case.resolved();
+    // the case the checkpoint and the directory's case.toml were written with
+    let saved = match &start {
+        Start::Extend(text) => text.as_str(),
+        _ => resolved.as_str(),
+    };
     let mut record = record::start(
         case,
         &parameters,
@@ -175,7 +227,7 @@ fn run_in_pool(
         let plan = check_resume(
             out,
             &mut sim,
-            &resolved,
+            saved,
             tf,
             monitor.as_ref(),
             &names,
@@ -184,7 +236,7 @@ fn run_in_pool(
         )?;
         // everything is checked: from here on the directory is written
         clear_temporaries(out, &names)?;
-        if plan.restore_case {
+        if plan.restore_case || matches!(start, Start::Extend(_)) {
             let case_path = out.join("case.toml");
             delfin_io::atomic_write(&case_path, resolved.as_bytes())
                 .map_err(CaseError::io(&case_path))?;

@@ -4,6 +4,7 @@
 //! where one is missing, its reconstruction from the frames on disk) listing one existing frame
 //! per output. Only when all of it holds does the resume cut the files back and append.
 
+use crate::case::Case;
 use crate::error::CaseError;
 use delfin_io::table::{CsvAppender, KeptRows};
 use delfin_io::vtk::Collection;
@@ -96,6 +97,56 @@ pub(super) fn plan(
         collections,
         restore_case,
     })
+}
+
+/// `extended` may replace `saved`, the case a checkpoint was written with, on resume: the two
+/// resolved files differ only in `saved`'s [`Case::end_keys`], and the set-ups built from
+/// them (scheme parameters, fluid particles, walls and bodies, domain, output interval) are
+/// the same to the bit. A key such as the towed foil's tank length that follows the end time
+/// by default is written out in the resolved file, so it does not change with it.
+pub(super) fn check_extension(saved: &dyn Case, extended: &dyn Case) -> Result<(), CaseError> {
+    let table = |c: &dyn Case| -> toml::Table {
+        toml::from_str(&c.resolved()).expect("a resolved case parses")
+    };
+    let (before, after) = (table(saved), table(extended));
+    let keys: BTreeSet<&String> = before.keys().chain(after.keys()).collect();
+    let ends = saved.end_keys();
+    let others: Vec<String> = keys
+        .into_iter()
+        .filter(|k| before.get(*k) != after.get(*k) && !ends.contains(&k.as_str()))
+        .map(|k| format!("`{k}`"))
+        .collect();
+    let allowed = ends
+        .iter()
+        .map(|k| format!("`{k}`"))
+        .collect::<Vec<_>>()
+        .join(", ");
+    if !others.is_empty() {
+        return Err(refused(format!(
+            "{} cannot change on resume (allowed: {allowed}, how long the run lasts); start a fresh run",
+            others.join(", ")
+        )));
+    }
+    let (a, b) = (saved.setup()?, extended.setup()?);
+    let differs = [
+        (a.parameters != b.parameters, "scheme parameters"),
+        (a.fluid != b.fluid, "fluid particles"),
+        (a.domain != b.domain, "domain"),
+        (
+            a.output_interval.to_bits() != b.output_interval.to_bits(),
+            "output interval",
+        ),
+        (
+            format!("{:?}", a.boundary) != format!("{:?}", b.boundary),
+            "walls and bodies",
+        ),
+    ];
+    if let Some((_, what)) = differs.iter().find(|(d, _)| *d) {
+        return Err(refused(format!(
+            "the new {allowed} changes the run's {what}, not only its end time; start a fresh run"
+        )));
+    }
+    Ok(())
 }
 
 /// `case.toml` agrees with the checkpoint's copy (true: it is missing and will be restored).

@@ -239,6 +239,10 @@ impl Case for SwimmerFixed {
         CaseInput::resolved(ENTRY.name, &resolved).expect("parameters serialise to TOML")
     }
 
+    fn end_keys(&self) -> &'static [&'static str] {
+        &["cycles"]
+    }
+
     fn setup(&self) -> Result<Setup, ParameterError> {
         self.validate()?;
         let foil = self.foil();

@@ -221,6 +221,10 @@ impl Case for Swimmer {
         CaseInput::resolved(ENTRY.name, self).expect("parameters serialise to TOML")
     }
 
+    fn end_keys(&self) -> &'static [&'static str] {
+        &["cycles"]
+    }
+
     fn setup(&self) -> Result<Setup, ParameterError> {
         self.validate()?;
         let motion = RigidMotion::Free {

@@ -56,16 +56,32 @@ fn resolve_case(case: &str, sets: &[String]) -> Result<Box<dyn Case>, Failure> {
 }
 
 /// Runs (or with `resume`, continues) a case and reports where it ended.
+/// How [`run_case`] begins a run.
+enum Start<'a> {
+    /// From the case's initial state.
+    Fresh,
+    /// From the checkpoint in the run directory.
+    Resume,
+    /// From the checkpoint, with the case changed from this one (the checkpoint's) in how
+    /// long it runs.
+    Extend(&'a dyn Case),
+}
+
 fn run_case(
     case: &dyn Case,
     options: &DriverOptions,
-    resume: bool,
+    start: Start,
     limits: Limits,
     quiet: bool,
 ) -> Result<(), Failure> {
+    use delfin_cases::driver::{extend_with_limits, run_with_limits};
     let mut bar = Bar::new(quiet);
-    let finished = delfin_cases::driver::run_with_limits(case, options, resume, limits, &mut bar)
-        .map_err(Failure::from_case_keys)?;
+    let finished = match start {
+        Start::Fresh => run_with_limits(case, options, false, limits, &mut bar),
+        Start::Resume => run_with_limits(case, options, true, limits, &mut bar),
+        Start::Extend(saved) => extend_with_limits(case, saved, options, limits, &mut bar),
+    }
+    .map_err(Failure::from_case_keys)?;
     if let Some(f) = finished.failure {
         return Err(Failure::Run(f));
     }

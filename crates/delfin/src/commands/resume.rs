@@ -1,6 +1,7 @@
-//! `delfin resume DIR`: continues a run from the checkpoint in its directory.
+//! `delfin resume DIR [--set KEY=VALUE]`: continues a run from the checkpoint in its
+//! directory, optionally to another end time.
 
-use super::run_case;
+use super::{run_case, Start};
 use crate::checks;
 use crate::failure::Failure;
 use delfin_cases::case_file::CaseInput;
@@ -9,8 +10,15 @@ use delfin_cases::guard::Limits;
 use delfin_cases::registry::names;
 use std::path::Path;
 
-/// Resumes the run in `dir` with `threads` worker threads (default: all cores).
-pub fn run(dir: &Path, threads: Option<usize>, quiet: bool) -> Result<(), Failure> {
+/// Resumes the run in `dir` with `threads` worker threads (default: all cores). `sets`
+/// (`key=value`) may change how long the run lasts (the case's end keys: `tf`, or `cycles`
+/// for the swimmers), and nothing else.
+pub fn run(
+    dir: &Path,
+    threads: Option<usize>,
+    sets: &[String],
+    quiet: bool,
+) -> Result<(), Failure> {
     let threads = checks::threads(threads)?;
     let path = dir.join(delfin_cases::checkpoint::FILE);
     if !path.is_file() {
@@ -21,9 +29,15 @@ pub fn run(dir: &Path, threads: Option<usize>, quiet: bool) -> Result<(), Failur
     }
     let (text, checkpoint_every, snapshots) = delfin_cases::checkpoint::run_settings(&path)
         .map_err(|e| Failure::Input(format!("cannot resume: {e}")))?;
-    let input =
+    let mut input =
         CaseInput::from_text(&dir.join("case.toml"), &text, &names()).map_err(Failure::input)?;
-    let case = delfin_cases::registry::parse(&input).map_err(Failure::input)?;
+    let saved = delfin_cases::registry::parse(&input).map_err(Failure::input)?;
+    let extended = if sets.is_empty() {
+        None
+    } else {
+        input.apply_sets(sets).map_err(Failure::input)?;
+        Some(delfin_cases::registry::parse(&input).map_err(Failure::input)?)
+    };
     let options = DriverOptions {
         out: dir.to_path_buf(),
         threads,
@@ -32,5 +46,14 @@ pub fn run(dir: &Path, threads: Option<usize>, quiet: bool) -> Result<(), Failur
         stop_at: None,
     };
     // the run was accepted when it started: only the hard bounds apply
-    run_case(case.as_ref(), &options, true, Limits::NONE, quiet)
+    match &extended {
+        None => run_case(saved.as_ref(), &options, Start::Resume, Limits::NONE, quiet),
+        Some(case) => run_case(
+            case.as_ref(),
+            &options,
+            Start::Extend(saved.as_ref()),
+            Limits::NONE,
+            quiet,
+        ),
+    }
 }

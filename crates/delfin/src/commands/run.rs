@@ -1,6 +1,6 @@
 //! `delfin run CASE`: runs a registered case or a case file into a run directory.
 
-use super::{resolve_case, run_case};
+use super::{resolve_case, run_case, Start};
 use crate::args::RunArgs;
 use crate::checks;
 use crate::failure::Failure;
@@ -22,5 +22,11 @@ pub fn run(args: &RunArgs, quiet: bool) -> Result<(), Failure> {
         checkpoint_every,
         stop_at: None,
     };
-    run_case(case.as_ref(), &options, false, args.guards.limits(), quiet)
+    run_case(
+        case.as_ref(),
+        &options,
+        Start::Fresh,
+        args.guards.limits(),
+        quiet,
+    )
 }

@@ -1,0 +1,139 @@
+//! Command-line tests of `delfin resume DIR --set tf=…` (`cycles=…` for the swimmers): a run
+//! resumed to another end time ends with the same files, bit for bit, as a run started with
+//! that end time, and a resume that would change anything else is refused before a file is
+//! written.
+
+mod common;
+
+use common::{path_arg, run, stderr, tempdir};
+use std::fs;
+use std::path::Path;
+
+/// Every file under `dir` (its folders too, such as the swimmer's `frames/`) but the lock and
+/// `run.json` (which holds wall-clock times), with its bytes, sorted by path.
+fn contents(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut v = Vec::new();
+    for e in fs::read_dir(dir).unwrap().map(|e| e.unwrap()) {
+        let name = e.file_name().to_string_lossy().into_owned();
+        if e.file_type().unwrap().is_dir() {
+            let inner = contents(&e.path());
+            v.extend(inner.into_iter().map(|(n, b)| (format!("{name}/{n}"), b)));
+        } else if name != ".delfin.lock" && name != "run.json" {
+            v.push((name, fs::read(e.path()).unwrap()));
+        }
+    }
+    v.sort();
+    v
+}
+
+/// Asserts that two run directories hold the same files with the same bytes.
+fn same_files(a: &Path, b: &Path) {
+    let (a, b) = (contents(a), contents(b));
+    let names = |c: &[(String, Vec<u8>)]| c.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
+    assert_eq!(names(&a), names(&b));
+    for ((name, x), (_, y)) in a.iter().zip(&b) {
+        assert!(x == y, "{name} differs");
+    }
+}
+
+/// `delfin run CASE` with `sets` (each `key=value`) and checkpoints every `every` into `out`.
+fn checkpointed(case: &str, sets: &[&str], every: &str, out: &Path) {
+    let mut args = vec!["run".to_string(), case.to_string()];
+    for s in sets {
+        args.extend(["--set".to_string(), s.to_string()]);
+    }
+    args.extend(["--checkpoint-every", every, "--quiet", "--threads", "2"].map(String::from));
+    args.extend(["--out".to_string(), path_arg(out)]);
+    let o = run(&args);
+    assert!(o.status.success(), "{case}: {}", stderr(&o));
+}
+
+/// `delfin resume dir --set set` is refused with exit 2 and a one-line error mentioning every
+/// fragment, and no file changes.
+fn refused(dir: &Path, set: &str, fragments: &[&str]) {
+    let before = contents(dir);
+    let o = run(&["resume", &path_arg(dir), "--set", set, "--quiet"]);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{set}: {err}");
+    assert_eq!(err.trim().lines().count(), 1, "one line: {err}");
+    for f in fragments {
+        assert!(err.contains(f), "`{f}` not in: {err}");
+    }
+    assert!(
+        contents(dir) == before,
+        "{set}: a refused resume changed a file"
+    );
+}
+
+#[test]
+fn a_run_resumed_to_a_later_end_time_matches_one_run_to_it() {
+    let dir = tempdir();
+    let (short, long) = (dir.path().join("short"), dir.path().join("long"));
+    let disc = [
+        "nx=12",
+        "output_interval=0.02",
+        "disc_radius=0.2",
+        "disc_free=true",
+        "disc_density=2",
+    ];
+    let with = |tf: &'static str| {
+        let mut v = disc.to_vec();
+        v.push(tf);
+        v
+    };
+    checkpointed("hydrostatic", &with("tf=0.06"), "0.03", &short);
+    checkpointed("hydrostatic", &with("tf=0.1"), "0.03", &long);
+    let o = run(&["resume", &path_arg(&short), "--set", "tf=0.1", "--quiet"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // snapshots, tables, case.toml and checkpoint alike
+    same_files(&short, &long);
+    let case = fs::read_to_string(short.join("case.toml")).unwrap();
+    assert!(case.contains("tf = 0.1"), "{case}");
+    let record = fs::read_to_string(short.join("run.json")).unwrap();
+    assert!(record.contains("\"completed\""), "{record}");
+
+    // anything but the end time is refused, and so is an end before the checkpoint
+    refused(&short, "nx=16", &["`nx` cannot change on resume", "`tf`"]);
+    refused(&short, "tf=0.05", &["not within the run"]);
+    refused(&short, "tf=soon", &["tf"]);
+    refused(&short, "tff=1", &["tff"]);
+    refused(&short, "tf", &["tf"]);
+}
+
+#[test]
+fn a_swimmer_resumed_to_more_cycles_matches_one_run_to_them() {
+    let dir = tempdir();
+    let (short, long) = (dir.path().join("short"), dir.path().join("long"));
+    let small = [
+        "nx=30",
+        "length=2.5",
+        "width=1",
+        "start=1.3",
+        "output_interval=0.01",
+    ];
+    let with = |cycles: &'static str| {
+        let mut v = small.to_vec();
+        v.push(cycles);
+        v
+    };
+    checkpointed("swimmer", &with("cycles=0.04"), "0.02", &short);
+    checkpointed("swimmer", &with("cycles=0.06"), "0.02", &long);
+    let o = run(&[
+        "resume",
+        &path_arg(&short),
+        "--set",
+        "cycles=0.06",
+        "--quiet",
+        "--threads",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // series, bodies, summary.json, pictures, frames and case.toml alike
+    same_files(&short, &long);
+    refused(
+        &short,
+        "re=2000",
+        &["`re` cannot change on resume", "`cycles`"],
+    );
+    refused(&short, "tf=1", &["tf"]);
+}
