@@ -7,7 +7,7 @@ mod common;
 
 use common::{path_arg, run, stderr, tempdir};
 use std::fs;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// Every file under `dir` (its folders too, such as the swimmer's `frames/`) but the lock and
 /// `run.json` (which holds wall-clock times), with its bytes, sorted by path.
@@ -37,7 +37,7 @@ fn same_files(a: &Path, b: &Path) {
 }
 
 /// `delfin run CASE` with `sets` (each `key=value`) and checkpoints every `every` into `out`.
-fn checkpointed(case: &str, sets: &[&str], every: &str, out: &Path) {
+fn checkpointed(case: &str, sets: &[String], every: &str, out: &Path) {
     let mut args = vec!["run".to_string(), case.to_string()];
     for s in sets {
         args.extend(["--set".to_string(), s.to_string()]);
@@ -65,10 +65,42 @@ fn refused(dir: &Path, set: &str, fragments: &[&str]) {
     );
 }
 
+/// Runs `case` with `base` to the end `short` and to `long` (each `key=value`), with
+/// checkpoints every `every`, resumes the short run on one thread with `--set long`, and
+/// asserts that its directory then holds the long run's files. Returns the temporary folder
+/// and the resumed run's directory.
+fn resumed_to(
+    case: &str,
+    base: &[&str],
+    short: &str,
+    long: &str,
+    every: &str,
+) -> (tempfile::TempDir, PathBuf) {
+    let dir = tempdir();
+    let (a, b) = (dir.path().join("short"), dir.path().join("long"));
+    let with = |end: &str| {
+        let mut v: Vec<String> = base.iter().map(|s| s.to_string()).collect();
+        v.push(end.to_string());
+        v
+    };
+    checkpointed(case, &with(short), every, &a);
+    checkpointed(case, &with(long), every, &b);
+    let o = run(&[
+        "resume",
+        &path_arg(&a),
+        "--set",
+        long,
+        "--quiet",
+        "--threads",
+        "1",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    same_files(&a, &b);
+    (dir, a)
+}
+
 #[test]
 fn a_run_resumed_to_a_later_end_time_matches_one_run_to_it() {
-    let dir = tempdir();
-    let (short, long) = (dir.path().join("short"), dir.path().join("long"));
     let disc = [
         "nx=12",
         "output_interval=0.02",
@@ -76,17 +108,8 @@ fn a_run_resumed_to_a_later_end_time_matches_one_run_to_it() {
         "disc_free=true",
         "disc_density=2",
     ];
-    let with = |tf: &'static str| {
-        let mut v = disc.to_vec();
-        v.push(tf);
-        v
-    };
-    checkpointed("hydrostatic", &with("tf=0.06"), "0.03", &short);
-    checkpointed("hydrostatic", &with("tf=0.1"), "0.03", &long);
-    let o = run(&["resume", &path_arg(&short), "--set", "tf=0.1", "--quiet"]);
-    assert!(o.status.success(), "{}", stderr(&o));
     // snapshots, tables, case.toml and checkpoint alike
-    same_files(&short, &long);
+    let (_dir, short) = resumed_to("hydrostatic", &disc, "tf=0.06", "tf=0.1", "0.03");
     let case = fs::read_to_string(short.join("case.toml")).unwrap();
     assert!(case.contains("tf = 0.1"), "{case}");
     let record = fs::read_to_string(short.join("run.json")).unwrap();
@@ -102,8 +125,6 @@ fn a_run_resumed_to_a_later_end_time_matches_one_run_to_it() {
 
 #[test]
 fn a_swimmer_resumed_to_more_cycles_matches_one_run_to_them() {
-    let dir = tempdir();
-    let (short, long) = (dir.path().join("short"), dir.path().join("long"));
     let small = [
         "nx=30",
         "length=2.5",
@@ -111,25 +132,8 @@ fn a_swimmer_resumed_to_more_cycles_matches_one_run_to_them() {
         "start=1.3",
         "output_interval=0.01",
     ];
-    let with = |cycles: &'static str| {
-        let mut v = small.to_vec();
-        v.push(cycles);
-        v
-    };
-    checkpointed("swimmer", &with("cycles=0.04"), "0.02", &short);
-    checkpointed("swimmer", &with("cycles=0.06"), "0.02", &long);
-    let o = run(&[
-        "resume",
-        &path_arg(&short),
-        "--set",
-        "cycles=0.06",
-        "--quiet",
-        "--threads",
-        "1",
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
     // series, bodies, summary.json, pictures, frames and case.toml alike
-    same_files(&short, &long);
+    let (_dir, short) = resumed_to("swimmer", &small, "cycles=0.04", "cycles=0.06", "0.02");
     refused(
         &short,
         "re=2000",
