@@ -323,7 +323,7 @@ fn draw(
                 .into_iter()
                 .map(|(name, mut pts)| {
                     pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-                    Series::new(name, pts, LineStyle::Solid)
+                    Series::new(name, pts, LineStyle::SolidMarkers)
                 })
                 .collect();
             let chart = Chart {

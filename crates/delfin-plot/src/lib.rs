@@ -55,6 +55,9 @@ pub enum LineStyle {
     /// Markers without a connecting line: reference data points
     /// (experiments, published values).
     Markers,
+    /// A solid line through a marker at each point: computed results at a few
+    /// chosen parameter values (a sweep's runs).
+    SolidMarkers,
 }
 
 /// One curve of a line chart.

@@ -67,7 +67,7 @@ fn draw(root: &Area, chart: &Chart, series: &[Series], x: Axis, y: Axis) -> Resu
         .map(|s| {
             let rs = runs(s, &x, &y).into_iter();
             match s.style {
-                LineStyle::Markers => rs.collect(),
+                LineStyle::Markers | LineStyle::SolidMarkers => rs.collect(),
                 _ => rs.map(|r| decimate(r, columns, column)).collect(),
             }
         })
@@ -75,7 +75,7 @@ fn draw(root: &Area, chart: &Chart, series: &[Series], x: Axis, y: Axis) -> Resu
     for (i, (s, runs)) in series.iter().zip(&all_runs).enumerate() {
         let c = colour(i);
         let (width, dash) = match s.style {
-            LineStyle::Solid => (2.5, None),
+            LineStyle::Solid | LineStyle::SolidMarkers => (2.5, None),
             LineStyle::Dashed => (2.25, Some((px(11.0).into(), px(7.0).into()))),
             LineStyle::Markers => (0.0, None),
         };
@@ -92,7 +92,7 @@ fn draw(root: &Area, chart: &Chart, series: &[Series], x: Axis, y: Axis) -> Resu
     }
     // Markers on top of every line, so reference points stay visible.
     for (i, (s, runs)) in series.iter().zip(&all_runs).enumerate() {
-        if s.style == LineStyle::Markers {
+        if matches!(s.style, LineStyle::Markers | LineStyle::SolidMarkers) {
             for run in runs {
                 draw_markers(&mut ctx, run, colour(i))?;
             }
@@ -128,6 +128,12 @@ fn add_legend<'a, 'b: 'a>(anno: &mut SeriesAnno<'a, BitMapBackend<'b>>, s: &Seri
             EmptyElement::at((x + len / 2, y))
                 + Circle::new((0, 0), px(6.0), WHITE.filled())
                 + Circle::new((0, 0), px(4.75), c.filled())
+        }),
+        LineStyle::SolidMarkers => anno.legend(move |(x, y)| {
+            EmptyElement::at((x, y))
+                + PathElement::new(vec![(0, 0), (len, 0)], c.stroke_width(px(3.0) as u32))
+                + Circle::new((len / 2, 0), px(6.0), WHITE.filled())
+                + Circle::new((len / 2, 0), px(4.75), c.filled())
         }),
     };
 }

@@ -78,6 +78,50 @@ fn linear_line_chart() {
     assert!(check_png(&p) > 100);
 }
 
+/// The pixels of a PNG that are not white.
+fn inked_pixels(path: &Path) -> usize {
+    let bytes = std::fs::read(path).unwrap();
+    let mut reader = png::Decoder::new(bytes.as_slice()).read_info().unwrap();
+    let mut buf = vec![0; reader.output_buffer_size()];
+    let info = reader.next_frame(&mut buf).unwrap();
+    let channels = info.color_type.samples();
+    buf[..info.buffer_size()]
+        .chunks(channels)
+        .filter(|p| p[..3] != [255, 255, 255])
+        .count()
+}
+
+#[test]
+fn a_line_with_markers_marks_each_point() {
+    // The same three points as a plain line and as a line with markers: the markers add a
+    // disc (radius 4.75 px) at each point, so at least 3 × 40 more pixels are inked.
+    let dir = tempfile::tempdir().unwrap();
+    let pts = vec![(0.04, 0.05), (0.12, 0.36), (0.2, 0.57)];
+    let chart = Chart {
+        title: "speed against h_max".into(),
+        x_label: "h_max".into(),
+        y_label: "speed".into(),
+        log_y: false,
+    };
+    let plain = out(dir.path(), "line_plain.png");
+    let marked = out(dir.path(), "line_marked.png");
+    line_chart(
+        &plain,
+        &chart,
+        &[Series::new("", pts.clone(), LineStyle::Solid)],
+    )
+    .unwrap();
+    line_chart(
+        &marked,
+        &chart,
+        &[Series::new("", pts, LineStyle::SolidMarkers)],
+    )
+    .unwrap();
+    assert!(check_png(&marked) > 2);
+    let (a, b) = (inked_pixels(&plain), inked_pixels(&marked));
+    assert!(b >= a + 120, "plain {a}, marked {b}");
+}
+
 #[test]
 fn log_line_chart_ignores_non_positive_values() {
     let dir = tempfile::tempdir().unwrap();
