@@ -168,6 +168,10 @@ pub struct SweepArgs {
     /// Write each run's ParaView snapshots (off by default in a sweep).
     #[arg(long)]
     pub snapshots: bool,
+    /// Write each run's checkpoint every this much simulated time, so that `delfin resume
+    /// OUT/KEY=V_… --set tf=…` (`cycles=…` for the swimmers) can run it on.
+    #[arg(long)]
+    pub checkpoint_every: Option<f64>,
     /// Overrides of the resource guards.
     #[command(flatten)]
     pub guards: GuardArgs,

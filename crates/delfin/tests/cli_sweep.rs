@@ -39,6 +39,8 @@ fn a_sweep_runs_every_combination_and_tabulates_each_runs_summary() {
         "speed=0.2,0.4",
         "--jobs",
         "2",
+        "--checkpoint-every",
+        "0.5",
     ]
     .map(String::from)
     .to_vec();
@@ -60,6 +62,8 @@ fn a_sweep_runs_every_combination_and_tabulates_each_runs_summary() {
         let case = fs::read_to_string(dir.join("case.toml")).expect("case.toml");
         assert!(case.contains(&format!("speed = {speed}")), "{case}");
         assert!(case.contains("cycles = 1.05"), "{case}");
+        // each run keeps the checkpoint that `resume` continues from
+        assert!(dir.join("checkpoint.bin").is_file(), "{dir:?}");
         // the table carries the run's own summary
         let summary = json(&dir.join("summary.json"));
         assert!(summary["mean_fx"].is_number(), "{summary}");
@@ -68,6 +72,12 @@ fn a_sweep_runs_every_combination_and_tabulates_each_runs_summary() {
     }
     let csv = fs::read_to_string(out.join("sweep.csv")).expect("sweep.csv");
     assert_eq!(csv.lines().count(), 3, "{csv}");
+    // a sweep's run goes on to a later end from its checkpoint
+    let first = out.join("speed=0.2");
+    let o = run(&["resume", &path_arg(&first), "--set", "cycles=1.1"]);
+    assert_success(&o, "delfin resume of a sweep's run");
+    let case = fs::read_to_string(first.join("case.toml")).expect("case.toml");
+    assert!(case.contains("cycles = 1.1"), "{case}");
     assert!(csv.lines().next().unwrap().starts_with("speed,status,"));
     for q in ["mean_fx", "mean_cx", "mean_power"] {
         let png = out.join(format!("sweep_{q}_vs_speed.png"));
@@ -79,7 +89,7 @@ fn a_sweep_runs_every_combination_and_tabulates_each_runs_summary() {
 fn bad_sweeps_are_refused_before_anything_runs() {
     let dir = tempdir();
     let out = dir.path().join("never");
-    let cases: [(&[&str], &str); 6] = [
+    let cases: [(&[&str], &str); 7] = [
         (&["--vary", "speed"], "KEY=V1,V2"),
         (&["--vary", "speed=0.2,,0.3"], "empty value"),
         (
@@ -89,6 +99,10 @@ fn bad_sweeps_are_refused_before_anything_runs() {
         (&["--vary", "speed=0.2", "--set", "speed=0.3"], "--set"),
         (&["--vary", "nx=30,5"], "nx"),
         (&["--vary", "speed=0.2", "--jobs", "0"], "--jobs"),
+        (
+            &["--vary", "speed=0.2", "--checkpoint-every", "0"],
+            "--checkpoint-every",
+        ),
     ];
     for (extra, expect) in cases {
         let mut args = vec!["sweep", "swimmer-fixed", "--out", out.to_str().unwrap()];

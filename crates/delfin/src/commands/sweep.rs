@@ -39,6 +39,7 @@ pub fn run(args: &SweepArgs, quiet: bool) -> Result<(), Failure> {
             args.jobs
         )));
     }
+    checks::checkpoint_every(args.checkpoint_every)?;
     let combos = sweep::combinations(&varies);
     // every combination resolves, validates and fits before anything runs
     let mut name = String::new();
@@ -154,6 +155,9 @@ fn spawn(
     }
     if !args.snapshots {
         command.arg("--no-snapshots");
+    }
+    if let Some(every) = args.checkpoint_every {
+        command.args(["--checkpoint-every", &every.to_string()]);
     }
     if args.guards.allow_large {
         command.arg("--allow-large");
