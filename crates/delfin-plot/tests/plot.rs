@@ -93,8 +93,9 @@ fn inked_pixels(path: &Path) -> usize {
 
 #[test]
 fn a_line_with_markers_marks_each_point() {
-    // The same three points as a plain line and as a line with markers: the markers add a
-    // disc (radius 4.75 px) at each point, so at least 3 × 40 more pixels are inked.
+    // The same three points as a plain line and as a line with markers. Each marker is a disc
+    // of radius 4.75 px (71 px), of which the 2.5 px line already inks about 24 and the white
+    // rim may clear some grid, so at least 3 × 40 more pixels are inked.
     let dir = tempfile::tempdir().unwrap();
     let pts = vec![(0.04, 0.05), (0.12, 0.36), (0.2, 0.57)];
     let chart = Chart {

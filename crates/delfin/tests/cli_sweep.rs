@@ -72,17 +72,17 @@ fn a_sweep_runs_every_combination_and_tabulates_each_runs_summary() {
     }
     let csv = fs::read_to_string(out.join("sweep.csv")).expect("sweep.csv");
     assert_eq!(csv.lines().count(), 3, "{csv}");
+    assert!(csv.lines().next().unwrap().starts_with("speed,status,"));
+    for q in ["mean_fx", "mean_cx", "mean_power"] {
+        let png = out.join(format!("sweep_{q}_vs_speed.png"));
+        assert!(fs::metadata(&png).is_ok_and(|m| m.len() > 1000), "{png:?}");
+    }
     // a sweep's run goes on to a later end from its checkpoint
     let first = out.join("speed=0.2");
     let o = run(&["resume", &path_arg(&first), "--set", "cycles=1.1"]);
     assert_success(&o, "delfin resume of a sweep's run");
     let case = fs::read_to_string(first.join("case.toml")).expect("case.toml");
     assert!(case.contains("cycles = 1.1"), "{case}");
-    assert!(csv.lines().next().unwrap().starts_with("speed,status,"));
-    for q in ["mean_fx", "mean_cx", "mean_power"] {
-        let png = out.join(format!("sweep_{q}_vs_speed.png"));
-        assert!(fs::metadata(&png).is_ok_and(|m| m.len() > 1000), "{png:?}");
-    }
 }
 
 #[test]
