@@ -19,7 +19,7 @@ trap 'rm -rf "$work"' EXIT
 
 hash_run() {
   local name=$1 dir=$2
-  for f in metrics.csv shift.csv series.csv bodies.csv; do
+  for f in metrics.csv shift.csv series.csv bodies.csv fluid.csv summary.json; do
     [ -f "$dir/$f" ] && echo "$name $f $(sha256sum < "$dir/$f" | cut -c1-16)"
   done
   # the last frame of each particle set
@@ -60,6 +60,22 @@ run_case hydrostatic-delta-plus run hydrostatic --set nx=16 --set tf=0.5 --set s
 run_case hydrostatic-disc run hydrostatic --set nx=16 --set tf=0.5 --set disc_radius=0.15 --set disc_free=true --set disc_density=2 --threads 2
 run_case cylinder-re40 run cylinder --set nx=6 --set tf=3 --set length=14 --set width=6 --set re=40 --threads 2
 run_case cylinder-re100 run cylinder --set nx=6 --set tf=3 --set length=14 --set width=6 --set re=100 --checkpoint-every 1 --threads 2
+# the studies' front doors: each member's files, by member
+run_members() {
+  local name=$1; shift
+  local dir="$work/$name"
+  if "$bin" --quiet "$@" --out "$dir" > "$work/log" 2>&1; then
+    for m in "$dir"/*/; do hash_run "$name/$(basename "$m")" "$m"; done
+  else
+    echo "$name FAILED: $(tail -1 "$work/log")"
+  fi
+}
+run_members compare compare taylor-green --nx 16 --tf 0.1 --schemes delta-plus,edac --threads 2
+run_members sweep sweep cavity --vary re=100,400 --set nx=16 --set tf=0.25 --threads 2
+sw="--set nx=30 --set length=3 --set width=1 --threads 2"
+run_case swimmer run swimmer $sw --set cycles=0.3 --set start=1.3
+run_case swimmer-recoil run swimmer $sw --set cycles=0.2 --set start=1.3 --set free_sway=true --set free_yaw=true
+run_case swimmer-fixed run swimmer-fixed $sw --set cycles=0.2 --set speed=0.3
 if [ $full = 1 ]; then
   for p in 0 0.2; do
     for s in $schemes; do
