@@ -1,33 +1,22 @@
-//! The case registry: every case delfin runs, by name. A case is one file that defines its
-//! parameters, implements [`Case`] and exports an [`Entry`]; this list is the one place that
-//! names it (`delfin presets`, `run`, `check`, `resume` and `validate` read it).
+//! The case registry: every case delfin runs, by name. A case is one folder (or file) that
+//! defines its parameters, implements [`Case`] and exports an [`Entry`]; this list is the one
+//! place that names it (`delfin presets`, `run`, `check`, `resume`, `sweep` and `validate`
+//! read it).
 
+use crate::case::file::{CaseFileError, CaseInput};
 use crate::case::Case;
-use crate::case_file::{CaseFileError, CaseInput};
-use crate::ParameterError;
-use serde::de::DeserializeOwned;
-
-/// A registered case: its name, a one-line description and how its parameters are read.
-#[derive(Clone, Copy)]
-pub struct Entry {
-    /// The name (`case = "…"` in a case file).
-    pub name: &'static str,
-    /// One line for `delfin presets`.
-    pub description: &'static str,
-    /// Reads and validates the case's parameters from a case file and `--set` values.
-    pub parse: fn(&CaseInput) -> Result<Box<dyn Case>, CaseFileError>,
-}
+pub use crate::case::Entry;
 
 /// Every case, in the order `delfin presets` lists them.
 pub const CASES: [Entry; 8] = [
-    crate::walls::cavity::ENTRY,
-    crate::walls::channel::POISEUILLE,
-    crate::walls::channel::COUETTE,
-    crate::walls::hydrostatic::ENTRY,
-    crate::walls::cylinder::ENTRY,
-    crate::swimmer::fixed::ENTRY,
-    crate::swimmer::free::ENTRY,
-    crate::taylor_green::ENTRY,
+    crate::cases::walls::cavity::ENTRY,
+    crate::cases::walls::channel::POISEUILLE,
+    crate::cases::walls::channel::COUETTE,
+    crate::cases::walls::hydrostatic::ENTRY,
+    crate::cases::walls::cylinder::ENTRY,
+    crate::cases::swimmer::fixed::ENTRY,
+    crate::cases::swimmer::free::ENTRY,
+    crate::cases::taylor_green::ENTRY,
 ];
 
 /// The names of the cases.
@@ -55,17 +44,16 @@ pub fn parse(input: &CaseInput) -> Result<Box<dyn Case>, CaseFileError> {
     }
 }
 
-/// Deserialises `input` into the parameter type `C` and validates it, with a validation error
-/// located at the key it names.
-pub fn typed<C: Case + DeserializeOwned + 'static>(
-    input: &CaseInput,
-) -> Result<Box<dyn Case>, CaseFileError> {
-    let case: C = input.typed()?;
-    case.validate().map_err(|e| located(input, e))?;
-    Ok(Box::new(case))
-}
-
-/// A parameter error at the place in the case file (or the `--set`) that gave the value.
-pub fn located(input: &CaseInput, e: ParameterError) -> CaseFileError {
-    input.out_of_range(e.field, &e.value, e.allowed)
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn every_registered_case_names_a_source_in_the_reference_data() {
+        for name in super::names() {
+            let m = crate::numerics::references::of(name);
+            assert!(
+                m.get("reference").and_then(|v| v.as_str()).is_some(),
+                "{name} has no reference"
+            );
+        }
+    }
 }

@@ -2,7 +2,7 @@
 //! deformation that is a pure rigid rotation gives what the rigid path gives for the same
 //! rotation: the loads and the trajectory of a free, asymmetric body agree to round-off.
 
-use delfin_cases::walls::geometry::fluid_lattice;
+use delfin_cases::numerics::geometry::fluid_lattice;
 use delfin_core::boundary::{Deformation, DeformedPoint, FreeDofs};
 use delfin_core::{
     BodyState, Boundary, Dim, Domain, GhostPoint, RigidMotion, Rotations, SchemeKind,

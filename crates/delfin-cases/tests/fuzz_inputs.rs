@@ -3,9 +3,9 @@
 //! cases, setting it up; for checkpoints, restoring a simulation from it) returns a result:
 //! never a panic or an abort. Run briefly with every `cargo test`.
 
-use delfin_cases::case_file::CaseInput;
+use delfin_cases::case::file::CaseInput;
+use delfin_cases::case::guard::{check_size, Limits};
 use delfin_cases::driver::DriverOptions;
-use delfin_cases::guard::{check_size, Limits};
 use delfin_cases::registry::{self, names};
 use delfin_core::Simulation;
 use delfin_io::checkpoint::Checkpoint;
@@ -190,8 +190,8 @@ proptest! {
             checkpoint_every: Some(0.1),
             stop_at: None,
         };
-        delfin_cases::checkpoint::write(&path, &sim, &case.resolved(), &options).unwrap();
-        let program = delfin_cases::checkpoint::program();
+        delfin_cases::driver::checkpoint::write(&path, &sim, &case.resolved(), &options).unwrap();
+        let program = delfin_cases::driver::checkpoint::program();
         let mut c = Checkpoint::read(&path, &program).unwrap();
         c.put_f64(section, &data);
         c.put_u64("steps", &steps);
@@ -205,8 +205,8 @@ proptest! {
             bytes[i] ^= byte;
             std::fs::write(&path, bytes).unwrap();
         }
-        let _ = delfin_cases::checkpoint::run_settings(&path);
+        let _ = delfin_cases::driver::checkpoint::run_settings(&path);
         let (_, mut fresh) = cavity();
-        let _ = delfin_cases::checkpoint::restore(&path, &mut fresh);
+        let _ = delfin_cases::driver::checkpoint::restore(&path, &mut fresh);
     }
 }

@@ -118,7 +118,7 @@ fn resumed_runs_are_bitwise_identical() {
 fn checkpoint_from_another_version_is_refused() {
     let dir = out_dir("version");
     std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(delfin_cases::checkpoint::FILE);
+    let path = dir.join(delfin_cases::driver::checkpoint::FILE);
     let mut c = delfin_io::checkpoint::Checkpoint::new("delfin 0.0.1");
     c.put_f64("time", &[0.5]);
     c.write(&path).unwrap();
@@ -131,14 +131,17 @@ fn checkpoint_from_another_version_is_refused() {
     let mut sim =
         Simulation::with_boundary(setup.parameters, setup.fluid, setup.boundary, setup.domain)
             .unwrap();
-    let e = delfin_cases::checkpoint::restore(&path, &mut sim)
+    let e = delfin_cases::driver::checkpoint::restore(&path, &mut sim)
         .unwrap_err()
         .to_string();
     assert!(
         e.contains("delfin 0.0.1") && e.contains("incompatible"),
         "{e}"
     );
-    assert!(e.contains(&delfin_cases::checkpoint::program()), "{e}");
+    assert!(
+        e.contains(&delfin_cases::driver::checkpoint::program()),
+        "{e}"
+    );
 }
 
 fn bits(sim: &Simulation<2>) -> Vec<u64> {
@@ -193,7 +196,7 @@ fn a_checkpoint_after_particles_changed_resumes_bit_for_bit() {
     }
     let dir = std::env::temp_dir().join(format!("delfin-restart-count-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
-    let path = dir.join(delfin_cases::checkpoint::FILE);
+    let path = dir.join(delfin_cases::driver::checkpoint::FILE);
     let options = DriverOptions {
         out: dir.clone(),
         threads: 1,
@@ -201,13 +204,13 @@ fn a_checkpoint_after_particles_changed_resumes_bit_for_bit() {
         checkpoint_every: Some(1.0),
         stop_at: None,
     };
-    delfin_cases::checkpoint::write(&path, &sim, &preset.resolved(), &options).unwrap();
+    delfin_cases::driver::checkpoint::write(&path, &sim, &preset.resolved(), &options).unwrap();
     for _ in 0..6 {
         sim.step(f64::INFINITY).unwrap();
     }
     let mut resumed = build();
     assert_eq!(resumed.fluid.len(), n0);
-    delfin_cases::checkpoint::restore(&path, &mut resumed).unwrap();
+    delfin_cases::driver::checkpoint::restore(&path, &mut resumed).unwrap();
     assert_eq!(resumed.fluid.len(), n0 - 3);
     assert!(!resumed.lengths().is_uniform());
     for _ in 0..6 {

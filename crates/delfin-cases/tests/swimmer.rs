@@ -3,11 +3,11 @@
 
 mod common;
 
+use delfin_cases::numerics::geometry::{fluid_lattice, wall_ghosts, Side};
 use delfin_cases::swimmer::fixed::SwimmerFixed;
 use delfin_cases::swimmer::free::Swimmer;
 use delfin_cases::swimmer::geometry::FoilLattice;
 use delfin_cases::swimmer::kinematics::{ThinFoil, Undulation};
-use delfin_cases::walls::geometry::{fluid_lattice, wall_ghosts, Side};
 use delfin_core::{
     BodyState, Boundary, Domain, RigidMotion, SchemeKind, SchemeParameters, Simulation, Slip,
 };

@@ -5,10 +5,10 @@
 mod common;
 
 use common::{options, run};
+use delfin_cases::numerics::geometry::{disc_ghosts, fluid_lattice};
 use delfin_cases::walls::cavity::Cavity;
 use delfin_cases::walls::channel::{Channel, ChannelCase, ChannelFlow};
 use delfin_cases::walls::cylinder::Cylinder;
-use delfin_cases::walls::geometry::{disc_ghosts, fluid_lattice};
 use delfin_cases::Case;
 use delfin_core::{
     BodyState, Boundary, Domain, RigidMotion, SchemeKind, SchemeParameters, Simulation, Slip,

@@ -5,7 +5,7 @@
 mod common;
 
 use common::unit_box_around_disc;
-use delfin_cases::walls::geometry::disc_ghosts;
+use delfin_cases::numerics::geometry::disc_ghosts;
 use delfin_cases::walls::hydrostatic::Hydrostatic;
 use delfin_cases::Case;
 use delfin_core::boundary::FreeDofs;

@@ -112,8 +112,8 @@ pub struct GuardArgs {
 
 impl GuardArgs {
     /// The limits these flags leave.
-    pub fn limits(self) -> delfin_cases::guard::Limits {
-        delfin_cases::guard::Limits {
+    pub fn limits(self) -> delfin_cases::case::guard::Limits {
+        delfin_cases::case::guard::Limits {
             allow_large: self.allow_large,
             allow_long: self.allow_long,
         }

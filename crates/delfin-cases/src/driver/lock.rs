@@ -6,7 +6,7 @@
 //! removing a lock file while another process opens it would let two processes hold locks on
 //! two different files.
 
-use crate::error::CaseError;
+use crate::case::error::CaseError;
 use std::fs::{File, OpenOptions};
 use std::io::{Read, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};

@@ -18,7 +18,9 @@
 //! time is reached, a checkpoint when its time is reached; a run that goes unstable stops with
 //! the files consistent and `run.json` saying so.
 
+pub mod checkpoint;
 mod lock;
+mod manifest;
 mod output;
 mod record;
 mod resume;
@@ -27,29 +29,16 @@ pub use lock::{RunLock, LOCK_FILE};
 
 pub use output::{BODIES_HEADER, FLUID_HEADER, SHIFT_HEADER};
 
+pub use crate::case::{Finished, Progress, Silent};
+
+use crate::case::error::CaseError;
+use crate::case::guard::Limits;
 use crate::case::Case;
-use crate::error::CaseError;
-use crate::guard::Limits;
-use crate::Setup;
+use crate::case::Setup;
 use delfin_core::Simulation;
-use output::{clear_previous_run, clear_temporaries, Outputs};
-use serde_json::Value;
+use output::Outputs;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
-
-/// Receives progress reports from a run.
-pub trait Progress {
-    /// Called once before the first step with the end time.
-    fn start(&mut self, _label: &str, _t_end: f64) {}
-    /// Called after every step.
-    fn advance(&mut self, _t: f64, _step: u64) {}
-    /// Called once at the end.
-    fn finish(&mut self) {}
-}
-
-/// A progress sink that reports nothing.
-pub struct Silent;
-impl Progress for Silent {}
 
 /// How to run and where to write.
 #[derive(Debug, Clone)]
@@ -65,16 +54,6 @@ pub struct DriverOptions {
     /// Stop (as if killed) once this simulated time is reached, leaving the run resumable.
     /// For tests of restart.
     pub stop_at: Option<f64>,
-}
-
-/// The result of a run.
-pub struct Finished {
-    /// The simulation at the end.
-    pub sim: Simulation<2>,
-    /// The run record.
-    pub record: Value,
-    /// Why the run stopped early, if it did.
-    pub failure: Option<String>,
 }
 
 /// Creates `dir` if needed and checks that it can be written (by creating and removing a probe
@@ -104,7 +83,7 @@ pub fn run(
 
 /// [`run`] with the resource guards of `limits`: the case's memory estimate is checked before
 /// it is built, and the steps and outputs it would take before anything is written
-/// ([`crate::guard`]); the run directory is locked for as long as the run writes into it.
+/// ([`crate::case::guard`]); the run directory is locked for as long as the run writes into it.
 pub fn run_with_limits(
     case: &dyn Case,
     options: &DriverOptions,
@@ -158,7 +137,7 @@ fn launch(
     limits: Limits,
     progress: &mut (dyn Progress + Send),
 ) -> Result<Finished, CaseError> {
-    crate::guard::check_size(case, limits)?;
+    crate::case::guard::check_size(case, limits)?;
     let setup = case.setup()?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(options.threads.max(1))
@@ -204,6 +183,8 @@ fn run_in_pool(
         Start::Extend(text) => text.as_str(),
         _ => resolved.as_str(),
     };
+    let mut monitor = case.monitor();
+    let files = manifest::of_run(case, monitor.file(), &names);
     let mut record = record::start(
         case,
         &parameters,
@@ -211,11 +192,11 @@ fn run_in_pool(
         options.threads,
         tf,
         output_interval,
+        &files,
     );
-    let mut monitor = case.monitor();
     let shifting = sim.scheme().shift_statistics().is_some();
     if !resume {
-        crate::guard::check_length(0.0, tf, sim.time_step(), output_interval, limits)?;
+        crate::case::guard::check_length(0.0, tf, sim.time_step(), output_interval, limits)?;
     }
     std::fs::create_dir_all(out).map_err(|source| CaseError::Output {
         path: out.clone(),
@@ -235,7 +216,7 @@ fn run_in_pool(
             options.snapshots,
         )?;
         // everything is checked: from here on the directory is written
-        clear_temporaries(out, &names)?;
+        manifest::remove(out, &files, false)?;
         if plan.restore_case || matches!(start, Start::Extend(_)) {
             let case_path = out.join("case.toml");
             delfin_io::atomic_write(&case_path, resolved.as_bytes())
@@ -243,7 +224,10 @@ fn run_in_pool(
         }
         Some(plan)
     } else {
-        clear_previous_run(out, &names)?;
+        // a directory never mixes two runs: this run's files and the previous run's go
+        let mut doomed = files.clone();
+        doomed.extend(manifest::previous(out));
+        manifest::remove(out, &doomed, true)?;
         let case_path = out.join("case.toml");
         delfin_io::atomic_write(&case_path, resolved.as_bytes())
             .map_err(CaseError::io(&case_path))?;
@@ -309,8 +293,8 @@ fn run_in_pool(
         }
         if let (Some(every), Some(next)) = (options.checkpoint_every, next_checkpoint) {
             if sim.time() >= next - tolerance && !last {
-                or_fail!(crate::checkpoint::write(
-                    &out.join(crate::checkpoint::FILE),
+                or_fail!(crate::driver::checkpoint::write(
+                    &out.join(crate::driver::checkpoint::FILE),
                     &sim,
                     &resolved,
                     options,
@@ -366,8 +350,8 @@ fn check_resume(
     shifting: bool,
     snapshots: bool,
 ) -> Result<resume::Plan, CaseError> {
-    let path = out.join(crate::checkpoint::FILE);
-    let t = crate::checkpoint::restore(&path, sim).map_err(|e| match e {
+    let path = out.join(crate::driver::checkpoint::FILE);
+    let t = crate::driver::checkpoint::restore(&path, sim).map_err(|e| match e {
         CaseError::Checkpoint(m) => CaseError::Refused(format!("cannot resume: {m}")),
         other => other,
     })?;

@@ -3,8 +3,8 @@
 //! checkpoint's time.
 
 use super::resume::Plan;
+use crate::case::error::CaseError;
 use crate::case::Monitor;
-use crate::error::CaseError;
 use delfin_core::Simulation;
 use delfin_io::table::CsvAppender;
 use delfin_io::vtk::{Collection, PointData};
@@ -185,7 +185,7 @@ impl Outputs {
         sim.boundary.reset_impulses();
         if self.snapshots {
             let name = format!("fluid_{:05}.vtu", self.index);
-            crate::snapshot::write_fluid(&out.join(&name), sim)?;
+            crate::numerics::snapshot::write_fluid(&out.join(&name), sim)?;
             self.fluid_pvd
                 .add(sim.time(), &name)
                 .map_err(CaseError::io(out.join("fluid.pvd")))?;
@@ -202,51 +202,6 @@ impl Outputs {
     }
 }
 
-/// Removes the files a previous run wrote into `out`, so that a directory never mixes two
-/// runs: the fixed names a run writes, the frames `fluid_NNNNN.vtu`, `<body>.pvd` and
-/// `<body>_NNNNN.vtu` of the bodies of this run and of the previous one (as its `run.json`
-/// names them), and the temporary files `.<name>.<pid>.<n>.tmp` that a killed atomic write of
-/// one of them leaves. Files delfin does not write are left alone.
-pub(super) fn clear_previous_run(out: &Path, bodies: &[String]) -> Result<(), CaseError> {
-    let mut bodies = bodies.to_vec();
-    bodies.extend(previous_bodies(out));
-    remove_matching(out, |name| {
-        owned(name, &bodies) || stale_temporary(name, &bodies)
-    })?;
-    // a case's picture sequence (`frames/vorticity_NNNN.png`), the summary and figures
-    // a case writes at the end and the swimmer's FTLE fields
-    let frames = out.join("frames");
-    if frames.is_dir() {
-        remove_matching(&frames, |name| {
-            name.strip_prefix("vorticity_")
-                .and_then(|r| r.strip_suffix(".png"))
-                .is_some_and(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()))
-        })?;
-    }
-    remove_matching(out, |name| {
-        matches!(name, "summary.json" | "velocity.png" | "vorticity.png")
-            || crate::swimmer::ftle::FILES.contains(&name)
-    })
-}
-
-/// Removes the temporary files killed atomic writes left in `out` (see
-/// [`clear_previous_run`]).
-pub(super) fn clear_temporaries(out: &Path, bodies: &[String]) -> Result<(), CaseError> {
-    remove_matching(out, |name| stale_temporary(name, bodies))
-}
-
-fn remove_matching(out: &Path, remove: impl Fn(&str) -> bool) -> Result<(), CaseError> {
-    let entries = std::fs::read_dir(out).map_err(CaseError::io(out))?;
-    for entry in entries.flatten() {
-        let name = entry.file_name();
-        let is_file = entry.file_type().map(|t| t.is_file()).unwrap_or(false);
-        if is_file && remove(&name.to_string_lossy()) {
-            std::fs::remove_file(entry.path()).map_err(CaseError::io(entry.path()))?;
-        }
-    }
-    Ok(())
-}
-
 /// The fluid volume Σ m/ρ and the volume-weighted mean pressure Σ V p / Σ V (after
 /// `refresh_pressure`), summed in particle order.
 fn volume_and_mean_pressure(sim: &Simulation<2>) -> (f64, f64) {
@@ -260,65 +215,6 @@ fn volume_and_mean_pressure(sim: &Simulation<2>) -> (f64, f64) {
     (volume, if volume > 0.0 { pv / volume } else { 0.0 })
 }
 
-/// The bodies the previous run in `out` recorded in its `run.json` (none when it has none).
-fn previous_bodies(out: &Path) -> Vec<String> {
-    let Ok(text) = std::fs::read_to_string(out.join("run.json")) else {
-        return Vec::new();
-    };
-    let Ok(record) = serde_json::from_str::<serde_json::Value>(&text) else {
-        return Vec::new();
-    };
-    record["bodies"]
-        .as_array()
-        .map(|a| {
-            a.iter()
-                .filter_map(|b| b.as_str())
-                .filter(|b| !b.is_empty() && !b.contains(['/', '\\']))
-                .map(String::from)
-                .collect()
-        })
-        .unwrap_or_default()
-}
-
-/// A file a run with these bodies writes.
-fn owned(name: &str, bodies: &[String]) -> bool {
-    let frame = |prefix: &str| {
-        name.strip_prefix(prefix)
-            .and_then(|r| r.strip_prefix('_'))
-            .and_then(|r| r.strip_suffix(".vtu"))
-            .is_some_and(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()))
-    };
-    matches!(
-        name,
-        "case.toml"
-            | "run.json"
-            | "bodies.csv"
-            | "series.csv"
-            | "metrics.csv"
-            | "shift.csv"
-            | "fluid.csv"
-            | "fluid.pvd"
-            | "checkpoint.bin"
-            | ".delfin-write-test"
-    ) || frame("fluid")
-        || bodies
-            .iter()
-            .any(|b| name.strip_suffix(".pvd") == Some(b.as_str()) || frame(b))
-}
-
-/// `.<name>.<pid>.<n>.tmp` of a file `name` a run writes: what a killed atomic write leaves.
-fn stale_temporary(name: &str, bodies: &[String]) -> bool {
-    let Some(rest) = name.strip_prefix('.').and_then(|r| r.strip_suffix(".tmp")) else {
-        return false;
-    };
-    let mut parts = rest.rsplitn(3, '.');
-    let (Some(n), Some(pid), Some(file)) = (parts.next(), parts.next(), parts.next()) else {
-        return false;
-    };
-    let digits = |s: &str| !s.is_empty() && s.bytes().all(|b| b.is_ascii_digit());
-    digits(n) && digits(pid) && owned(file, bodies)
-}
-
 fn write_ghosts(path: &Path, sim: &Simulation<2>, body: usize) -> Result<(), CaseError> {
     let g = &sim.boundary.ghosts;
     let r = sim.boundary.bodies()[body].ghost_range();
@@ -330,31 +226,4 @@ fn write_ghosts(path: &Path, sim: &Simulation<2>, body: usize) -> Result<(), Cas
     data.ids = Some(("id", &g.id[r.clone()]));
     data.time = Some(sim.time());
     delfin_io::vtk::write_points(path, &g.position[r], &data).map_err(CaseError::io(path))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn only_what_a_run_writes_is_recognised() {
-        let bodies = vec!["lid".to_string()];
-        for name in ["run.json", "fluid_00012.vtu", "lid.pvd", "lid_00003.vtu"] {
-            assert!(owned(name, &bodies), "{name}");
-        }
-        for name in [
-            "notes.txt",
-            "fluid_mine.vtu",
-            "fluid_.vtu",
-            "lid2.pvd",
-            "walls.pvd",
-        ] {
-            assert!(!owned(name, &bodies), "{name}");
-        }
-        assert!(stale_temporary(".fluid_00001.vtu.4242.7.tmp", &bodies));
-        assert!(stale_temporary(".run.json.1.0.tmp", &bodies));
-        assert!(!stale_temporary(".notes.txt.1.0.tmp", &bodies));
-        assert!(!stale_temporary(".run.json.x.0.tmp", &bodies));
-        assert!(!stale_temporary("run.json.1.0.tmp", &bodies));
-    }
 }

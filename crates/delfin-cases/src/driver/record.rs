@@ -2,8 +2,8 @@
 //! conservation figures and the case's own summary, written at the start (status `running`)
 //! and rewritten at the end.
 
+use crate::case::error::CaseError;
 use crate::case::Case;
-use crate::error::CaseError;
 use delfin_core::schemes::ShiftStatistics;
 use delfin_core::{SchemeParameters, Simulation};
 use serde_json::{json, Value};
@@ -17,6 +17,7 @@ pub(super) fn start(
     threads: usize,
     tf: f64,
     output_interval: f64,
+    files: &[String],
 ) -> Value {
     let names: Vec<String> = sim
         .boundary
@@ -33,6 +34,7 @@ pub(super) fn start(
         "particles": sim.fluid.len(),
         "ghosts": sim.boundary.ghosts.len(),
         "bodies": names,
+        "files": files,
         "threads": threads,
         "tf": tf,
         "output_interval": output_interval,

@@ -4,8 +4,8 @@
 //! where one is missing, its reconstruction from the frames on disk) listing one existing frame
 //! per output. Only when all of it holds does the resume cut the files back and append.
 
+use crate::case::error::CaseError;
 use crate::case::Case;
-use crate::error::CaseError;
 use delfin_io::table::{CsvAppender, KeptRows};
 use delfin_io::vtk::Collection;
 use std::collections::BTreeSet;
@@ -168,7 +168,7 @@ fn check_case(out: &Path, resolved: &str) -> Result<bool, CaseError> {
     let differing: Vec<String> = keys
         .into_iter()
         .filter(|k| on_disk.get(*k) != saved.get(*k))
-        .map(|k| format!("`{}`", crate::case_file::shorten(k)))
+        .map(|k| format!("`{}`", crate::case::file::shorten(k)))
         .collect();
     if differing.is_empty() {
         return Ok(false);

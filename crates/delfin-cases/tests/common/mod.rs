@@ -4,7 +4,7 @@
 #![allow(dead_code)]
 
 use delfin_cases::driver::{DriverOptions, Finished, Silent};
-use delfin_cases::walls::geometry::fluid_lattice;
+use delfin_cases::numerics::geometry::fluid_lattice;
 use delfin_cases::Case;
 use delfin_core::Simulation;
 use std::path::PathBuf;

@@ -4,7 +4,7 @@
 use crate::args::BenchArgs;
 use crate::checks;
 use crate::failure::Failure;
-use delfin_cases::bench::{run_bench, BenchConfig};
+use delfin_cases::studies::bench::{run_bench, BenchConfig};
 use delfin_core::schemes::SchemeKind;
 
 /// The schemes measured when `--schemes` is not given.

@@ -8,11 +8,12 @@ use std::path::Path;
 /// checked before the particles are built (`allow_large`: accept one above this machine's).
 pub fn run(file: &Path, sets: &[String], allow_large: bool) -> Result<(), Failure> {
     let case = resolve_case(&file.to_string_lossy(), sets)?;
-    let limits = delfin_cases::guard::Limits {
+    let limits = delfin_cases::case::guard::Limits {
         allow_large,
         allow_long: false,
     };
-    delfin_cases::guard::check_size(case.as_ref(), limits).map_err(Failure::from_case_keys)?;
+    delfin_cases::case::guard::check_size(case.as_ref(), limits)
+        .map_err(Failure::from_case_keys)?;
     let setup = case.setup().map_err(Failure::input)?;
     println!(
         "{}: ok ({} case, {} particles, {} ghosts, scheme {})",

@@ -6,7 +6,7 @@ use crate::args::CompareArgs;
 use crate::checks;
 use crate::failure::Failure;
 use crate::progress::Bar;
-use delfin_cases::compare::compare_taylor_green;
+use delfin_cases::studies::compare::compare_taylor_green;
 use delfin_core::schemes::SchemeKind;
 
 /// Runs the comparison of `a` and prints one line per scheme.

@@ -4,9 +4,9 @@
 use super::{run_case, Start};
 use crate::checks;
 use crate::failure::Failure;
-use delfin_cases::case_file::CaseInput;
+use delfin_cases::case::file::CaseInput;
+use delfin_cases::case::guard::Limits;
 use delfin_cases::driver::DriverOptions;
-use delfin_cases::guard::Limits;
 use delfin_cases::registry::names;
 use std::path::Path;
 
@@ -20,14 +20,14 @@ pub fn run(
     quiet: bool,
 ) -> Result<(), Failure> {
     let threads = checks::threads(threads)?;
-    let path = dir.join(delfin_cases::checkpoint::FILE);
+    let path = dir.join(delfin_cases::driver::checkpoint::FILE);
     if !path.is_file() {
         return Err(Failure::Input(format!(
             "{}: no checkpoint to resume from (run with --checkpoint-every T)",
             path.display()
         )));
     }
-    let (text, checkpoint_every, snapshots) = delfin_cases::checkpoint::run_settings(&path)
+    let (text, checkpoint_every, snapshots) = delfin_cases::driver::checkpoint::run_settings(&path)
         .map_err(|e| Failure::Input(format!("cannot resume: {e}")))?;
     let mut input =
         CaseInput::from_text(&dir.join("case.toml"), &text, &names()).map_err(Failure::input)?;

@@ -1,15 +1,15 @@
 //! `delfin sweep CASE --vary KEY=V1,V2,… [--vary …] [--set K=V]… [--jobs N]`: a case over the
 //! product of parameter values, each combination a `delfin run` of its own process (in
 //! sequence, or `--jobs` at a time) into `OUT/KEY=V_…`, then the sweep's table and figures
-//! (`delfin_cases::sweep`). Every combination is resolved and checked before any run starts.
+//! (`delfin_cases::studies::sweep`). Every combination is resolved and checked before any run starts.
 
 use super::resolve_case;
 use crate::args::SweepArgs;
 use crate::checks;
 use crate::failure::Failure;
+use delfin_cases::case::guard::check_size;
 use delfin_cases::driver::{prepare_output, RunLock};
-use delfin_cases::guard::check_size;
-use delfin_cases::sweep::{self, SweepRun, Vary};
+use delfin_cases::studies::sweep::{self, SweepRun, Vary};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};

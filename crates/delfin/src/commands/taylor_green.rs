@@ -6,7 +6,7 @@ use crate::checks;
 use crate::failure::Failure;
 use crate::progress::Bar;
 use delfin_cases::driver::DriverOptions;
-use delfin_cases::run::run_taylor_green_with_limits;
+use delfin_cases::studies::taylor_green_runs::run_taylor_green_with_limits;
 use delfin_cases::taylor_green::TaylorGreen;
 
 /// Runs the case of `args` and prints its final errors.

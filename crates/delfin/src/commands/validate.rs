@@ -68,7 +68,7 @@ fn taylor_green(v: &ValidateArgs, quiet: bool) -> Result<(), Failure> {
         })
         .collect();
     let mut bar = Bar::new(quiet);
-    let rows = delfin_cases::validate::convergence_study(
+    let rows = delfin_cases::studies::convergence::convergence_study(
         &base,
         &plan,
         &v.out,
@@ -89,15 +89,20 @@ fn taylor_green(v: &ValidateArgs, quiet: bool) -> Result<(), Failure> {
 
 /// The study of the registered case `case`; prints its report.
 fn registered(case: &str, args: &CaseValidateArgs, quiet: bool) -> Result<(), Failure> {
-    let study = resolve_case(case, &args.sets)?;
+    let resolved = resolve_case(case, &args.sets)?;
+    let study = resolved.study().ok_or_else(|| {
+        Failure::input(format!(
+            "the {case} case has no validation study yet (it runs with `delfin run {case}`)"
+        ))
+    })?;
     let out = args
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from(format!("out/validate-{case}")));
     let threads = checks::threads(args.threads)?;
     let mut bar = Bar::new(quiet);
-    let report = delfin_cases::validation::validate(
-        study.as_ref(),
+    let report = delfin_cases::studies::validation::validate(
+        study,
         args.nx.as_deref(),
         &out,
         threads,

@@ -1,0 +1,108 @@
+//! Parameter checks every case shares: ranges, positive numbers, and the names a user types
+//! (scheme, viscous term) parsed into typed values once, with every "allowed" list generated
+//! from the one list of names.
+
+use super::error::{short_value, ParameterError};
+
+/// The viscous term's pair form named `name` (`delfin_core::ViscousTerm`: `monaghan`, the
+/// default, or `morris`); Morris's form is refused for WCSPH, TVF and EDAC, which have their
+/// own viscous terms.
+pub fn viscous_term(
+    kind: delfin_core::SchemeKind,
+    name: &str,
+) -> Result<delfin_core::ViscousTerm, ParameterError> {
+    use delfin_core::ViscousTerm;
+    let term = ViscousTerm::parse(name).ok_or_else(|| ParameterError {
+        field: "viscous_term",
+        value: name.into(),
+        allowed: "monaghan (Sun et al. 2017's form, the default) or morris (Morris et al. 1997's)",
+    })?;
+    if term != ViscousTerm::Monaghan && !kind.is_delta_family() {
+        return Err(ParameterError {
+            field: "viscous_term",
+            value: name.into(),
+            allowed: "monaghan with wcsph, tvf and edac (their own viscous terms)",
+        });
+    }
+    Ok(term)
+}
+
+/// Refuses `fixed_volume` for the schemes that do not implement it (WCSPH, TVF, EDAC).
+pub fn check_fixed_volume(kind: delfin_core::SchemeKind, on: bool) -> Result<(), ParameterError> {
+    if on && !kind.is_delta_family() {
+        return Err(ParameterError {
+            field: "fixed_volume",
+            value: "true".into(),
+            allowed: "false with wcsph, tvf and edac (the δ family's schemes hold the volume)",
+        });
+    }
+    Ok(())
+}
+
+/// Parses the `scheme` parameter: the δ-SPH family, or WCSPH, TVF and EDAC with PySPH's wall
+/// treatments (fixed and prescribed bodies only).
+pub fn scheme(name: &str) -> Result<delfin_core::SchemeKind, ParameterError> {
+    name.parse().map_err(|_| ParameterError {
+        field: "scheme",
+        value: name.to_string(),
+        allowed: "delta-plus, delta-sph, iteration1, iteration2, iteration3, wcsph, tvf, edac",
+    })
+}
+
+/// Checks `lo ≤ value ≤ hi`.
+pub fn check_range<T: PartialOrd + std::fmt::Display>(
+    field: &'static str,
+    value: T,
+    lo: T,
+    hi: T,
+    allowed: &'static str,
+) -> Result<(), ParameterError> {
+    if value >= lo && value <= hi {
+        Ok(())
+    } else {
+        Err(ParameterError {
+            field,
+            value: short_value(value.to_string()),
+            allowed,
+        })
+    }
+}
+
+/// Checks that a float is finite and strictly positive.
+pub fn check_positive(field: &'static str, value: f64) -> Result<(), ParameterError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(())
+    } else {
+        Err(ParameterError {
+            field,
+            value: short_value(value.to_string()),
+            allowed: "a finite number > 0",
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::viscous_term;
+    use delfin_core::{SchemeKind, ViscousTerm};
+
+    #[test]
+    fn viscous_term_names_and_refusals() {
+        assert_eq!(
+            viscous_term(SchemeKind::DeltaPlus, "morris"),
+            Ok(ViscousTerm::Morris)
+        );
+        assert_eq!(
+            viscous_term(SchemeKind::Edac, "monaghan"),
+            Ok(ViscousTerm::Monaghan)
+        );
+        for (kind, name) in [
+            (SchemeKind::DeltaPlus, "laplacian"),
+            (SchemeKind::Wcsph, "morris"),
+            (SchemeKind::Tvf, "morris"),
+        ] {
+            let e = viscous_term(kind, name).unwrap_err();
+            assert_eq!((e.field, e.value.as_str()), ("viscous_term", name));
+        }
+    }
+}

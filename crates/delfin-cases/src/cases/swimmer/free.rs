@@ -1,0 +1,484 @@
+//! `swimmer` — Approach 2 of Sun, Colagrossi & Zhang 2018 (TAML 8:115; seed §2): the
+//! undulating NACA0012 foil (equations.md §6) free to surge from rest in a closed tank of fluid
+//! at rest with free-slip walls, neutrally buoyant (M = ρ0 × foil area), moved by the fluid's
+//! loads through `M dV_c/dt = F` (equations.md §5; the deforming body's centre of mass, inertia
+//! and internal angular momentum from its mass points, `delfin_core::boundary::MassProperties`).
+//! Sway and yaw are held as in the paper; `free_sway` and `free_yaw` release them. The
+//! terminal velocity is the cycle-mean speed once its trend over the last six cycles changes
+//! it by less than 1 % over two cycles (`summary::terminal`; `summary.json`, null until then).
+
+use super::envelope::ENVELOPE_C;
+use super::kinematics::Undulation;
+use super::summary::{self, Kinematics, Series};
+use super::{foil_index, ftle, geometry, pictures, Foil};
+use crate::case::checks::{check_positive, check_range};
+use crate::case::error::{CaseError, ParameterError};
+use crate::case::file::CaseInput;
+use crate::case::guard::Footprint;
+use crate::case::{typed, Entry};
+use crate::case::{Case, Figures, Monitor, Setup, Study, StudyRuns};
+use crate::driver::Finished;
+use delfin_core::boundary::FreeDofs;
+use delfin_core::{RigidMotion, Simulation};
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use std::path::Path;
+
+/// The files a free swimmer's run writes beside the driver's: its summary, pictures and
+/// picture sequence, and the FTLE window's fields.
+pub const FILES: [&str; 9] = [
+    "summary.json",
+    "velocity.png",
+    "vorticity.png",
+    "frames/vorticity_{n}.png",
+    ftle::FILES[0],
+    ftle::FILES[1],
+    ftle::FILES[2],
+    ftle::FILES[3],
+    ftle::FILES[4],
+];
+
+/// The registry entry.
+pub const ENTRY: Entry = Entry {
+    name: "swimmer",
+    description:
+        "the undulating NACA0012 foil swimming free from rest: terminal velocity, St, power",
+    parse: typed::<Swimmer>,
+};
+
+/// Parameters of the free swimmer (L = T = ρ0 = 1 unless `period` changes T).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Swimmer {
+    /// Particles per chord L/Δx.
+    pub nx: usize,
+    /// Run length in undulation periods.
+    pub cycles: f64,
+    /// Reynolds number L²/(T ν) (the paper's is not known: 1000, cases.md §5).
+    pub re: f64,
+    /// Wavelength λ in L (1.04, seed §3.2).
+    pub lambda: f64,
+    /// Tail half-amplitude h_max in L (0.083, seed §3.2).
+    pub h_max: f64,
+    /// Amplitude envelope: `paper` (h_max a1(ξ), Eq. 4) or `quadratic`
+    /// (`envelope_c0 + envelope_c1 ξ + envelope_c2 ξ²`, scaled to h_max at the tail; `super::envelope`).
+    pub envelope: String,
+    /// The quadratic envelope's constant term (shape only: the envelope is scaled to h_max).
+    pub envelope_c0: f64,
+    /// The quadratic envelope's linear term.
+    pub envelope_c1: f64,
+    /// The quadratic envelope's quadratic term.
+    pub envelope_c2: f64,
+    /// Period T (the time unit).
+    pub period: f64,
+    /// Start-up ramp of the body wave t0 (= T, seed §3.2).
+    pub t0: f64,
+    /// Free to move sideways (held in the paper).
+    pub free_sway: bool,
+    /// Free to turn (held in the paper).
+    pub free_yaw: bool,
+    /// The acoustic time-step factor, Δt = cfl h/c0 (unset: the scheme preset's, 1.5 for
+    /// δ⁺-SPH), for time-step studies.
+    pub cfl: Option<f64>,
+    /// Tank length in L (long enough for the distance swum: the run stops being meaningful
+    /// once the head nears the far wall).
+    pub length: f64,
+    /// Tank width in L.
+    pub width: f64,
+    /// The head's distance from the tank's left end at t = 0, in L.
+    pub start: f64,
+    /// Time between outputs.
+    pub output_interval: f64,
+    /// Time between vorticity pictures in `frames/` (0: none; `vorticity.png` is drawn at the
+    /// end either way).
+    pub picture_interval: f64,
+    /// Scheme (δ family).
+    pub scheme: String,
+    /// Tensile-instability control, and with it the closed foil's load correction (off by
+    /// default: with it on, the foil's loads are not the reaction of the fluid's pressure
+    /// forces where the fluid is in tension, and the foil swims backward; docs/swimmer.md).
+    /// Off, the symmetric pressure term makes the loads exactly the fluid's momentum change.
+    pub tic: bool,
+    /// Remove a negative surface pressure from the foil's pair loads where TIC is on (the
+    /// cylinder's closed-body treatment, `delfin_core::Body::closed`; on by default, and
+    /// without effect while `tic` is off).
+    pub closed: bool,
+    /// Hold the fluid's total volume Σ m/ρ (off by default):
+    /// `delfin_core::SchemeParameters::fixed_volume`, measured in docs/validation.md.
+    pub fixed_volume: bool,
+    /// Start t0 of the FTLE window (`ftle.rs`).
+    pub ftle_start: f64,
+    /// Length τ of the FTLE window (0: no FTLE fields and no shift bookkeeping).
+    pub ftle_interval: f64,
+}
+
+impl Default for Swimmer {
+    fn default() -> Self {
+        Swimmer {
+            nx: 40,
+            cycles: 6.0,
+            re: 1000.0,
+            lambda: 1.04,
+            h_max: 0.083,
+            envelope: "paper".into(),
+            envelope_c0: ENVELOPE_C[0],
+            envelope_c1: ENVELOPE_C[1],
+            envelope_c2: ENVELOPE_C[2],
+            period: 1.0,
+            t0: 1.0,
+            free_sway: false,
+            free_yaw: false,
+            cfl: None,
+            length: 8.0,
+            width: 4.0,
+            start: 2.0,
+            output_interval: 0.025,
+            picture_interval: 0.5,
+            scheme: "delta-plus".into(),
+            tic: false,
+            closed: true,
+            fixed_volume: false,
+            ftle_start: 3.0,
+            ftle_interval: 0.0,
+        }
+    }
+}
+
+impl Swimmer {
+    /// The body wave and tank these parameters describe.
+    pub fn foil(&self) -> Foil {
+        Foil {
+            nx: self.nx,
+            re: self.re,
+            lambda: self.lambda,
+            h_max: self.h_max,
+            envelope: self.envelope.clone(),
+            envelope_c: [self.envelope_c0, self.envelope_c1, self.envelope_c2],
+            period: self.period,
+            t0: self.t0,
+            length: self.length,
+            width: self.width,
+            start: self.start,
+            reference_speed: 0.0,
+            scheme: self.scheme.clone(),
+            tic: self.tic,
+            closed: self.closed,
+            fixed_volume: self.fixed_volume,
+        }
+    }
+
+    fn tf(&self) -> f64 {
+        self.cycles * self.period
+    }
+
+    /// The fluid's tank, `([0, 0], [length, width])`.
+    fn tank(&self) -> ([f64; 2], [f64; 2]) {
+        ([0.0, 0.0], [self.length, self.width])
+    }
+
+    fn kinematics(&self) -> Kinematics {
+        Kinematics {
+            period: self.period,
+            h_max: self.h_max,
+            phase_speed: self.lambda / self.period,
+            mass: geometry::area(1.0),
+            output_interval: self.output_interval,
+        }
+    }
+}
+
+impl Case for Swimmer {
+    fn name(&self) -> &'static str {
+        ENTRY.name
+    }
+
+    fn validate(&self) -> Result<(), ParameterError> {
+        self.foil().validate()?;
+        check_range(
+            "cycles",
+            self.cycles,
+            0.001,
+            1000.0,
+            "0.001 to 1000 periods",
+        )?;
+        check_positive("output_interval", self.output_interval)?;
+        check_range(
+            "picture_interval",
+            self.picture_interval,
+            0.0,
+            1000.0,
+            "0 (none) to 1000 periods",
+        )?;
+        ftle::validate(self.ftle_start, self.ftle_interval, self.tf())?;
+        if let Some(c) = self.cfl {
+            check_range("cfl", c, 1e-3, 1.5, "0.001 to 1.5 (the preset's)")?;
+        }
+        // the foil must start clear of the walls by more than the clearance the run keeps
+        // (its tail at start − 1; its half-thickness 0.06 L plus the wave's reach sideways)
+        if self.start < 1.05 + WALL_CLEARANCE - 1e-9 {
+            return Err(ParameterError {
+                field: "start",
+                value: crate::case::error::number(self.start),
+                allowed: "at least 1.3 body lengths for the free swimmer (the tail clear of the left wall by more than 0.25 L)",
+            });
+        }
+        if self.width < 2.0 * (self.foil().reach() + 0.06 + WALL_CLEARANCE) + 0.02 {
+            return Err(ParameterError {
+                field: "width",
+                value: crate::case::error::number(self.width),
+                allowed: "at least 2 (A + 0.33) body lengths, A the envelope's largest half-amplitude (h_max for the paper's), for the free swimmer (the foil clear of the side walls by more than 0.25 L)",
+            });
+        }
+        Ok(())
+    }
+
+    fn resolved(&self) -> String {
+        CaseInput::resolved(ENTRY.name, self).expect("parameters serialise to TOML")
+    }
+
+    fn end_keys(&self) -> &'static [&'static str] {
+        &["cycles"]
+    }
+
+    fn setup(&self) -> Result<Setup, ParameterError> {
+        self.validate()?;
+        let motion = RigidMotion::Free {
+            mass: geometry::area(1.0),
+            // the deforming shape's inertia comes from its mass points (`set_shape`)
+            inertia: 0.0,
+            dofs: FreeDofs {
+                translation: [true, self.free_sway],
+                rotation: self.free_yaw,
+            },
+        };
+        let mut built = self.foil().build(motion)?;
+        if let Some(c) = self.cfl {
+            built.parameters.cfl = c;
+        }
+        if self.ftle_interval > 0.0 {
+            built.fluid.track_shifts();
+        }
+        Ok(Setup {
+            parameters: built.parameters,
+            fluid: built.fluid,
+            boundary: built.boundary,
+            domain: built.domain,
+            tf: self.tf(),
+            output_interval: self.output_interval,
+        })
+    }
+
+    fn monitor(&self) -> Box<dyn Monitor + Send> {
+        Box::new(FreeMonitor {
+            wave: self.foil().wave(),
+            tank: self.tank(),
+            picture_interval: self.picture_interval,
+            last: None,
+            ftle: ftle::Window::new(
+                (self.ftle_start, self.ftle_interval),
+                self.output_interval,
+                self.foil().wave(),
+                self.tank(),
+            ),
+        })
+    }
+
+    fn finish(&self, dir: &Path, sim: &Simulation<2>) -> Result<(), CaseError> {
+        let series = Series::read(&dir.join("series.csv"))?;
+        let k = self.kinematics();
+        let summary = summary::free(&series, &k);
+        summary::write(dir, &summary)?;
+        let means: Vec<f64> = summary["cycle_mean_speed"]
+            .as_array()
+            .map(|a| a.iter().map(|v| v.as_f64().unwrap_or(f64::NAN)).collect())
+            .unwrap_or_default();
+        pictures::velocity(
+            &dir.join("velocity.png"),
+            &series.column("t"),
+            &series.column("u"),
+            &means,
+            self.period,
+            k.phase_speed,
+        )?;
+        pictures::vorticity(
+            &dir.join("vorticity.png"),
+            sim,
+            &self.foil().wave(),
+            self.tank(),
+        )
+    }
+
+    fn sweep_quantities(&self) -> &'static [&'static str] {
+        &[
+            "swimming_speed",
+            "terminal_velocity",
+            "strouhal",
+            "cost_of_transport",
+            "mean_power",
+        ]
+    }
+
+    fn footprint(&self) -> Footprint {
+        let n = self.nx as f64 + 8.0;
+        Footprint {
+            particles: n * n,
+            parameters: "nx",
+        }
+    }
+
+    fn files(&self) -> &'static [&'static str] {
+        &FILES
+    }
+
+    fn study(&self) -> Option<&dyn Study> {
+        Some(self)
+    }
+}
+
+impl Study for Swimmer {
+    fn with_resolution(&self, nx: usize) -> Box<dyn Study> {
+        Box::new(Swimmer { nx, ..self.clone() })
+    }
+
+    fn studied(&self) -> Box<dyn Study> {
+        Box::new(self.clone())
+    }
+
+    fn resolutions(&self) -> Vec<usize> {
+        vec![30, 50]
+    }
+
+    fn measure(&self, _finished: &Finished, dir: &Path) -> Result<Figures, CaseError> {
+        let series = Series::read(&dir.join("series.csv"))?;
+        let s = summary::free(&series, &self.kinematics());
+        let get = |k: &str| s[k].as_f64().unwrap_or(f64::NAN);
+        let last = s["cycle_mean_speed"]
+            .as_array()
+            .and_then(|a| a.last())
+            .and_then(Value::as_f64)
+            .unwrap_or(f64::NAN);
+        Ok(vec![
+            ("last_cycle_mean_speed".into(), last),
+            ("strouhal".into(), get("strouhal")),
+            ("mean_power".into(), get("mean_power")),
+            ("cost_of_transport".into(), get("cost_of_transport")),
+        ])
+    }
+
+    fn references(&self) -> Value {
+        Value::Object(crate::numerics::references::of(ENTRY.name))
+    }
+
+    fn figures(&self, _runs: &StudyRuns, _out: &Path) -> Result<(), CaseError> {
+        Ok(())
+    }
+}
+
+/// `series.csv` of the free swimmer: the foil's head position and velocity, its angle, the
+/// force and torque on it and the power it spends on the fluid (all three means since the last
+/// output, summed step by step).
+pub struct FreeMonitor {
+    wave: Undulation,
+    tank: ([f64; 2], [f64; 2]),
+    picture_interval: f64,
+    /// The time of the previous output (None before the first of this process).
+    last: Option<f64>,
+    /// The FTLE window, where there is one.
+    ftle: Option<ftle::Window>,
+}
+
+/// The closest a free foil's boundary particles may come to a tank wall, in L, before the run
+/// halts: the body does not collide with the walls (it would pass through the wall's boundary
+/// particles), and the wall's blockage grows as the gap closes. A quarter body length is a
+/// margin (several kernel supports at the resolutions used), not a measured onset of the
+/// wall's effect.
+pub const WALL_CLEARANCE: f64 = 0.25;
+
+impl Monitor for FreeMonitor {
+    /// Halts once a boundary particle of the foil is within [`WALL_CLEARANCE`] of a wall.
+    fn halt(&self, sim: &Simulation<2>) -> Option<String> {
+        let b = foil_index(sim)?;
+        let (lo, hi) = self.tank;
+        let x = &sim.boundary.ghosts.position;
+        let (gap, side) = sim.boundary.bodies()[b]
+            .ghost_range()
+            .flat_map(|k| {
+                [
+                    (x[k][0] - lo[0], "left"),
+                    (hi[0] - x[k][0], "right"),
+                    (x[k][1] - lo[1], "bottom"),
+                    (hi[1] - x[k][1], "top"),
+                ]
+            })
+            .min_by(|a, b| a.0.total_cmp(&b.0))?;
+        (gap < WALL_CLEARANCE).then(|| {
+            format!(
+                "the foil is {gap:.3} L from the tank's {side} wall (at least {WALL_CLEARANCE} L \
+                 kept): lengthen or widen the tank (`length`, `width`, `start`) or shorten the \
+                 run (`cycles`)"
+            )
+        })
+    }
+
+    fn header(&self) -> Vec<String> {
+        [
+            "t", "x", "y", "u", "v", "angle", "fx", "fy", "torque", "power",
+        ]
+        .map(String::from)
+        .to_vec()
+    }
+
+    fn row(&mut self, sim: &Simulation<2>) -> Vec<f64> {
+        let Some(b) = foil_index(sim) else {
+            return vec![f64::NAN; 10];
+        };
+        let body = &sim.boundary.bodies()[b];
+        let loads = sim.boundary.interval_loads(b);
+        let s = &body.state;
+        vec![
+            sim.time(),
+            s.centre[0],
+            s.centre[1],
+            s.velocity[0],
+            s.velocity[1],
+            s.orientation,
+            loads.force[0],
+            loads.force[1],
+            loads.torque,
+            loads.power,
+        ]
+    }
+
+    /// A vorticity picture `frames/vorticity_NNNN.png` at the first output at or after each
+    /// multiple N of the picture interval (named by N, so a resumed run continues the
+    /// sequence; its first output is drawn only if it falls on a multiple); and the FTLE
+    /// window's reference and fields.
+    fn after_output(&mut self, dir: &Path, sim: &Simulation<2>) -> Result<(), CaseError> {
+        if let Some(window) = self.ftle.as_mut() {
+            window.after_output(dir, sim)?;
+        }
+        let interval = self.picture_interval;
+        if interval <= 0.0 {
+            return Ok(());
+        }
+        let eps = 1e-6 * interval;
+        let t = sim.time();
+        let k = ((t + eps) / interval).floor();
+        let crossed = match self.last {
+            Some(last) => k > ((last + eps) / interval).floor(),
+            None => (t - k * interval).abs() < eps,
+        };
+        self.last = Some(t);
+        if !crossed {
+            return Ok(());
+        }
+        let frames = dir.join("frames");
+        std::fs::create_dir_all(&frames).map_err(CaseError::io(&frames))?;
+        let path = frames.join(format!("vorticity_{:04}.png", k as u64));
+        pictures::vorticity(&path, sim, &self.wave, self.tank)
+    }
+}
+
+#[cfg(test)]
+#[path = "free_tests.rs"]
+mod tests;

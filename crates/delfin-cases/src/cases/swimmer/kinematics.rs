@@ -1,0 +1,426 @@
+//! The swimmer's body wave as a pluggable [`Deformation`] (seed §3.2, Eq. 3–6; equations.md §6;
+//! Sun, Colagrossi & Zhang 2018, TAML 8:115, after Yang, Wu, Yu & Tong 2008, CPL 25:597), and
+//! the pair exclusion across the thin foil ([`ThinFoil`], a [`Separation`]).
+//!
+//! Centre-line displacement, ξ from the head: `h(ξ, t) = A(ξ) a2(t) sin[2π(ξ/λ − t/T)]`, with an
+//! amplitude envelope `A(ξ)`: the paper's `h_max a1(ξ)`, `a1 = 0` on [0, 0.2 L] and
+//! `((ξ/L − 0.2)/0.8)²` beyond (Eq. 4), or a general `c0 + c1 ξ + c2 ξ²` (carangiform to
+//! anguilliform families); the start-up ramp `a2 = t/t0 − sin(2π t/t0)/(2π)` for t ≤ t0, 1 after
+//! (Eq. 5). Each section keeps its thickness about the displaced centre line: the map
+//! `(x_b, y) → (x_b, y + h)` (a shear, area preserved exactly), with the exact velocity
+//! `(0, ∂h/∂t)` and acceleration `(0, ∂²h/∂t²)`; normals are carried by the inverse transpose
+//! of its Jacobian, `n ∝ (n_x − ∂h/∂x_b n_y, n_y)`, so they stay normal to the deformed surface.
+
+use delfin_core::boundary::{Deformation, DeformedPoint, Separation};
+use std::f64::consts::PI;
+
+/// The amplitude envelope A(ξ) of the body wave.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Envelope {
+    /// The paper's `h_max a1(ξ)` (Eq. 4) on a body of length `l`.
+    Paper {
+        /// Tail half-amplitude.
+        h_max: f64,
+        /// Body length.
+        l: f64,
+    },
+    /// `c0 + c1 ξ + c2 ξ²`.
+    Quadratic {
+        /// Constant term.
+        c0: f64,
+        /// Linear term.
+        c1: f64,
+        /// Quadratic term.
+        c2: f64,
+    },
+}
+
+impl Envelope {
+    /// `(A, dA/dξ)` at ξ.
+    pub fn at(&self, xi: f64) -> (f64, f64) {
+        match *self {
+            Envelope::Paper { h_max, l } => {
+                if xi <= 0.2 * l {
+                    (0.0, 0.0)
+                } else {
+                    let s = (xi / l - 0.2) / 0.8;
+                    (h_max * s * s, h_max * 2.0 * s / (0.8 * l))
+                }
+            }
+            Envelope::Quadratic { c0, c1, c2 } => (c0 + xi * (c1 + xi * c2), c1 + 2.0 * c2 * xi),
+        }
+    }
+}
+
+/// The centre line's displacement at one point and instant.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Lateral {
+    /// h.
+    pub h: f64,
+    /// ∂h/∂t.
+    pub h_t: f64,
+    /// ∂²h/∂t².
+    pub h_tt: f64,
+    /// ∂h/∂ξ.
+    pub h_xi: f64,
+}
+
+/// The travelling body wave on a body of length `l` (body frame: `x_b = −ξ`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Undulation {
+    /// Amplitude envelope.
+    pub envelope: Envelope,
+    /// Wavelength λ.
+    pub lambda: f64,
+    /// Period T.
+    pub period: f64,
+    /// Ramp duration t0 (0: none).
+    pub t0: f64,
+    /// Body length L.
+    pub l: f64,
+}
+
+impl Undulation {
+    /// The paper's law (Eq. 3–5).
+    pub fn paper(l: f64, h_max: f64, lambda: f64, period: f64, t0: f64) -> Self {
+        Undulation {
+            envelope: Envelope::Paper { h_max, l },
+            lambda,
+            period,
+            t0,
+            l,
+        }
+    }
+
+    /// The ramp `(a2, a2', a2'')` at t.
+    pub fn ramp(&self, t: f64) -> (f64, f64, f64) {
+        if self.t0 <= 0.0 || t >= self.t0 {
+            return (1.0, 0.0, 0.0);
+        }
+        let t = t.max(0.0);
+        let w = 2.0 * PI / self.t0;
+        let (s, c) = (w * t).sin_cos();
+        (
+            t / self.t0 - s / (2.0 * PI),
+            (1.0 - c) / self.t0,
+            w * s / self.t0,
+        )
+    }
+
+    /// The displacement on the body, `0 ≤ ξ ≤ L`.
+    fn on_body(&self, xi: f64, t: f64) -> Lateral {
+        let (a, da) = self.envelope.at(xi);
+        let (r, dr, ddr) = self.ramp(t);
+        let (k, w) = (2.0 * PI / self.lambda, 2.0 * PI / self.period);
+        let (s, c) = (k * xi - w * t).sin_cos();
+        Lateral {
+            h: a * r * s,
+            h_t: a * (dr * s - r * w * c),
+            h_tt: a * (ddr * s - 2.0 * dr * w * c - r * w * w * s),
+            h_xi: r * (da * s + a * k * c),
+        }
+    }
+
+    /// The displacement at ξ, continued beyond the head and the tail along the tangent.
+    pub fn lateral(&self, xi: f64, t: f64) -> Lateral {
+        let end = xi.clamp(0.0, self.l);
+        let mut d = self.on_body(end, t);
+        d.h += d.h_xi * (xi - end);
+        d
+    }
+
+    /// A bound on the centre line's slope |∂h/∂ξ| at any time: `max |A'| + (2π/λ) max |A|`
+    /// over the chord (sampled; the ramp is at most 1).
+    pub fn steepest_slope(&self) -> f64 {
+        let k = 2.0 * PI / self.lambda;
+        let (mut a, mut da) = (0.0f64, 0.0f64);
+        for i in 0..=64 {
+            let (v, dv) = self.envelope.at(self.l * i as f64 / 64.0);
+            a = a.max(v.abs());
+            da = da.max(dv.abs());
+        }
+        1.05 * (da + k * a)
+    }
+
+    /// The phase speed `c_p = λ/T`.
+    pub fn phase_speed(&self) -> f64 {
+        self.lambda / self.period
+    }
+}
+
+impl Deformation<2> for Undulation {
+    fn point(&self, x: &[f64; 2], n: &[f64; 2], t: f64) -> DeformedPoint<2> {
+        let d = self.lateral(-x[0], t);
+        // ∂h/∂x_b = −∂h/∂ξ
+        let g = -d.h_xi;
+        let m = [n[0] - g * n[1], n[1]];
+        let norm = m[0].hypot(m[1]);
+        let normal = if norm > 0.0 {
+            [m[0] / norm, m[1] / norm]
+        } else {
+            *n
+        };
+        DeformedPoint {
+            position: [x[0], x[1] + d.h],
+            velocity: [0.0, d.h_t],
+            acceleration: [0.0, d.h_tt],
+            normal,
+        }
+    }
+}
+
+/// The pair exclusion across the undulating foil: two points are separated when the straight
+/// segment between them crosses the deformed centre line `y = h(ξ, t)` within the chord,
+/// `0 ≤ ξ* ≤ L` (ξ* by linear interpolation of the signed offsets `y − h`). Each boundary
+/// particle is tested at an anchor on its own side of the centre line at its own ξ, so a side's
+/// particles are seen only by the fluid on that side (beyond the head and the tail, on that
+/// side of the centre line's tangent).
+#[derive(Debug, Clone)]
+pub struct ThinFoil {
+    /// The body wave.
+    pub wave: Undulation,
+    /// Per boundary particle of the body, in order: (reference ξ, side ±1).
+    pub anchors: Vec<(f64, f64)>,
+    /// The neighbour lists' radius: the reach of the cheap bound.
+    pub reach: f64,
+    /// [`Undulation::steepest_slope`].
+    slope: f64,
+}
+
+impl ThinFoil {
+    /// The exclusion for `wave`, with the boundary particles' `(ξ, side)` and the lists' radius.
+    pub fn new(wave: Undulation, anchors: Vec<(f64, f64)>, reach: f64) -> Self {
+        ThinFoil {
+            wave,
+            anchors,
+            reach,
+            slope: wave.steepest_slope(),
+        }
+    }
+
+    /// Offset of a body-frame point from the centre line, and its ξ.
+    fn offset(&self, p: &[f64; 2], t: f64) -> (f64, f64) {
+        let xi = -p[0];
+        (p[1] - self.wave.lateral(xi, t).h, xi)
+    }
+}
+
+impl Separation<2> for ThinFoil {
+    fn near(&self, p: &[f64; 2], t: f64) -> bool {
+        let l = self.wave.l;
+        let xi = -p[0];
+        if xi < -self.reach || xi > l + self.reach {
+            return false;
+        }
+        // a boundary particle is tested at its anchor on the centre line, up to the support
+        // (< the reach) and the thickness (< 0.06 L) from its position; a segment no longer
+        // than the reach from there that crosses the centre line starts within
+        // (2 reaches + 0.06 L)(1 + the steepest slope) of it, vertically
+        let (dy, _) = self.offset(p, t);
+        dy.abs() < (2.0 * self.reach + 0.5 * super::geometry::THICKNESS * l) * (1.0 + self.slope)
+    }
+
+    fn anchor(&self, k: usize, _position: &[f64; 2], t: f64) -> [f64; 2] {
+        let (xi, side) = self.anchors[k];
+        let h = self.wave.lateral(xi, t).h;
+        [-xi, h + side * 1e-6 * self.wave.l]
+    }
+
+    fn separates(&self, a: &[f64; 2], b: &[f64; 2], t: f64) -> bool {
+        let (da, xa) = self.offset(a, t);
+        let (db, xb) = self.offset(b, t);
+        if da * db >= 0.0 {
+            return false;
+        }
+        let crossing = xa + (xb - xa) * da / (da - db);
+        (0.0..=self.wave.l).contains(&crossing)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cases::swimmer::geometry::{area, FoilLattice};
+    use delfin_core::boundary::MassProperties;
+
+    fn laws() -> Vec<Undulation> {
+        let paper = Undulation::paper(1.0, 0.083, 1.04, 1.0, 1.0);
+        let anguilliform = Undulation {
+            envelope: Envelope::Quadratic {
+                c0: 0.02,
+                c1: -0.08,
+                c2: 0.16,
+            },
+            ..paper
+        };
+        vec![paper, anguilliform]
+    }
+
+    #[test]
+    fn velocity_and_acceleration_are_the_time_derivatives_of_the_position() {
+        let e = 1e-5;
+        for law in laws() {
+            for &t in &[0.1, 0.5, 0.93, 1.0, 1.7] {
+                for &xi in &[0.05, 0.3, 0.61, 0.99] {
+                    let x = [-xi, 0.02];
+                    let n = [0.0, 1.0];
+                    let (a, b, c) = (
+                        law.point(&x, &n, t - e),
+                        law.point(&x, &n, t),
+                        law.point(&x, &n, t + e),
+                    );
+                    let v = (c.position[1] - a.position[1]) / (2.0 * e);
+                    let acc = (c.velocity[1] - a.velocity[1]) / (2.0 * e);
+                    let acc2 = (c.position[1] - 2.0 * b.position[1] + a.position[1]) / (e * e);
+                    assert!(
+                        (v - b.velocity[1]).abs() < 1e-8,
+                        "{law:?} t {t} ξ {xi}: {v} {}",
+                        b.velocity[1]
+                    );
+                    // at t0 the ramp's third derivative jumps: the difference is first order there
+                    assert!((acc - b.acceleration[1]).abs() < 1e-4, "t {t} ξ {xi}");
+                    assert!((acc2 - b.acceleration[1]).abs() < 1e-3, "t {t} ξ {xi}");
+                    assert_eq!(b.position[0], x[0]);
+                    // the slope is ∂h/∂ξ
+                    let (p, q) = (law.lateral(xi - e, t), law.lateral(xi + e, t));
+                    assert!(((q.h - p.h) / (2.0 * e) - b_slope(&law, xi, t)).abs() < 1e-7);
+                }
+            }
+        }
+    }
+
+    fn b_slope(law: &Undulation, xi: f64, t: f64) -> f64 {
+        law.lateral(xi, t).h_xi
+    }
+
+    #[test]
+    fn the_paper_law_ramps_up_from_rest_and_reaches_h_max_at_the_tail() {
+        let law = Undulation::paper(1.0, 0.083, 1.04, 1.0, 1.0);
+        let d = law.lateral(1.0, 0.0);
+        assert_eq!((d.h, d.h_t, d.h_tt), (0.0, 0.0, 0.0));
+        assert_eq!(law.lateral(0.2, 3.3).h, 0.0);
+        let peak = (0..1000)
+            .map(|k| law.lateral(1.0, 2.0 + k as f64 / 1000.0).h.abs())
+            .fold(0.0, f64::max);
+        assert!((peak - 0.083).abs() < 1e-6, "{peak}");
+        // a2 and its first derivative are continuous at t0
+        let (a, b) = (law.ramp(1.0 - 1e-9), law.ramp(1.0 + 1e-9));
+        assert!((a.0 - b.0).abs() < 1e-8 && (a.1 - b.1).abs() < 1e-8);
+        assert!((law.phase_speed() - 1.04).abs() < 1e-15);
+    }
+
+    #[test]
+    fn normals_stay_normal_to_the_deformed_surface() {
+        let law = Undulation::paper(1.0, 0.083, 1.04, 1.0, 1.0);
+        let l = 1.0;
+        let t = 1.3;
+        for &xi in &[0.25, 0.5, 0.8, 0.97] {
+            for side in [1.0, -1.0] {
+                let yt = crate::cases::swimmer::geometry::half_thickness(xi, l);
+                let s = crate::cases::swimmer::geometry::half_thickness_slope(xi, l);
+                let nr = s.hypot(1.0);
+                let n = [s / nr, side / nr];
+                let e = 1e-6;
+                let p = |x: f64| {
+                    law.point(
+                        &[
+                            -x,
+                            side * crate::cases::swimmer::geometry::half_thickness(x, l),
+                        ],
+                        &n,
+                        t,
+                    )
+                    .position
+                };
+                let (a, b) = (p(xi - e), p(xi + e));
+                let tangent = [b[0] - a[0], b[1] - a[1]];
+                let m = law.point(&[-xi, side * yt], &n, t).normal;
+                let cos = (m[0] * tangent[0] + m[1] * tangent[1]) / tangent[0].hypot(tangent[1]);
+                assert!(cos.abs() < 1e-6, "ξ {xi} side {side}: {cos}");
+                assert!((m[0].hypot(m[1]) - 1.0).abs() < 1e-12);
+                assert!(m[1] * side > 0.0);
+            }
+        }
+    }
+
+    #[test]
+    fn the_deformation_keeps_the_area_and_moves_the_mass_only_sideways() {
+        let law = Undulation::paper(1.0, 0.083, 1.04, 1.0, 1.0);
+        let f = FoilLattice {
+            chord: 1.0,
+            dx: 1.0 / 100.0,
+            support: 0.04,
+            h: 0.02,
+        };
+        let points = f.mass_points();
+        let rest = MassProperties::of(&law, &points, 0.0);
+        // the mass points at rest: the foil's centroid (0.42 L from the head for NACA0012)
+        assert!((rest.centre[0] + 0.42).abs() < 0.01, "{:?}", rest.centre);
+        assert!(rest.centre[1].abs() < 1e-12);
+        for &t in &[0.4, 1.2, 2.75] {
+            let m = MassProperties::of(&law, &points, t);
+            // a shear: the stream-wise centre, its motion and the area are unchanged
+            assert_eq!(m.centre[0], rest.centre[0]);
+            assert_eq!(m.velocity[0], 0.0);
+            assert_eq!(m.acceleration[0], 0.0);
+            // the lateral centre is the volume-weighted mean of h, its rate that of ∂h/∂t
+            let total: f64 = points.iter().map(|p| p.1).sum();
+            let hc: f64 = points
+                .iter()
+                .map(|(x, v)| v / total * law.lateral(-x[0], t).h)
+                .sum();
+            let vc: f64 = points
+                .iter()
+                .map(|(x, v)| v / total * law.lateral(-x[0], t).h_t)
+                .sum();
+            assert!((m.centre[1] - hc).abs() < 1e-14);
+            assert!((m.velocity[1] - vc).abs() < 1e-14);
+            // inertia by finite differences of time
+            let e = 1e-5;
+            let (a, b) = (
+                MassProperties::of(&law, &points, t - e),
+                MassProperties::of(&law, &points, t + e),
+            );
+            assert!(((b.inertia - a.inertia) / (2.0 * e) - m.inertia_rate).abs() < 1e-7);
+            assert!(((b.spin - a.spin) / (2.0 * e) - m.spin_rate).abs() < 1e-6);
+        }
+        let lattice_area: f64 = points.iter().map(|p| p.1).sum();
+        assert!(
+            (lattice_area - area(1.0)).abs() < 0.01 * area(1.0),
+            "{lattice_area}"
+        );
+        // the shear's Jacobian is 1: the deformed area of a cell is its area (∂y'/∂y = 1, ∂x'/∂x = 1)
+        let (x, e) = ([-0.7, 0.01], 1e-6);
+        let p = |dx: f64, dy: f64| {
+            law.point(&[x[0] + dx, x[1] + dy], &[0.0, 1.0], 1.4)
+                .position
+        };
+        let (px, py) = (p(e, 0.0), p(0.0, e));
+        let o = p(0.0, 0.0);
+        let det = (px[0] - o[0]) * (py[1] - o[1]) - (px[1] - o[1]) * (py[0] - o[0]);
+        assert!((det / (e * e) - 1.0).abs() < 1e-6, "{det}");
+    }
+
+    #[test]
+    fn the_thin_foil_separates_its_two_sides_but_not_its_wake() {
+        let law = Undulation::paper(1.0, 0.083, 1.04, 1.0, 1.0);
+        let sep = ThinFoil::new(law, vec![(0.9, 1.0), (0.9, -1.0)], 0.05);
+        for &t in &[0.0, 1.5] {
+            let h = |xi: f64| law.lateral(xi, t).h;
+            let above = [-0.95, h(0.95) + 0.01];
+            let below = [-0.95, h(0.95) - 0.01];
+            assert!(sep.separates(&above, &below, t));
+            assert!(sep.separates(&below, &above, t));
+            assert!(!sep.separates(&above, &[-0.96, h(0.96) + 0.02], t));
+            // behind the tail the wake is one
+            let (wa, wb) = ([-1.03, h(1.03) + 0.01], [-1.03, h(1.03) - 0.01]);
+            assert!(!sep.separates(&wa, &wb, t));
+            // a side's boundary particle is seen from its side only
+            let upper = sep.anchor(0, &[0.0, 0.0], t);
+            let lower = sep.anchor(1, &[0.0, 0.0], t);
+            assert!(!sep.separates(&above, &upper, t) && sep.separates(&above, &lower, t));
+            assert!(sep.separates(&below, &upper, t) && !sep.separates(&below, &lower, t));
+            assert!(sep.near(&above, t) && !sep.near(&[-0.5, 0.5], t) && !sep.near(&[0.2, 0.0], t));
+        }
+    }
+}

@@ -1,0 +1,245 @@
+//! The undulating NACA0012 swimmer (Sun, Colagrossi & Zhang 2018, TAML 8:115; seed §2–3;
+//! equations.md §5–6; cases.md §5), in two set-ups:
+//! - `swimmer-fixed` (Approach 1, `fixed.rs`): the foil towed at a constant speed U through
+//!   fluid at rest, the Galilean equivalent of a foil held in a uniform stream;
+//! - `swimmer` (Approach 2, `free.rs`): the foil free to surge from rest (sway and yaw as
+//!   options), neutrally buoyant, `M dV/dt = F` (equations.md §5).
+//!
+//! Both use δ⁺-SPH with its defaults but without tensile-instability control (`tic = false`:
+//! with TIC the loads are not the reaction of the fluid's pressure forces where the fluid is in
+//! tension, and that mismatch alone drives the foil backward; docs/swimmer.md) in a closed
+//! tank with free-slip walls; the foil is a no-slip body of per-side boundary particles
+//! (`geometry.rs`) that follow the body wave through a [`delfin_core::boundary::Deformation`]
+//! (`kinematics.rs`), with the pairs across the thin foil left out of every pass (the
+//! [`delfin_core::boundary::Separation`] of `kinematics.rs`). Units: L = T = ρ0 = 1 by default
+//! (the chord is the length unit; `period` may change T); ν = L²/(T Re); c0 = 15 max(c_p, U).
+//! The swimming direction is +x: the body frame has `x_b = −ξ` (ξ from the head), so the
+//! body's x in `bodies.csv` (its head) grows as it swims.
+
+pub mod envelope;
+pub mod fixed;
+pub mod free;
+pub mod ftle;
+pub mod geometry;
+pub mod kinematics;
+pub mod picture;
+pub mod pictures;
+pub mod search;
+pub mod summary;
+
+use crate::case::checks::{check_positive, check_range, scheme};
+use crate::numerics::geometry::{fluid_lattice, wall_ghosts, Side};
+use crate::numerics::geometry::{ghost_layers, wall_parameters};
+use crate::ParameterError;
+use delfin_core::{BodyState, Boundary, Domain, ParticleSet, RigidMotion, Shape, Slip};
+use delfin_core::{SchemeKind, SchemeParameters};
+use envelope::{envelope, largest_amplitude};
+use geometry::FoilLattice;
+use kinematics::{ThinFoil, Undulation};
+
+/// The body wave and the tank, shared by both set-ups (lengths in L, times in T).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Foil {
+    /// Particles per chord.
+    pub nx: usize,
+    /// Reynolds number L²/(T ν).
+    pub re: f64,
+    /// Wavelength λ.
+    pub lambda: f64,
+    /// Tail half-amplitude h_max.
+    pub h_max: f64,
+    /// The amplitude envelope's name (`paper` or `quadratic`, [`ENVELOPES`]).
+    pub envelope: String,
+    /// The quadratic envelope's shape `(c0, c1, c2)`, scaled to `h_max` at the tail.
+    pub envelope_c: [f64; 3],
+    /// Period T.
+    pub period: f64,
+    /// Ramp duration t0.
+    pub t0: f64,
+    /// Tank length.
+    pub length: f64,
+    /// Tank width.
+    pub width: f64,
+    /// Head's distance from the tank's left end at t = 0.
+    pub start: f64,
+    /// The speed the sound speed is 15 times (c_p, or U where larger).
+    pub reference_speed: f64,
+    /// Scheme.
+    pub scheme: String,
+    /// Tensile-instability control.
+    pub tic: bool,
+    /// The closed-body load correction.
+    pub closed: bool,
+    /// Hold the fluid's total volume (`SchemeParameters::fixed_volume`).
+    pub fixed_volume: bool,
+}
+
+/// What the set-up builds: the scheme parameters, fluid, walls and body, box, and the foil's
+/// body index.
+pub struct Built {
+    /// Scheme parameters.
+    pub parameters: SchemeParameters,
+    /// Fluid.
+    pub fluid: ParticleSet<2>,
+    /// Tank and foil.
+    pub boundary: Boundary<2>,
+    /// Box.
+    pub domain: Domain<2>,
+}
+
+/// The foil's body name.
+pub const FOIL: &str = "foil";
+
+impl Foil {
+    /// Checks the shared parameters' ranges.
+    pub fn validate(&self) -> Result<(), ParameterError> {
+        check_range("nx", self.nx, 30, 400, "30 to 400 particles per chord")?;
+        check_range("re", self.re, 10.0, 100_000.0, "10 to 100000")?;
+        check_range("lambda", self.lambda, 0.3, 10.0, "0.3 to 10 body lengths")?;
+        check_range("h_max", self.h_max, 0.0, 0.2, "0 to 0.2 body lengths")?;
+        envelope(&self.envelope, self.h_max, self.envelope_c)?;
+        check_positive("period", self.period)?;
+        check_range("t0", self.t0, 0.0, 100.0 * self.period, "0 to 100 periods")?;
+        check_range("width", self.width, 1.0, 50.0, "1 to 50 body lengths")?;
+        check_range("start", self.start, 1.2, 1000.0, "1.2 to 1000 body lengths")?;
+        if !(self.length >= self.start + 0.5 && self.length <= 1000.0) {
+            return Err(ParameterError {
+                field: "length",
+                value: self.length.to_string(),
+                allowed: "at least start + 0.5 body lengths (the head must start inside the tank), at most 1000",
+            });
+        }
+        let kind = scheme(&self.scheme)?;
+        if !matches!(kind, SchemeKind::DeltaPlus | SchemeKind::DeltaSph) {
+            return Err(ParameterError {
+                field: "scheme",
+                value: self.scheme.clone(),
+                allowed:
+                    "delta-plus or delta-sph (a deforming free body needs the δ family's walls)",
+            });
+        }
+        Ok(())
+    }
+
+    /// The body wave (Eq. 3–5, with the chosen envelope); the paper's envelope if the keys
+    /// have not been validated.
+    pub fn wave(&self) -> Undulation {
+        let paper = Undulation::paper(1.0, self.h_max, self.lambda, self.period, self.t0);
+        Undulation {
+            envelope: envelope(&self.envelope, self.h_max, self.envelope_c)
+                .unwrap_or(paper.envelope),
+            ..paper
+        }
+    }
+
+    /// The largest half-amplitude along the chord (`h_max` for the paper's envelope).
+    pub fn reach(&self) -> f64 {
+        largest_amplitude(&self.wave().envelope)
+    }
+
+    /// Lattice spacing.
+    pub fn dx(&self) -> f64 {
+        1.0 / self.nx as f64
+    }
+
+    /// The head's position at t = 0: on a lattice cell edge, the centre line at mid-width on a
+    /// cell edge.
+    pub fn head(&self) -> [f64; 2] {
+        let dx = self.dx();
+        [
+            (self.start / dx).round() * dx,
+            (0.5 * self.width / dx).round() * dx,
+        ]
+    }
+
+    /// Builds the tank, the fluid outside the foil and the foil with `motion`.
+    pub fn build(&self, motion: RigidMotion<2>) -> Result<Built, ParameterError> {
+        self.validate()?;
+        let kind = scheme(&self.scheme)?;
+        let dx = self.dx();
+        let wave = self.wave();
+        let c0 = 15.0 * self.reference_speed.max(wave.phase_speed());
+        let nu = 1.0 / (self.period * self.re);
+        let mut prm = wall_parameters(kind, dx, 1.0, c0, nu, wave.phase_speed());
+        prm.tic = prm.tic && self.tic;
+        prm.fixed_volume = self.fixed_volume;
+        let lattice = FoilLattice {
+            chord: 1.0,
+            dx,
+            support: prm.support(),
+            h: prm.h(),
+        };
+        let head = self.head();
+        let (lo, hi) = ([0.0, 0.0], [self.length, self.width]);
+        let fluid = fluid_lattice(
+            lo,
+            hi,
+            dx,
+            prm.h(),
+            |_, _| 1.0,
+            |x, y| !lattice.inside(x - head[0], y - head[1]),
+        )?;
+        let layers = ghost_layers(&prm);
+        let mut tank = wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Bottom, true);
+        tank.extend(wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Top, true));
+        tank.extend(wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Left, false));
+        tank.extend(wall_ghosts(lo, hi, dx, prm.h(), layers, Side::Right, false));
+        let mut boundary = Boundary::new();
+        let id = fluid.len() as u64;
+        boundary.add_body(
+            "tank",
+            RigidMotion::Fixed,
+            Slip::FreeSlip,
+            BodyState::at_rest([0.0, 0.0]),
+            &tank,
+            id,
+        );
+        let sided = lattice.boundary_points();
+        let points: Vec<_> = sided
+            .iter()
+            .map(|s| {
+                let mut p = s.point;
+                p.position = [head[0] + p.position[0], head[1] + p.position[1]];
+                p
+            })
+            .collect();
+        let anchors = sided
+            .iter()
+            .map(|s| (-s.point.position[0], s.side))
+            .collect();
+        let b = boundary.add_body(
+            FOIL,
+            motion,
+            Slip::NoSlip,
+            BodyState::at_rest(head),
+            &points,
+            id + tank.len() as u64,
+        );
+        boundary.set_shape(
+            b,
+            Shape::Deforming {
+                deformation: Box::new(wave),
+                mass_points: lattice.mass_points(),
+            },
+        );
+        let reach = prm.support() * (1.0 + prm.skin);
+        boundary.set_separation(b, Box::new(ThinFoil::new(wave, anchors, reach)));
+        boundary.set_closed(b, self.closed);
+        let domain = Domain {
+            lower: [-1.0, -1.0],
+            upper: [self.length + 1.0, self.width + 1.0],
+            periodic: [false, false],
+        };
+        Ok(Built {
+            parameters: prm,
+            fluid,
+            boundary,
+            domain,
+        })
+    }
+}
+
+/// The foil's index among the bodies.
+pub fn foil_index(sim: &delfin_core::Simulation<2>) -> Option<usize> {
+    sim.boundary.bodies().iter().position(|b| b.name == FOIL)
+}

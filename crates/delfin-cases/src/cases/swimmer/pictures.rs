@@ -1,0 +1,167 @@
+//! The free swimmer's pictures: the body's speed against time (`velocity.png`, with its cycle
+//! means and the body-wave speed c_p for scale) and vorticity fields with the deformed foil's
+//! outline (`vorticity.png` at the end of the run, and `frames/vorticity_NNNN.png` every
+//! `picture_interval`, numbered by time so that a resumed run continues the sequence); and
+//! the FTLE fields of `ftle.rs` (`ftle_forward.png`, `ftle_backward.png`).
+
+use super::foil_index;
+use super::geometry::half_thickness;
+use super::kinematics::Undulation;
+use crate::case::error::CaseError;
+use crate::numerics::plots::{plot, vorticity_picture};
+use delfin_core::boundary::Deformation;
+use delfin_core::Simulation;
+use delfin_plot::{field_image, Chart, ColourMap, FieldImage, LineStyle, Series};
+use std::path::Path;
+
+/// The deformed foil's outline in the world frame at the simulation's time: the upper surface
+/// from the head to the tail and the lower back, through the body wave and the rigid motion.
+pub fn outline(sim: &Simulation<2>, wave: &Undulation) -> Vec<[f64; 2]> {
+    let Some(b) = foil_index(sim) else {
+        return Vec::new();
+    };
+    let s = &sim.boundary.bodies()[b].state;
+    let (sin, cos) = s.orientation.sin_cos();
+    let n = 80;
+    let xi = |k: usize| {
+        // cosine spacing: finer at the rounded head
+        let u = k as f64 / n as f64;
+        wave.l * 0.5 * (1.0 - (std::f64::consts::PI * u).cos())
+    };
+    let upper = (0..=n).map(|k| (xi(k), 1.0));
+    let lower = (0..=n).rev().map(|k| (xi(k), -1.0));
+    upper
+        .chain(lower)
+        .map(|(xi, side)| {
+            let reference = [-xi, side * half_thickness(xi, wave.l)];
+            let p = wave.point(&reference, &[0.0, 0.0], sim.time()).position;
+            [
+                s.centre[0] + cos * p[0] - sin * p[1],
+                s.centre[1] + sin * p[0] + cos * p[1],
+            ]
+        })
+        .collect()
+}
+
+/// A window of 3 L × 1.5 L around the foil's mid-chord, clipped to the tank
+/// `([x0, y0], [x1, y1])`.
+pub fn window(
+    sim: &Simulation<2>,
+    wave: &Undulation,
+    tank: ([f64; 2], [f64; 2]),
+) -> ([f64; 2], [f64; 2]) {
+    let centre = foil_index(sim)
+        .map(|b| sim.boundary.bodies()[b].state.centre)
+        .unwrap_or([0.5 * (tank.0[0] + tank.1[0]), 0.5 * (tank.0[1] + tank.1[1])]);
+    // the head is the frame's origin and the body lies behind it (x_b = −ξ)
+    let mid = centre[0] - 0.5 * wave.l;
+    let (ax, ay) = (1.5 * wave.l, 0.75 * wave.l);
+    (
+        [(mid - ax).max(tank.0[0]), (centre[1] - ay).max(tank.0[1])],
+        [(mid + ax).min(tank.1[0]), (centre[1] + ay).min(tank.1[1])],
+    )
+}
+
+/// Draws the vorticity around the foil into `path`.
+pub fn vorticity(
+    path: &Path,
+    sim: &Simulation<2>,
+    wave: &Undulation,
+    tank: ([f64; 2], [f64; 2]),
+) -> Result<(), CaseError> {
+    let title = format!("vorticity, t = {:.2} T", sim.time() / wave.period);
+    vorticity_picture(
+        path,
+        title,
+        sim,
+        window(sim, wave, tank),
+        vec![outline(sim, wave)],
+        "(1/T)",
+    )
+}
+
+/// Draws an FTLE field (`positions`, `values`; particle spacing `spacing`) in `window` with
+/// the foil's `outline` into `path`, on the sequential colour map from 0 to the 99th
+/// percentile of the field in the window; σ in units of 1/`period`.
+pub fn ftle(
+    path: &Path,
+    title: String,
+    (positions, values): (&[[f64; 2]], &[f64]),
+    spacing: f64,
+    window: ([f64; 2], [f64; 2]),
+    outline: Vec<[f64; 2]>,
+    period: f64,
+) -> Result<(), CaseError> {
+    let scaled: Vec<f64> = values.iter().map(|v| v * period).collect();
+    let (lo, hi) = window;
+    let mut inside: Vec<f64> = positions
+        .iter()
+        .zip(&scaled)
+        .filter(|(p, v)| {
+            v.is_finite() && p[0] >= lo[0] && p[0] <= hi[0] && p[1] >= lo[1] && p[1] <= hi[1]
+        })
+        .map(|(_, v)| *v)
+        .collect();
+    let top = if inside.is_empty() {
+        1.0
+    } else {
+        let k = ((0.99 * inside.len() as f64).ceil() as usize).clamp(1, inside.len()) - 1;
+        *inside.select_nth_unstable_by(k, f64::total_cmp).1
+    };
+    let image = FieldImage {
+        title,
+        x_label: "x / L".into(),
+        y_label: "y / L".into(),
+        label: "FTLE σ T".into(),
+        positions,
+        values: &scaled,
+        spacing,
+        window,
+        range: Some((0.0, if top > 0.0 { top } else { 1.0 })),
+        outlines: vec![outline],
+        colours: ColourMap::Sequential,
+    };
+    field_image(path, &image).map_err(|e| CaseError::Plot {
+        path: path.to_path_buf(),
+        message: e.to_string(),
+    })
+}
+
+/// Draws the body's speed `u(t)` (from `series.csv`'s `t` and `u` columns) with its cycle means
+/// and the wave speed c_p into `path`.
+pub fn velocity(
+    path: &Path,
+    t: &[f64],
+    u: &[f64],
+    cycle_means: &[f64],
+    period: f64,
+    phase_speed: f64,
+) -> Result<(), CaseError> {
+    let history = Series::new(
+        "u (body speed)",
+        t.iter().zip(u).map(|(&t, &u)| (t / period, u)).collect(),
+        LineStyle::Solid,
+    );
+    let means = Series::new(
+        "cycle mean",
+        cycle_means
+            .iter()
+            .enumerate()
+            .map(|(k, &m)| (k as f64 + 0.5, m))
+            .collect(),
+        LineStyle::Markers,
+    );
+    let end = t.last().copied().unwrap_or(0.0) / period;
+    let wave = Series::new(
+        "wave speed c_p",
+        vec![(0.0, phase_speed), (end, phase_speed)],
+        LineStyle::Dashed,
+    );
+    let chart = Chart {
+        title: "free swimmer: speed".into(),
+        x_label: "t / T".into(),
+        y_label: "u (L/T)".into(),
+        log_y: false,
+    };
+    plot(path, &chart, &[history, means, wave])
+}
