@@ -24,7 +24,7 @@ done
 command -v pysph >/dev/null || { echo "pysph not found on PATH: see the header of this script" >&2; exit 2; }
 cargo build --release --quiet
 mkdir -p "$out"
-# PySPH's time step for the quintic spline with h = Δx (equations.md §3): outputs every 100 steps
+# PySPH's time step for the quintic spline with h = Δx (docs/theory.md §10.4): outputs every 100 steps
 dt=$(python3 -c "h=1.0/$nx; print(min(0.25*h/11.0, 0.125*h*h/0.01))")
 interval=$(python3 -c "print(100*$dt)")
 echo "| scheme | nx | perturb | code | L1 final | L∞ final | p L1 final (local) | solver s | delfin speed-up |"

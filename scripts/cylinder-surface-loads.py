@@ -10,7 +10,7 @@ D/Δx, FIRST..LAST the output indices to average (t = index × output_interval).
 - surface: the fluid pressure interpolated at 72 points on the cylinder's surface, by a Shepard
   mean and by a weighted linear least-squares fit (Wendland C2, h = 2Δx, fluid only), then
   Cd_p = −2 ∮ p n_x dS (the tow is in +x);
-- pairs: the pair sum of equations.md §5, Σ_i Σ_g (m_i/ρ_i)(p_i + p_g) ∇_i W_ig V_g (ghost
+- pairs: the pair sum of docs/theory.md §12.1, Σ_i Σ_g (m_i/ρ_i)(p_i + p_g) ∇_i W_ig V_g (ghost
   volume Δx²), with and without the ghosts' support-weighted mean pressure p̄ removed, and the
   geometric factor −2 Σ_i Σ_g (m_i/ρ_i) ∇_i W_ig V_g, which a uniform pressure multiplies;
   and the change of Cd if min(p̄, 0) is also removed from the pairs with p_i ≥ 0 (the

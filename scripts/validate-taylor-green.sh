@@ -12,11 +12,11 @@ delfin=target/release/delfin
 $delfin --quiet validate taylor-green --perturb 0 --nx 25,50,100 --delta-plus-extra 200 --out "$out/convergence-p0"
 $delfin --quiet validate taylor-green --perturb 0.2 --nx 25,50,100 --out "$out/convergence-p0.2"
 
-# The seed's comparison figures at nx = 50 (all schemes), perturb 0 and 0.2.
+# The 2020 report's comparison figures at nx = 50 (all schemes), perturb 0 and 0.2.
 $delfin --quiet compare taylor-green --nx 50 --perturb 0 --tf 2 --out "$out/compare-nx50-p0"
 $delfin --quiet compare taylor-green --nx 50 --perturb 0.2 --tf 2 --out "$out/compare-nx50-p0.2"
 
-# The PST prefactor ambiguity (equations.md §2): 2 m_j/(ρ_i+ρ_j) (default) against m_j/(ρ_i+ρ_j).
+# The PST prefactor ambiguity (docs/theory.md §5.2): 2 m_j/(ρ_i+ρ_j) (default) against m_j/(ρ_i+ρ_j).
 for f in 1 2; do
   for n in 25 50 100; do
     for p in 0 0.2; do

@@ -1,4 +1,4 @@
-//! The seed's Taylor–Green comparison (§8.1.2): run several schemes on one case and write the
+//! The 2020 report's Taylor–Green comparison (docs/cases.md §9.4): run several schemes on one case and write the
 //! figure set — `decay.png` (log scale, with the exact curve), `l1.png`, `linf.png`,
 //! `p_l1.png`, `runtime.png` — and `summary.csv` / `summary.md`.
 

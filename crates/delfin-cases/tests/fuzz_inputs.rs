@@ -1,4 +1,4 @@
-//! Generated inputs for the case-file parser and the checkpoint reader (issue 14): whatever a
+//! Generated inputs for the case-file parser and the checkpoint reader (README.md): whatever a
 //! case file or a checkpoint holds, reading, validating and sizing it (and, for small accepted
 //! cases, setting it up; for checkpoints, restoring a simulation from it) returns a result:
 //! never a panic or an abort. Run briefly with every `cargo test`.

@@ -1,4 +1,4 @@
-//! The undulating NACA0012 swimmer (issue 13; `delfin_cases::swimmer`): the foil's particles,
+//! The undulating NACA0012 swimmer (docs/swimmer.md; `delfin_cases::swimmer`): the foil's particles,
 //! the pair exclusion across the thin foil, and small runs of both set-ups.
 
 mod common;

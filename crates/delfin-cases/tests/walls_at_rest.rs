@@ -29,7 +29,7 @@ fn hydrostatic_tank_stays_at_rest() {
 }
 
 /// δ⁺-SPH keeps a free surface: near it the shift runs along the surface only (λ-based
-/// detection, equations.md §2). Without that correction, at nx = 20 and t = 2, the top
+/// detection, docs/theory.md §6). Without that correction, at nx = 20 and t = 2, the top
 /// particles rose by 1.2 Δx and the pressure RMS was 1.3 %; with it, 0.06 Δx and 0.30 %.
 /// Bounds: the 1 % of `hydrostatic_tank_stays_at_rest`, and a quarter of Δx for the rise.
 #[test]

@@ -1,6 +1,6 @@
 //! Equations of state.
 //!
-//! Linear (Sun et al. 2017, Eq. 2; seed Eq. 7): `p = c0² (ρ − ρ0)`, with the inverse
+//! Linear (Sun et al. 2017, Eq. 2; docs/theory.md §2.1): `p = c0² (ρ − ρ0)`, with the inverse
 //! `ρ = ρ0 + p / c0²`. Tait (PySPH's `TaitEOS`, Monaghan 1994): `p = (ρ0 c0²/γ)[(ρ/ρ0)^γ − 1]`.
 //! Linear with background factor (Adami et al. 2013, PySPH's `StateEquation`):
 //! `p = p0 (ρ/ρ0 − b)`.

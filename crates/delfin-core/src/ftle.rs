@@ -7,7 +7,7 @@
 //! C = FᵀF the Cauchy–Green tensor of the flow map over τ); Sun, Colagrossi, Marrone & Zhang
 //! (2016), "Detection of Lagrangian Coherent Structures in the SPH framework", CMAME 305:849
 //! (the flow-map gradient from SPH particle paths with the renormalised gradient in the
-//! reference configuration; equations.md §6).
+//! reference configuration; docs/theory.md §15).
 //!
 //! The flow map takes each particle from its position `x_i` in the reference configuration
 //! to `x_i + d_i`; `d_i` is the displacement of its material trajectory (for the fluid,

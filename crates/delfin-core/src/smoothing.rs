@@ -1,6 +1,6 @@
 //! Smoothing lengths as the pair passes read them: each particle's own `h_i` and, for a pair,
-//! `h_ij = (h_i + h_j)/2` in the kernel (equations.md §1; adaptive refinement gives particles
-//! of one set different lengths, equations.md §8).
+//! `h_ij = (h_i + h_j)/2` in the kernel (docs/theory.md §1.4; adaptive refinement gives particles
+//! of one set different lengths, docs/theory.md §16).
 //!
 //! The passes are monomorphised over how the lengths are stored ([`Lengths`]): [`Uniform`] when
 //! every particle and ghost has the same h, which keeps the kernel's loop invariants out of the

@@ -1,4 +1,4 @@
-//! Per-particle smoothing lengths (equations.md §1, §8): with every length equal the
+//! Per-particle smoothing lengths (docs/theory.md §1.4, §16): with every length equal the
 //! per-particle path gives the uniform path's bits for every scheme; a lattice with a region of
 //! half spacing and half h stays at rest and carries a uniform translation unchanged; and the
 //! renormalised gradient of a linear field is exact on both sides of the resolution change.

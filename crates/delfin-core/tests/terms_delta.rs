@@ -1,8 +1,8 @@
-//! The δ-SPH family's rates pass, term by term (equations.md §2; `schemes/delta/rates.rs`):
+//! The δ-SPH family's rates pass, term by term (docs/theory.md §3–4; `schemes/delta/rates.rs`):
 //! continuity, the δ-term (density diffusion, with and without RDGC), momentum (the pressure
 //! term, symmetric and with tensile-instability control) and viscosity, on small 2D lattices.
 //!
-//! Here: each output against a brute-force O(N²) sum written from equations.md; conservation
+//! Here: each output against a brute-force O(N²) sum written from docs/theory.md §3–4; conservation
 //! where the pair form is antisymmetric (Σ m du = 0, Σ V dρ = 0 to round-off on a randomly
 //! perturbed periodic lattice); zero on uniform fields. The continuum limits on linear and
 //! quadratic fields are in `terms_delta_lattice.rs`.

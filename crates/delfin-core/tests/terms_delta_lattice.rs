@@ -1,7 +1,7 @@
 //! The δ-SPH family's rates on linear and quadratic fields on an unperturbed lattice, against
 //! the continuum operators (divergence, gradient, Laplacian), exactly to the lattice's own
 //! moments (computed here) and within their bias from the continuum (measured, quoted beside
-//! each threshold). Wendland C2 at h = 2Δx (equations.md §2).
+//! each threshold). Wendland C2 at h = 2Δx (docs/theory.md §1.1).
 
 // index loops over the dimension mirror the papers' component notation, as in the library
 #![allow(clippy::needless_range_loop)]

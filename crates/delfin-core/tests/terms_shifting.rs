@@ -1,4 +1,4 @@
-//! The δ family's auxiliary passes, term by term (equations.md §2): the renormalisation tensor
+//! The δ family's auxiliary passes, term by term (docs/theory.md §3.3, §5–6): the renormalisation tensor
 //! and renormalised density gradient (`schemes/delta/renormalisation.rs`), the free-surface
 //! indicator λ, and the particle shifting technique (`schemes/delta/shifting.rs`), on small 2D
 //! lattices with Wendland C2 at h = 2Δx.
@@ -21,7 +21,7 @@ const DX: f64 = 1.0 / N as f64;
 const H: f64 = 2.0 * DX;
 const SUPPORT: f64 = 2.0 * H;
 const LENGTHS: Uniform = Uniform { h: H, dx: DX };
-/// δ⁺-SPH's R = 0.2, n = 4 (Monaghan 2000) and the default prefactor φ = 2 (equations.md §2).
+/// δ⁺-SPH's R = 0.2, n = 4 (Monaghan 2000) and the default prefactor φ = 2 (docs/theory.md §5.2).
 const R: f64 = 0.2;
 const POWER: i32 = 4;
 const FACTOR: f64 = 2.0;
@@ -84,7 +84,7 @@ fn shifts_of(c: &Cloud) -> (Vec<[f64; 2]>, Vec<f64>) {
 }
 
 /// `δr_i = −CFL·Ma (2h)² φ Σ_j [1 + R (W_ij/W(Δx))ⁿ] ∇_i W_ij m_j/(ρ_i + ρ_j)`, CFL·Ma = Δt U_max/h,
-/// by brute force (equations.md §2).
+/// by brute force (docs/theory.md §5.1).
 fn reference_shifts(c: &Cloud) -> Vec<[f64; 2]> {
     let w_dx = <K as Kernel<2>>::value(DX, H);
     let prefactor = DT_U_MAX / H * (2.0 * H) * (2.0 * H) * FACTOR;
@@ -251,7 +251,7 @@ fn lambda_is_the_lattice_moment_inside_and_drops_at_a_free_edge() {
         } else if depth < DX {
             edge += 1;
             // the first row sees about half a support: λ ~ 1/2, below the 0.75 above which
-            // equations.md §2 calls a particle interior (measured: 0.4996 along an edge, 0.21
+            // docs/theory.md §6.3 calls a particle interior (measured: 0.4996 along an edge, 0.21
             // at a corner)
             assert!(lambda[i] < 0.55, "λ {} at the edge {x:?}", lambda[i]);
         }

@@ -1,4 +1,4 @@
-//! Walls and bodies, term by term (equations.md §4–5): the ghost extrapolation (Shepard
+//! Walls and bodies, term by term (docs/theory.md §11–12): the ghost extrapolation (Shepard
 //! pressure with the body force and the wall acceleration, density from the inverse equation of
 //! state, the no-slip and free-slip velocities), the loads of a uniform pressure on a flat
 //! wall, and the rigid-body integrator of a free body that no fluid touches (2D and 3D).
@@ -119,7 +119,7 @@ fn ghosts_extrapolate_the_hydrostatic_pressure_and_mirror_the_velocity() {
     let floor = sim.boundary.bodies()[0].ghost_range();
     for k in 0..gh.len() {
         let xg = gh.position[k];
-        // Shepard of p_f + ρ_f (f − a_w)·(r_g − r_f) over the fluid (equations.md §4), by brute
+        // Shepard of p_f + ρ_f (f − a_w)·(r_g − r_f) over the fluid (docs/theory.md §11.2), by brute
         // force over every fluid particle
         let (mut sw, mut sp, mut su) = (0.0, 0.0, [0.0; 2]);
         for i in 0..f.len() {

@@ -1,4 +1,4 @@
-//! Command-line tests of `delfin resume` on damaged run directories (issue 14): every check
+//! Command-line tests of `delfin resume` on damaged run directories (README.md, resume): every check
 //! comes before anything is written, so a refused resume (exit 2) leaves every file as it was;
 //! a deleted ParaView index is rebuilt from the frames on disk and a deleted `case.toml` from
 //! the checkpoint's copy.

@@ -1,4 +1,4 @@
-//! Command-line tests of the run directory's safety (issue 14): a directory is locked while a
+//! Command-line tests of the run directory's safety (README.md): a directory is locked while a
 //! run writes into it, a fresh run never mixes with the files of an earlier one, and a resume
 //! checks everything before it writes anything.
 

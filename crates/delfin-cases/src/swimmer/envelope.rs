@@ -1,4 +1,4 @@
-//! The swimmer's amplitude envelope as a case key (issue 13 item 2; equations.md §6): the
+//! The swimmer's amplitude envelope as a case key (docs/theory.md §14.3): the
 //! paper's `h_max a1(ξ)` (Sun, Colagrossi & Zhang 2018, TAML 8:115, Eq. 4, after Yang et al.
 //! 2008) or a quadratic `c0 + c1 ξ + c2 ξ²` (the carangiform and anguilliform families:
 //! Videler & Hess 1984, JEB 109:209; Kern & Koumoutsakos 2006, JEB 209:4841), scaled so that

@@ -1,5 +1,5 @@
-//! `swimmer-fixed` — Approach 1 of Sun, Colagrossi & Zhang 2018 (TAML 8:115; seed §2): the
-//! undulating NACA0012 foil (equations.md §6) towed head first at a constant speed U (after a
+//! `swimmer-fixed` — Approach 1 of Sun, Colagrossi & Zhang 2018 (TAML 8:115; docs/cases.md §7): the
+//! undulating NACA0012 foil (docs/theory.md §14) towed head first at a constant speed U (after a
 //! smooth ramp) through a closed tank of fluid at rest with free-slip walls, the Galilean
 //! equivalent of a foil held in a uniform stream U. Thrust when U is below the speed the foil
 //! would swim at, drag above: the stream-wise force coefficient `c_x = −2 F_x/(ρ U² L)` (drag
@@ -37,11 +37,11 @@ pub struct SwimmerFixed {
     /// still drifting in cycles 4–6 and has settled by cycle 7, docs/swimmer.md, so the
     /// second half of 12 cycles is settled).
     pub cycles: f64,
-    /// Reynolds number L²/(T ν) (the paper's is not known: 1000, cases.md §5).
+    /// Reynolds number L²/(T ν) (the paper's is not known: 1000, docs/theory.md §14.6).
     pub re: f64,
-    /// Wavelength λ in L (1.04, seed §3.2).
+    /// Wavelength λ in L (1.04, docs/theory.md §14.2).
     pub lambda: f64,
-    /// Tail half-amplitude h_max in L (0.083, seed §3.2).
+    /// Tail half-amplitude h_max in L (0.083, docs/theory.md §14.2).
     pub h_max: f64,
     /// Amplitude envelope: `paper` (h_max a1(ξ), Eq. 4) or `quadratic`
     /// (`envelope_c0 + envelope_c1 ξ + envelope_c2 ξ²`, scaled to h_max at the tail; `super::envelope`).
@@ -54,7 +54,7 @@ pub struct SwimmerFixed {
     pub envelope_c2: f64,
     /// Period T (the time unit).
     pub period: f64,
-    /// Start-up ramp of the body wave t0 (= T, seed §3.2).
+    /// Start-up ramp of the body wave t0 (= T, docs/theory.md §14.2).
     pub t0: f64,
     /// Tow speed U in L/T.
     pub speed: f64,

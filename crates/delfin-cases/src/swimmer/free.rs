@@ -1,7 +1,7 @@
-//! `swimmer` — Approach 2 of Sun, Colagrossi & Zhang 2018 (TAML 8:115; seed §2): the
-//! undulating NACA0012 foil (equations.md §6) free to surge from rest in a closed tank of fluid
+//! `swimmer` — Approach 2 of Sun, Colagrossi & Zhang 2018 (TAML 8:115; docs/cases.md §8): the
+//! undulating NACA0012 foil (docs/theory.md §14) free to surge from rest in a closed tank of fluid
 //! at rest with free-slip walls, neutrally buoyant (M = ρ0 × foil area), moved by the fluid's
-//! loads through `M dV_c/dt = F` (equations.md §5; the deforming body's centre of mass, inertia
+//! loads through `M dV_c/dt = F` (docs/theory.md §13.4; the deforming body's centre of mass, inertia
 //! and internal angular momentum from its mass points, `delfin_core::boundary::MassProperties`).
 //! Sway and yaw are held as in the paper; `free_sway` and `free_yaw` release them. The
 //! terminal velocity is the cycle-mean speed once its trend over the last six cycles changes
@@ -39,11 +39,11 @@ pub struct Swimmer {
     pub nx: usize,
     /// Run length in undulation periods.
     pub cycles: f64,
-    /// Reynolds number L²/(T ν) (the paper's is not known: 1000, cases.md §5).
+    /// Reynolds number L²/(T ν) (the paper's is not known: 1000, docs/theory.md §14.6).
     pub re: f64,
-    /// Wavelength λ in L (1.04, seed §3.2).
+    /// Wavelength λ in L (1.04, docs/theory.md §14.2).
     pub lambda: f64,
-    /// Tail half-amplitude h_max in L (0.083, seed §3.2).
+    /// Tail half-amplitude h_max in L (0.083, docs/theory.md §14.2).
     pub h_max: f64,
     /// Amplitude envelope: `paper` (h_max a1(ξ), Eq. 4) or `quadratic`
     /// (`envelope_c0 + envelope_c1 ξ + envelope_c2 ξ²`, scaled to h_max at the tail; `super::envelope`).
@@ -56,7 +56,7 @@ pub struct Swimmer {
     pub envelope_c2: f64,
     /// Period T (the time unit).
     pub period: f64,
-    /// Start-up ramp of the body wave t0 (= T, seed §3.2).
+    /// Start-up ramp of the body wave t0 (= T, docs/theory.md §14.2).
     pub t0: f64,
     /// Free to move sideways (held in the paper).
     pub free_sway: bool,

@@ -1,4 +1,4 @@
-//! The NACA0012 foil and its particles (seed §3.1, Eq. 1–2; equations.md §6).
+//! The NACA0012 foil and its particles (docs/theory.md §14.1, §14.5).
 //!
 //! Half-thickness `y_t = 5 T_k L [0.2969 √ξ' − 0.1260 ξ' − 0.3516 ξ'² + 0.2843 ξ'³ − 0.1015 ξ'⁴]`,
 //! `ξ' = ξ/L`, `T_k = 0.12`, with ξ the chord coordinate from the head (ξ = 0) to the tail

@@ -1,4 +1,4 @@
-//! The swimmer's body wave as a pluggable [`Deformation`] (seed §3.2, Eq. 3–6; equations.md §6;
+//! The swimmer's body wave as a pluggable [`Deformation`] (docs/theory.md §14.2–14.4;
 //! Sun, Colagrossi & Zhang 2018, TAML 8:115, after Yang, Wu, Yu & Tong 2008, CPL 25:597), and
 //! the pair exclusion across the thin foil ([`ThinFoil`], a [`Separation`]).
 //!

@@ -1,9 +1,9 @@
-//! The undulating NACA0012 swimmer (Sun, Colagrossi & Zhang 2018, TAML 8:115; seed §2–3;
-//! equations.md §5–6; cases.md §5), in two set-ups:
+//! The undulating NACA0012 swimmer (Sun, Colagrossi & Zhang 2018, TAML 8:115;
+//! docs/theory.md §13–14; docs/cases.md §7–8), in two set-ups:
 //! - `swimmer-fixed` (Approach 1, `fixed.rs`): the foil towed at a constant speed U through
 //!   fluid at rest, the Galilean equivalent of a foil held in a uniform stream;
 //! - `swimmer` (Approach 2, `free.rs`): the foil free to surge from rest (sway and yaw as
-//!   options), neutrally buoyant, `M dV/dt = F` (equations.md §5).
+//!   options), neutrally buoyant, `M dV/dt = F` (docs/theory.md §13.4).
 //!
 //! Both use δ⁺-SPH with its defaults but without tensile-instability control (`tic = false`:
 //! with TIC the loads are not the reaction of the fluid's pressure forces where the fluid is in

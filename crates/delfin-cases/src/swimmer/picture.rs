@@ -1,4 +1,4 @@
-//! Pictures of the foil's particle layout at the nose and the tail at t = 0 (issue 13 item 1;
+//! Pictures of the foil's particle layout at the nose and the tail at t = 0 (docs/theory.md §14.5;
 //! the per-side boundary particles of `geometry.rs`), one per side as that side's fluid sees
 //! it: its fluid white (0), its side's boundary particles red (+1, upper side) or blue (−1,
 //! lower side); the other side's particles are left out (grey); the foil's outline in black.

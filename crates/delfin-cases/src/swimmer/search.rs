@@ -1,6 +1,6 @@
 //! The study of `delfin validate swimmer-fixed`: the tow speed at which the undulating foil's
 //! cycle-mean stream-wise force crosses zero (thrust below it, drag above), the speed the foil
-//! would swim at (Sun, Colagrossi & Zhang 2018, TAML 8:115, Approach 1; seed §2). The force at
+//! would swim at (Sun, Colagrossi & Zhang 2018, TAML 8:115, Approach 1; docs/cases.md §7.3). The force at
 //! a speed is the mean of `fx` over the second half of the run's complete cycles
 //! (`summary.json`'s `settled_mean_fx`, thrust > 0): near the zero the last cycle alone
 //! scatters by about ±0.001 ρL³/T², which moves the root by about ±0.01 L/T (docs/swimmer.md).

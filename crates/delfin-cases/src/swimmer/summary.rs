@@ -1,4 +1,4 @@
-//! The swimmer's figures from its time series (cases.md §5; equations.md §6): cycle means,
+//! The swimmer's figures from its time series (docs/theory.md §14.8; docs/cases.md §7–8): cycle means,
 //! the terminal velocity, the Strouhal number `2 h_max f / U`, the slip ratio `U/c_p`, the
 //! mean power `−Σ F_g·u_g` and the cost of transport `P̄/(M U)` (energy per unit mass and
 //! distance). They are computed from `series.csv` at the end of a run, so a resumed run (whose

@@ -1,8 +1,8 @@
-//! The 2D Taylor–Green vortex in the form of PySPH's `taylor_green` example (equations.md §7).
+//! The 2D Taylor–Green vortex in the form of PySPH's `taylor_green` example (docs/cases.md §9).
 //!
 //! Unit square, periodic both ways, U = 1, ρ0 = 1, c0 = 10 U, ν = U L / Re, b = −8π²/Re:
 //! `u = −U e^{bt} cos(2πx) sin(2πy)`, `v = U e^{bt} sin(2πx) cos(2πy)`,
-//! `p = −(U e^{bt})² (cos 4πx + cos 4πy)/4` (Taylor & Green 1937; seed §8 with its typos fixed).
+//! `p = −(U e^{bt})² (cos 4πx + cos 4πy)/4` (Taylor & Green 1937; docs/cases.md §9.1).
 
 mod case;
 
@@ -15,18 +15,18 @@ use delfin_core::{Domain, ParticleSet, SchemeParameters, Simulation};
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
-/// Parameters of the Taylor–Green case. Defaults are the seed's comparison runs (§8.1.2) and
+/// Parameters of the Taylor–Green case. Defaults are the 2020 report's runs (docs/cases.md §9.4) and
 /// PySPH's `taylor_green` example.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct TaylorGreen {
-    /// Particles along each side (Δx = 1/nx). Default 50 (seed §8.1.2).
+    /// Particles along each side (Δx = 1/nx). Default 50 (docs/cases.md §9.4).
     pub nx: usize,
     /// Random perturbation of the initial lattice as a fraction of Δx, in [0, 1). Default 0.
     pub perturb: f64,
     /// Reynolds number U L / ν. Default 100 (PySPH example, seed).
     pub re: f64,
-    /// Final time. Default 2 (seed §8.1.2).
+    /// Final time. Default 2 (docs/cases.md §9.4).
     pub tf: f64,
     /// Time between outputs. Default 0.04 (50 outputs to t = 2).
     pub output_interval: f64,
@@ -85,7 +85,7 @@ pub const RHO0: f64 = 1.0;
 /// Artificial speed of sound c0 = 10 U (PySPH example).
 pub const C0: f64 = 10.0;
 
-/// One row of metrics at an output time (equations.md §7).
+/// One row of metrics at an output time (docs/cases.md §9.3).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct Metrics {
     /// Time.
@@ -298,7 +298,7 @@ impl TaylorGreen {
             let u = self.exact_velocity(&x, 0.0);
             let p = self.exact_pressure(&x, 0.0);
             // the δ family starts from the density of the exact pressure, the reference
-            // schemes from ρ0 (equations.md §3)
+            // schemes from ρ0 (docs/cases.md §9.2)
             let rho = match eos {
                 Some(eos) if parameters.kind.is_delta_family() => eos.density(p),
                 Some(_) | None => RHO0,
@@ -308,7 +308,7 @@ impl TaylorGreen {
         fluid
     }
 
-    /// The metrics of equations.md §7 at the simulation's current state. Call
+    /// The metrics of docs/cases.md §9.3 at the simulation's current state. Call
     /// [`Simulation::refresh_pressure`] first so that p matches ρ.
     pub fn metrics(&self, sim: &Simulation<2>) -> Metrics {
         let t = sim.time();

@@ -1,5 +1,5 @@
 //! Lid-driven cavity: fluid fills [0, 1]², the lid y = 1 slides in +x at U = 1, the other walls
-//! are at rest, all no-slip (cases.md §2). Checked against the centre-line profiles of Ghia,
+//! are at rest, all no-slip (docs/cases.md §2). Checked against the centre-line profiles of Ghia,
 //! Ghia & Shin 1982 (JCP 48:387, Tables I–II): u(y) on x = 0.5 and v(x) on y = 0.5.
 
 use super::geometry::{fluid_lattice, wall_ghosts, Side};
@@ -37,11 +37,11 @@ pub struct Cavity {
     pub re: f64,
     /// Particles across the cavity.
     pub nx: usize,
-    /// End time in L/U (≈ 30 reaches the steady state at Re = 100, cases.md §2).
+    /// End time in L/U (≈ 30 reaches the steady state at Re = 100, docs/cases.md §2.2).
     pub tf: f64,
     /// Time between outputs.
     pub output_interval: f64,
-    /// Sound speed in U (10: Mach 0.1, equations.md §2).
+    /// Sound speed in U (10: Mach 0.1, docs/theory.md §2.3).
     pub c0: f64,
     /// Scheme.
     pub scheme: String,

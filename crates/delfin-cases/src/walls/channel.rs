@@ -1,5 +1,5 @@
 //! Start-up channel flows between two no-slip plates, periodic along x (Morris, Fox & Zhu 1997,
-//! JCP 136:214, §5.1–5.2; cases.md §3): Poiseuille flow driven by a body force F and Couette
+//! JCP 136:214, §5.1–5.2; docs/cases.md §3–4): Poiseuille flow driven by a body force F and Couette
 //! flow driven by the upper plate sliding at U0. L = 1e-3 m, ν = 1e-6 m²/s, F = 1e-4 m/s² so that
 //! u_max = F L²/(8ν) = 1.25e-5 m/s; Couette U0 = 1.25e-5 m/s. Exact solutions: the series of
 //! Morris et al. Eq. 21–22, evaluated by `channel_flow`.
@@ -124,7 +124,7 @@ impl Channel {
     /// The artificial sound speed: the largest of Morris et al.'s (1997, §2.3) three bounds
     /// for a density variation of 1 %, `c² ≥ max(U²/δ, ν U/(L δ), F L/δ)` with δ = 0.01. Viscous
     /// stresses dominate this flow (ν/L ≫ U), so the second and third bounds set c0, not the
-    /// `10 U` of equations.md §2; with `10 U` alone the walls excite an acoustic oscillation.
+    /// `10 U` of docs/theory.md §2.3; with `10 U` alone the walls excite an acoustic oscillation.
     pub fn sound_speed(&self, flow: ChannelFlow) -> f64 {
         let delta = 0.01;
         let (u, l) = (Self::U_MAX, Self::LENGTH);

@@ -3,7 +3,7 @@
 //!
 //! Ghosts sit on the same lattice as the fluid (spacing Δx, half a spacing from the wall
 //! surface), in as many layers as the kernel support needs, and each carries the unit normal of
-//! its wall pointing into the fluid (equations.md §4).
+//! its wall pointing into the fluid (docs/theory.md §11.1).
 
 use crate::ParameterError;
 use delfin_core::{GhostPoint, ParticleSet};

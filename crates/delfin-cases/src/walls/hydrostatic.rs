@@ -128,7 +128,7 @@ impl Case for Hydrostatic {
         self.validate()?;
         let kind = scheme(&self.scheme)?;
         let dx = self.depth / self.nx as f64;
-        // c0 = 10 max(U, √(p_max/ρ0)) = 10 √(gH) (equations.md §2)
+        // c0 = 10 max(U, √(p_max/ρ0)) = 10 √(gH) (docs/theory.md §2.3)
         let c0 = 10.0 * self.u_ref();
         let nu = self.u_ref() * self.depth / self.re;
         let mut prm = wall_parameters(kind, dx, Self::RHO0, c0, nu, self.u_ref());

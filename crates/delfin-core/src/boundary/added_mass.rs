@@ -1,5 +1,5 @@
 //! The free bodies' stage solve: the ghost pressure's dependence on the body's own
-//! acceleration, taken implicitly (equations.md §5).
+//! acceleration, taken implicitly (docs/theory.md §13.5).
 //!
 //! The extrapolated pressure of Adami, Hu & Adams (2012, JCP 231:7057, Eq. 27),
 //! `p_g = Σ_f [p_f + ρ_f (f − a_g)·(r_g − r_f)] W_gf / Σ_f W_gf`, depends on the wall's

@@ -1,5 +1,5 @@
 //! Deforming shapes: a body whose boundary particles move within its rigid frame, as a
-//! swimmer's body wave does (equations.md §5–6).
+//! swimmer's body wave does (docs/theory.md §13.3–13.4, §14.4).
 //!
 //! A [`Deformation`] maps each boundary particle's reference position (body frame, undeformed)
 //! and time t to its body-frame position, with the exact velocity and acceleration (the time

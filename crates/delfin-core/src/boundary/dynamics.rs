@@ -1,5 +1,5 @@
 //! Free-body dynamics, integrated stage by stage with the fluid's weights so that fluid and
-//! bodies advance as one system (equations.md §5): the rates of a body's frame from its stage
+//! bodies advance as one system (docs/theory.md §13.2–13.5): the rates of a body's frame from its stage
 //! loads, `M dV_c/dt = M f + F` and `d(I ω + h)/dt = T_c` about the centre of mass.
 //!
 //! For a rigid shape the reference point is the centre of mass: `dV/dt = f + F/M`,

@@ -2,7 +2,7 @@
 //! acceleration, density from the inverse equation of state, and the wall condition on the
 //! velocity.
 //!
-//! Adami, Hu & Adams (2012), JCP 231:7057, Eq. 22–23 and 27; equations.md §4:
+//! Adami, Hu & Adams (2012), JCP 231:7057, Eq. 22–23 and 27; docs/theory.md §11.2–11.3:
 //! `p_g = Σ_f [p_f + ρ_f (f − a_g)·(r_g − r_f)] W_gf / Σ_f W_gf`, `ũ_g = Σ_f u_f W_gf / Σ_f W_gf`;
 //! no-slip `u_g = 2 u_w − ũ_g`; free-slip mirrors only the normal component,
 //! `u_g = ũ_g + 2 [(u_w − ũ_g)·n] n` (Marrone et al. 2011, CMAME 200:1526). The ghost's density

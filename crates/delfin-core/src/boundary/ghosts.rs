@@ -1,5 +1,5 @@
 //! The ghost particles of every wall and body, struct of arrays, and their placing from their
-//! body's state and shape before each evaluation (equations.md §4–5).
+//! body's state and shape before each evaluation (docs/theory.md §11, §13.3).
 
 use super::body::{Body, Shape};
 use crate::dimension::{Dim, Rotations};

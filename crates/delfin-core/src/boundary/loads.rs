@@ -1,12 +1,12 @@
 //! Forces of the fluid on the ghosts, pair by pair, so that the loads on a body are minus the
-//! pair forces its ghosts exert on the fluid (equations.md §5):
+//! pair forces its ghosts exert on the fluid (docs/theory.md §12.1):
 //! `F_g = Σ_i m_i [ ((p_i + p_g)/ρ_i) ∇_i W_ig V_g − K ν (ρ0/ρ_i) π_ig ∇_i W_ig V_g ]`, the pair
 //! terms of δ⁺-SPH's momentum equation (Sun et al. 2017, CMAME 315:25, Eq. 3) in their symmetric
 //! form (or Morris et al. 1997's viscous pair form, `2ν (ρ0/ρ_i) u_ig (r_ig·∇_i W_ig)/r² V_g`,
 //! where the scheme takes it). Tensile-instability control (`p_g − p_i` where `p_i < 0`, Sun et al. 2018, AOR 72:60,
 //! Eq. 9) stabilises the fluid particle's own acceleration; applied to the loads it would erase
 //! the suction behind a body (measured: the towed cylinder's pressure drag at Re = 40 drops by
-//! a third), so the loads keep `p_i + p_g`, as equations.md §5 writes them. With TIC off the
+//! a third), so the loads keep `p_i + p_g`, as docs/theory.md §12.1–12.2 writes them. With TIC off the
 //! loads equal minus the fluid's momentum change exactly.
 //!
 //! With TIC on, a closed body ([`super::Body::closed`]) whose surface pressure p̄ is negative

@@ -1,4 +1,4 @@
-//! Solid walls and bodies as fixed ghost particles (equations.md §4–5).
+//! Solid walls and bodies as fixed ghost particles (docs/theory.md §11–13).
 //!
 //! Layers of ghost particles fill each wall or body to the kernel's depth and move with it: a
 //! body's frame has a rigid motion (fixed, prescribed, or free with locks: `motion.rs`), and
@@ -12,8 +12,8 @@
 //! renormalisation tensor, the density gradient, the rates and the shifting see full supports
 //! and have no wall branches.
 //!
-//! The loads on a body are minus the pair forces its ghosts exert on the fluid (equations.md
-//! §5), summed per ghost and then over the body's ghosts in index order, so they are
+//! The loads on a body are minus the pair forces its ghosts exert on the fluid (docs/theory.md
+//! §12.1), summed per ghost and then over the body's ghosts in index order, so they are
 //! independent of the thread count. Files: `body.rs` (a body), `ghosts.rs` (the ghosts and
 //! their placing), `dynamics.rs` (free bodies), `extrapolation.rs` and `loads.rs` (the passes),
 //! `separation.rs` (pairs left out across a thin body).

@@ -1,6 +1,6 @@
 //! Rigid motion of walls and bodies: the body state, prescribed kinematics, and what moves a
 //! free body (its mass, inertia and free degrees of freedom) under `M dV_c/dt = M f + F`,
-//! `d(I ω)/dt = T` (equations.md §5). A body's shape (rigid or deforming) is separate
+//! `d(I ω)/dt = T` (docs/theory.md §13.1–13.2). A body's shape (rigid or deforming) is separate
 //! (`deformation.rs`).
 
 use crate::dimension::{Angular, Dim, Inertia, Orientation, RotationLocks, Rotations};

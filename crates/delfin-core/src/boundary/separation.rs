@@ -1,7 +1,7 @@
 //! Pair exclusion for thin bodies: no particle interacts through a body with a particle on its
 //! other side.
 //!
-//! Fixed ghost particles (equations.md §4; Adami, Hu & Adams 2012, JCP 231:7057) assume a body
+//! Fixed ghost particles (docs/theory.md §11.4; Adami, Hu & Adams 2012, JCP 231:7057) assume a body
 //! at least as thick as the kernel support. A thin body (a foil's trailing edge; the whole
 //! NACA0012 foil below about 70 particles per chord, where its thickness 0.12 L is under the
 //! support 4Δx) lets a fluid particle see fluid and ghosts on the other side. A body with a

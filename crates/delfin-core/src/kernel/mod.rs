@@ -1,4 +1,4 @@
-//! Smoothing kernels (equations.md §1): Wendland C2, quintic spline and cubic spline, each with
+//! Smoothing kernels (docs/theory.md §1): Wendland C2, quintic spline and cubic spline, each with
 //! its 2D and 3D normalisation.
 //!
 //! Kernels are zero-sized types implementing [`Kernel`], so that the pair loops are

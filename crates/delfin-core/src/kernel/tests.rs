@@ -105,7 +105,7 @@ fn lattice_sums<K: Kernel<D>, const D: usize>(hdx: f64) -> (f64, [f64; D]) {
 
 #[test]
 fn lattice_partition_of_unity() {
-    // The check value of equations.md §3: quintic spline with h = Δx gives 1.0000632.
+    // The check value of docs/theory.md §1.5: quintic spline with h = Δx gives 1.0000632.
     let (s, g) = lattice_sums::<QuinticSpline, 2>(1.0);
     assert!((s - 1.0000632).abs() < 5e-7, "quintic lattice sum {s}");
     assert!(g.iter().all(|v| v.abs() < 1e-12));
@@ -125,7 +125,7 @@ fn lattice_partition_of_unity() {
 
 #[test]
 fn wendland_check_value() {
-    // equations.md §3: W(Δx)/W(0) = 0.6328 for h = 2Δx.
+    // docs/theory.md §1.5: W(Δx)/W(0) = 0.6328 for h = 2Δx.
     let r = <WendlandC2 as Kernel<2>>::value(1.0, 2.0) / <WendlandC2 as Kernel<2>>::value(0.0, 2.0);
     assert!((r - 0.6328).abs() < 5e-5, "{r}");
 }

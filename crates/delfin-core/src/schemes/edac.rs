@@ -1,6 +1,6 @@
 //! Entropically damped artificial compressibility (Ramachandran & Puri 2019, Comput. Fluids
 //! 179:579), internal-flow form with transport velocity, PySPH 1.0b2's `EDACScheme` semantics
-//! (equations.md §3).
+//! (docs/theory.md §10.3).
 //!
 //! As TVF, but `p̃_ij = [ρ_j (p_i − p̄_i) + ρ_i (p_j − p̄_i)]/(ρ_i + ρ_j)` with p̄_i the plain mean of
 //! p over i's neighbourhood, and the pressure evolves by

@@ -1,4 +1,4 @@
-//! SPH schemes: the δ-SPH family (δ⁺-SPH, δ-SPH, the seed's three iterations) and the reference
+//! SPH schemes: the δ-SPH family (δ⁺-SPH, δ-SPH, the 2020 report's three iterations) and the reference
 //! schemes WCSPH, TVF and EDAC with PySPH 1.0b2's semantics.
 //!
 //! A scheme owns what one right-hand-side evaluation computes and the stage order of its

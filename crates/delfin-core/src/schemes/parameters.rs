@@ -12,11 +12,11 @@ pub enum SchemeKind {
     DeltaPlusConsistent,
     /// δ-SPH: δ⁺-SPH without shifting.
     DeltaSph,
-    /// Seed iteration 1: quintic spline, Euler, continuity without RDGC.
+    /// The 2020 report's iteration 1: quintic spline, Euler, continuity without RDGC.
     Iteration1,
-    /// Seed iteration 2: iteration 1 with the renormalised density gradient (RDGC).
+    /// The 2020 report's iteration 2: iteration 1 with the renormalised density gradient (RDGC).
     Iteration2,
-    /// Seed iteration 3: Wendland C2, Euler, RDGC and particle shifting.
+    /// The 2020 report's iteration 3: Wendland C2, Euler, RDGC and particle shifting.
     Iteration3,
     /// Weakly compressible SPH with PySPH's `WCSPHScheme` semantics.
     Wcsph,
@@ -107,7 +107,7 @@ impl std::str::FromStr for SchemeKind {
 pub enum IntegratorKind {
     /// Classical fourth-order Runge–Kutta (Sun et al. 2017).
     RungeKutta4,
-    /// Forward Euler (the seed's iterations).
+    /// Forward Euler (the 2020 report's iterations).
     Euler,
     /// PySPH's predict–evaluate–correct midpoint scheme (WCSPH).
     PredictorCorrector,
@@ -165,19 +165,19 @@ pub struct SchemeParameters {
     pub shifting: bool,
     /// The flow has a free surface: the δ family detects it by λ (the smallest eigenvalue of
     /// the renormalisation tensor's inverse), shifts along it only and turns
-    /// tensile-instability control off next to it (equations.md §2). Off for flows without
+    /// tensile-instability control off next to it (docs/theory.md §6). Off for flows without
     /// one, whose results it leaves unchanged.
     pub free_surface: bool,
-    /// PST prefactor on m_j/(ρ_i + ρ_j): 1 or 2 (equations.md §2, ambiguity settled in docs).
+    /// PST prefactor on m_j/(ρ_i + ρ_j): 1 or 2 (docs/theory.md §5.2).
     pub shift_factor: f64,
     /// PST anti-clustering coefficient R (Monaghan 2000: 0.2).
     pub shift_r: f64,
     /// PST exponent n (Monaghan 2000: 4).
     pub shift_n: i32,
-    /// Zero shifts with |δr|/Δx above this (the seed's 0.075); `None` to keep all.
+    /// Zero shifts with |δr|/Δx above this (the 2020 report's 0.075); `None` to keep all.
     pub shift_clamp: Option<f64>,
     /// Consistent shifting (Sun, Colagrossi, Marrone, Antuono & Zhang 2019, CMAME 348:912;
-    /// equations.md §2): the particles move with u + δu in every stage and continuity and
+    /// docs/theory.md §7): the particles move with u + δu in every stage and continuity and
     /// momentum gain the quasi-Lagrangian terms, instead of the positions being shifted after
     /// each step. Needs `shifting`.
     pub consistent_shifting: bool,
@@ -212,7 +212,7 @@ pub struct SchemeParameters {
     pub viscous_dt_factor: f64,
 }
 
-/// Acoustic CFL number of the Euler-integrated seed iterations, Δt = CFL h/c0. Measured on the
+/// Acoustic CFL number of the 2020 report's Euler iterations, Δt = CFL h/c0. Measured on the
 /// Taylor–Green vortex at nx = 50 (docs/validation-taylor-green.md): at PySPH's step
 /// `0.25 h/(c0 + U)` (CFL 0.23) forward Euler amplifies the acoustic modes and iteration 3 blows
 /// up by t ≈ 1; at 0.05 it is stable and accurate.

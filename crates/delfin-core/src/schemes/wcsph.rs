@@ -1,4 +1,4 @@
-//! Weakly compressible SPH with PySPH 1.0b2's `WCSPHScheme` semantics (equations.md §3).
+//! Weakly compressible SPH with PySPH 1.0b2's `WCSPHScheme` semantics (docs/theory.md §10.1).
 //!
 //! Monaghan (1994), J. Comput. Phys. 110:399; Morris, Fox & Zhu (1997), J. Comput. Phys. 136:214
 //! for the viscous term; XSPH after Monaghan (1989). Tait EOS `p = (ρ0 c0²/γ)[(ρ/ρ0)^γ − 1]`;

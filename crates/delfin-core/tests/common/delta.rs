@@ -1,5 +1,5 @@
 //! The δ family's rates pass on a small 2D lattice, and the same rates by brute force from
-//! equations.md §2, shared by `terms_delta.rs` and `terms_delta_lattice.rs`.
+//! docs/theory.md §3–4, shared by `terms_delta.rs` and `terms_delta_lattice.rs`.
 
 use super::{grad_w, lattice, neighbours, pairs_of, unit_periodic, Rng};
 use delfin_core::schemes::delta::{
@@ -100,7 +100,7 @@ pub struct Rates {
 }
 
 pub fn viscosity() -> Viscosity {
-    // K = 2(d + 2) in 2D (equations.md §2)
+    // K = 2(d + 2) in 2D (docs/theory.md §4.2)
     Viscosity::Physical {
         k_nu: 8.0 * NU,
         rho0: RHO0,
@@ -175,7 +175,7 @@ pub fn evaluate_with(s: &State, sw: Switches, viscosity: Viscosity) -> Rates {
     r
 }
 
-/// The same four rates by brute force over all pairs, written from equations.md §2 (the
+/// The same four rates by brute force over all pairs, written from docs/theory.md §3–4 (the
 /// gradient from its definition with an explicit inverse of L_i⁻¹).
 pub fn reference(s: &State, sw: Switches) -> Rates {
     let n = s.x.len();

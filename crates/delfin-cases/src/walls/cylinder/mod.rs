@@ -1,7 +1,7 @@
 //! Flow past a circular cylinder, as the Galilean-equivalent tow: a no-slip cylinder of
 //! diameter D starts 5D from the left end of a long tank of fluid at rest and is towed in +x at
 //! speed U (reached after a smooth ramp of 1 D/U); the tank walls are free-slip, so the only
-//! blockage is the tank width W (blockage D/W, reported). Reference values (cases.md §4): Re = 20
+//! blockage is the tank width W (blockage D/W, reported). Reference values (docs/cases.md §6.3): Re = 20
 //! Cd 2.0–2.1; Re = 40 Cd 1.5–1.6; Re = 100 Cd 1.32–1.38, Cl amplitude ≈ 0.3, St 0.164–0.170;
 //! Re = 200 Cd 1.3–1.4, St 0.19–0.20 (Tritton 1959; Dennis & Chang 1970; Williamson 1989;
 //! Braza et al. 1986; Liu et al. 1998). Steady wake lengths L_w/D: Re = 20 0.93, Re = 40 2.2–2.35

@@ -1,9 +1,9 @@
 //! The shifting velocity of consistent δ⁺-SPH (Sun, Colagrossi, Marrone, Antuono & Zhang 2019,
-//! CMAME 348:912; equations.md §2), computed in every evaluation:
+//! CMAME 348:912; docs/theory.md §7), computed in every evaluation:
 //! `δu_i = −(2h_i)² (U_max/h_i) Σ_j [1 + R (W_ij/W(Δx))ⁿ] ∇_i W_ij · φ m_j/(ρ_i + ρ_j)`, the
 //! classic shift of `shifting.rs` per unit time (δu = δr/Δt), with the same prefactor φ
 //! (`shift_factor`). With φ = 1 it is the transcription `−Ma (2h) c0 Σ_j […] ∇W V_j` of
-//! equations.md §2 (Ma c0 = U_max; TrixiParticles' `ConsistentShiftingSun2019` has that form);
+//! docs/theory.md §7.1 (Ma c0 = U_max; TrixiParticles' `ConsistentShiftingSun2019` has that form);
 //! the default φ = 2 gives the particles the same displacement per step as the classic
 //! default (docs/validation-taylor-green.md §5 and §8 measure both). δu is capped at
 //! `cap × U_max`, with `U_max` the largest particle speed of the stage. Next to a free

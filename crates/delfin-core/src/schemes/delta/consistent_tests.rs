@@ -1,5 +1,5 @@
 //! Unit tests of the consistent-shifting terms of the rates pass (Sun et al. 2019, CMAME
-//! 348:912; equations.md §2), on a small periodic lattice. Each test isolates the new terms as
+//! 348:912; docs/theory.md §7.2–7.3), on a small periodic lattice. Each test isolates the new terms as
 //! the difference between the rates with δu and without, so that the classic terms (tested
 //! elsewhere) drop out:
 //! `D_i = Dρ_i(u, δu) − Dρ_i(u) = −ρ_i ⟨∇·δu⟩_i + ⟨∇·(ρδu)⟩_i` and

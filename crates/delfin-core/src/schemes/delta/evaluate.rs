@@ -40,7 +40,7 @@ where
         })
     }
 
-    /// The viscous coefficient and pair form of the pair terms (equations.md §2).
+    /// The viscous coefficient and pair form of the pair terms (docs/theory.md §4.2–4.4).
     pub(super) fn viscosity(&self) -> Viscosity {
         let prm = &self.parameters;
         if prm.nu > 0.0 {

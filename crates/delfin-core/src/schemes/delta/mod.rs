@@ -1,7 +1,7 @@
-//! The δ-SPH family: δ⁺-SPH, δ-SPH and the seed's three iterations.
+//! The δ-SPH family: δ⁺-SPH, δ-SPH and the 2020 report's three iterations (docs/theory.md §9.4).
 //!
 //! Sun, Colagrossi, Marrone & Zhang (2017), "The δ-plus-SPH model: simple procedures for a
-//! further improvement of the SPH scheme", CMAME 315:25–49; equations.md §2.
+//! further improvement of the SPH scheme", CMAME 315:25–49; docs/theory.md §3–7.
 //!
 //! Order of work in one evaluation (`evaluate.rs`), after the context's placing of the walls and
 //! bodies, gathering of positions and neighbour update: pressure from the linear EOS → fluid
@@ -12,7 +12,7 @@
 //! particle shifting (`shift_step.rs`; with a free surface, along it only: `surface.rs`).
 //!
 //! Integrators: classical RK4 with the diffusive terms optionally frozen over the stages
-//! (Sun et al. 2017 §3.3), and forward Euler (the seed's iterations).
+//! (Sun et al. 2017 §3.3), and forward Euler (the 2020 report's iterations, docs/theory.md §9.2).
 
 mod consistent;
 #[cfg(test)]

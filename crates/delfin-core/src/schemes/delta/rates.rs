@@ -1,6 +1,6 @@
 //! Continuity and momentum right-hand sides of the δ-SPH family, in one pass over the pairs.
 //!
-//! Sun, Colagrossi, Marrone & Zhang (2017), CMAME 315:25, Eq. 1–4, and equations.md §2:
+//! Sun, Colagrossi, Marrone & Zhang (2017), CMAME 315:25, Eq. 1–4, and docs/theory.md §3–4:
 //! - continuity `Dρ_i/Dt = −ρ_i Σ_j (u_j − u_i)·∇_i W_ij V_j + δ h c0 Σ_j ψ_ij (r_ji·∇_i W_ij)/|r_ji|² V_j`
 //!   with `ψ_ij = 2(ρ_j − ρ_i) − (⟨∇ρ⟩_i + ⟨∇ρ⟩_j)·r_ji` (Antuono et al. 2010; without RDGC the
 //!   gradient term is dropped);
@@ -11,7 +11,7 @@
 //!   (`schemes/viscous_term.rs`), `2ν (ρ0/ρ_i) Σ_j u_ij (r_ij·∇_i W_ij)/|r_ij|² V_j`.
 //!
 //! With consistent shifting (Sun, Colagrossi, Marrone, Antuono & Zhang 2019, CMAME 348:912;
-//! equations.md §2) the particles move with `u + δu` and the rates follow them:
+//! docs/theory.md §7.2–7.3) the particles move with `u + δu` and the rates follow them:
 //! continuity `−ρ_i ⟨∇·(u + δu)⟩_i + ⟨∇·(ρ δu)⟩_i`, per pair
 //! `ρ_i [(u_i − u_j) + 2δu_i + (ρ_j/ρ_i − 1) δu_j]·∇_i W_ij V_j` (the sum form of ∇·(ρδu) makes
 //! the volume Σ m/ρ a conserved quantity), and momentum
@@ -105,7 +105,7 @@ pub struct RateInputs<'a, const D: usize, L> {
     /// Tensile-instability control.
     pub tic: bool,
     /// The free-surface indicator λ of the fluid particles, where the flow has a free surface:
-    /// TIC is off where `λ_i ≤ INTERIOR_LAMBDA` (equations.md §2).
+    /// TIC is off where `λ_i ≤ INTERIOR_LAMBDA` (docs/theory.md §6.4).
     pub lambda: Option<&'a [f64]>,
     /// δ of the δ-term.
     pub delta: f64,

@@ -17,7 +17,7 @@ use rayon::prelude::*;
 /// Fills `grad_rho` with ⟨∇ρ⟩_i, accumulating the tensor sum and the raw gradient in one pass
 /// over the pairs (both share the pair's geometry; `L_i` is only ever needed by particle `i`
 /// itself, so it is inverted in registers and never stored). With `lambda`, also the smallest
-/// eigenvalue λ_i of `L_i⁻¹` (the free-surface indicator of equations.md §2; ~1 inside the
+/// eigenvalue λ_i of `L_i⁻¹` (the free-surface indicator of docs/theory.md §6.1; ~1 inside the
 /// fluid).
 #[allow(clippy::too_many_arguments)]
 pub fn renormalised_density_gradient<K: Kernel<D>, const D: usize, L: Lengths>(

@@ -3,7 +3,7 @@
 //! Sun, Colagrossi, Marrone & Zhang (2017), CMAME 315:25, Eq. 10 (anti-clustering term after
 //! Monaghan 2000): `δr_i = −CFL·Ma·(2h)² Σ_j [1 + R (W_ij/W(Δx))ⁿ] ∇_i W_ij · φ m_j/(ρ_i + ρ_j)`
 //! with `CFL·Ma = Δt U_max / h`, R = 0.2, n = 4, and φ the prefactor (1 or 2) whose
-//! transcription is ambiguous (equations.md §2). Applied after each step to positions only.
+//! transcription is ambiguous (docs/theory.md §5.2). Applied after each step to positions only.
 //! The kernel takes each pair's `h_ij`; `h` and `Δx` outside the sum are the particle's own
 //! (`smoothing.rs`).
 
@@ -54,7 +54,7 @@ pub fn shifts<K: Kernel<D>, const D: usize, L: Lengths>(
 }
 
 /// Computes the shifts δr_i and, from the same pairs, the smallest eigenvalue λ_i of
-/// `L_i⁻¹ = Σ_j (r_j − r_i) ⊗ ∇_i W_ij V_j` (the free-surface indicator, equations.md §2).
+/// `L_i⁻¹ = Σ_j (r_j − r_i) ⊗ ∇_i W_ij V_j` (the free-surface indicator, docs/theory.md §6.1).
 pub fn shifts_and_lambda<K: Kernel<D>, const D: usize, L: Lengths>(
     inp: &ShiftInputs<D, L>,
     shift: &mut [Vector<D>],

@@ -1,7 +1,7 @@
 //! Particle shifting near a free surface.
 //!
 //! Sun, Colagrossi, Marrone & Zhang (2017), CMAME 315:25, §2.3 (after Marrone et al. 2010,
-//! CMAME 199:1526, for the detection), as equations.md §2 writes it: with λ_i the smallest
+//! CMAME 199:1526, for the detection), as docs/theory.md §6 writes it: with λ_i the smallest
 //! eigenvalue of `L_i⁻¹ = Σ_j (r_j − r_i) ⊗ ∇_i W_ij V_j`,
 //! - `δr_i = 0` where `λ_i < 0.4` (on the surface),
 //! - `δr_i ← (I − n_i ⊗ n_i) δr_i` where `0.4 ≤ λ_i ≤ 0.75` (next to it), with
@@ -24,7 +24,7 @@ use rayon::prelude::*;
 pub const SURFACE_LAMBDA: f64 = 0.4;
 /// Up to this λ a particle is next to the free surface: it shifts along it only. Above it, the
 /// particle is inside the fluid. The same bound marks the free-surface region in which
-/// tensile-instability control is off (equations.md §2).
+/// tensile-instability control is off (docs/theory.md §6.4).
 pub const INTERIOR_LAMBDA: f64 = 0.75;
 
 /// Inputs of the free-surface correction: the sources of the shifting pass.

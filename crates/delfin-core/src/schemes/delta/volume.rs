@@ -1,5 +1,5 @@
 //! Holding the fluid's total volume (`fixed_volume`): for a fluid that fills a closed or
-//! periodic domain, `Σ_i m_i/ρ_i` is the domain's volume less the bodies' (equations.md §2:
+//! periodic domain, `Σ_i m_i/ρ_i` is the domain's volume less the bodies' (docs/theory.md §3.1, §8:
 //! continuity `dρ_i/dt`), so its rate is zero. The difference-form SPH divergence does not
 //! sum to zero where the particles are unevenly spaced: `d/dt Σ V = −2 Σ_i V_i u_i·g_i` plus
 //! the wall pairs' flux, with `g_i = Σ_j ∇_i W_ij V_j` (docs/validation.md, "Consistent

@@ -1,5 +1,5 @@
 //! The δ family's walls: the ghost values extrapolated from the fluid before each evaluation
-//! (equations.md §4), written into the context's source arrays.
+//! (docs/theory.md §11.2–11.3), written into the context's source arrays.
 
 use super::DeltaSph;
 use crate::boundary::{extrapolate, Boundary, ExtrapolationInputs};

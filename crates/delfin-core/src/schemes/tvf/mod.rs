@@ -1,5 +1,5 @@
 //! Transport-velocity formulation (Adami, Hu & Adams 2013, J. Comput. Phys. 241:292) with PySPH
-//! 1.0b2's `TVFScheme` semantics (equations.md §3).
+//! 1.0b2's `TVFScheme` semantics (docs/theory.md §10.2).
 //!
 //! Summation density `ρ_i = m_i σ_i`, `σ_i = Σ_j W_ij` (self included); EOS `p = p0(ρ/ρ0 − 1)`;
 //! pressure `a_i = −(1/m_i) Σ_j (σ_i⁻² + σ_j⁻²) p̃_ij ∇_i W_ij`,

@@ -1,6 +1,6 @@
 //! The passes of one TVF (and EDAC) evaluation: summation density (EDAC: and the
 //! neighbourhood mean pressure), then momentum, transport acceleration and (EDAC) the pressure
-//! rate, in one pass over the pairs (equations.md §3; the formulas are in the module header).
+//! rate, in one pass over the pairs (docs/theory.md §10.2–10.3; the formulas are in the module header).
 
 use super::{PressureLaw, Tvf};
 use crate::boundary::Boundary;

@@ -1,4 +1,4 @@
-//! TVF's and EDAC's pair terms, one evaluation on a small 2D lattice (equations.md §3): TVF's
+//! TVF's and EDAC's pair terms, one evaluation on a small 2D lattice (docs/theory.md §10.2–10.3): TVF's
 //! pressure, viscous and artificial-stress terms and its background-pressure (transport) term
 //! conserve momentum; EDAC's pressure diffusion conserves Σ m p; EDAC's pressure term vanishes
 //! for a uniform pressure on a perturbed lattice (p̄ removed), where TVF's does not; and the

@@ -1,4 +1,4 @@
-//! WCSPH's pair terms, one evaluation on a small 2D lattice (equations.md §3): the pressure and
+//! WCSPH's pair terms, one evaluation on a small 2D lattice (docs/theory.md §10.1): the pressure and
 //! Morris viscous terms conserve momentum (Σ m a = 0 to round-off on a randomly perturbed
 //! periodic lattice), so does XSPH (Σ m (ẋ − u) = 0), a uniform translation gives no density
 //! rate, and the viscous term of a quadratic shear is ν∇²u within the lattice bias.
