@@ -62,7 +62,7 @@ fn resumed_runs_are_bitwise_identical() {
             nx: 12,
             tf: 0.3,
             output_interval: 0.05,
-            scheme: scheme.into(),
+            scheme: scheme.parse().unwrap(),
             ..Default::default()
         };
         cases.push((Box::new(cavity), 0.1, 0.22));

@@ -43,7 +43,7 @@ fn equal_lengths_stored_per_particle_give_the_uniform_bits_with_walls_and_bodies
     for scheme in ["delta-plus", "wcsph", "tvf", "edac"] {
         presets.push(Box::new(Cavity {
             nx: 12,
-            scheme: scheme.into(),
+            scheme: scheme.parse().unwrap(),
             ..Default::default()
         }));
     }
@@ -56,7 +56,7 @@ fn equal_lengths_stored_per_particle_give_the_uniform_bits_with_walls_and_bodies
     }));
     presets.push(Box::new(Hydrostatic {
         nx: 12,
-        scheme: "delta-plus".into(),
+        scheme: delfin_core::SchemeKind::DeltaPlus,
         ..Default::default()
     }));
     presets.push(Box::new(Cylinder {

@@ -37,7 +37,7 @@ fn delta_plus_keeps_a_free_surface_at_rest() {
     let h = Hydrostatic {
         nx: 20,
         tf: 2.0,
-        scheme: "delta-plus".into(),
+        scheme: delfin_core::SchemeKind::DeltaPlus,
         ..Default::default()
     };
     let top = |sim: &Simulation<2>| {
@@ -181,7 +181,7 @@ fn wcsph_dynamic_boundaries_hold_a_tank_at_rest() {
     let h = Hydrostatic {
         nx: 20,
         tf: 1.0,
-        scheme: "wcsph".into(),
+        scheme: delfin_core::SchemeKind::Wcsph,
         ..Default::default()
     };
     let f = run(&h, &options("wcsph-tank", 2));

@@ -138,7 +138,7 @@ fn reference_schemes_with_walls_run_the_cavity() {
         let c = Cavity {
             nx: 20,
             tf: 5.0,
-            scheme: scheme.into(),
+            scheme: scheme.parse().unwrap(),
             ..Default::default()
         };
         let f = run(&c, &options(scheme, 2));

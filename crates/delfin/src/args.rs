@@ -287,7 +287,7 @@ pub struct CaseArgs {
 /// Options of `taylor-green`.
 #[derive(Args, Debug)]
 pub struct TaylorGreenArgs {
-    /// Scheme (delta-plus, delta-sph, iteration1, iteration2, iteration3, wcsph, tvf, edac).
+    /// Scheme (`delfin schemes` lists them).
     #[arg(long, default_value = "delta-plus")]
     pub scheme: String,
     /// The case: resolution, flow, outputs, threads.

@@ -42,17 +42,6 @@ fn no_zero_threads(counts: &[usize], allowed: &str) -> Result<(), Failure> {
     Ok(())
 }
 
-/// One Taylor–Green `--nx` as a particle count. Refuses zero and negative values here;
-/// `TaylorGreen::validate` checks the rest of the range with the same message.
-pub fn nx(nx: i64) -> Result<usize, Failure> {
-    if nx <= 0 {
-        return Err(Failure::Input(format!(
-            "invalid --nx = {nx}: allowed an integer in [4, 20000]"
-        )));
-    }
-    Ok(nx as usize)
-}
-
 /// A list of Taylor–Green resolutions: each in [4, 20000]. With `name_value` the message names
 /// the first value outside (`bench`); without, only the option (`validate taylor-green`, whose
 /// list joins `--nx` and `--delta-plus-extra`).
@@ -72,16 +61,6 @@ where
             "invalid --nx: allowed integers in [4, 20000]".into(),
         )),
     }
-}
-
-/// A factor given as `option` (`--shift-factor`, `--cfl`): a number in (0, 4].
-pub fn factor(option: &str, value: f64) -> Result<f64, Failure> {
-    if !(value > 0.0 && value <= 4.0) {
-        return Err(Failure::Input(format!(
-            "invalid {option} = {value}: allowed a number in (0, 4]"
-        )));
-    }
-    Ok(value)
 }
 
 /// `--checkpoint-every T`: a finite time > 0.

@@ -40,13 +40,19 @@ pub fn check_fixed_volume(kind: delfin_core::SchemeKind, on: bool) -> Result<(),
 }
 
 /// Parses the `scheme` parameter: the δ-SPH family, or WCSPH, TVF and EDAC with PySPH's wall
-/// treatments (fixed and prescribed bodies only).
+/// treatments (fixed and prescribed bodies only). A bad name lists every scheme.
 pub fn scheme(name: &str) -> Result<delfin_core::SchemeKind, ParameterError> {
     name.parse().map_err(|_| ParameterError {
         field: "scheme",
-        value: name.to_string(),
-        allowed: "delta-plus, delta-sph, iteration1, iteration2, iteration3, wcsph, tvf, edac",
+        value: short_value(name.to_string()),
+        allowed: scheme_names(),
     })
+}
+
+/// Every scheme's name, from the one list (`SchemeKind::ALL`), joined for a message.
+pub fn scheme_names() -> &'static str {
+    static NAMES: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    NAMES.get_or_init(|| delfin_core::SchemeKind::names().join(", "))
 }
 
 /// Checks `lo ≤ value ≤ hi`.

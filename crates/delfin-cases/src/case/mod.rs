@@ -13,6 +13,7 @@ mod entry;
 pub mod error;
 pub mod file;
 pub mod guard;
+pub mod names;
 
 pub use entry::{located, typed, Entry};
 

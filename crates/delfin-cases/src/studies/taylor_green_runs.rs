@@ -63,7 +63,7 @@ pub fn run_taylor_green_with_limits(
         })
         .collect();
     Ok(RunSummary {
-        scheme: case.scheme.clone(),
+        scheme: case.scheme.name().to_string(),
         particles: finished.sim.fluid.len(),
         steps: finished.sim.steps(),
         wall_seconds: finished.record["wall_seconds"].as_f64().unwrap_or(0.0),

@@ -13,30 +13,38 @@ pub mod taylor_green;
 pub mod validate;
 
 use crate::args::CaseArgs;
-use crate::checks;
 use crate::failure::Failure;
 use crate::progress::Bar;
 use delfin_cases::case::file::CaseInput;
 use delfin_cases::case::guard::Limits;
 use delfin_cases::driver::DriverOptions;
+use delfin_cases::driver::Finished;
 use delfin_cases::registry::names;
-use delfin_cases::taylor_green::TaylorGreen;
-use delfin_cases::{Case, CaseError};
+use delfin_cases::Case;
 use std::path::Path;
 
-/// The Taylor–Green case of `taylor-green` and `compare taylor-green`, validated.
-fn taylor_green_case(args: &CaseArgs) -> Result<TaylorGreen, Failure> {
-    let case = TaylorGreen {
-        nx: checks::nx(args.nx)?,
-        perturb: args.flow.perturb,
-        re: args.flow.re,
-        tf: args.flow.tf,
-        output_interval: args.output_interval,
-        ..Default::default()
-    };
-    case.validate()
-        .map_err(|e| Failure::from(CaseError::from(e)))?;
-    Ok(case)
+/// The Taylor–Green case of the aliases `taylor-green` and `compare taylor-green`: their
+/// options as the case's keys (each error names the option), with `extra` options on top.
+fn taylor_green_input(
+    args: &CaseArgs,
+    extra: Vec<(&'static str, &'static str, toml::Value)>,
+) -> CaseInput {
+    use toml::Value;
+    let mut options = vec![
+        ("--nx", "nx", Value::Integer(args.nx)),
+        ("--perturb", "perturb", Value::Float(args.flow.perturb)),
+        ("--re", "re", Value::Float(args.flow.re)),
+        ("--tf", "tf", Value::Float(args.flow.tf)),
+        (
+            "--output-interval",
+            "output_interval",
+            Value::Float(args.output_interval),
+        ),
+    ];
+    options.extend(extra);
+    let mut input = CaseInput::from_preset("taylor-green");
+    input.apply_options(&options);
+    input
 }
 
 /// Reads a case name or a case file, applies the sets, and validates.
@@ -55,7 +63,6 @@ fn resolve_case(case: &str, sets: &[String]) -> Result<Box<dyn Case>, Failure> {
     delfin_cases::registry::parse(&input).map_err(Failure::input)
 }
 
-/// Runs (or with `resume`, continues) a case and reports where it ended.
 /// How [`run_case`] begins a run.
 enum Start<'a> {
     /// From the case's initial state.
@@ -67,13 +74,15 @@ enum Start<'a> {
     Extend(&'a dyn Case),
 }
 
+/// Runs (or continues) a case and hands back the finished run (a run that failed is a
+/// [`Failure::Run`]).
 fn run_case(
     case: &dyn Case,
     options: &DriverOptions,
     start: Start,
     limits: Limits,
     quiet: bool,
-) -> Result<(), Failure> {
+) -> Result<Finished, Failure> {
     use delfin_cases::driver::{extend_with_limits, run_with_limits};
     let mut bar = Bar::new(quiet);
     let finished = match start {
@@ -82,9 +91,14 @@ fn run_case(
         Start::Extend(saved) => extend_with_limits(case, saved, options, limits, &mut bar),
     }
     .map_err(Failure::from_case_keys)?;
-    if let Some(f) = finished.failure {
-        return Err(Failure::Run(f));
+    if let Some(f) = &finished.failure {
+        return Err(Failure::Run(f.clone()));
     }
+    Ok(finished)
+}
+
+/// Prints where the finished run of `case` ended (unless `quiet`).
+fn report(case: &dyn Case, finished: &Finished, options: &DriverOptions, quiet: bool) {
     if !quiet {
         println!(
             "{}: t = {:.6} after {} steps, {} particles + {} ghosts; output in {}",
@@ -96,5 +110,4 @@ fn run_case(
             options.out.display()
         );
     }
-    Ok(())
 }

@@ -1,7 +1,7 @@
 //! `delfin resume DIR [--set KEY=VALUE]`: continues a run from the checkpoint in its
 //! directory, optionally to another end time.
 
-use super::{run_case, Start};
+use super::{report, run_case, Start};
 use crate::checks;
 use crate::failure::Failure;
 use delfin_cases::case::file::CaseInput;
@@ -46,14 +46,11 @@ pub fn run(
         stop_at: None,
     };
     // the run was accepted when it started: only the hard bounds apply
-    match &extended {
-        None => run_case(saved.as_ref(), &options, Start::Resume, Limits::NONE, quiet),
-        Some(case) => run_case(
-            case.as_ref(),
-            &options,
-            Start::Extend(saved.as_ref()),
-            Limits::NONE,
-            quiet,
-        ),
-    }
+    let (case, start) = match &extended {
+        None => (saved.as_ref(), Start::Resume),
+        Some(case) => (case.as_ref(), Start::Extend(saved.as_ref())),
+    };
+    let finished = run_case(case, &options, start, Limits::NONE, quiet)?;
+    report(case, &finished, &options, quiet);
+    Ok(())
 }

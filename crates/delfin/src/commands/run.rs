@@ -1,6 +1,6 @@
 //! `delfin run CASE`: runs a registered case or a case file into a run directory.
 
-use super::{resolve_case, run_case, Start};
+use super::{report, resolve_case, run_case, Start};
 use crate::args::RunArgs;
 use crate::checks;
 use crate::failure::Failure;
@@ -22,11 +22,13 @@ pub fn run(args: &RunArgs, quiet: bool) -> Result<(), Failure> {
         checkpoint_every,
         stop_at: None,
     };
-    run_case(
+    let finished = run_case(
         case.as_ref(),
         &options,
         Start::Fresh,
         args.guards.limits(),
         quiet,
-    )
+    )?;
+    report(case.as_ref(), &finished, &options, quiet);
+    Ok(())
 }

@@ -1,27 +1,30 @@
-//! `delfin taylor-green`: one scheme on the Taylor–Green vortex, into a run directory.
+//! `delfin taylor-green`: an alias of `delfin run taylor-green`, with the vortex's parameters
+//! as options of their own (`--nx 50` for `--set nx=50`). The options become the case's keys,
+//! the case is read and checked as `run` reads it (an error names the option), and it runs
+//! through the same driver into the same run directory; the alias adds only its last line,
+//! the errors at the final time.
 
-use super::taylor_green_case;
+use super::{run_case, taylor_green_input, Start};
 use crate::args::TaylorGreenArgs;
 use crate::checks;
 use crate::failure::Failure;
-use crate::progress::Bar;
 use delfin_cases::driver::DriverOptions;
-use delfin_cases::studies::taylor_green_runs::run_taylor_green_with_limits;
-use delfin_cases::taylor_green::TaylorGreen;
+use toml::Value;
 
 /// Runs the case of `args` and prints its final errors.
 pub fn run(a: &TaylorGreenArgs, quiet: bool) -> Result<(), Failure> {
-    let case = taylor_green_case(&a.case)?;
-    let kind = checks::scheme(&a.scheme, "--scheme")?;
-    let case = TaylorGreen {
-        shift_factor: a
-            .shift_factor
-            .map(|f| checks::factor("--shift-factor", f))
-            .transpose()?,
-        cfl: a.cfl.map(|c| checks::factor("--cfl", c)).transpose()?,
-        frozen_diffusion: a.frozen_diffusion,
-        ..case.with_scheme(kind)
-    };
+    let mut extra = vec![("--scheme", "scheme", Value::String(a.scheme.clone()))];
+    if let Some(f) = a.shift_factor {
+        extra.push(("--shift-factor", "shift_factor", Value::Float(f)));
+    }
+    if let Some(c) = a.cfl {
+        extra.push(("--cfl", "cfl", Value::Float(c)));
+    }
+    if let Some(b) = a.frozen_diffusion {
+        extra.push(("--frozen-diffusion", "frozen_diffusion", Value::Boolean(b)));
+    }
+    let input = taylor_green_input(&a.case, extra);
+    let case = delfin_cases::registry::parse(&input).map_err(Failure::input)?;
     let options = DriverOptions {
         out: a.out.clone(),
         snapshots: !a.no_snapshots,
@@ -29,20 +32,21 @@ pub fn run(a: &TaylorGreenArgs, quiet: bool) -> Result<(), Failure> {
         checkpoint_every: None,
         stop_at: None,
     };
-    let mut bar = Bar::new(quiet);
-    let summary = run_taylor_green_with_limits(&case, &options, a.guards.limits(), &mut bar)?;
-    if let Some(f) = summary.failure {
-        return Err(Failure::Run(format!(
-            "{f} (output so far is in {})",
-            a.out.display()
-        )));
-    }
+    let finished = run_case(
+        case.as_ref(),
+        &options,
+        Start::Fresh,
+        a.guards.limits(),
+        quiet,
+    )?;
     if !quiet {
-        let m = summary.metrics.last().copied().unwrap_or_default();
+        let r = &finished.record;
+        let m = |k: &str| r["final_metrics"][k].as_f64().unwrap_or(f64::NAN);
         println!(
             "{}: {} particles, {} steps, {:.2} s; at t = {:.3}: L1 = {:.3e}, L∞ = {:.3e}, p L1 = {:.3e} (local) {:.3e} (global) → {}",
-            summary.scheme, summary.particles, summary.steps, summary.wall_seconds, m.t, m.l1, m.linf, m.p_l1,
-            m.p_l1_global, a.out.display()
+            a.scheme, finished.sim.fluid.len(), finished.sim.steps(),
+            r["wall_seconds"].as_f64().unwrap_or(0.0), m("t"), m("l1"), m("linf"), m("p_l1"),
+            m("p_l1_global"), a.out.display()
         );
     }
     Ok(())

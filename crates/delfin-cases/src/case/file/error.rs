@@ -22,6 +22,8 @@ pub enum Location {
     },
     /// A `--set` option: its key, or its whole text when it could not be split.
     Set(String),
+    /// A command-line option of its own (`--nx`).
+    Option(&'static str),
 }
 
 impl fmt::Display for Location {
@@ -33,6 +35,7 @@ impl fmt::Display for Location {
                 write!(f, "{}:{line}:{column}", path.display())
             }
             Location::Set(text) => write!(f, "--set {}", shorten(text)),
+            Location::Option(option) => write!(f, "{option}"),
         }
     }
 }

@@ -30,6 +30,9 @@ enum Origin {
     File { key: usize, value: Option<usize> },
     /// The `index`-th `--set`, counting over all calls of `apply_sets`.
     Set { index: usize },
+    /// A command-line option of a command that is an alias over `run` (`delfin taylor-green
+    /// --nx 50`): the `index`-th of `apply_options`, named `options[index]`.
+    Option { index: usize },
 }
 
 /// A case to set up: its name, its parameters as merged from a case file and `--set`
@@ -42,6 +45,8 @@ pub struct CaseInput {
     /// The case file's path and text, when there is one.
     source: Option<(PathBuf, String)>,
     sets: usize,
+    /// The names of the options `apply_options` gave (`--nx`), by index.
+    options: Vec<&'static str>,
 }
 
 impl CaseInput {
@@ -53,6 +58,7 @@ impl CaseInput {
             origins: BTreeMap::new(),
             source: None,
             sets: 0,
+            options: Vec::new(),
         }
     }
 
@@ -191,6 +197,18 @@ impl CaseInput {
         Ok(())
     }
 
+    /// Applies the options of a command that is an alias over `run`, each `(option, key,
+    /// value)`: `("--nx", "nx", 50)`. An error about the value names the option, not the key.
+    pub fn apply_options(&mut self, options: &[(&'static str, &str, toml::Value)]) {
+        for (option, key, value) in options {
+            self.table.insert(key.to_string(), value.clone());
+            let index = self.options.len();
+            self.options.push(option);
+            self.origins
+                .insert(key.to_string(), Origin::Option { index });
+        }
+    }
+
     /// Deserializes the merged parameters into the case's struct `T`, which should be
     /// `#[serde(deny_unknown_fields, default)]`. An integer is accepted where `T` takes a
     /// float. Errors name the first offending key (in file order, then `--set` order).
@@ -205,6 +223,7 @@ impl CaseInput {
         keys.sort_by_key(|key| match self.origins.get(*key) {
             Some(Origin::File { key, .. }) => (0, *key),
             Some(Origin::Set { index }) => (1, *index),
+            Some(Origin::Option { index }) => (1, *index),
             None => (2, 0),
         });
         for key in keys {
@@ -285,6 +304,7 @@ impl CaseInput {
                 self.position(Some(if at_key { *key } else { value.unwrap_or(*key) }))
             }
             Some(Origin::Set { .. }) => Location::Set(key.to_string()),
+            Some(Origin::Option { index }) => Location::Option(self.options[*index]),
             None => self.position(None),
         };
         CaseFileError { location, kind }

@@ -16,6 +16,7 @@ use crate::case::{typed, Entry};
 use crate::case::{Case, Figures, Monitor, Setup, Study, StudyRuns};
 use crate::driver::Finished;
 use delfin_core::boundary::Towed;
+use delfin_core::SchemeKind;
 use delfin_core::{RigidMotion, Simulation};
 use serde::{Deserialize, Serialize};
 use serde_json::{json, Value};
@@ -82,7 +83,8 @@ pub struct SwimmerFixed {
     /// Time between outputs.
     pub output_interval: f64,
     /// Scheme (δ family).
-    pub scheme: String,
+    #[serde(with = "crate::case::names::scheme")]
+    pub scheme: SchemeKind,
     /// Tensile-instability control, and with it the closed foil's load correction (off by
     /// default: with it on, the foil's loads are not the reaction of the fluid's pressure
     /// forces where the fluid is in tension, and the foil swims backward; docs/swimmer.md).
@@ -129,7 +131,7 @@ impl Default for SwimmerFixed {
             width: 3.0,
             start: 1.5,
             output_interval: 0.025,
-            scheme: "delta-plus".into(),
+            scheme: SchemeKind::DeltaPlus,
             tic: false,
             closed: true,
             fixed_volume: false,
@@ -158,7 +160,7 @@ impl SwimmerFixed {
             width: self.width,
             start: self.start,
             reference_speed: self.speed,
-            scheme: self.scheme.clone(),
+            scheme: self.scheme,
             tic: self.tic,
             closed: self.closed,
             fixed_volume: self.fixed_volume,

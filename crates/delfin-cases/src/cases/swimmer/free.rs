@@ -19,6 +19,7 @@ use crate::case::{typed, Entry};
 use crate::case::{Case, Figures, Monitor, Setup, Study, StudyRuns};
 use crate::driver::Finished;
 use delfin_core::boundary::FreeDofs;
+use delfin_core::SchemeKind;
 use delfin_core::{RigidMotion, Simulation};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -93,7 +94,8 @@ pub struct Swimmer {
     /// end either way).
     pub picture_interval: f64,
     /// Scheme (δ family).
-    pub scheme: String,
+    #[serde(with = "crate::case::names::scheme")]
+    pub scheme: SchemeKind,
     /// Tensile-instability control, and with it the closed foil's load correction (off by
     /// default: with it on, the foil's loads are not the reaction of the fluid's pressure
     /// forces where the fluid is in tension, and the foil swims backward; docs/swimmer.md).
@@ -134,7 +136,7 @@ impl Default for Swimmer {
             start: 2.0,
             output_interval: 0.025,
             picture_interval: 0.5,
-            scheme: "delta-plus".into(),
+            scheme: SchemeKind::DeltaPlus,
             tic: false,
             closed: true,
             fixed_volume: false,
@@ -160,7 +162,7 @@ impl Swimmer {
             width: self.width,
             start: self.start,
             reference_speed: 0.0,
-            scheme: self.scheme.clone(),
+            scheme: self.scheme,
             tic: self.tic,
             closed: self.closed,
             fixed_volume: self.fixed_volume,

@@ -27,7 +27,7 @@ pub mod pictures;
 pub mod search;
 pub mod summary;
 
-use crate::case::checks::{check_positive, check_range, scheme};
+use crate::case::checks::{check_positive, check_range};
 use crate::numerics::geometry::{fluid_lattice, wall_ghosts, Side};
 use crate::numerics::geometry::{ghost_layers, wall_parameters};
 use crate::ParameterError;
@@ -65,7 +65,7 @@ pub struct Foil {
     /// The speed the sound speed is 15 times (c_p, or U where larger).
     pub reference_speed: f64,
     /// Scheme.
-    pub scheme: String,
+    pub scheme: SchemeKind,
     /// Tensile-instability control.
     pub tic: bool,
     /// The closed-body load correction.
@@ -109,11 +109,11 @@ impl Foil {
                 allowed: "at least start + 0.5 body lengths (the head must start inside the tank), at most 1000",
             });
         }
-        let kind = scheme(&self.scheme)?;
+        let kind = self.scheme;
         if !matches!(kind, SchemeKind::DeltaPlus | SchemeKind::DeltaSph) {
             return Err(ParameterError {
                 field: "scheme",
-                value: self.scheme.clone(),
+                value: self.scheme.name().into(),
                 allowed:
                     "delta-plus or delta-sph (a deforming free body needs the δ family's walls)",
             });
@@ -155,7 +155,7 @@ impl Foil {
     /// Builds the tank, the fluid outside the foil and the foil with `motion`.
     pub fn build(&self, motion: RigidMotion<2>) -> Result<Built, ParameterError> {
         self.validate()?;
-        let kind = scheme(&self.scheme)?;
+        let kind = self.scheme;
         let dx = self.dx();
         let wave = self.wave();
         let c0 = 15.0 * self.reference_speed.max(wave.phase_speed());

@@ -45,7 +45,7 @@ impl Case for TaylorGreen {
     }
 
     fn label(&self) -> String {
-        self.scheme.clone()
+        self.scheme.name().to_string()
     }
 
     fn validate(&self) -> Result<(), ParameterError> {
@@ -140,7 +140,7 @@ impl Study for TaylorGreen {
         m.insert("case".into(), json!(ENTRY.name));
         m.insert("re".into(), json!(self.re));
         m.insert("perturb".into(), json!(self.perturb));
-        m.insert("scheme".into(), json!(self.scheme));
+        m.insert("scheme".into(), json!(self.scheme.name()));
         m.extend(crate::numerics::references::of(ENTRY.name));
         Value::Object(m)
     }

@@ -34,7 +34,8 @@ pub struct TaylorGreen {
     /// PySPH's example seeds numpy, so both codes start from the same particles.
     pub seed: u64,
     /// Scheme. Default δ⁺-SPH.
-    pub scheme: String,
+    #[serde(with = "crate::case::names::scheme")]
+    pub scheme: SchemeKind,
     /// The PST prefactor on m_j/(ρ_i + ρ_j), 1 or 2 (default: the scheme's).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub shift_factor: Option<f64>,
@@ -67,7 +68,7 @@ impl Default for TaylorGreen {
             tf: 2.0,
             output_interval: 0.04,
             seed: 1,
-            scheme: "delta-plus".into(),
+            scheme: SchemeKind::DeltaPlus,
             shift_factor: None,
             cfl: None,
             frozen_diffusion: None,
@@ -158,18 +159,18 @@ impl TaylorGreen {
         }
         if !(self.output_interval > 0.0 && self.output_interval.is_finite()) {
             return bad(
-                "output-interval",
+                "output_interval",
                 crate::number(self.output_interval),
                 "a positive number",
             );
         }
-        crate::case::checks::check_fixed_volume(self.kind()?, self.fixed_volume.unwrap_or(false))?;
+        crate::case::checks::check_fixed_volume(self.scheme, self.fixed_volume.unwrap_or(false))?;
         if let Some(v) = &self.viscous_term {
-            crate::case::checks::viscous_term(self.kind()?, v)?;
+            crate::case::checks::viscous_term(self.scheme, v)?;
         }
         if let Some(f) = self.shift_factor {
             if !(f > 0.0 && f <= 4.0) {
-                return bad("shift-factor", crate::number(f), "a number in (0, 4]");
+                return bad("shift_factor", crate::number(f), "a number in (0, 4]");
             }
         }
         if let Some(c) = self.cfl {
@@ -180,19 +181,10 @@ impl TaylorGreen {
         Ok(())
     }
 
-    /// The scheme.
-    pub fn kind(&self) -> Result<SchemeKind, ParameterError> {
-        self.scheme.parse().map_err(|_| ParameterError {
-            field: "scheme",
-            value: self.scheme.clone(),
-            allowed: "delta-plus, delta-sph, iteration1, iteration2, iteration3, wcsph, tvf, edac",
-        })
-    }
-
     /// The case with `kind` as its scheme (and the scheme's own defaults).
     pub fn with_scheme(&self, kind: SchemeKind) -> TaylorGreen {
         TaylorGreen {
-            scheme: kind.name().into(),
+            scheme: kind,
             shift_factor: None,
             cfl: None,
             frozen_diffusion: None,
@@ -205,7 +197,7 @@ impl TaylorGreen {
 
     /// The resolved parameters of the case's scheme, with its overrides.
     pub fn resolved_parameters(&self) -> Result<SchemeParameters, ParameterError> {
-        let mut prm = self.scheme_parameters(self.kind()?);
+        let mut prm = self.scheme_parameters(self.scheme);
         if let Some(f) = self.shift_factor {
             prm.shift_factor = f;
         }

@@ -2,7 +2,7 @@
 //! are at rest, all no-slip (docs/cases.md §2). Checked against the centre-line profiles of Ghia,
 //! Ghia & Shin 1982 (JCP 48:387, Tables I–II): u(y) on x = 0.5 and v(x) on y = 0.5.
 
-use crate::case::checks::{check_fixed_volume, check_positive, check_range, scheme, viscous_term};
+use crate::case::checks::{check_fixed_volume, check_positive, check_range, viscous_term};
 use crate::case::error::{CaseError, ParameterError};
 use crate::case::file::CaseInput;
 use crate::case::guard::Footprint;
@@ -14,6 +14,7 @@ use crate::numerics::geometry::{fluid_lattice, wall_ghosts, Side};
 use crate::numerics::geometry::{ghost_layers, wall_parameters};
 use crate::numerics::plots::{plot, vorticity_picture};
 use crate::numerics::sampling::{rms_difference, shepard_sample};
+use delfin_core::SchemeKind;
 use delfin_core::{BodyState, Boundary, Domain, RigidMotion, Simulation, Slip};
 use delfin_plot::{Chart, LineStyle, Series};
 use serde::{Deserialize, Serialize};
@@ -43,7 +44,8 @@ pub struct Cavity {
     /// Sound speed in U (10: Mach 0.1, docs/theory.md §2.3).
     pub c0: f64,
     /// Scheme.
-    pub scheme: String,
+    #[serde(with = "crate::case::names::scheme")]
+    pub scheme: SchemeKind,
     /// Hold the fluid's total volume Σ m/ρ (δ family only; off by default):
     /// `delfin_core::SchemeParameters::fixed_volume`, measured in docs/validation.md.
     pub fixed_volume: bool,
@@ -60,7 +62,7 @@ impl Default for Cavity {
             tf: 30.0,
             output_interval: 1.0,
             c0: 10.0,
-            scheme: "delta-plus".into(),
+            scheme: SchemeKind::DeltaPlus,
             fixed_volume: false,
             viscous_term: "monaghan".into(),
         }
@@ -97,8 +99,8 @@ impl Case for Cavity {
             100.0,
             "5 to 100 (in units of the lid speed)",
         )?;
-        check_fixed_volume(scheme(&self.scheme)?, self.fixed_volume)?;
-        viscous_term(scheme(&self.scheme)?, &self.viscous_term)?;
+        check_fixed_volume(self.scheme, self.fixed_volume)?;
+        viscous_term(self.scheme, &self.viscous_term)?;
         Ok(())
     }
 
@@ -108,7 +110,7 @@ impl Case for Cavity {
 
     fn setup(&self) -> Result<Setup, ParameterError> {
         self.validate()?;
-        let kind = scheme(&self.scheme)?;
+        let kind = self.scheme;
         let dx = 1.0 / self.nx as f64;
         let mut prm = wall_parameters(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
         prm.fixed_volume = self.fixed_volume;

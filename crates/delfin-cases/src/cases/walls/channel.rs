@@ -4,7 +4,7 @@
 //! u_max = F L²/(8ν) = 1.25e-5 m/s; Couette U0 = 1.25e-5 m/s. Exact solutions: the series of
 //! Morris et al. Eq. 21–22, evaluated by `channel_flow`.
 
-use crate::case::checks::{check_positive, check_range, scheme, viscous_term};
+use crate::case::checks::{check_positive, check_range, viscous_term};
 use crate::case::error::{CaseError, ParameterError};
 use crate::case::file::{CaseFileError, CaseInput};
 use crate::case::guard::Footprint;
@@ -16,6 +16,7 @@ use crate::numerics::geometry::{fluid_lattice, wall_ghosts, Side};
 use crate::numerics::geometry::{ghost_layers, wall_parameters};
 use crate::numerics::plots::plot;
 use crate::numerics::tables::{column, read_csv};
+use delfin_core::SchemeKind;
 use delfin_core::{BodyState, Boundary, Domain, RigidMotion, Simulation, Slip};
 use delfin_plot::{Chart, LineStyle, Series};
 use serde::{Deserialize, Serialize};
@@ -74,7 +75,8 @@ pub struct Channel {
     /// Reynolds number u_max L/ν (sets ν; the default 0.0125 is Morris et al.'s).
     pub re: f64,
     /// Scheme.
-    pub scheme: String,
+    #[serde(with = "crate::case::names::scheme")]
+    pub scheme: SchemeKind,
     /// The viscous term's pair form, `monaghan` or `morris` (δ family only; default
     /// `monaghan`): `delfin_core::ViscousTerm`, measured in docs/validation.md.
     pub viscous_term: String,
@@ -87,7 +89,7 @@ impl Default for Channel {
             tf: 1.0,
             output_interval: 0.0225,
             re: 0.0125,
-            scheme: "delta-plus".into(),
+            scheme: SchemeKind::DeltaPlus,
             viscous_term: "monaghan".into(),
         }
     }
@@ -109,7 +111,7 @@ impl Channel {
         check_positive("tf", self.tf)?;
         check_positive("output_interval", self.output_interval)?;
         check_positive("re", self.re)?;
-        viscous_term(scheme(&self.scheme)?, &self.viscous_term)?;
+        viscous_term(self.scheme, &self.viscous_term)?;
         Ok(())
     }
 
@@ -143,7 +145,7 @@ impl Channel {
     /// Builds the channel.
     pub fn setup(&self, flow: ChannelFlow) -> Result<Setup, ParameterError> {
         self.validate()?;
-        let kind = scheme(&self.scheme)?;
+        let kind = self.scheme;
         let l = Self::LENGTH;
         let dx = l / self.nx as f64;
         let c0 = self.sound_speed(flow);

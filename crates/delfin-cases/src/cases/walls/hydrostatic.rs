@@ -7,7 +7,7 @@
 //! needs none. δ⁺-SPH (`--set scheme=delta-plus`) runs it with the free-surface form of the
 //! shifting (shifts along the surface only, `delfin_core::schemes::delta::surface`).
 
-use crate::case::checks::{check_positive, check_range, scheme};
+use crate::case::checks::{check_positive, check_range};
 use crate::case::error::{CaseError, ParameterError};
 use crate::case::file::CaseInput;
 use crate::case::guard::Footprint;
@@ -18,6 +18,7 @@ use crate::numerics::geometry::{disc_ghosts, fluid_lattice, wall_ghosts, Side};
 use crate::numerics::geometry::{ghost_layers, wall_parameters};
 use crate::numerics::plots::plot;
 use delfin_core::boundary::FreeDofs;
+use delfin_core::SchemeKind;
 use delfin_core::{BodyState, Boundary, Domain, RigidMotion, Simulation, Slip};
 use delfin_plot::{Chart, LineStyle, Series};
 use serde::{Deserialize, Serialize};
@@ -58,7 +59,8 @@ pub struct Hydrostatic {
     /// Density of a free disc, in units of the fluid's.
     pub disc_density: f64,
     /// Scheme.
-    pub scheme: String,
+    #[serde(with = "crate::case::names::scheme")]
+    pub scheme: SchemeKind,
 }
 
 impl Default for Hydrostatic {
@@ -74,7 +76,7 @@ impl Default for Hydrostatic {
             disc_radius: 0.0,
             disc_free: false,
             disc_density: 1.0,
-            scheme: "delta-sph".into(),
+            scheme: SchemeKind::DeltaSph,
         }
     }
 }
@@ -108,14 +110,14 @@ impl Case for Hydrostatic {
             });
         }
         check_range("disc_density", self.disc_density, 0.1, 10.0, "0.1 to 10")?;
-        let kind = scheme(&self.scheme)?;
+        let kind = self.scheme;
         if matches!(
             kind,
             delfin_core::SchemeKind::Tvf | delfin_core::SchemeKind::Edac
         ) {
             return Err(ParameterError {
                 field: "scheme",
-                value: self.scheme.clone(),
+                value: self.scheme.name().into(),
                 allowed: "a scheme with a free surface (the tank has one; TVF and EDAC's background pressure does not allow it): delta-plus, delta-sph, iteration1-3, wcsph",
             });
         }
@@ -128,7 +130,7 @@ impl Case for Hydrostatic {
 
     fn setup(&self) -> Result<Setup, ParameterError> {
         self.validate()?;
-        let kind = scheme(&self.scheme)?;
+        let kind = self.scheme;
         let dx = self.depth / self.nx as f64;
         // c0 = 10 max(U, √(p_max/ρ0)) = 10 √(gH) (docs/theory.md §2.3)
         let c0 = 10.0 * self.u_ref();

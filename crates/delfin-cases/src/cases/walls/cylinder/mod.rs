@@ -9,7 +9,7 @@
 
 mod study;
 
-use crate::case::checks::{check_fixed_volume, check_positive, check_range, scheme, viscous_term};
+use crate::case::checks::{check_fixed_volume, check_positive, check_range, viscous_term};
 use crate::case::error::{CaseError, ParameterError};
 use crate::case::file::CaseInput;
 use crate::case::guard::Footprint;
@@ -20,6 +20,7 @@ use crate::numerics::geometry::{disc_ghosts, fluid_lattice, wall_ghosts, Side};
 use crate::numerics::geometry::{ghost_layers, wall_parameters};
 use crate::numerics::sampling::shepard_sample;
 use delfin_core::boundary::Towed;
+use delfin_core::SchemeKind;
 use delfin_core::{BodyState, Boundary, Domain, RigidMotion, Simulation, Slip};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -55,7 +56,8 @@ pub struct Cylinder {
     /// through the closed tank).
     pub ramp: f64,
     /// Scheme.
-    pub scheme: String,
+    #[serde(with = "crate::case::names::scheme")]
+    pub scheme: SchemeKind,
     /// Hold the fluid's total volume Σ m/ρ (δ family only; off by default):
     /// `delfin_core::SchemeParameters::fixed_volume`, measured in docs/validation.md.
     pub fixed_volume: bool,
@@ -78,7 +80,7 @@ impl Default for Cylinder {
             width: 10.0,
             c0: 10.0,
             ramp: 1.0,
-            scheme: "delta-plus".into(),
+            scheme: SchemeKind::DeltaPlus,
             fixed_volume: false,
             closed: true,
             viscous_term: "monaghan".into(),
@@ -113,8 +115,8 @@ impl Case for Cylinder {
                 allowed: "at least tf + 10 diameters (the cylinder must stay 5 D from the far end), at most 2000",
             });
         }
-        check_fixed_volume(scheme(&self.scheme)?, self.fixed_volume)?;
-        viscous_term(scheme(&self.scheme)?, &self.viscous_term)?;
+        check_fixed_volume(self.scheme, self.fixed_volume)?;
+        viscous_term(self.scheme, &self.viscous_term)?;
         Ok(())
     }
 
@@ -130,7 +132,7 @@ impl Case for Cylinder {
 
     fn setup(&self) -> Result<Setup, ParameterError> {
         self.validate()?;
-        let kind = scheme(&self.scheme)?;
+        let kind = self.scheme;
         let dx = 1.0 / self.nx as f64;
         let mut prm = wall_parameters(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
         prm.fixed_volume = self.fixed_volume;
