@@ -328,7 +328,7 @@ fn an_anguilliform_envelope_moves_the_head() {
     use delfin_cases::case::Case;
     let paper = small_free();
     let eel = Swimmer {
-        envelope: "quadratic".into(),
+        envelope: delfin_cases::swimmer::envelope::EnvelopeKind::Quadratic,
         envelope_c0: 0.03125,
         envelope_c1: 1.0,
         envelope_c2: 0.0,

@@ -7,9 +7,18 @@
 use super::kinematics::Envelope;
 use crate::case::checks::check_range;
 use crate::ParameterError;
+use serde::{Deserialize, Serialize};
 
-/// What the `envelope` key takes.
-pub const ENVELOPES: &str = "paper (h_max a1(ξ), the paper's Eq. 4) or quadratic (envelope_c0 + envelope_c1 ξ + envelope_c2 ξ², scaled to h_max at the tail)";
+/// What the `envelope` key names, read once from the case file (`"paper"` or
+/// `"quadratic"`; any other name is refused there, with both listed).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum EnvelopeKind {
+    /// The paper's `h_max a1(ξ)` (Eq. 4).
+    Paper,
+    /// `envelope_c0 + envelope_c1 ξ + envelope_c2 ξ²`, scaled to h_max at the tail.
+    Quadratic,
+}
 
 /// The quadratic envelope's default shape `(c0, c1, c2)`: `h_max ξ²`.
 pub const ENVELOPE_C: [f64; 3] = [0.0, 0.0, 1.0];
@@ -19,15 +28,15 @@ pub const ENVELOPE_C: [f64; 3] = [0.0, 0.0, 1.0];
 /// the tail's half-amplitude (and the Strouhal number's) and published shapes can be entered
 /// with their own scale (Videler & Hess's carangiform `0.02 − 0.0825 ξ + 0.1625 ξ²` with
 /// `h_max = 0.1`; Kern & Koumoutsakos's anguilliform `0.03125 + ξ` with `h_max = 0.125`).
-pub fn envelope(name: &str, h_max: f64, c: [f64; 3]) -> Result<Envelope, ParameterError> {
-    match name {
-        "paper" if c == ENVELOPE_C => Ok(Envelope::Paper { h_max, l: 1.0 }),
-        "paper" => Err(ParameterError {
+pub fn envelope(shape: EnvelopeKind, h_max: f64, c: [f64; 3]) -> Result<Envelope, ParameterError> {
+    match shape {
+        EnvelopeKind::Paper if c == ENVELOPE_C => Ok(Envelope::Paper { h_max, l: 1.0 }),
+        EnvelopeKind::Paper => Err(ParameterError {
             field: "envelope",
-            value: name.into(),
+            value: "paper".into(),
             allowed: "quadratic where envelope_c0, envelope_c1 or envelope_c2 is set (the paper's envelope has no coefficients)",
         }),
-        "quadratic" => {
+        EnvelopeKind::Quadratic => {
             for (field, v) in ["envelope_c0", "envelope_c1", "envelope_c2"].iter().zip(c) {
                 check_range(field, v, -1000.0, 1000.0, "-1000 to 1000")?;
             }
@@ -55,11 +64,6 @@ pub fn envelope(name: &str, h_max: f64, c: [f64; 3]) -> Result<Envelope, Paramet
             }
             Ok(e)
         }
-        _ => Err(ParameterError {
-            field: "envelope",
-            value: crate::case::error::short_value(name.to_string()),
-            allowed: ENVELOPES,
-        }),
     }
 }
 
@@ -82,11 +86,11 @@ mod tests {
     #[test]
     fn the_quadratic_envelope_is_scaled_to_h_max_at_the_tail() {
         // Kern & Koumoutsakos's anguilliform envelope, entered with its own scale
-        let e = envelope("quadratic", 0.125, [0.03125, 1.0, 0.0]).unwrap();
+        let e = envelope(EnvelopeKind::Quadratic, 0.125, [0.03125, 1.0, 0.0]).unwrap();
         assert!((e.at(1.0).0 - 0.125).abs() < 1e-15);
         assert!((e.at(0.0).0 - 0.125 * 0.03125 / 1.03125).abs() < 1e-15);
         // Videler & Hess's carangiform shape: 0.02 − 0.0825 ξ + 0.1625 ξ², 0.1 at the tail
-        let e = envelope("quadratic", 0.1, [0.02, -0.0825, 0.1625]).unwrap();
+        let e = envelope(EnvelopeKind::Quadratic, 0.1, [0.02, -0.0825, 0.1625]).unwrap();
         for &xi in &[0.0, 0.3, 0.7, 1.0] {
             let want = 0.02 - 0.0825 * xi + 0.1625 * xi * xi;
             assert!((e.at(xi).0 - want).abs() < 1e-15, "{xi}");
@@ -94,7 +98,7 @@ mod tests {
         // its smallest value lies inside the chord; the largest is the tail's
         assert!((largest_amplitude(&e) - 0.1).abs() < 1e-15);
         assert_eq!(
-            envelope("paper", 0.083, ENVELOPE_C).unwrap(),
+            envelope(EnvelopeKind::Paper, 0.083, ENVELOPE_C).unwrap(),
             Envelope::Paper {
                 h_max: 0.083,
                 l: 1.0
@@ -105,37 +109,45 @@ mod tests {
     #[test]
     fn the_largest_amplitude_finds_an_inner_maximum() {
         // 0.05 + ξ − ξ², 0.05 at the tail, scaled to 0.02 there: 0.3 × 0.4 at ξ = 0.5
-        let e = envelope("quadratic", 0.02, [0.05, 1.0, -1.0]).unwrap();
+        let e = envelope(EnvelopeKind::Quadratic, 0.02, [0.05, 1.0, -1.0]).unwrap();
         assert!((largest_amplitude(&e) - 0.12).abs() < 1e-15);
         assert!((e.at(1.0).0 - 0.02).abs() < 1e-15);
-        let too_far = envelope("quadratic", 0.05, [0.05, 2.0, -2.0]).unwrap_err();
+        let too_far = envelope(EnvelopeKind::Quadratic, 0.05, [0.05, 2.0, -2.0]).unwrap_err();
         assert_eq!(too_far.field, "envelope");
     }
 
     #[test]
     fn bad_envelope_keys_are_refused_with_their_field() {
+        // a name that is neither is refused as the case file is read, naming both
+        let mut input = crate::case::file::CaseInput::from_preset("swimmer");
+        input.apply_sets(&["envelope=anguilliform".into()]).unwrap();
+        let e = crate::case::typed::<super::super::free::Swimmer>(&input)
+            .err()
+            .expect("refused")
+            .to_string();
+        for word in ["--set envelope", "anguilliform", "paper", "quadratic"] {
+            assert!(e.contains(word), "{word}: {e}");
+        }
         assert_eq!(
-            envelope("anguilliform", 0.1, ENVELOPE_C).unwrap_err().field,
+            envelope(EnvelopeKind::Paper, 0.1, [0.1, 0.0, 1.0])
+                .unwrap_err()
+                .field,
             "envelope"
         );
         assert_eq!(
-            envelope("paper", 0.1, [0.1, 0.0, 1.0]).unwrap_err().field,
-            "envelope"
-        );
-        assert_eq!(
-            envelope("quadratic", 0.1, [1.0, -1.0, 0.0])
+            envelope(EnvelopeKind::Quadratic, 0.1, [1.0, -1.0, 0.0])
                 .unwrap_err()
                 .field,
             "envelope_c2"
         );
         assert_eq!(
-            envelope("quadratic", 0.1, [f64::NAN, 0.0, 1.0])
+            envelope(EnvelopeKind::Quadratic, 0.1, [f64::NAN, 0.0, 1.0])
                 .unwrap_err()
                 .field,
             "envelope_c0"
         );
         assert_eq!(
-            envelope("quadratic", 0.1, [0.0, 1e4, 1.0])
+            envelope(EnvelopeKind::Quadratic, 0.1, [0.0, 1e4, 1.0])
                 .unwrap_err()
                 .field,
             "envelope_c1"

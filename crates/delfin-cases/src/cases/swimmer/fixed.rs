@@ -5,7 +5,7 @@
 //! would swim at, drag above: the stream-wise force coefficient `c_x = −2 F_x/(ρ U² L)` (drag
 //! positive, as the cylinder's `cd`) and its cycle means in `summary.json`.
 
-use super::envelope::ENVELOPE_C;
+use super::envelope::{EnvelopeKind, ENVELOPE_C};
 use super::summary::{self, Kinematics, Series};
 use super::{foil_index, ftle, geometry, Foil};
 use crate::case::checks::{check_positive, check_range};
@@ -58,7 +58,7 @@ pub struct SwimmerFixed {
     pub h_max: f64,
     /// Amplitude envelope: `paper` (h_max a1(ξ), Eq. 4) or `quadratic`
     /// (`envelope_c0 + envelope_c1 ξ + envelope_c2 ξ²`, scaled to h_max at the tail; `super::envelope`).
-    pub envelope: String,
+    pub envelope: EnvelopeKind,
     /// The quadratic envelope's constant term (shape only: the envelope is scaled to h_max).
     pub envelope_c0: f64,
     /// The quadratic envelope's linear term.
@@ -119,7 +119,7 @@ impl Default for SwimmerFixed {
             re: 1000.0,
             lambda: 1.04,
             h_max: 0.083,
-            envelope: "paper".into(),
+            envelope: EnvelopeKind::Paper,
             envelope_c0: ENVELOPE_C[0],
             envelope_c1: ENVELOPE_C[1],
             envelope_c2: ENVELOPE_C[2],
@@ -152,7 +152,7 @@ impl SwimmerFixed {
             re: self.re,
             lambda: self.lambda,
             h_max: self.h_max,
-            envelope: self.envelope.clone(),
+            envelope: self.envelope,
             envelope_c: [self.envelope_c0, self.envelope_c1, self.envelope_c2],
             period: self.period,
             t0: self.t0,

@@ -7,7 +7,7 @@
 //! terminal velocity is the cycle-mean speed once its trend over the last six cycles changes
 //! it by less than 1 % over two cycles (`summary::terminal`; `summary.json`, null until then).
 
-use super::envelope::ENVELOPE_C;
+use super::envelope::{EnvelopeKind, ENVELOPE_C};
 use super::kinematics::Undulation;
 use super::summary::{self, Kinematics, Series};
 use super::{foil_index, ftle, geometry, pictures, Foil};
@@ -63,7 +63,7 @@ pub struct Swimmer {
     pub h_max: f64,
     /// Amplitude envelope: `paper` (h_max a1(ξ), Eq. 4) or `quadratic`
     /// (`envelope_c0 + envelope_c1 ξ + envelope_c2 ξ²`, scaled to h_max at the tail; `super::envelope`).
-    pub envelope: String,
+    pub envelope: EnvelopeKind,
     /// The quadratic envelope's constant term (shape only: the envelope is scaled to h_max).
     pub envelope_c0: f64,
     /// The quadratic envelope's linear term.
@@ -122,7 +122,7 @@ impl Default for Swimmer {
             re: 1000.0,
             lambda: 1.04,
             h_max: 0.083,
-            envelope: "paper".into(),
+            envelope: EnvelopeKind::Paper,
             envelope_c0: ENVELOPE_C[0],
             envelope_c1: ENVELOPE_C[1],
             envelope_c2: ENVELOPE_C[2],
@@ -154,7 +154,7 @@ impl Swimmer {
             re: self.re,
             lambda: self.lambda,
             h_max: self.h_max,
-            envelope: self.envelope.clone(),
+            envelope: self.envelope,
             envelope_c: [self.envelope_c0, self.envelope_c1, self.envelope_c2],
             period: self.period,
             t0: self.t0,

@@ -33,7 +33,7 @@ use crate::numerics::geometry::{ghost_layers, wall_parameters};
 use crate::ParameterError;
 use delfin_core::{BodyState, Boundary, Domain, ParticleSet, RigidMotion, Shape, Slip};
 use delfin_core::{SchemeKind, SchemeParameters};
-use envelope::{envelope, largest_amplitude};
+use envelope::{envelope, largest_amplitude, EnvelopeKind};
 use geometry::FoilLattice;
 use kinematics::{ThinFoil, Undulation};
 
@@ -49,7 +49,7 @@ pub struct Foil {
     /// Tail half-amplitude h_max.
     pub h_max: f64,
     /// The amplitude envelope's name (`paper` or `quadratic`, [`ENVELOPES`]).
-    pub envelope: String,
+    pub envelope: EnvelopeKind,
     /// The quadratic envelope's shape `(c0, c1, c2)`, scaled to `h_max` at the tail.
     pub envelope_c: [f64; 3],
     /// Period T.
@@ -97,7 +97,7 @@ impl Foil {
         check_range("re", self.re, 10.0, 100_000.0, "10 to 100000")?;
         check_range("lambda", self.lambda, 0.3, 10.0, "0.3 to 10 body lengths")?;
         check_range("h_max", self.h_max, 0.0, 0.2, "0 to 0.2 body lengths")?;
-        envelope(&self.envelope, self.h_max, self.envelope_c)?;
+        envelope(self.envelope, self.h_max, self.envelope_c)?;
         check_positive("period", self.period)?;
         check_range("t0", self.t0, 0.0, 100.0 * self.period, "0 to 100 periods")?;
         check_range("width", self.width, 1.0, 50.0, "1 to 50 body lengths")?;
@@ -109,13 +109,11 @@ impl Foil {
                 allowed: "at least start + 0.5 body lengths (the head must start inside the tank), at most 1000",
             });
         }
-        let kind = self.scheme;
-        if !matches!(kind, SchemeKind::DeltaPlus | SchemeKind::DeltaSph) {
+        if !matches!(self.scheme, SchemeKind::DeltaPlus | SchemeKind::DeltaSph) {
             return Err(ParameterError {
                 field: "scheme",
                 value: self.scheme.name().into(),
-                allowed:
-                    "delta-plus or delta-sph (a deforming free body needs the δ family's walls)",
+                allowed: "delta-plus or delta-sph, the schemes the swimmer is tested with (a deforming body needs the δ family's ghost walls; the 2020 report's iterations and consistent shifting have not been run on it)",
             });
         }
         Ok(())
@@ -126,7 +124,7 @@ impl Foil {
     pub fn wave(&self) -> Undulation {
         let paper = Undulation::paper(1.0, self.h_max, self.lambda, self.period, self.t0);
         Undulation {
-            envelope: envelope(&self.envelope, self.h_max, self.envelope_c)
+            envelope: envelope(self.envelope, self.h_max, self.envelope_c)
                 .unwrap_or(paper.envelope),
             ..paper
         }
