@@ -97,6 +97,14 @@ pub enum Command {
         #[arg(long = "set", value_name = "KEY=VALUE")]
         sets: Vec<String>,
     },
+    /// Draw a finished run's or sweep's figures again from the series it stored.
+    Redraw {
+        /// The run directory (with its case.toml) or sweep directory (with its sweep.json).
+        dir: PathBuf,
+        /// Where to draw them (default: the directory itself).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
 }
 
 /// The resource guards' overrides.

@@ -39,6 +39,7 @@ fn dispatch(command: Command, quiet: bool) -> Result<(), Failure> {
         Command::Resume { dir, threads, sets } => {
             commands::resume::run(&dir, threads, &sets, quiet)
         }
+        Command::Redraw { dir, out } => commands::redraw::run(&dir, out.as_deref(), quiet),
     }
 }
 

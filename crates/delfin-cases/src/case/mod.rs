@@ -129,6 +129,12 @@ pub trait Case: Send + Sync {
         &[]
     }
 
+    /// Draws the case's figures again from the series a finished run in `dir` stored, into
+    /// `out` (`delfin redraw DIR`); returns the files drawn. Nothing by default.
+    fn redraw(&self, _dir: &Path, _out: &Path) -> Result<Vec<PathBuf>, CaseError> {
+        Ok(Vec::new())
+    }
+
     /// Entries the run record gains at the start of a run.
     fn record_start(&self) -> Map<String, Value> {
         Map::new()

@@ -186,19 +186,8 @@ pub fn write_sweep(
     out: &Path,
 ) -> Result<String, CaseError> {
     let rows: Vec<Map<String, Value>> = runs.iter().map(|r| figures_of(&r.dir)).collect();
-    let mut columns: Vec<String> = Vec::new();
-    for row in &rows {
-        for k in row.keys() {
-            if !columns.contains(k) {
-                columns.push(k.clone());
-            }
-        }
-    }
+    let columns = columns(varies, &rows);
     let keys: Vec<&str> = varies.iter().map(|v| v.key.as_str()).collect();
-    // a summary's echo of a varied parameter (the towed swimmer's `speed`) is its own column
-    columns.retain(|c| !keys.contains(&c.as_str()));
-    // status first, then the figures in the order the runs report them
-    columns.sort_by_key(|c| c != "status");
     let mut md = format!(
         "# Sweep of `{case}`\n\n| {} | {} |\n|{}\n",
         keys.join(" | "),
@@ -280,7 +269,8 @@ fn draw(
     quantities: &[&str],
     columns: &[String],
     out: &Path,
-) -> Result<(), CaseError> {
+) -> Result<Vec<PathBuf>, CaseError> {
+    let mut drawn = Vec::new();
     let numeric_columns: Vec<&str> = columns
         .iter()
         .filter(|c| rows.iter().any(|r| r.get(*c).is_some_and(Value::is_number)))
@@ -332,14 +322,12 @@ fn draw(
                 y_label: (*q).to_string(),
                 log_y: false,
             };
-            plot(
-                &out.join(format!("sweep_{q}_vs_{}.png", v.key)),
-                &chart,
-                &series,
-            )?;
+            let path = out.join(format!("sweep_{q}_vs_{}.png", v.key));
+            plot(&path, &chart, &series)?;
+            drawn.push(path);
         }
     }
-    Ok(())
+    Ok(drawn)
 }
 
 #[cfg(test)]
@@ -406,4 +394,85 @@ mod tests {
             "no path separators in a run's name"
         );
     }
+}
+
+/// The columns of a sweep's table: every figure any run reports, status first, without the
+/// varied keys (a summary's echo of a varied parameter, the towed swimmer's `speed`, is the
+/// key's own column).
+fn columns(varies: &[Vary], rows: &[Map<String, Value>]) -> Vec<String> {
+    let mut columns: Vec<String> = Vec::new();
+    for row in rows {
+        for k in row.keys() {
+            if !columns.contains(k) {
+                columns.push(k.clone());
+            }
+        }
+    }
+    columns.retain(|c| !varies.iter().any(|v| v.key == *c));
+    columns.sort_by_key(|c| c != "status");
+    columns
+}
+
+/// Draws a finished sweep's figures again into `out` from its record `dir/sweep.json` (its
+/// varied keys, and each run's values and figures), as the sweep drew them; `quantities` as
+/// for [`write_sweep`]. Returns the figures drawn.
+pub fn redraw(dir: &Path, out: &Path, quantities: &[&str]) -> Result<Vec<PathBuf>, CaseError> {
+    let (path, record) = read_record(dir)?;
+    let bad = |why: &str| CaseError::Refused(format!("{}: {why}", path.display()));
+    let varies: Vec<Vary> = record["vary"]
+        .as_array()
+        .ok_or_else(|| bad("no `vary` list"))?
+        .iter()
+        .map(|v| {
+            let values = v["values"].as_array()?.iter();
+            Some(Vary {
+                key: v["key"].as_str()?.to_string(),
+                values: values
+                    .map(|x| x.as_str().map(String::from))
+                    .collect::<Option<_>>()?,
+            })
+        })
+        .collect::<Option<_>>()
+        .ok_or_else(|| bad("a `vary` entry without its key and values"))?;
+    let mut runs = Vec::new();
+    let mut rows = Vec::new();
+    for run in record["runs"]
+        .as_array()
+        .ok_or_else(|| bad("no `runs` list"))?
+    {
+        let combo = varies
+            .iter()
+            .map(|v| {
+                let value = run["values"][&v.key].as_str()?;
+                Some((v.key.clone(), value.to_string()))
+            })
+            .collect::<Option<Vec<_>>>()
+            .ok_or_else(|| bad("a run without a value of every varied key"))?;
+        runs.push(SweepRun {
+            combo,
+            dir: PathBuf::from(run["dir"].as_str().unwrap_or("")),
+            exit_code: run["exit_code"].as_i64().map(|c| c as i32),
+        });
+        rows.push(run["figures"].as_object().cloned().unwrap_or_default());
+    }
+    let columns = columns(&varies, &rows);
+    draw(&varies, &runs, &rows, quantities, &columns, out)
+}
+
+/// The case a finished sweep in `dir` ran, as its `sweep.json` names it.
+pub fn recorded_case(dir: &Path) -> Result<String, CaseError> {
+    let (path, record) = read_record(dir)?;
+    record["case"]
+        .as_str()
+        .map(String::from)
+        .ok_or_else(|| CaseError::Refused(format!("{}: no `case` named", path.display())))
+}
+
+/// `dir/sweep.json`, read.
+fn read_record(dir: &Path) -> Result<(PathBuf, Value), CaseError> {
+    let path = dir.join("sweep.json");
+    let text = std::fs::read_to_string(&path).map_err(CaseError::io(&path))?;
+    let record = serde_json::from_str(&text)
+        .map_err(|e| CaseError::Refused(format!("{}: {e}", path.display())))?;
+    Ok((path, record))
 }

@@ -5,6 +5,7 @@ pub mod bench;
 pub mod check;
 pub mod compare;
 pub mod presets;
+pub mod redraw;
 pub mod resume;
 pub mod run;
 pub mod schemes;

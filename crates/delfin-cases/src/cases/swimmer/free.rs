@@ -23,7 +23,7 @@ use delfin_core::SchemeKind;
 use delfin_core::{RigidMotion, Simulation};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// The files a free swimmer's run writes beside the driver's: its summary, pictures and
 /// picture sequence, and the FTLE window's fields.
@@ -147,6 +147,30 @@ impl Default for Swimmer {
 }
 
 impl Swimmer {
+    /// Draws `velocity.png` into `out` from the run's series and summary: the body's speed, its
+    /// cycle means and the body-wave speed.
+    fn draw_velocity(
+        &self,
+        series: &Series,
+        summary: &Value,
+        out: &Path,
+    ) -> Result<PathBuf, CaseError> {
+        let means: Vec<f64> = summary["cycle_mean_speed"]
+            .as_array()
+            .map(|a| a.iter().map(|v| v.as_f64().unwrap_or(f64::NAN)).collect())
+            .unwrap_or_default();
+        let path = out.join("velocity.png");
+        pictures::velocity(
+            &path,
+            &series.column("t"),
+            &series.column("u"),
+            &means,
+            self.period,
+            self.kinematics().phase_speed,
+        )?;
+        Ok(path)
+    }
+
     /// The body wave and tank these parameters describe.
     pub fn foil(&self) -> Foil {
         Foil {
@@ -287,21 +311,9 @@ impl Case for Swimmer {
 
     fn finish(&self, dir: &Path, sim: &Simulation<2>) -> Result<(), CaseError> {
         let series = Series::read(&dir.join("series.csv"))?;
-        let k = self.kinematics();
-        let summary = summary::free(&series, &k);
+        let summary = summary::free(&series, &self.kinematics());
         summary::write(dir, &summary)?;
-        let means: Vec<f64> = summary["cycle_mean_speed"]
-            .as_array()
-            .map(|a| a.iter().map(|v| v.as_f64().unwrap_or(f64::NAN)).collect())
-            .unwrap_or_default();
-        pictures::velocity(
-            &dir.join("velocity.png"),
-            &series.column("t"),
-            &series.column("u"),
-            &means,
-            self.period,
-            k.phase_speed,
-        )?;
+        self.draw_velocity(&series, &summary, dir)?;
         pictures::vorticity(
             &dir.join("vorticity.png"),
             sim,
@@ -330,6 +342,14 @@ impl Case for Swimmer {
 
     fn files(&self) -> &'static [&'static str] {
         &FILES
+    }
+
+    /// `velocity.png` again, from the run's `series.csv` (the vorticity pictures need the
+    /// particles, which a series does not hold).
+    fn redraw(&self, dir: &Path, out: &Path) -> Result<Vec<PathBuf>, CaseError> {
+        let series = Series::read(&dir.join("series.csv"))?;
+        let summary = summary::free(&series, &self.kinematics());
+        Ok(vec![self.draw_velocity(&series, &summary, out)?])
     }
 
     fn study(&self) -> Option<&dyn Study> {
