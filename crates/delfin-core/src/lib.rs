@@ -32,6 +32,7 @@ pub mod schemes;
 pub mod simulation;
 pub mod smoothing;
 pub mod vector;
+pub mod viscosity;
 
 pub use boundary::{Body, BodyState, Boundary, GhostPoint, Loads, RigidMotion, Shape, Slip};
 pub use dimension::{Dim, Rotations};
@@ -39,5 +40,6 @@ pub use domain::Domain;
 pub use kernel::{CubicSpline, Kernel, KernelKind, QuinticSpline, WendlandC2};
 pub use neighbours::NeighbourList;
 pub use particles::ParticleSet;
-pub use schemes::{SchemeKind, SchemeParameters, ViscousTerm};
+pub use schemes::{SchemeKind, SchemeParameters};
 pub use simulation::{Simulation, StepError};
+pub use viscosity::ViscousTerm;

@@ -23,13 +23,15 @@
 //! same for every pair of the body, so that it stays zero in the continuum. With TIC off
 //! nothing is removed, so that momentum stays conserved to round-off.
 
-use super::Ghosts;
+use super::{Boundary, Ghosts};
+use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
 use crate::pairs::pair_geometry;
 use crate::smoothing::Lengths;
 use crate::vector::{dot, Vector};
+use crate::viscosity::Viscosity;
 use rayon::prelude::*;
 
 /// Inputs of the loads pass (the same arrays the rates pass reads, fluid then ghosts).
@@ -45,7 +47,7 @@ pub(crate) struct LoadInputs<'a, const D: usize, L> {
     pub mass: &'a [f64],
     pub volume: &'a [f64],
     /// K ν ρ0 (or α h c0 ρ0, at the fluid particle's h).
-    pub viscosity: crate::schemes::delta::Viscosity,
+    pub viscosity: Viscosity,
 }
 
 /// Fills the ghosts' pressure forces and, when `VISCOUS`, their viscous forces (and with Morris
@@ -198,4 +200,14 @@ pub(crate) fn take_up_pressure_changes<K: Kernel<D>, const D: usize, L: Lengths>
             }
         }
     }
+}
+
+/// The loads of a one-evaluation step are those of its evaluation (no body moves freely).
+pub(crate) fn finish_loads<const D: usize>(boundary: &mut Boundary<D>)
+where
+    Dim<D>: Rotations<D>,
+{
+    let zero = [0.0; D];
+    boundary.stage(&zero, 0.0, 1.0, true);
+    boundary.finish_step(0.0);
 }

@@ -32,7 +32,7 @@ pub use body::{Body, GhostPoint, Loads, Shape, Slip};
 pub use deformation::{Deformation, DeformedPoint, MassProperties};
 pub(crate) use extrapolation::{extrapolate, ExtrapolationInputs};
 pub use ghosts::Ghosts;
-pub(crate) use loads::{ghost_loads, take_up_pressure_changes, LoadInputs};
+pub(crate) use loads::{finish_loads, ghost_loads, take_up_pressure_changes, LoadInputs};
 pub use motion::{BodyState, FreeDofs, Kinematics, RigidMotion, Towed};
 pub use separation::Separation;
 pub(crate) use separation::SeparationScratch;

@@ -13,7 +13,7 @@
 
 use super::tvf::{PressureLaw, Tvf};
 use super::{Scheme, SchemeError, SchemeParameters, ShiftStatistics};
-use crate::boundary::Boundary;
+use crate::boundary::{finish_loads, Boundary};
 use crate::context::Evaluation;
 use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
@@ -64,7 +64,7 @@ where
     ) -> Result<(), SchemeError> {
         boundary.begin_step();
         self.core.evaluate(fluid, boundary, domain, context, 0.0)?;
-        super::tvf::finish_loads(boundary);
+        finish_loads(boundary);
         Ok(())
     }
 
@@ -88,7 +88,7 @@ where
         boundary.begin_step();
         self.core
             .evaluate(fluid, boundary, domain, context, time + 0.5 * dt)?;
-        super::tvf::finish_loads(boundary);
+        finish_loads(boundary);
         self.core
             .midpoint_update(fluid, domain, self.stages.saved(), dt);
         Ok(())

@@ -10,11 +10,9 @@ pub mod delta;
 pub mod edac;
 mod parameters;
 pub mod tvf;
-mod viscous_term;
 pub mod wcsph;
 
 pub use parameters::{IntegratorKind, SchemeKind, SchemeParameters, UnknownScheme};
-pub use viscous_term::ViscousTerm;
 
 use crate::boundary::Boundary;
 use crate::context::Evaluation;

@@ -188,8 +188,8 @@ pub struct SchemeParameters {
     /// domain): the volume rate of the difference-form continuity is removed as a uniform
     /// relative rate in every stage (`schemes/delta/volume.rs`; docs/validation.md).
     pub fixed_volume: bool,
-    /// The pair form of the physical viscous term (δ family; `viscous_term.rs`).
-    pub viscous_term: super::ViscousTerm,
+    /// The pair form of the physical viscous term (δ family; `viscosity.rs`).
+    pub viscous_term: crate::viscosity::ViscousTerm,
     /// Cap on |δu| as a fraction of the largest particle speed (consistent shifting; Sun et
     /// al. 2019: 1/2).
     pub shift_velocity_cap: f64,
@@ -246,7 +246,7 @@ impl SchemeParameters {
             consistent_shifting: false,
             frozen_shift_velocity: false,
             fixed_volume: false,
-            viscous_term: super::ViscousTerm::Monaghan,
+            viscous_term: crate::viscosity::ViscousTerm::Monaghan,
             shift_velocity_cap: 0.5,
             cfl: 1.5,
             gamma: 7.0,

@@ -15,7 +15,7 @@
 //! viscosity of the fluid run over fluid and ghosts; XSPH over the fluid only.
 
 use super::{Scheme, SchemeError, SchemeParameters, ShiftStatistics};
-use crate::boundary::Boundary;
+use crate::boundary::{finish_loads, Boundary};
 use crate::context::Evaluation;
 use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
@@ -341,7 +341,7 @@ where
     ) -> Result<(), SchemeError> {
         boundary.begin_step();
         self.evaluate(fluid, boundary, domain, context, 0.0)?;
-        super::tvf::finish_loads(boundary);
+        finish_loads(boundary);
         Ok(())
     }
 
@@ -364,7 +364,7 @@ where
         self.update(fluid, domain, 0.5 * dt);
         boundary.begin_step();
         self.evaluate(fluid, boundary, domain, context, time + 0.5 * dt)?;
-        super::tvf::finish_loads(boundary);
+        finish_loads(boundary);
         self.update(fluid, domain, dt);
         if !boundary.is_empty() {
             boundary.place(domain, time + dt);

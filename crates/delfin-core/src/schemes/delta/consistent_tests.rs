@@ -5,7 +5,8 @@
 //! `D_i = Dρ_i(u, δu) − Dρ_i(u) = −ρ_i ⟨∇·δu⟩_i + ⟨∇·(ρδu)⟩_i` and
 //! `E_i = Du_i(u, δu) − Du_i(u) = ⟨∇·(u ⊗ δu)⟩_i − u_i ⟨∇·δu⟩_i`.
 
-use super::rates::{rates, RateInputs, RateOutputs, Viscosity};
+use super::rates::{rates, RateInputs, RateOutputs};
+use crate::viscosity::Viscosity;
 use crate::domain::Domain;
 use crate::kernel::{Kernel, WendlandC2};
 use crate::neighbours::{CellGrid, NeighbourList};

@@ -1,6 +1,6 @@
 //! One right-hand-side evaluation of the δ family, in the order the module header gives.
 
-use super::rates::{rates, RateInputs, RateOutputs, Viscosity};
+use super::rates::{rates, RateInputs, RateOutputs};
 use super::renormalisation::renormalised_density_gradient;
 use super::volume::hold_volume;
 use super::DeltaSph;
@@ -10,8 +10,9 @@ use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::particles::ParticleSet;
-use crate::schemes::{SchemeError, ViscousTerm};
+use crate::schemes::SchemeError;
 use crate::smoothing::{Lengths, LengthsRef};
+use crate::viscosity::Viscosity;
 use rayon::prelude::*;
 use std::time::Instant;
 
@@ -43,25 +44,14 @@ where
     /// The viscous coefficient and pair form of the pair terms (equations.md §2).
     pub(super) fn viscosity(&self) -> Viscosity {
         let prm = &self.parameters;
-        if prm.nu > 0.0 {
-            let k_nu = prm.viscous_term.factor(D) * prm.nu;
-            match prm.viscous_term {
-                ViscousTerm::Monaghan => Viscosity::Physical {
-                    k_nu,
-                    rho0: prm.rho0,
-                },
-                ViscousTerm::Morris => Viscosity::Morris {
-                    two_nu: k_nu,
-                    rho0: prm.rho0,
-                },
-            }
-        } else {
-            Viscosity::Artificial {
-                alpha: prm.artificial_alpha,
-                c0: prm.c0,
-                rho0: prm.rho0,
-            }
-        }
+        Viscosity::new(
+            prm.viscous_term,
+            D,
+            prm.nu,
+            prm.rho0,
+            prm.artificial_alpha,
+            prm.c0,
+        )
     }
 
     #[allow(clippy::too_many_arguments)]

@@ -26,7 +26,8 @@ pub mod surface;
 mod volume;
 mod walls;
 
-pub use rates::{rates, RateInputs, RateOutputs, Viscosity};
+pub use crate::viscosity::Viscosity;
+pub use rates::{rates, RateInputs, RateOutputs};
 pub use renormalisation::renormalised_density_gradient;
 pub use shifting::{shifts, shifts_and_lambda, ShiftInputs};
 

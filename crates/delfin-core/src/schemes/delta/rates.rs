@@ -8,7 +8,7 @@
 //!   `F_ij = p_j + p_i` unless tensile-instability control is on, `p_i < 0` and i is not in a
 //!   free-surface region, then `p_j − p_i` (Sun et al. 2018, AOR 72:60, Eq. 9);
 //!   `π_ij = u_ji·r_ji / |r_ji|²`, `K = 2(d + 2)`; or, with Morris et al. (1997)'s pair form
-//!   (`schemes/viscous_term.rs`), `2ν (ρ0/ρ_i) Σ_j u_ij (r_ij·∇_i W_ij)/|r_ij|² V_j`.
+//!   (`viscosity.rs`), `2ν (ρ0/ρ_i) Σ_j u_ij (r_ij·∇_i W_ij)/|r_ij|² V_j`.
 //!
 //! With consistent shifting (Sun, Colagrossi, Marrone, Antuono & Zhang 2019, CMAME 348:912;
 //! equations.md §2) the particles move with `u + δu` and the rates follow them:
@@ -30,55 +30,8 @@ use crate::neighbours::NeighbourList;
 use crate::pairs::{for_each_neighbour_pair, padding_distance, pair_geometry_x2, Image};
 use crate::smoothing::Lengths;
 use crate::vector::Vector;
+use crate::viscosity::Viscosity;
 use rayon::prelude::*;
-
-/// The viscous term's coefficient `K ν ρ0`, or for inviscid runs the artificial viscosity's
-/// `α h c0 ρ0` (Sun et al. 2017 §2.2), at a particle's smoothing length.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub enum Viscosity {
-    /// `K ν ρ0` with `K = 2(d + 2)`.
-    Physical {
-        /// `K ν`.
-        k_nu: f64,
-        /// ρ0.
-        rho0: f64,
-    },
-    /// `2ν ρ0`, with the pair term in Morris et al. (1997)'s form `u_ij (r_ij·∇_i W_ij)/r²`
-    /// (`schemes/viscous_term.rs`).
-    Morris {
-        /// 2ν.
-        two_nu: f64,
-        /// ρ0.
-        rho0: f64,
-    },
-    /// `α h c0 ρ0`.
-    Artificial {
-        /// α.
-        alpha: f64,
-        /// c0.
-        c0: f64,
-        /// ρ0.
-        rho0: f64,
-    },
-}
-
-impl Viscosity {
-    /// True for Morris et al.'s pair form.
-    #[inline(always)]
-    pub fn is_morris(&self) -> bool {
-        matches!(self, Viscosity::Morris { .. })
-    }
-
-    /// The coefficient at smoothing length `h`.
-    #[inline(always)]
-    pub fn coefficient(&self, h: f64) -> f64 {
-        match *self {
-            Viscosity::Physical { k_nu, rho0 } => k_nu * rho0,
-            Viscosity::Morris { two_nu, rho0 } => two_nu * rho0,
-            Viscosity::Artificial { alpha, c0, rho0 } => alpha * h * c0 * rho0,
-        }
-    }
-}
 
 /// Inputs of the rates pass.
 pub struct RateInputs<'a, const D: usize, L> {

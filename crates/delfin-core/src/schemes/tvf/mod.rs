@@ -20,7 +20,7 @@ mod passes;
 mod walls;
 
 use super::{Scheme, SchemeError, SchemeParameters, ShiftStatistics};
-use crate::boundary::{Boundary, Slip};
+use crate::boundary::{finish_loads, Boundary, Slip};
 use crate::context::Evaluation;
 use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
@@ -31,7 +31,6 @@ use crate::particles::{gather, ParticleSet};
 use crate::vector::Vector;
 use rayon::prelude::*;
 use std::marker::PhantomData;
-pub(crate) use walls::finish_loads;
 use walls::WallSources;
 
 /// Which pressure-rate law runs alongside the transport-velocity momentum equation.

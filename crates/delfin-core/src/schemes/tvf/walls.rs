@@ -165,13 +165,3 @@ pub(super) struct WallSources<const D: usize> {
     /// Number densities σ (the ghosts': PySPH's `1/V`, or EDAC's sums).
     pub(super) sigma: Vec<f64>,
 }
-
-/// The loads of a one-evaluation step are those of its evaluation (no body moves freely).
-pub(crate) fn finish_loads<const D: usize>(boundary: &mut Boundary<D>)
-where
-    Dim<D>: Rotations<D>,
-{
-    let zero = [0.0; D];
-    boundary.stage(&zero, 0.0, 1.0, true);
-    boundary.finish_step(0.0);
-}
