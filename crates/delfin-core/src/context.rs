@@ -18,7 +18,6 @@ use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::neighbours::{GridError, NeighbourList, NeighbourSearch};
 use crate::particles::ParticleSet;
-use crate::schemes::SchemeParameters;
 use crate::smoothing::{LengthsRef, SmoothingLengths};
 use crate::vector::Vector;
 use std::time::Instant;
@@ -53,6 +52,20 @@ pub struct SourceView<'a, const D: usize> {
     pub mass: &'a [f64],
 }
 
+/// The numbers the context takes from a scheme's parameters: the kernel's support, the
+/// Verlet skin and the nominal smoothing length and spacing.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EvaluationSettings {
+    /// The kernel's support in smoothing lengths.
+    pub support_factor: f64,
+    /// The Verlet skin as a fraction of the support.
+    pub skin_fraction: f64,
+    /// The nominal smoothing length h.
+    pub h: f64,
+    /// The nominal particle spacing Δx.
+    pub dx: f64,
+}
+
 /// The neighbour search, source arrays, smoothing lengths and counters shared by every scheme.
 #[derive(Debug)]
 pub struct Evaluation<const D: usize> {
@@ -76,9 +89,10 @@ pub struct Evaluation<const D: usize> {
 }
 
 impl<const D: usize> Evaluation<D> {
-    /// A context for a scheme with `parameters` (kernel, nominal h and Δx, Verlet skin); it is
-    /// sized for its particles by [`resize`](Self::resize).
-    pub fn new(parameters: &SchemeParameters) -> Self {
+    /// A context with `settings` (kernel support, Verlet skin, nominal h and Δx; a scheme's
+    /// come from `SchemeParameters::evaluation_settings`); it is sized for its particles by
+    /// [`resize`](Self::resize).
+    pub fn new(settings: EvaluationSettings) -> Self {
         Evaluation {
             search: NeighbourSearch::default(),
             sources: Sources::default(),
@@ -86,9 +100,9 @@ impl<const D: usize> Evaluation<D> {
             counters: Counters::default(),
             n_fluid: 0,
             n_ghosts: 0,
-            support_factor: parameters.kernel.support(),
-            skin_fraction: parameters.skin,
-            nominal: (parameters.h(), parameters.dx),
+            support_factor: settings.support_factor,
+            skin_fraction: settings.skin_fraction,
+            nominal: (settings.h, settings.dx),
             separated: None,
             separation_scratch: SeparationScratch::default(),
         }

@@ -130,7 +130,7 @@ where
             domain,
             boundary,
             scheme,
-            context: Evaluation::new(&parameters),
+            context: Evaluation::new(parameters.evaluation_settings()),
             time: 0.0,
             steps: 0,
             resort_interval: 50,

@@ -323,6 +323,16 @@ impl SchemeParameters {
         self.hdx * self.dx
     }
 
+    /// What the evaluation context takes from these parameters.
+    pub fn evaluation_settings(&self) -> crate::context::EvaluationSettings {
+        crate::context::EvaluationSettings {
+            support_factor: self.kernel.support(),
+            skin_fraction: self.skin,
+            h: self.h(),
+            dx: self.dx,
+        }
+    }
+
     /// Kernel support radius.
     pub fn support(&self) -> f64 {
         self.kernel.support() * self.h()

@@ -26,7 +26,7 @@ fn evaluated(
     let prm = SchemeParameters::preset(kind, DX, 1.0, 10.0, 0.01, 1.0);
     let mut scheme = Tvf::<QuinticSpline, 2>::with_law(prm, law);
     let mut boundary = Boundary::new();
-    let mut context = Evaluation::new(&prm);
+    let mut context = Evaluation::new(prm.evaluation_settings());
     context.resize(fluid, &boundary.ghosts);
     scheme.resize(fluid.len(), &boundary).unwrap();
     if let Some(v) = uhat {

@@ -74,7 +74,7 @@ fn evaluated(fluid: &mut ParticleSet<2>, domain: &Domain<2>) -> Wcsph<QuinticSpl
     let prm = SchemeParameters::preset(SchemeKind::Wcsph, DX, 1.0, 10.0, NU, 1.0);
     let mut scheme = Wcsph::<QuinticSpline, 2>::new(prm);
     let mut boundary = Boundary::new();
-    let mut context = Evaluation::new(&prm);
+    let mut context = Evaluation::new(prm.evaluation_settings());
     context.resize(fluid, &boundary.ghosts);
     scheme.resize(fluid.len(), &boundary).unwrap();
     scheme
