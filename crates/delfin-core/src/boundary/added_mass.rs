@@ -23,17 +23,11 @@
 //! acceleration) stays as evaluated.
 
 use super::body::{Body, Loads};
+use super::motion::{DofMatrix, MAX_DOFS};
 use super::Ghosts;
 use crate::dimension::{Angular, Dim, Rotations};
 use crate::domain::Domain;
 use crate::vector::{dot, Vector};
-
-/// The largest number of rigid degrees of freedom (3D: three translations, three rotations).
-pub(super) const MAX_DOFS: usize = 6;
-
-/// A square matrix over the generalised accelerations (the first `D + ANGULAR` rows and
-/// columns are used).
-pub(super) type DofMatrix = [[f64; MAX_DOFS]; MAX_DOFS];
 
 /// The number of rigid degrees of freedom in `D` dimensions.
 pub(super) fn dofs<const D: usize>() -> usize

@@ -181,7 +181,7 @@ where
     pub(super) sum_loads: Loads<D>,
     pub(super) sum_weights: f64,
     /// The ghosts' lag mass at the latest evaluation (`added_mass.rs`).
-    pub(super) ghost_mass: super::added_mass::DofMatrix,
+    pub(super) ghost_mass: super::motion::DofMatrix,
 }
 
 impl<const D: usize> Integration<D>
@@ -197,7 +197,7 @@ where
             sum_angular_acceleration: Dim::<D>::zero(),
             sum_loads: Loads::zero(),
             sum_weights: 0.0,
-            ghost_mass: [[0.0; super::added_mass::MAX_DOFS]; super::added_mass::MAX_DOFS],
+            ghost_mass: [[0.0; super::motion::MAX_DOFS]; super::motion::MAX_DOFS],
         }
     }
 }

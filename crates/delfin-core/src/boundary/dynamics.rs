@@ -11,9 +11,9 @@
 //! freedom keep their rates. The loads' dependence on the body's own acceleration through the
 //! ghost pressure is solved for in each stage (`added_mass.rs`).
 
-use super::added_mass::{self, MAX_DOFS};
+use super::added_mass;
 use super::body::{Body, Loads, Shape};
-use super::motion::RigidMotion;
+use super::motion::{RigidMotion, MAX_DOFS};
 use super::Boundary;
 use crate::dimension::{Angular, Dim, Rotations};
 use crate::domain::Domain;

@@ -127,6 +127,13 @@ where
     pub rotation: RotationLocks<D>,
 }
 
+/// The largest number of rigid degrees of freedom (3D: three translations, three rotations).
+pub(super) const MAX_DOFS: usize = 6;
+
+/// A square matrix over the generalised accelerations (the first `D + ANGULAR` rows and
+/// columns are used).
+pub(super) type DofMatrix = [[f64; MAX_DOFS]; MAX_DOFS];
+
 /// How a wall or body moves as a rigid frame (its shape may deform within that frame).
 pub enum RigidMotion<const D: usize>
 where
