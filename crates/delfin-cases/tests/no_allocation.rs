@@ -1,6 +1,8 @@
 //! A time step allocates nothing once the work arrays are warmed up (counting allocator).
 //! This file holds one test so that no other test thread allocates while it counts.
 
+use delfin_cases::swimmer::fixed::SwimmerFixed;
+use delfin_cases::swimmer::free::Swimmer;
 use delfin_cases::taylor_green::TaylorGreen;
 use delfin_cases::walls::cylinder::Cylinder;
 use delfin_cases::walls::hydrostatic::Hydrostatic;
@@ -71,8 +73,9 @@ fn time_steps_do_not_allocate() {
             kind.name()
         );
     }
-    // with walls and a free body: the towed cylinder and the heaving disc
-    let presets: [Box<dyn Case>; 2] = [
+    // with walls and bodies: the towed cylinder, the heaving disc, and the swimmer free (a
+    // deforming free body: its mass properties every evaluation) and towed
+    let presets: [Box<dyn Case>; 4] = [
         Box::new(Cylinder {
             nx: 6,
             tf: Some(4.0),
@@ -85,6 +88,25 @@ fn time_steps_do_not_allocate() {
             disc_radius: 0.15,
             disc_free: true,
             disc_density: 2.0,
+            ..Default::default()
+        }),
+        Box::new(Swimmer {
+            nx: 30,
+            cycles: 0.3,
+            length: 3.0,
+            width: 1.0,
+            start: 1.3,
+            free_sway: true,
+            free_yaw: true,
+            ..Default::default()
+        }),
+        Box::new(SwimmerFixed {
+            nx: 30,
+            cycles: 0.2,
+            length: Some(3.0),
+            width: 1.0,
+            start: 1.3,
+            speed: 0.3,
             ..Default::default()
         }),
     ];

@@ -1,7 +1,7 @@
 //! One wall or body: its rigid motion, its shape (rigid or deforming), its wall condition,
 //! the loads on it and the state of its integration.
 
-use super::deformation::{Deformation, MassProperties};
+use super::deformation::{Deformation, DeformedPoint, MassProperties};
 use super::motion::{BodyState, RigidMotion};
 use super::separation::Separation;
 use crate::dimension::{Angular, Dim, Rotations};
@@ -150,6 +150,9 @@ where
     pub surface_pressure: f64,
     /// A deforming body's mass distribution at the latest placing.
     pub mass_properties: Option<MassProperties<D>>,
+    /// A free deforming body's mass points as mapped at the latest placing (a work array,
+    /// sized with the shape).
+    pub(super) mapped: Vec<DeformedPoint<D>>,
     /// What keeps the fluid on its two sides apart, for a thin body (`separation.rs`).
     pub separation: Option<Box<dyn Separation<D>>>,
     pub(super) ghosts: Range<usize>,

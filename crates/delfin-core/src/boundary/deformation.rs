@@ -29,6 +29,16 @@ pub struct DeformedPoint<const D: usize> {
     pub normal: Vector<D>,
 }
 
+impl<const D: usize> DeformedPoint<D> {
+    /// All zero (a placeholder in a work array).
+    pub const ZERO: DeformedPoint<D> = DeformedPoint {
+        position: [0.0; D],
+        velocity: [0.0; D],
+        acceleration: [0.0; D],
+        normal: [0.0; D],
+    };
+}
+
 /// A prescribed deformation of a body within its frame.
 pub trait Deformation<const D: usize>: Send + Sync {
     /// The point whose reference position is `reference` (with reference normal `normal`), at
@@ -64,19 +74,34 @@ where
 {
     /// The mass properties of the points `(reference position, volume)` mapped by
     /// `deformation` at time `t` (uniform density: the weights are the volume fractions).
+    /// Allocates its work array; a time step calls [`compute`](Self::compute) with one it
+    /// keeps.
     pub fn of(
         deformation: &dyn Deformation<D>,
         points: &[(Vector<D>, f64)],
         t: f64,
     ) -> MassProperties<D> {
+        let mut mapped = vec![DeformedPoint::ZERO; points.len()];
+        Self::compute(deformation, points, t, &mut mapped)
+    }
+
+    /// As [`of`](Self::of), with the mapped points written into `mapped` (one per point), so
+    /// that nothing is allocated.
+    pub fn compute(
+        deformation: &dyn Deformation<D>,
+        points: &[(Vector<D>, f64)],
+        t: f64,
+        mapped: &mut [DeformedPoint<D>],
+    ) -> MassProperties<D> {
+        assert_eq!(mapped.len(), points.len(), "one mapped point per mass point");
         let total: f64 = points.iter().map(|p| p.1).sum();
         let zero_normal = [0.0; D];
-        let mapped: Vec<(DeformedPoint<D>, f64)> = points
-            .iter()
-            .map(|(x, v)| (deformation.point(x, &zero_normal, t), v / total))
-            .collect();
+        for (m, (x, _)) in mapped.iter_mut().zip(points) {
+            *m = deformation.point(x, &zero_normal, t);
+        }
+        let weighted = || mapped.iter().zip(points).map(|(p, (_, v))| (p, v / total));
         let (mut c, mut cv, mut ca) = ([0.0; D], [0.0; D], [0.0; D]);
-        for (p, w) in &mapped {
+        for (p, w) in weighted() {
             for k in 0..D {
                 c[k] += w * p.position[k];
                 cv[k] += w * p.velocity[k];
@@ -87,21 +112,21 @@ where
         let mut inertia_rate = Dim::<D>::zero_inertia();
         let mut spin = Dim::<D>::zero();
         let mut spin_rate = Dim::<D>::zero();
-        for (p, w) in &mapped {
+        for (p, w) in weighted() {
             let (mut r, mut v, mut a) = ([0.0; D], [0.0; D], [0.0; D]);
             for k in 0..D {
                 r[k] = p.position[k] - c[k];
                 v[k] = p.velocity[k] - cv[k];
                 a[k] = p.acceleration[k] - ca[k];
             }
-            inertia = Dim::<D>::inertia_add_scaled(&inertia, *w, &Dim::<D>::point_inertia(&r));
+            inertia = Dim::<D>::inertia_add_scaled(&inertia, w, &Dim::<D>::point_inertia(&r));
             inertia_rate = Dim::<D>::inertia_add_scaled(
                 &inertia_rate,
-                *w,
+                w,
                 &Dim::<D>::point_inertia_rate(&r, &v),
             );
-            spin = Dim::<D>::add_scaled(&spin, *w, &Dim::<D>::moment(&r, &v));
-            spin_rate = Dim::<D>::add_scaled(&spin_rate, *w, &Dim::<D>::moment(&r, &a));
+            spin = Dim::<D>::add_scaled(&spin, w, &Dim::<D>::moment(&r, &v));
+            spin_rate = Dim::<D>::add_scaled(&spin_rate, w, &Dim::<D>::moment(&r, &a));
         }
         MassProperties {
             centre: c,

@@ -134,6 +134,7 @@ where
             closed: false,
             surface_pressure: 0.0,
             mass_properties: None,
+            mapped: Vec::new(),
             separation: None,
             ghosts: start..self.ghosts.len(),
             integration: Integration::new(state),
@@ -143,13 +144,15 @@ where
     }
 
     /// Gives body `b` a shape. A free body with a deforming shape takes its inertia in the
-    /// reference configuration from the shape's mass points.
+    /// reference configuration from the shape's mass points (and its work array for their
+    /// mapped positions is sized here, once).
     pub fn set_shape(&mut self, b: usize, shape: Shape<D>) {
         let body = &mut self.bodies[b];
         if let (RigidMotion::Free { mass, inertia, .. }, Shape::Deforming { mass_points, .. }) =
             (&mut body.motion, &shape)
         {
             *inertia = reference_inertia(mass_points, *mass);
+            body.mapped = vec![DeformedPoint::ZERO; mass_points.len()];
         }
         body.shape = shape;
     }
@@ -200,8 +203,14 @@ where
                 },
             ) = (&body.motion, &body.shape)
             {
-                body.mass_properties =
-                    Some(MassProperties::of(deformation.as_ref(), mass_points, t));
+                // sized with the shape; here only where the shape was set without `set_shape`
+                body.mapped.resize(mass_points.len(), DeformedPoint::ZERO);
+                body.mass_properties = Some(MassProperties::compute(
+                    deformation.as_ref(),
+                    mass_points,
+                    t,
+                    &mut body.mapped,
+                ));
             }
         }
         for body in &self.bodies {
