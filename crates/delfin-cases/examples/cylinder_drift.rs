@@ -34,7 +34,7 @@ fn main() {
     match variant {
         "base" => {}
         "no-tic" => setup.parameters.tic = false,
-        "no-shifting" => setup.parameters.shifting = false,
+        "no-shifting" => setup.parameters.shifting.enabled = false,
         other => panic!("{usage}: unknown variant `{other}`"),
     }
     let mut sim =

@@ -222,8 +222,8 @@ fn circular_couette_torques(term: ViscousTerm) -> (f64, f64) {
             nu,
             omega * r1,
         );
-        p.viscous_dt_factor = 0.0625;
-        p.viscous_term = term;
+        p.time_step.viscous_factor = 0.0625;
+        p.viscosity.term = term;
         p
     };
     let layers = (prm.support() / dx).ceil() as usize;

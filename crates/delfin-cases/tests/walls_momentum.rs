@@ -66,7 +66,7 @@ fn free_disc_conserves_momentum(term: ViscousTerm) {
     let dx = 1.0 / 32.0;
     let mut prm = SchemeParameters::preset(SchemeKind::DeltaSph, dx, 1.0, 10.0, 0.01, 1.0);
     prm.tic = false;
-    prm.viscous_term = term;
+    prm.viscosity.term = term;
     let (c, r) = ([0.5, 0.5], 0.15);
     let fluid = unit_box_around_disc(dx, prm.h(), c, r);
     let mut boundary = Boundary::new();

@@ -9,7 +9,7 @@ use crate::domain::Domain;
 use crate::neighbours::{CellGrid, NeighbourList};
 use crate::particles::ParticleSet;
 use crate::particles::ReorderScratch;
-use crate::schemes::{build, Scheme, SchemeError, SchemeKind, SchemeParameters};
+use crate::schemes::{build, Scheme, SchemeError, SchemeFamily, SchemeKind, SchemeParameters};
 
 /// Why a run stopped.
 #[derive(Debug, Clone, PartialEq)]
@@ -69,15 +69,9 @@ impl From<SchemeError> for StepError {
 /// summation density (TVF, EDAC) it only weights the pairs, and two particles passing close by
 /// can transiently double it, so the band is wider.
 pub fn default_density_band(kind: SchemeKind) -> (f64, f64) {
-    match kind {
-        SchemeKind::Tvf | SchemeKind::Edac => (0.1, 10.0),
-        SchemeKind::DeltaPlus
-        | SchemeKind::DeltaPlusConsistent
-        | SchemeKind::DeltaSph
-        | SchemeKind::Iteration1
-        | SchemeKind::Iteration2
-        | SchemeKind::Iteration3
-        | SchemeKind::Wcsph => (0.5, 2.0),
+    match kind.family() {
+        SchemeFamily::Tvf | SchemeFamily::Edac => (0.1, 10.0),
+        SchemeFamily::Delta | SchemeFamily::Wcsph => (0.5, 2.0),
     }
 }
 

@@ -78,7 +78,7 @@ fn classic_shifts_come_off_an_unshifted_step() {
     // the classic shift moves the particles after the step: r − S is the step without it
     let mut prm = parameters(SchemeKind::DeltaPlus);
     let mut on = simulation(prm, true);
-    prm.shifting = false;
+    prm.shifting.enabled = false;
     let mut plain = simulation(prm, false);
     let dt = 0.5 * on.time_step().min(plain.time_step());
     on.step(dt).unwrap();

@@ -110,7 +110,7 @@ fn two_resolutions_at_rest_stay_at_rest_and_a_translation_stays_uniform() {
                     // particles next to the resolution change while they move
                     let mut d = f.position[i][a] - (start.position[k][a] + velocity[a] * t);
                     d -= d.round();
-                    if !prm.shifting {
+                    if !prm.shifting.enabled {
                         assert!(
                             d.abs() < 1e-12,
                             "{}: particle {k} moved by {d}",

@@ -238,7 +238,7 @@ impl Case for Swimmer {
         };
         let mut built = self.foil().build(motion)?;
         if let Some(c) = self.cfl {
-            built.parameters.cfl = c;
+            built.parameters.time_step.cfl = c;
         }
         if self.ftle_interval > 0.0 {
             built.fluid.track_shifts();

@@ -207,22 +207,22 @@ impl TaylorGreen {
     pub fn resolved_parameters(&self) -> Result<SchemeParameters, ParameterError> {
         let mut prm = self.scheme_parameters(self.kind()?);
         if let Some(f) = self.shift_factor {
-            prm.shift_factor = f;
+            prm.shifting.factor = f;
         }
         if let Some(c) = self.cfl {
-            prm.cfl = c;
+            prm.time_step.cfl = c;
         }
         if let Some(z) = self.frozen_diffusion {
             prm.frozen_diffusion = z;
         }
         if let Some(c) = self.frozen_shift_velocity {
-            prm.frozen_shift_velocity = c;
+            prm.shifting.frozen_velocity = c;
         }
         if let Some(v) = self.fixed_volume {
             prm.fixed_volume = v;
         }
         if let Some(v) = &self.viscous_term {
-            prm.viscous_term = crate::walls::viscous_term(prm.kind, v)?;
+            prm.viscosity.term = crate::walls::viscous_term(prm.kind, v)?;
         }
         Ok(prm)
     }

@@ -113,7 +113,7 @@ impl Case for Cavity {
         let dx = 1.0 / self.nx as f64;
         let mut prm = wall_parameters(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
         prm.fixed_volume = self.fixed_volume;
-        prm.viscous_term = viscous_term(kind, &self.viscous_term)?;
+        prm.viscosity.term = viscous_term(kind, &self.viscous_term)?;
         let (lo, hi) = ([0.0, 0.0], [1.0, 1.0]);
         let fluid = fluid_lattice(lo, hi, dx, prm.h(), |_, _| 1.0, |_, _| true)?;
         let layers = ghost_layers(&prm);

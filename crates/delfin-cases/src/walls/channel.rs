@@ -146,7 +146,7 @@ impl Channel {
         let dx = l / self.nx as f64;
         let c0 = self.sound_speed(flow);
         let mut prm = wall_parameters(kind, dx, Self::RHO0, c0, self.nu(), Self::U_MAX);
-        prm.viscous_term = viscous_term(kind, &self.viscous_term)?;
+        prm.viscosity.term = viscous_term(kind, &self.viscous_term)?;
         if flow == ChannelFlow::Poiseuille {
             prm.body_force = [self.force(), 0.0, 0.0];
         }

@@ -10,7 +10,8 @@ pub mod hydrostatic;
 
 use delfin_core::SchemeParameters;
 /// Scheme parameters for a case with walls: the preset, with the viscous time-step factor
-/// halved for the no-slip ghosts (see [`SchemeParameters::viscous_dt_factor`]).
+/// halved for the no-slip ghosts (see
+/// [`TimeStep::viscous_factor`](delfin_core::schemes::TimeStep::viscous_factor)).
 pub fn wall_parameters(
     kind: delfin_core::SchemeKind,
     dx: f64,
@@ -20,7 +21,7 @@ pub fn wall_parameters(
     u_ref: f64,
 ) -> SchemeParameters {
     let mut p = SchemeParameters::preset(kind, dx, rho0, c0, nu, u_ref);
-    p.viscous_dt_factor = 0.0625;
+    p.time_step.viscous_factor = 0.0625;
     p
 }
 

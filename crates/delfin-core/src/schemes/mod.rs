@@ -12,7 +12,10 @@ mod parameters;
 pub mod tvf;
 pub mod wcsph;
 
-pub use parameters::{IntegratorKind, SchemeKind, SchemeParameters, UnknownScheme};
+pub use parameters::{
+    DensityDiffusion, IntegratorKind, SchemeFamily, SchemeKind, SchemeParameters, Shifting,
+    TimeStep, TvfParameters, UnknownScheme, ViscousParameters, WcsphParameters,
+};
 
 use crate::boundary::Boundary;
 use crate::context::Evaluation;
@@ -95,7 +98,8 @@ impl std::fmt::Display for SchemeError {
             SchemeError::Box(b) => b.fmt(f),
             SchemeError::FreeBodiesUnsupported(name) => write!(
                 f,
-                "scheme `{name}` cannot move free bodies; use a δ-SPH-family scheme (delta-plus, delta-sph)"
+                "scheme `{name}` cannot move free bodies; use a δ-SPH-family scheme ({})",
+                SchemeKind::delta_family_allowed()
             ),
             SchemeError::Integrator { scheme, integrator } => write!(
                 f,
@@ -195,33 +199,24 @@ where
         scheme: parameters.kind.name(),
         integrator: parameters.integrator.name(),
     };
-    let accepted = match parameters.kind {
-        SchemeKind::DeltaPlus
-        | SchemeKind::DeltaPlusConsistent
-        | SchemeKind::DeltaSph
-        | SchemeKind::Iteration1
-        | SchemeKind::Iteration2
-        | SchemeKind::Iteration3 => matches!(
+    let accepted = match parameters.kind.family() {
+        SchemeFamily::Delta => matches!(
             parameters.integrator,
             IntegratorKind::RungeKutta4 | IntegratorKind::Euler
         ),
-        SchemeKind::Wcsph => parameters.integrator == IntegratorKind::PredictorCorrector,
-        SchemeKind::Tvf | SchemeKind::Edac => {
+        SchemeFamily::Wcsph => parameters.integrator == IntegratorKind::PredictorCorrector,
+        SchemeFamily::Tvf | SchemeFamily::Edac => {
             parameters.integrator == IntegratorKind::KickDriftKick
         }
     };
     if !accepted {
         return Err(wrong_integrator());
     }
-    Ok(match parameters.kind {
-        SchemeKind::DeltaPlus
-        | SchemeKind::DeltaPlusConsistent
-        | SchemeKind::DeltaSph
-        | SchemeKind::Iteration1
-        | SchemeKind::Iteration2
-        | SchemeKind::Iteration3 => with_kernel!(DeltaSph),
-        SchemeKind::Wcsph => with_kernel!(Wcsph),
-        SchemeKind::Tvf => with_kernel!(Tvf),
-        SchemeKind::Edac => with_kernel!(Edac),
+    Ok(match parameters.kind.family() {
+        SchemeFamily::Delta => with_kernel!(DeltaSph),
+        SchemeFamily::Wcsph => with_kernel!(Wcsph),
+        SchemeFamily::Tvf => with_kernel!(Tvf),
+        SchemeFamily::Edac => with_kernel!(Edac),
     })
 }
+

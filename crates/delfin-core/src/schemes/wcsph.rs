@@ -67,7 +67,7 @@ where
             eos: EquationOfState::Tait {
                 rho0: parameters.rho0,
                 c0: parameters.c0,
-                gamma: parameters.gamma,
+                gamma: parameters.wcsph.gamma,
             },
             stages: Stages::default(),
             ax: Vec::new(),
@@ -140,7 +140,7 @@ where
         context.count_evaluation();
         let start = std::time::Instant::now();
         let prm = &self.parameters;
-        let (nu, eps) = (prm.nu, prm.xsph_eps);
+        let (nu, eps) = (prm.nu, prm.wcsph.xsph_eps);
         let mut g = [0.0; D];
         g.copy_from_slice(&prm.body_force[..D]);
         let list = context.list();

@@ -135,7 +135,7 @@ impl Case for Cylinder {
         let dx = 1.0 / self.nx as f64;
         let mut prm = wall_parameters(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
         prm.fixed_volume = self.fixed_volume;
-        prm.viscous_term = viscous_term(kind, &self.viscous_term)?;
+        prm.viscosity.term = viscous_term(kind, &self.viscous_term)?;
         let (lo, hi) = ([0.0, 0.0], [self.length(), self.width]);
         let centre = [Self::START, 0.5 * self.width];
         let radius = 0.5;

@@ -67,7 +67,7 @@ where
             &mut self.shift_velocity[..n],
         );
         context.count_pass("shift velocity", start);
-        let cap = prm.shift_velocity_cap * u_max;
+        let cap = prm.shifting.velocity_cap * u_max;
         for s in self.shift_velocity[..n].iter_mut() {
             let size = norm(s);
             if size > cap {

@@ -45,11 +45,11 @@ where
     pub(super) fn viscosity(&self) -> Viscosity {
         let prm = &self.parameters;
         Viscosity::new(
-            prm.viscous_term,
+            prm.viscosity.term,
             D,
             prm.nu,
             prm.rho0,
-            prm.artificial_alpha,
+            prm.viscosity.artificial_alpha,
             prm.c0,
         )
     }
@@ -85,7 +85,7 @@ where
         }
         let viscosity = self.viscosity();
         let prm = &self.parameters;
-        let rdgc = diffuse && prm.rdgc;
+        let rdgc = diffuse && prm.diffusion.rdgc;
         let surface = prm.free_surface;
         let src = context.view(fluid);
         let list = context.list();
@@ -103,10 +103,10 @@ where
             );
             context.count_pass("density gradient", start);
         }
-        let consistent = prm.shifting && prm.consistent_shifting;
+        let consistent = prm.consistent_shifting();
         if consistent {
             // δu is recomputed with the diffusive terms when it is frozen over the stages
-            let recompute = diffuse || !prm.frozen_shift_velocity;
+            let recompute = diffuse || !prm.shifting.frozen_velocity;
             self.shift_velocity(fluid, boundary, domain, context, lengths, recompute);
         }
         let prm = &self.parameters;
@@ -127,7 +127,7 @@ where
             rdgc,
             tic: prm.tic,
             lambda: surface.then(|| &self.lambda[..n]),
-            delta: prm.delta,
+            delta: prm.diffusion.delta,
             c0: prm.c0,
             viscosity,
             shift_velocity: consistent.then_some(&self.shift_velocity[..]),

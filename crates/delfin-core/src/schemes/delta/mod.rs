@@ -102,7 +102,7 @@ where
 
     /// True with consistent shifting (particles moving with u + δu).
     fn consistent(&self) -> bool {
-        self.parameters.shifting && self.parameters.consistent_shifting
+        self.parameters.consistent_shifting()
     }
 
     /// Sets the fluid to `y0 + c k` for the latest stage rates, and accumulates `w k`.
@@ -232,9 +232,9 @@ where
 
     fn time_step(&self, h: f64) -> f64 {
         let prm = &self.parameters;
-        let mut dt = prm.cfl * h / prm.c0;
+        let mut dt = prm.time_step.cfl * h / prm.c0;
         if prm.nu > 0.0 {
-            dt = dt.min(prm.viscous_dt_factor * h * h / prm.nu);
+            dt = dt.min(prm.time_step.viscous_factor * h * h / prm.nu);
         }
         if self.max_acceleration > 0.0 {
             dt = dt.min(0.25 * (h / self.max_acceleration).sqrt());
@@ -303,7 +303,7 @@ where
             if !boundary.is_empty() {
                 boundary.place(domain, time + dt);
             }
-        } else if self.parameters.shifting {
+        } else if self.parameters.shifting.enabled {
             self.apply_shifting(fluid, boundary, domain, context, time + dt, dt)?;
         } else if !boundary.is_empty() {
             // leave the ghosts placed at the end of the step, for output and loads
@@ -319,7 +319,7 @@ where
     }
 
     fn shift_statistics(&self) -> Option<&ShiftStatistics> {
-        self.parameters.shifting.then_some(&self.statistics)
+        self.parameters.shifting.enabled.then_some(&self.statistics)
     }
 
     fn restart_state(&self) -> Vec<f64> {

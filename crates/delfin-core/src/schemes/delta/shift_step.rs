@@ -67,7 +67,7 @@ where
         );
         context.count_pass("shifting", start);
         // |δr|/Δx at each particle's own spacing
-        let clamp = prm.shift_clamp;
+        let clamp = prm.shifting.clamp;
         let mut clamped = 0u64;
         for (i, s) in self.shift.iter_mut().enumerate() {
             if let Some(c) = clamp {
@@ -134,9 +134,9 @@ pub(super) fn shift_pass<K: Kernel<D>, const D: usize, L: Lengths>(
         mass,
         volume,
         dt_u_max,
-        factor: prm.shift_factor,
-        r: prm.shift_r,
-        n: prm.shift_n,
+        factor: prm.shifting.factor,
+        r: prm.shifting.r,
+        n: prm.shifting.n,
     };
     if prm.free_surface {
         let n = out.len();

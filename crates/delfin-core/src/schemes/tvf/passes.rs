@@ -142,8 +142,8 @@ where
         let prm = &self.parameters;
         let nu = prm.nu;
         let c2 = prm.c0 * prm.c0;
-        let pb = prm.pb_factor * prm.rho0 * c2;
-        let (edac_alpha, c0) = (prm.edac_alpha, prm.c0);
+        let pb = prm.tvf.pb_factor * prm.rho0 * c2;
+        let (edac_alpha, c0) = (prm.tvf.edac_alpha, prm.c0);
         let mut g = [0.0; D];
         g.copy_from_slice(&prm.body_force[..D]);
         let list = context.list();
