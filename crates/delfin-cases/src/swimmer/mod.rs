@@ -109,12 +109,12 @@ impl Foil {
             });
         }
         let kind = scheme(&self.scheme)?;
-        if !matches!(kind, SchemeKind::DeltaPlus | SchemeKind::DeltaSph) {
+        // a deforming free body needs the δ family's walls
+        if !kind.is_delta_family() {
             return Err(ParameterError {
                 field: "scheme",
                 value: self.scheme.clone(),
-                allowed:
-                    "delta-plus or delta-sph (a deforming free body needs the δ family's walls)",
+                allowed: SchemeKind::delta_family_allowed(),
             });
         }
         Ok(())

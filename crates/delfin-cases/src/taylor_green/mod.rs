@@ -185,7 +185,7 @@ impl TaylorGreen {
         self.scheme.parse().map_err(|_| ParameterError {
             field: "scheme",
             value: self.scheme.clone(),
-            allowed: "delta-plus, delta-sph, iteration1, iteration2, iteration3, wcsph, tvf, edac",
+            allowed: SchemeKind::allowed(),
         })
     }
 

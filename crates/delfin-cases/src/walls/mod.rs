@@ -36,7 +36,7 @@ pub fn viscous_term(
     let term = ViscousTerm::parse(name).ok_or_else(|| crate::ParameterError {
         field: "viscous_term",
         value: name.into(),
-        allowed: "monaghan (Sun et al. 2017's form, the default) or morris (Morris et al. 1997's)",
+        allowed: ViscousTerm::allowed(),
     })?;
     if term != ViscousTerm::Monaghan && !kind.is_delta_family() {
         return Err(crate::ParameterError {
@@ -74,7 +74,7 @@ pub fn scheme(name: &str) -> Result<delfin_core::SchemeKind, crate::ParameterErr
     name.parse().map_err(|_| crate::ParameterError {
         field: "scheme",
         value: name.to_string(),
-        allowed: "delta-plus, delta-sph, iteration1, iteration2, iteration3, wcsph, tvf, edac",
+        allowed: delfin_core::SchemeKind::allowed(),
     })
 }
 
