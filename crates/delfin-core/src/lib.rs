@@ -34,7 +34,9 @@ pub mod smoothing;
 pub mod vector;
 pub mod viscosity;
 
-pub use boundary::{Body, BodyState, Boundary, GhostPoint, Loads, RigidMotion, Shape, Slip};
+pub use boundary::{
+    Body, BodyState, Boundary, GhostPoint, Loads, RigidMotion, Shape, Slip, WallModel,
+};
 pub use dimension::{Dim, Rotations};
 pub use domain::Domain;
 pub use kernel::{CubicSpline, Kernel, KernelKind, QuinticSpline, WendlandC2};

@@ -9,7 +9,9 @@ use crate::domain::Domain;
 use crate::neighbours::{CellGrid, NeighbourList};
 use crate::particles::ParticleSet;
 use crate::particles::ReorderScratch;
-use crate::schemes::{build, Scheme, SchemeError, SchemeFamily, SchemeKind, SchemeParameters};
+use crate::schemes::{
+    build, check_wall_models, Scheme, SchemeError, SchemeFamily, SchemeKind, SchemeParameters,
+};
 
 /// Why a run stopped.
 #[derive(Debug, Clone, PartialEq)]
@@ -147,6 +149,7 @@ where
     /// smoothing lengths. Call it after inserting or removing particles or changing their
     /// smoothing lengths; a step never calls it, so a step allocates nothing.
     pub fn resize(&mut self) -> Result<(), StepError> {
+        check_wall_models(self.scheme.parameters().kind, &self.boundary)?;
         self.context.resize(&self.fluid, &self.boundary.ghosts);
         self.scheme.resize(self.fluid.len(), &self.boundary)?;
         Ok(())

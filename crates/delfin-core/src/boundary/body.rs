@@ -4,6 +4,7 @@
 use super::deformation::{Deformation, DeformedPoint, MassProperties};
 use super::motion::{BodyState, RigidMotion};
 use super::separation::Separation;
+use super::wall_model::WallModel;
 use crate::dimension::{Angular, Dim, Rotations};
 use crate::vector::Vector;
 use std::ops::Range;
@@ -127,6 +128,8 @@ where
     pub shape: Shape<D>,
     /// Its wall condition.
     pub slip: Slip,
+    /// Its wall model; `None` (the default): its scheme's (`wall_model.rs`).
+    pub wall_model: Option<WallModel>,
     /// A tangential surface velocity without displacement (a sliding lid or plate).
     pub surface_velocity: Vector<D>,
     /// The current state of its frame.

@@ -16,7 +16,8 @@
 //! §5), summed per ghost and then over the body's ghosts in index order, so they are
 //! independent of the thread count. Files: `body.rs` (a body), `ghosts.rs` (the ghosts and
 //! their placing), `dynamics.rs` (free bodies), `extrapolation.rs` and `loads.rs` (the passes),
-//! `separation.rs` (pairs left out across a thin body).
+//! `separation.rs` (pairs left out across a thin body), `wall_model.rs` (the wall model a body
+//! takes: this extrapolation is the δ family's, the reference schemes have their own).
 
 mod added_mass;
 mod body;
@@ -27,6 +28,7 @@ mod ghosts;
 mod loads;
 pub mod motion;
 mod separation;
+mod wall_model;
 
 pub use body::{Body, GhostPoint, Loads, Shape, Slip};
 pub use deformation::{Deformation, DeformedPoint, MassProperties};
@@ -36,6 +38,7 @@ pub(crate) use loads::{finish_loads, ghost_loads, take_up_pressure_changes, Load
 pub use motion::{BodyState, FreeDofs, Kinematics, RigidMotion, Towed};
 pub use separation::Separation;
 pub(crate) use separation::SeparationScratch;
+pub use wall_model::WallModel;
 
 use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
@@ -125,6 +128,7 @@ where
             motion,
             shape: Shape::Rigid,
             slip,
+            wall_model: None,
             surface_velocity: [0.0; D],
             state,
             loads: Loads::zero(),
@@ -155,6 +159,12 @@ where
             body.mapped = vec![DeformedPoint::ZERO; mass_points.len()];
         }
         body.shape = shape;
+    }
+
+    /// Gives body `b` a wall model in place of its scheme's (`wall_model.rs`); a scheme that
+    /// does not implement it refuses the run when it is built.
+    pub fn set_wall_model(&mut self, b: usize, model: WallModel) {
+        self.bodies[b].wall_model = Some(model);
     }
 
     /// Gives body `b` a [`Separation`]: pairs it comes between are left out of every pass.

@@ -17,7 +17,7 @@ pub use parameters::{
     TimeStep, TvfParameters, UnknownScheme, ViscousParameters, WcsphParameters,
 };
 
-use crate::boundary::Boundary;
+use crate::boundary::{Boundary, WallModel};
 use crate::context::Evaluation;
 use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
@@ -83,6 +83,17 @@ pub enum SchemeError {
     Box(GridError),
     /// The scheme cannot integrate free bodies.
     FreeBodiesUnsupported(&'static str),
+    /// A body's wall model is not one the scheme implements.
+    WallModel {
+        /// The scheme's name.
+        scheme: &'static str,
+        /// The body's name.
+        body: String,
+        /// The body's model.
+        model: WallModel,
+        /// The models the scheme implements.
+        implemented: &'static [WallModel],
+    },
     /// The scheme does not step with this integrator.
     Integrator {
         /// The scheme's name.
@@ -101,6 +112,20 @@ impl std::fmt::Display for SchemeError {
                 "scheme `{name}` cannot move free bodies; use a δ-SPH-family scheme ({})",
                 SchemeKind::delta_family_allowed()
             ),
+            SchemeError::WallModel {
+                scheme,
+                body,
+                model,
+                implemented,
+            } => {
+                let names: Vec<&str> = implemented.iter().map(|m| m.name()).collect();
+                write!(
+                    f,
+                    "body `{body}`: scheme `{scheme}` does not implement the `{}` wall model (it implements: {})",
+                    model.name(),
+                    names.join(", ")
+                )
+            }
             SchemeError::Integrator { scheme, integrator } => write!(
                 f,
                 "scheme `{scheme}` does not step with the `{integrator}` integrator"
@@ -220,3 +245,25 @@ where
     })
 }
 
+/// Resolves every body's wall model (its own, or `kind`'s where it names none) and refuses
+/// one that `kind` does not implement. Run once per sizing of the arrays, not per evaluation.
+pub fn check_wall_models<const D: usize>(
+    kind: SchemeKind,
+    boundary: &Boundary<D>,
+) -> Result<(), SchemeError>
+where
+    Dim<D>: Rotations<D>,
+{
+    for body in boundary.bodies() {
+        let model: WallModel = body.wall_model.unwrap_or(kind.wall_model());
+        if !kind.wall_models().contains(&model) {
+            return Err(SchemeError::WallModel {
+                scheme: kind.name(),
+                body: body.name.clone(),
+                model,
+                implemented: kind.wall_models(),
+            });
+        }
+    }
+    Ok(())
+}

@@ -1,5 +1,6 @@
 //! The schemes by name, the implementation each one runs on, and the time integrators.
 
+use crate::boundary::WallModel;
 use std::sync::OnceLock;
 
 /// The schemes delfin implements, selectable by name.
@@ -133,6 +134,27 @@ impl SchemeKind {
     pub fn is_delta_family(self) -> bool {
         self.family() == SchemeFamily::Delta
     }
+
+    /// The wall model a body takes under this scheme unless it names one
+    /// ([`crate::boundary::Body::wall_model`]).
+    pub fn wall_model(self) -> WallModel {
+        match self.family() {
+            SchemeFamily::Delta => WallModel::Extrapolated,
+            SchemeFamily::Wcsph => WallModel::Dynamic,
+            SchemeFamily::Tvf | SchemeFamily::Edac => WallModel::Adami,
+        }
+    }
+
+    /// The wall models the scheme implements: today each its own one. A new combination is
+    /// implemented in the scheme's wall passes (matched per body or per pass, never per pair)
+    /// and then listed here.
+    pub fn wall_models(self) -> &'static [WallModel] {
+        match self.family() {
+            SchemeFamily::Delta => &[WallModel::Extrapolated],
+            SchemeFamily::Wcsph => &[WallModel::Dynamic],
+            SchemeFamily::Tvf | SchemeFamily::Edac => &[WallModel::Adami],
+        }
+    }
 }
 
 impl std::str::FromStr for SchemeKind {
@@ -191,5 +213,12 @@ mod tests {
         );
         let e = "sph".parse::<SchemeKind>().unwrap_err().to_string();
         assert!(e.ends_with(&format!("(allowed: {})", SchemeKind::allowed())), "{e}");
+    }
+
+    #[test]
+    fn every_scheme_implements_its_own_wall_model() {
+        for k in SchemeKind::ALL {
+            assert!(k.wall_models().contains(&k.wall_model()), "{}", k.name());
+        }
     }
 }
