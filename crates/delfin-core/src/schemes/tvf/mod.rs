@@ -42,7 +42,7 @@ pub(crate) enum PressureLaw {
     Edac,
 }
 
-/// Transport-velocity scheme; also the core of [`super::edac::Edac`].
+/// Transport-velocity scheme; also the core of EDAC (`edac.rs`, which builds on it).
 pub struct Tvf<K: Kernel<D>, const D: usize> {
     pub(crate) parameters: SchemeParameters,
     law: PressureLaw,
