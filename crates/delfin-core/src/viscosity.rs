@@ -102,10 +102,7 @@ impl Viscosity {
             let k_nu = term.factor(d) * nu;
             match term {
                 ViscousTerm::Monaghan => Viscosity::Physical { k_nu, rho0 },
-                ViscousTerm::Morris => Viscosity::Morris {
-                    two_nu: k_nu,
-                    rho0,
-                },
+                ViscousTerm::Morris => Viscosity::Morris { two_nu: k_nu, rho0 },
             }
         } else {
             Viscosity::Artificial { alpha, c0, rho0 }

@@ -93,7 +93,11 @@ where
         t: f64,
         mapped: &mut [DeformedPoint<D>],
     ) -> MassProperties<D> {
-        assert_eq!(mapped.len(), points.len(), "one mapped point per mass point");
+        assert_eq!(
+            mapped.len(),
+            points.len(),
+            "one mapped point per mass point"
+        );
         let total: f64 = points.iter().map(|p| p.1).sum();
         let zero_normal = [0.0; D];
         for (m, (x, _)) in mapped.iter_mut().zip(points) {

@@ -34,7 +34,11 @@ pub enum WallModel {
 
 impl WallModel {
     /// Every model.
-    pub const ALL: [WallModel; 3] = [WallModel::Extrapolated, WallModel::Adami, WallModel::Dynamic];
+    pub const ALL: [WallModel; 3] = [
+        WallModel::Extrapolated,
+        WallModel::Adami,
+        WallModel::Dynamic,
+    ];
 
     /// The model's name.
     pub fn name(self) -> &'static str {

@@ -6,12 +6,12 @@
 //! `E_i = Du_i(u, δu) − Du_i(u) = ⟨∇·(u ⊗ δu)⟩_i − u_i ⟨∇·δu⟩_i`.
 
 use super::rates::{rates, RateInputs, RateOutputs};
-use crate::viscosity::Viscosity;
 use crate::domain::Domain;
 use crate::kernel::{Kernel, WendlandC2};
 use crate::neighbours::{CellGrid, NeighbourList};
 use crate::smoothing::Uniform;
 use crate::vector::Vector;
+use crate::viscosity::Viscosity;
 
 const N: usize = 16;
 const DX: f64 = 1.0 / N as f64;

@@ -9,7 +9,7 @@ use crate::viscosity::ViscousTerm;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TimeStep {
     /// Acoustic CFL number, Δt ≤ CFL h / c0 (Sun et al. 2017: 1.5 for RK4; the Euler-stepped
-    /// seed iterations take [`EULER_CFL`](super::EULER_CFL)).
+    /// seed iterations take `EULER_CFL`, 0.05).
     pub cfl: f64,
     /// Viscous time-step factor C in `Δt ≤ C h²/ν`. Sun et al. 2017 give 0.125. With no-slip
     /// ghost walls the mirrored velocity `2u_w − ũ` doubles the viscous coupling of the first

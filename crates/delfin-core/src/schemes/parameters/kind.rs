@@ -212,7 +212,10 @@ mod tests {
             "delta-plus, delta-plus-consistent, delta-sph, iteration1, iteration2, iteration3"
         );
         let e = "sph".parse::<SchemeKind>().unwrap_err().to_string();
-        assert!(e.ends_with(&format!("(allowed: {})", SchemeKind::allowed())), "{e}");
+        assert!(
+            e.ends_with(&format!("(allowed: {})", SchemeKind::allowed())),
+            "{e}"
+        );
     }
 
     #[test]

@@ -286,10 +286,7 @@ mod tests {
     #[test]
     fn the_consistent_scheme_is_delta_plus_with_consistent_shifting() {
         let p = |k| SchemeParameters::preset(k, 0.1, 1.0, 10.0, 0.01, 1.0);
-        let (plus, consistent) = (
-            p(SchemeKind::DeltaPlus),
-            p(SchemeKind::DeltaPlusConsistent),
-        );
+        let (plus, consistent) = (p(SchemeKind::DeltaPlus), p(SchemeKind::DeltaPlusConsistent));
         assert!(consistent.consistent_shifting() && !plus.consistent_shifting());
         assert_eq!(
             SchemeParameters {
