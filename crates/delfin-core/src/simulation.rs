@@ -9,7 +9,9 @@ use crate::domain::Domain;
 use crate::neighbours::{CellGrid, NeighbourList};
 use crate::particles::ParticleSet;
 use crate::particles::ReorderScratch;
-use crate::schemes::{build, Scheme, SchemeError, SchemeKind, SchemeParameters};
+use crate::schemes::{
+    build, check_wall_models, Scheme, SchemeError, SchemeFamily, SchemeKind, SchemeParameters,
+};
 
 /// Why a run stopped.
 #[derive(Debug, Clone, PartialEq)]
@@ -69,15 +71,9 @@ impl From<SchemeError> for StepError {
 /// summation density (TVF, EDAC) it only weights the pairs, and two particles passing close by
 /// can transiently double it, so the band is wider.
 pub fn default_density_band(kind: SchemeKind) -> (f64, f64) {
-    match kind {
-        SchemeKind::Tvf | SchemeKind::Edac => (0.1, 10.0),
-        SchemeKind::DeltaPlus
-        | SchemeKind::DeltaPlusConsistent
-        | SchemeKind::DeltaSph
-        | SchemeKind::Iteration1
-        | SchemeKind::Iteration2
-        | SchemeKind::Iteration3
-        | SchemeKind::Wcsph => (0.5, 2.0),
+    match kind.family() {
+        SchemeFamily::Tvf | SchemeFamily::Edac => (0.1, 10.0),
+        SchemeFamily::Delta | SchemeFamily::Wcsph => (0.5, 2.0),
     }
 }
 
@@ -130,7 +126,7 @@ where
             domain,
             boundary,
             scheme,
-            context: Evaluation::new(&parameters),
+            context: Evaluation::new(parameters.evaluation_settings()),
             time: 0.0,
             steps: 0,
             resort_interval: 50,
@@ -153,6 +149,7 @@ where
     /// smoothing lengths. Call it after inserting or removing particles or changing their
     /// smoothing lengths; a step never calls it, so a step allocates nothing.
     pub fn resize(&mut self) -> Result<(), StepError> {
+        check_wall_models(self.scheme.parameters().kind, &self.boundary)?;
         self.context.resize(&self.fluid, &self.boundary.ghosts);
         self.scheme.resize(self.fluid.len(), &self.boundary)?;
         Ok(())

@@ -15,7 +15,7 @@ pub fn viscous_term(
     let term = ViscousTerm::parse(name).ok_or_else(|| ParameterError {
         field: "viscous_term",
         value: name.into(),
-        allowed: "monaghan (Sun et al. 2017's form, the default) or morris (Morris et al. 1997's)",
+        allowed: ViscousTerm::allowed(),
     })?;
     if term != ViscousTerm::Monaghan && !kind.is_delta_family() {
         return Err(ParameterError {
@@ -45,14 +45,8 @@ pub fn scheme(name: &str) -> Result<delfin_core::SchemeKind, ParameterError> {
     name.parse().map_err(|_| ParameterError {
         field: "scheme",
         value: short_value(name.to_string()),
-        allowed: scheme_names(),
+        allowed: delfin_core::SchemeKind::allowed(),
     })
-}
-
-/// Every scheme's name, from the one list (`SchemeKind::ALL`), joined for a message.
-pub fn scheme_names() -> &'static str {
-    static NAMES: std::sync::OnceLock<String> = std::sync::OnceLock::new();
-    NAMES.get_or_init(|| delfin_core::SchemeKind::names().join(", "))
 }
 
 /// Checks `lo ≤ value ≤ hi`.

@@ -5,7 +5,6 @@
 
 /// `scheme = "delta-plus"`: a [`delfin_core::SchemeKind`] by its name.
 pub mod scheme {
-    use crate::case::checks::scheme_names;
     use delfin_core::SchemeKind;
     use serde::{Deserialize, Deserializer, Serializer};
 
@@ -21,7 +20,7 @@ pub mod scheme {
             serde::de::Error::custom(format!(
                 "unknown scheme `{}` (allowed: {})",
                 crate::case::file::shorten(&name),
-                scheme_names()
+                SchemeKind::allowed()
             ))
         })
     }

@@ -1,9 +1,10 @@
 //! One wall or body: its rigid motion, its shape (rigid or deforming), its wall condition,
 //! the loads on it and the state of its integration.
 
-use super::deformation::{Deformation, MassProperties};
+use super::deformation::{Deformation, DeformedPoint, MassProperties};
 use super::motion::{BodyState, RigidMotion};
 use super::separation::Separation;
+use super::wall_model::WallModel;
 use crate::dimension::{Angular, Dim, Rotations};
 use crate::vector::Vector;
 use std::ops::Range;
@@ -127,6 +128,8 @@ where
     pub shape: Shape<D>,
     /// Its wall condition.
     pub slip: Slip,
+    /// Its wall model; `None` (the default): its scheme's (`wall_model.rs`).
+    pub wall_model: Option<WallModel>,
     /// A tangential surface velocity without displacement (a sliding lid or plate).
     pub surface_velocity: Vector<D>,
     /// The current state of its frame.
@@ -150,6 +153,9 @@ where
     pub surface_pressure: f64,
     /// A deforming body's mass distribution at the latest placing.
     pub mass_properties: Option<MassProperties<D>>,
+    /// A free deforming body's mass points as mapped at the latest placing (a work array,
+    /// sized with the shape).
+    pub(super) mapped: Vec<DeformedPoint<D>>,
     /// What keeps the fluid on its two sides apart, for a thin body (`separation.rs`).
     pub separation: Option<Box<dyn Separation<D>>>,
     pub(super) ghosts: Range<usize>,
@@ -181,7 +187,7 @@ where
     pub(super) sum_loads: Loads<D>,
     pub(super) sum_weights: f64,
     /// The ghosts' lag mass at the latest evaluation (`added_mass.rs`).
-    pub(super) ghost_mass: super::added_mass::DofMatrix,
+    pub(super) ghost_mass: super::motion::DofMatrix,
 }
 
 impl<const D: usize> Integration<D>
@@ -197,7 +203,7 @@ where
             sum_angular_acceleration: Dim::<D>::zero(),
             sum_loads: Loads::zero(),
             sum_weights: 0.0,
-            ghost_mass: [[0.0; super::added_mass::MAX_DOFS]; super::added_mass::MAX_DOFS],
+            ghost_mass: [[0.0; super::motion::MAX_DOFS]; super::motion::MAX_DOFS],
         }
     }
 }

@@ -16,7 +16,8 @@
 //! §12.1), summed per ghost and then over the body's ghosts in index order, so they are
 //! independent of the thread count. Files: `body.rs` (a body), `ghosts.rs` (the ghosts and
 //! their placing), `dynamics.rs` (free bodies), `extrapolation.rs` and `loads.rs` (the passes),
-//! `separation.rs` (pairs left out across a thin body).
+//! `separation.rs` (pairs left out across a thin body), `wall_model.rs` (the wall model a body
+//! takes: this extrapolation is the δ family's, the reference schemes have their own).
 
 mod added_mass;
 mod body;
@@ -27,15 +28,17 @@ mod ghosts;
 mod loads;
 pub mod motion;
 mod separation;
+mod wall_model;
 
 pub use body::{Body, GhostPoint, Loads, Shape, Slip};
 pub use deformation::{Deformation, DeformedPoint, MassProperties};
 pub(crate) use extrapolation::{extrapolate, ExtrapolationInputs};
 pub use ghosts::Ghosts;
-pub(crate) use loads::{ghost_loads, take_up_pressure_changes, LoadInputs};
+pub(crate) use loads::{finish_loads, ghost_loads, take_up_pressure_changes, LoadInputs};
 pub use motion::{BodyState, FreeDofs, Kinematics, RigidMotion, Towed};
 pub use separation::Separation;
 pub(crate) use separation::SeparationScratch;
+pub use wall_model::WallModel;
 
 use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
@@ -125,6 +128,7 @@ where
             motion,
             shape: Shape::Rigid,
             slip,
+            wall_model: None,
             surface_velocity: [0.0; D],
             state,
             loads: Loads::zero(),
@@ -134,6 +138,7 @@ where
             closed: false,
             surface_pressure: 0.0,
             mass_properties: None,
+            mapped: Vec::new(),
             separation: None,
             ghosts: start..self.ghosts.len(),
             integration: Integration::new(state),
@@ -143,15 +148,23 @@ where
     }
 
     /// Gives body `b` a shape. A free body with a deforming shape takes its inertia in the
-    /// reference configuration from the shape's mass points.
+    /// reference configuration from the shape's mass points (and its work array for their
+    /// mapped positions is sized here, once).
     pub fn set_shape(&mut self, b: usize, shape: Shape<D>) {
         let body = &mut self.bodies[b];
         if let (RigidMotion::Free { mass, inertia, .. }, Shape::Deforming { mass_points, .. }) =
             (&mut body.motion, &shape)
         {
             *inertia = reference_inertia(mass_points, *mass);
+            body.mapped = vec![DeformedPoint::ZERO; mass_points.len()];
         }
         body.shape = shape;
+    }
+
+    /// Gives body `b` a wall model in place of its scheme's (`wall_model.rs`); a scheme that
+    /// does not implement it refuses the run when it is built.
+    pub fn set_wall_model(&mut self, b: usize, model: WallModel) {
+        self.bodies[b].wall_model = Some(model);
     }
 
     /// Gives body `b` a [`Separation`]: pairs it comes between are left out of every pass.
@@ -200,8 +213,14 @@ where
                 },
             ) = (&body.motion, &body.shape)
             {
-                body.mass_properties =
-                    Some(MassProperties::of(deformation.as_ref(), mass_points, t));
+                // sized with the shape; here only where the shape was set without `set_shape`
+                body.mapped.resize(mass_points.len(), DeformedPoint::ZERO);
+                body.mass_properties = Some(MassProperties::compute(
+                    deformation.as_ref(),
+                    mass_points,
+                    t,
+                    &mut body.mapped,
+                ));
             }
         }
         for body in &self.bodies {

@@ -10,13 +10,14 @@ pub mod delta;
 pub mod edac;
 mod parameters;
 pub mod tvf;
-mod viscous_term;
 pub mod wcsph;
 
-pub use parameters::{IntegratorKind, SchemeKind, SchemeParameters, UnknownScheme};
-pub use viscous_term::ViscousTerm;
+pub use parameters::{
+    DensityDiffusion, IntegratorKind, SchemeFamily, SchemeKind, SchemeParameters, Shifting,
+    TimeStep, TvfParameters, UnknownScheme, ViscousParameters, WcsphParameters,
+};
 
-use crate::boundary::Boundary;
+use crate::boundary::{Boundary, WallModel};
 use crate::context::Evaluation;
 use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
@@ -82,6 +83,17 @@ pub enum SchemeError {
     Box(GridError),
     /// The scheme cannot integrate free bodies.
     FreeBodiesUnsupported(&'static str),
+    /// A body's wall model is not one the scheme implements.
+    WallModel {
+        /// The scheme's name.
+        scheme: &'static str,
+        /// The body's name.
+        body: String,
+        /// The body's model.
+        model: WallModel,
+        /// The models the scheme implements.
+        implemented: &'static [WallModel],
+    },
     /// The scheme does not step with this integrator.
     Integrator {
         /// The scheme's name.
@@ -97,8 +109,23 @@ impl std::fmt::Display for SchemeError {
             SchemeError::Box(b) => b.fmt(f),
             SchemeError::FreeBodiesUnsupported(name) => write!(
                 f,
-                "scheme `{name}` cannot move free bodies; use a δ-SPH-family scheme (delta-plus, delta-sph)"
+                "scheme `{name}` cannot move free bodies; use a δ-SPH-family scheme ({})",
+                SchemeKind::delta_family_allowed()
             ),
+            SchemeError::WallModel {
+                scheme,
+                body,
+                model,
+                implemented,
+            } => {
+                let names: Vec<&str> = implemented.iter().map(|m| m.name()).collect();
+                write!(
+                    f,
+                    "body `{body}`: scheme `{scheme}` does not implement the `{}` wall model (it implements: {})",
+                    model.name(),
+                    names.join(", ")
+                )
+            }
             SchemeError::Integrator { scheme, integrator } => write!(
                 f,
                 "scheme `{scheme}` does not step with the `{integrator}` integrator"
@@ -197,33 +224,46 @@ where
         scheme: parameters.kind.name(),
         integrator: parameters.integrator.name(),
     };
-    let accepted = match parameters.kind {
-        SchemeKind::DeltaPlus
-        | SchemeKind::DeltaPlusConsistent
-        | SchemeKind::DeltaSph
-        | SchemeKind::Iteration1
-        | SchemeKind::Iteration2
-        | SchemeKind::Iteration3 => matches!(
+    let accepted = match parameters.kind.family() {
+        SchemeFamily::Delta => matches!(
             parameters.integrator,
             IntegratorKind::RungeKutta4 | IntegratorKind::Euler
         ),
-        SchemeKind::Wcsph => parameters.integrator == IntegratorKind::PredictorCorrector,
-        SchemeKind::Tvf | SchemeKind::Edac => {
+        SchemeFamily::Wcsph => parameters.integrator == IntegratorKind::PredictorCorrector,
+        SchemeFamily::Tvf | SchemeFamily::Edac => {
             parameters.integrator == IntegratorKind::KickDriftKick
         }
     };
     if !accepted {
         return Err(wrong_integrator());
     }
-    Ok(match parameters.kind {
-        SchemeKind::DeltaPlus
-        | SchemeKind::DeltaPlusConsistent
-        | SchemeKind::DeltaSph
-        | SchemeKind::Iteration1
-        | SchemeKind::Iteration2
-        | SchemeKind::Iteration3 => with_kernel!(DeltaSph),
-        SchemeKind::Wcsph => with_kernel!(Wcsph),
-        SchemeKind::Tvf => with_kernel!(Tvf),
-        SchemeKind::Edac => with_kernel!(Edac),
+    Ok(match parameters.kind.family() {
+        SchemeFamily::Delta => with_kernel!(DeltaSph),
+        SchemeFamily::Wcsph => with_kernel!(Wcsph),
+        SchemeFamily::Tvf => with_kernel!(Tvf),
+        SchemeFamily::Edac => with_kernel!(Edac),
     })
+}
+
+/// Resolves every body's wall model (its own, or `kind`'s where it names none) and refuses
+/// one that `kind` does not implement. Run once per sizing of the arrays, not per evaluation.
+pub fn check_wall_models<const D: usize>(
+    kind: SchemeKind,
+    boundary: &Boundary<D>,
+) -> Result<(), SchemeError>
+where
+    Dim<D>: Rotations<D>,
+{
+    for body in boundary.bodies() {
+        let model: WallModel = body.wall_model.unwrap_or(kind.wall_model());
+        if !kind.wall_models().contains(&model) {
+            return Err(SchemeError::WallModel {
+                scheme: kind.name(),
+                body: body.name.clone(),
+                model,
+                implemented: kind.wall_models(),
+            });
+        }
+    }
+    Ok(())
 }

@@ -15,7 +15,7 @@
 //! viscosity of the fluid run over fluid and ghosts; XSPH over the fluid only.
 
 use super::{Scheme, SchemeError, SchemeParameters, ShiftStatistics};
-use crate::boundary::Boundary;
+use crate::boundary::{finish_loads, Boundary};
 use crate::context::Evaluation;
 use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
@@ -67,7 +67,7 @@ where
             eos: EquationOfState::Tait {
                 rho0: parameters.rho0,
                 c0: parameters.c0,
-                gamma: parameters.gamma,
+                gamma: parameters.wcsph.gamma,
             },
             stages: Stages::default(),
             ax: Vec::new(),
@@ -140,7 +140,7 @@ where
         context.count_evaluation();
         let start = std::time::Instant::now();
         let prm = &self.parameters;
-        let (nu, eps) = (prm.nu, prm.xsph_eps);
+        let (nu, eps) = (prm.nu, prm.wcsph.xsph_eps);
         let mut g = [0.0; D];
         g.copy_from_slice(&prm.body_force[..D]);
         let list = context.list();
@@ -341,7 +341,7 @@ where
     ) -> Result<(), SchemeError> {
         boundary.begin_step();
         self.evaluate(fluid, boundary, domain, context, 0.0)?;
-        super::tvf::finish_loads(boundary);
+        finish_loads(boundary);
         Ok(())
     }
 
@@ -364,7 +364,7 @@ where
         self.update(fluid, domain, 0.5 * dt);
         boundary.begin_step();
         self.evaluate(fluid, boundary, domain, context, time + 0.5 * dt)?;
-        super::tvf::finish_loads(boundary);
+        finish_loads(boundary);
         self.update(fluid, domain, dt);
         if !boundary.is_empty() {
             boundary.place(domain, time + dt);

@@ -5,12 +5,13 @@
 //! `D_i = Dρ_i(u, δu) − Dρ_i(u) = −ρ_i ⟨∇·δu⟩_i + ⟨∇·(ρδu)⟩_i` and
 //! `E_i = Du_i(u, δu) − Du_i(u) = ⟨∇·(u ⊗ δu)⟩_i − u_i ⟨∇·δu⟩_i`.
 
-use super::rates::{rates, RateInputs, RateOutputs, Viscosity};
+use super::rates::{rates, RateInputs, RateOutputs};
 use crate::domain::Domain;
 use crate::kernel::{Kernel, WendlandC2};
 use crate::neighbours::{CellGrid, NeighbourList};
 use crate::smoothing::Uniform;
 use crate::vector::Vector;
+use crate::viscosity::Viscosity;
 
 const N: usize = 16;
 const DX: f64 = 1.0 / N as f64;

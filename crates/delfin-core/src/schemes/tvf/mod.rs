@@ -20,7 +20,7 @@ mod passes;
 mod walls;
 
 use super::{Scheme, SchemeError, SchemeParameters, ShiftStatistics};
-use crate::boundary::{Boundary, Slip};
+use crate::boundary::{finish_loads, Boundary, Slip};
 use crate::context::Evaluation;
 use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
@@ -31,7 +31,6 @@ use crate::particles::{gather, ParticleSet};
 use crate::vector::Vector;
 use rayon::prelude::*;
 use std::marker::PhantomData;
-pub(crate) use walls::finish_loads;
 use walls::WallSources;
 
 /// Which pressure-rate law runs alongside the transport-velocity momentum equation.
@@ -43,7 +42,7 @@ pub(crate) enum PressureLaw {
     Edac,
 }
 
-/// Transport-velocity scheme; also the core of [`super::edac::Edac`].
+/// Transport-velocity scheme; also the core of EDAC (`edac.rs`, which builds on it).
 pub struct Tvf<K: Kernel<D>, const D: usize> {
     pub(crate) parameters: SchemeParameters,
     law: PressureLaw,
