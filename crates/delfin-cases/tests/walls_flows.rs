@@ -302,7 +302,7 @@ fn the_morris_viscous_term_removes_the_wall_flows_lattice_bias() {
             nx,
             tf: 1.0,
             output_interval: 0.5,
-            viscous_term: term.into(),
+            viscous_term: delfin_core::ViscousTerm::parse(term).unwrap(),
             ..Default::default()
         };
         let case = ChannelCase {

@@ -4,23 +4,16 @@
 
 use super::error::{short_value, ParameterError};
 
-/// The viscous term's pair form named `name` (`delfin_core::ViscousTerm`: `monaghan`, the
-/// default, or `morris`); Morris's form is refused for WCSPH, TVF and EDAC, which have their
-/// own viscous terms.
+/// Refuses a viscous term's pair form the scheme `kind` does not take: Morris's form is for the
+/// δ family only (WCSPH, TVF and EDAC have their own viscous terms).
 pub fn viscous_term(
     kind: delfin_core::SchemeKind,
-    name: &str,
+    term: delfin_core::ViscousTerm,
 ) -> Result<delfin_core::ViscousTerm, ParameterError> {
-    use delfin_core::ViscousTerm;
-    let term = ViscousTerm::parse(name).ok_or_else(|| ParameterError {
-        field: "viscous_term",
-        value: name.into(),
-        allowed: ViscousTerm::allowed(),
-    })?;
-    if term != ViscousTerm::Monaghan && !kind.is_delta_family() {
+    if term != delfin_core::ViscousTerm::Monaghan && !kind.is_delta_family() {
         return Err(ParameterError {
             field: "viscous_term",
-            value: name.into(),
+            value: term.name().into(),
             allowed: "monaghan with wcsph, tvf and edac (their own viscous terms)",
         });
     }
@@ -87,22 +80,36 @@ mod tests {
     use delfin_core::{SchemeKind, ViscousTerm};
 
     #[test]
-    fn viscous_term_names_and_refusals() {
-        assert_eq!(
-            viscous_term(SchemeKind::DeltaPlus, "morris"),
-            Ok(ViscousTerm::Morris)
-        );
-        assert_eq!(
-            viscous_term(SchemeKind::Edac, "monaghan"),
-            Ok(ViscousTerm::Monaghan)
-        );
-        for (kind, name) in [
-            (SchemeKind::DeltaPlus, "laplacian"),
-            (SchemeKind::Wcsph, "morris"),
-            (SchemeKind::Tvf, "morris"),
-        ] {
-            let e = viscous_term(kind, name).unwrap_err();
-            assert_eq!((e.field, e.value.as_str()), ("viscous_term", name));
+    fn morris_is_refused_outside_the_delta_family() {
+        let morris = ViscousTerm::Morris;
+        assert_eq!(viscous_term(SchemeKind::DeltaPlus, morris), Ok(morris));
+        let monaghan = ViscousTerm::Monaghan;
+        assert_eq!(viscous_term(SchemeKind::Edac, monaghan), Ok(monaghan));
+        for kind in [SchemeKind::Wcsph, SchemeKind::Tvf, SchemeKind::Edac] {
+            let e = viscous_term(kind, morris).unwrap_err();
+            assert_eq!((e.field, e.value.as_str()), ("viscous_term", "morris"));
+        }
+    }
+
+    #[test]
+    fn an_unknown_name_is_refused_where_the_case_file_gives_it() {
+        #[derive(serde::Deserialize)]
+        #[allow(dead_code)]
+        struct Parameters {
+            #[serde(with = "crate::case::names::viscous_term")]
+            viscous_term: ViscousTerm,
+        }
+        let mut input = crate::case::file::CaseInput::from_preset("any");
+        input
+            .apply_sets(&["viscous_term=laplacian".into()])
+            .unwrap();
+        let e = input
+            .typed::<Parameters>()
+            .err()
+            .expect("refused")
+            .to_string();
+        for word in ["--set viscous_term", "laplacian", ViscousTerm::allowed()] {
+            assert!(e.contains(word), "{word}: {e}");
         }
     }
 }

@@ -25,3 +25,49 @@ pub mod scheme {
         })
     }
 }
+
+/// `viscous_term = "morris"`: a [`delfin_core::ViscousTerm`] by its name.
+pub mod viscous_term {
+    use delfin_core::ViscousTerm;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    /// Writes the pair form's name.
+    pub fn serialize<S: Serializer>(term: &ViscousTerm, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(term.name())
+    }
+
+    /// Reads a pair form's name; refuses any other, listing the forms.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<ViscousTerm, D::Error> {
+        parse(&String::deserialize(d)?)
+    }
+
+    /// The form named `name`, or the error that lists the forms.
+    pub(super) fn parse<E: serde::de::Error>(name: &str) -> Result<ViscousTerm, E> {
+        ViscousTerm::parse(name).ok_or_else(|| {
+            E::custom(format!(
+                "unknown viscous term `{}` (allowed: {})",
+                crate::case::file::shorten(name),
+                ViscousTerm::allowed()
+            ))
+        })
+    }
+}
+
+/// An optional `viscous_term` (absent: the scheme's own), by its name.
+pub mod optional_viscous_term {
+    use delfin_core::ViscousTerm;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    /// Writes the pair form's name (a field that skips `None`).
+    pub fn serialize<S: Serializer>(term: &Option<ViscousTerm>, s: S) -> Result<S::Ok, S::Error> {
+        match term {
+            Some(t) => s.serialize_str(t.name()),
+            None => s.serialize_none(),
+        }
+    }
+
+    /// Reads a pair form's name.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Option<ViscousTerm>, D::Error> {
+        super::viscous_term::parse(&String::deserialize(d)?).map(Some)
+    }
+}

@@ -56,7 +56,8 @@ pub struct TaylorGreen {
     /// The viscous term's pair form, `monaghan` or `morris` (δ family only; default the
     /// scheme's, `monaghan`): `delfin_core::ViscousTerm`.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub viscous_term: Option<String>,
+    #[serde(default, with = "crate::case::names::optional_viscous_term")]
+    pub viscous_term: Option<delfin_core::ViscousTerm>,
 }
 
 impl Default for TaylorGreen {
@@ -165,7 +166,7 @@ impl TaylorGreen {
             );
         }
         crate::case::checks::check_fixed_volume(self.scheme, self.fixed_volume.unwrap_or(false))?;
-        if let Some(v) = &self.viscous_term {
+        if let Some(v) = self.viscous_term {
             crate::case::checks::viscous_term(self.scheme, v)?;
         }
         if let Some(f) = self.shift_factor {
@@ -213,7 +214,7 @@ impl TaylorGreen {
         if let Some(v) = self.fixed_volume {
             prm.fixed_volume = v;
         }
-        if let Some(v) = &self.viscous_term {
+        if let Some(v) = self.viscous_term {
             prm.viscosity.term = crate::case::checks::viscous_term(prm.kind, v)?;
         }
         Ok(prm)

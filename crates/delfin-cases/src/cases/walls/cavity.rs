@@ -15,6 +15,7 @@ use crate::numerics::geometry::{ghost_layers, wall_parameters};
 use crate::numerics::plots::{plot, vorticity_picture};
 use crate::numerics::sampling::{rms_difference, shepard_sample};
 use delfin_core::SchemeKind;
+use delfin_core::ViscousTerm;
 use delfin_core::{BodyState, Boundary, Domain, RigidMotion, Simulation, Slip};
 use delfin_plot::{Chart, LineStyle, Series};
 use serde::{Deserialize, Serialize};
@@ -51,7 +52,8 @@ pub struct Cavity {
     pub fixed_volume: bool,
     /// The viscous term's pair form, `monaghan` or `morris` (δ family only; default
     /// `monaghan`): `delfin_core::ViscousTerm`, measured in docs/validation.md.
-    pub viscous_term: String,
+    #[serde(with = "crate::case::names::viscous_term")]
+    pub viscous_term: ViscousTerm,
 }
 
 impl Default for Cavity {
@@ -64,7 +66,7 @@ impl Default for Cavity {
             c0: 10.0,
             scheme: SchemeKind::DeltaPlus,
             fixed_volume: false,
-            viscous_term: "monaghan".into(),
+            viscous_term: ViscousTerm::Monaghan,
         }
     }
 }
@@ -100,7 +102,7 @@ impl Case for Cavity {
             "5 to 100 (in units of the lid speed)",
         )?;
         check_fixed_volume(self.scheme, self.fixed_volume)?;
-        viscous_term(self.scheme, &self.viscous_term)?;
+        viscous_term(self.scheme, self.viscous_term)?;
         Ok(())
     }
 
@@ -114,7 +116,7 @@ impl Case for Cavity {
         let dx = 1.0 / self.nx as f64;
         let mut prm = wall_parameters(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
         prm.fixed_volume = self.fixed_volume;
-        prm.viscosity.term = viscous_term(kind, &self.viscous_term)?;
+        prm.viscosity.term = viscous_term(kind, self.viscous_term)?;
         let (lo, hi) = ([0.0, 0.0], [1.0, 1.0]);
         let fluid = fluid_lattice(lo, hi, dx, prm.h(), |_, _| 1.0, |_, _| true)?;
         let layers = ghost_layers(&prm);

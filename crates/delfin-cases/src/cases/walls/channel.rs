@@ -17,6 +17,7 @@ use crate::numerics::geometry::{ghost_layers, wall_parameters};
 use crate::numerics::plots::plot;
 use crate::numerics::tables::{column, read_csv};
 use delfin_core::SchemeKind;
+use delfin_core::ViscousTerm;
 use delfin_core::{BodyState, Boundary, Domain, RigidMotion, Simulation, Slip};
 use delfin_plot::{Chart, LineStyle, Series};
 use serde::{Deserialize, Serialize};
@@ -79,7 +80,8 @@ pub struct Channel {
     pub scheme: SchemeKind,
     /// The viscous term's pair form, `monaghan` or `morris` (δ family only; default
     /// `monaghan`): `delfin_core::ViscousTerm`, measured in docs/validation.md.
-    pub viscous_term: String,
+    #[serde(with = "crate::case::names::viscous_term")]
+    pub viscous_term: ViscousTerm,
 }
 
 impl Default for Channel {
@@ -90,7 +92,7 @@ impl Default for Channel {
             output_interval: 0.0225,
             re: 0.0125,
             scheme: SchemeKind::DeltaPlus,
-            viscous_term: "monaghan".into(),
+            viscous_term: ViscousTerm::Monaghan,
         }
     }
 }
@@ -111,7 +113,7 @@ impl Channel {
         check_positive("tf", self.tf)?;
         check_positive("output_interval", self.output_interval)?;
         check_positive("re", self.re)?;
-        viscous_term(self.scheme, &self.viscous_term)?;
+        viscous_term(self.scheme, self.viscous_term)?;
         Ok(())
     }
 
@@ -150,7 +152,7 @@ impl Channel {
         let dx = l / self.nx as f64;
         let c0 = self.sound_speed(flow);
         let mut prm = wall_parameters(kind, dx, Self::RHO0, c0, self.nu(), Self::U_MAX);
-        prm.viscosity.term = viscous_term(kind, &self.viscous_term)?;
+        prm.viscosity.term = viscous_term(kind, self.viscous_term)?;
         if flow == ChannelFlow::Poiseuille {
             prm.body_force = [self.force(), 0.0, 0.0];
         }

@@ -110,15 +110,23 @@ impl Case for Hydrostatic {
             });
         }
         check_range("disc_density", self.disc_density, 0.1, 10.0, "0.1 to 10")?;
-        let kind = self.scheme;
-        if matches!(
-            kind,
-            delfin_core::SchemeKind::Tvf | delfin_core::SchemeKind::Edac
-        ) {
+        if !free_surface_scheme(self.scheme) {
+            static ALLOWED: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+            let allowed = ALLOWED.get_or_init(|| {
+                let names: Vec<&str> = SchemeKind::ALL
+                    .into_iter()
+                    .filter(|k| free_surface_scheme(*k))
+                    .map(SchemeKind::name)
+                    .collect();
+                format!(
+                    "a scheme with a free surface (the tank has one; TVF and EDAC's background pressure does not allow it): {}",
+                    names.join(", ")
+                )
+            });
             return Err(ParameterError {
                 field: "scheme",
                 value: self.scheme.name().into(),
-                allowed: "a scheme with a free surface (the tank has one; TVF and EDAC's background pressure does not allow it): delta-plus, delta-sph, iteration1-3, wcsph",
+                allowed,
             });
         }
         Ok(())
@@ -377,4 +385,10 @@ impl Monitor for HydrostaticMonitor {
         let b = self.0.buoyancy_ratio(sim).unwrap_or(f64::NAN);
         vec![sim.time(), p, u, b]
     }
+}
+
+/// Whether a scheme runs with a free surface: all but TVF and EDAC, whose background pressure
+/// does not allow one.
+fn free_surface_scheme(kind: SchemeKind) -> bool {
+    !matches!(kind, SchemeKind::Tvf | SchemeKind::Edac)
 }

@@ -21,6 +21,7 @@ use crate::numerics::geometry::{ghost_layers, wall_parameters};
 use crate::numerics::sampling::shepard_sample;
 use delfin_core::boundary::Towed;
 use delfin_core::SchemeKind;
+use delfin_core::ViscousTerm;
 use delfin_core::{BodyState, Boundary, Domain, RigidMotion, Simulation, Slip};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
@@ -66,7 +67,8 @@ pub struct Cylinder {
     pub closed: bool,
     /// The viscous term's pair form, `monaghan` or `morris` (δ family only; default
     /// `monaghan`): `delfin_core::ViscousTerm`, measured in docs/validation.md.
-    pub viscous_term: String,
+    #[serde(with = "crate::case::names::viscous_term")]
+    pub viscous_term: ViscousTerm,
 }
 
 impl Default for Cylinder {
@@ -83,7 +85,7 @@ impl Default for Cylinder {
             scheme: SchemeKind::DeltaPlus,
             fixed_volume: false,
             closed: true,
-            viscous_term: "monaghan".into(),
+            viscous_term: ViscousTerm::Monaghan,
         }
     }
 }
@@ -116,7 +118,7 @@ impl Case for Cylinder {
             });
         }
         check_fixed_volume(self.scheme, self.fixed_volume)?;
-        viscous_term(self.scheme, &self.viscous_term)?;
+        viscous_term(self.scheme, self.viscous_term)?;
         Ok(())
     }
 
@@ -136,7 +138,7 @@ impl Case for Cylinder {
         let dx = 1.0 / self.nx as f64;
         let mut prm = wall_parameters(kind, dx, 1.0, self.c0, 1.0 / self.re, 1.0);
         prm.fixed_volume = self.fixed_volume;
-        prm.viscosity.term = viscous_term(kind, &self.viscous_term)?;
+        prm.viscosity.term = viscous_term(kind, self.viscous_term)?;
         let (lo, hi) = ([0.0, 0.0], [self.length(), self.width]);
         let centre = [Self::START, 0.5 * self.width];
         let radius = 0.5;
