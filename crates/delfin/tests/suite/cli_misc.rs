@@ -2,7 +2,7 @@
 //! goes unstable (exit code 1, a precise message, consistent files) and a free swimmer that
 //! halts before it reaches a tank wall.
 
-mod common;
+use crate::common;
 
 use common::*;
 use serde_json::Value;

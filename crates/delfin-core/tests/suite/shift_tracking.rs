@@ -2,7 +2,7 @@
 //! bookkeeping): tracking it changes no bit of the flow, through re-sorts, for the classic
 //! and the consistent shift; and `r − S` is the position the fluid velocity alone gives.
 
-mod common;
+use crate::common;
 
 use common::vortex;
 use delfin_core::schemes::{IntegratorKind, SchemeKind};

@@ -10,7 +10,7 @@
 // index loops over the dimension mirror the papers' component notation, as in the library
 #![allow(clippy::needless_range_loop)]
 
-mod common;
+use crate::common;
 
 use common::delta::*;
 use common::{grad_w, lattice, unit_periodic, Rng};

@@ -2,7 +2,7 @@
 //! the cavity (δ⁺-SPH and the reference schemes), the towed cylinder and its interval-averaged
 //! loads, the wall shear stress of Couette flow and the torque of circular Couette flow.
 
-mod common;
+use crate::common;
 
 use common::{options, run};
 use delfin_cases::walls::cavity::Cavity;

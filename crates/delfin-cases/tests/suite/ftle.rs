@@ -3,7 +3,7 @@
 //! bookkeeping changes no bit of the flow, and a run stopped and resumed before or inside the
 //! window (on another thread count) writes the same fields to the bit.
 
-mod common;
+use crate::common;
 
 use delfin_cases::swimmer::free::Swimmer;
 use std::path::Path;

@@ -6,7 +6,7 @@
 // index loops over the dimension mirror the papers' component notation, as in the library
 #![allow(clippy::needless_range_loop)]
 
-mod common;
+use crate::common;
 
 use common::delta::*;
 use common::{interior, lattice, open_box, Rng};

@@ -2,7 +2,7 @@
 //! towed-swimmer runs, the table and figures they write, and bad input refused before anything
 //! runs.
 
-mod common;
+use crate::common;
 
 use common::*;
 use serde_json::Value;

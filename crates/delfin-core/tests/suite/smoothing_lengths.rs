@@ -3,7 +3,7 @@
 //! half spacing and half h stays at rest and carries a uniform translation unchanged; and the
 //! renormalised gradient of a linear field is exact on both sides of the resolution change.
 
-mod common;
+use crate::common;
 
 use common::vortex;
 use delfin_core::neighbours::NeighbourSearch;

@@ -2,7 +2,7 @@
 //! surface and WCSPH's dynamic boundaries), the buoyancy of a submerged disc, heavy and light
 //! discs released with their added mass, and a closed body in a uniform pressure.
 
-mod common;
+use crate::common;
 
 use common::{options, run, unit_box_around_disc};
 use delfin_cases::walls::geometry::disc_ghosts;

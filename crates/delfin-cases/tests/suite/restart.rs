@@ -2,7 +2,7 @@
 //! resumed ends bitwise identical to one that ran through (every scheme, walls and bodies,
 //! the Taylor–Green case too), and a checkpoint of another version is refused.
 
-mod common;
+use crate::common;
 
 use common::{fluid_bits, options, out_dir, run};
 use delfin_cases::driver::{DriverOptions, Silent};

@@ -2,7 +2,7 @@
 //! run writes into it, a fresh run never mixes with the files of an earlier one, and a resume
 //! checks everything before it writes anything.
 
-mod common;
+use crate::common;
 
 use common::{delfin, path_arg, pvd_datasets, read_json, run, stderr, tempdir};
 use std::fs;

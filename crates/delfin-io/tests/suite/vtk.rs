@@ -1,7 +1,7 @@
 //! `.vtu`/`.pvd` round trips through the independent reader in `support/`
 //! (quick-xml for the XML part, its own decoding of the raw appended block).
 
-mod support;
+use crate::support;
 
 use delfin_io::vtk::{write_points, Collection, PointData};
 use support::{read_pvd, read_vtu, Values, Vtu};

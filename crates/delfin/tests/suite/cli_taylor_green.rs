@@ -1,7 +1,7 @@
 //! Command-line tests of `delfin taylor-green`: the run directory it writes for every scheme,
 //! snapshots, thread independence, reruns, and the bad input it refuses.
 
-mod common;
+use crate::common;
 
 use common::*;
 use serde_json::Value;

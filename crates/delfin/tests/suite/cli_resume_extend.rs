@@ -3,7 +3,7 @@
 //! that end time, and a resume that would change anything else is refused before a file is
 //! written.
 
-mod common;
+use crate::common;
 
 use common::{path_arg, run, stderr, tempdir};
 use std::fs;

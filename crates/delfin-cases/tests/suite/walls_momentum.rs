@@ -2,7 +2,7 @@
 //! momentum change, a free body and the fluid conserve their total momentum, and the reference
 //! schemes refuse free bodies.
 
-mod common;
+use crate::common;
 
 use common::unit_box_around_disc;
 use delfin_cases::walls::geometry::disc_ghosts;

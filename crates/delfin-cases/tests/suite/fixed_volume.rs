@@ -1,7 +1,7 @@
 //! `fixed_volume`: the lid-driven cavity keeps its fluid volume Σ m/ρ with it and drifts
 //! without it, and the constraint's global sum leaves a run independent of the thread count.
 
-mod common;
+use crate::common;
 
 use common::{fluid_bits, options, run};
 use delfin_cases::walls::cavity::Cavity;

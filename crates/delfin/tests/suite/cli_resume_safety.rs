@@ -3,7 +3,7 @@
 //! a deleted ParaView index is rebuilt from the frames on disk and a deleted `case.toml` from
 //! the checkpoint's copy.
 
-mod common;
+use crate::common;
 
 use common::{path_arg, pvd_datasets, run, stderr, tempdir};
 use delfin_io::checkpoint::Checkpoint;

@@ -11,7 +11,7 @@
 // index loops over the dimension mirror the papers' component notation, as in the library
 #![allow(clippy::needless_range_loop)]
 
-mod common;
+use crate::common;
 
 use common::{lattice, neighbours, unit_periodic, Rng};
 use delfin_core::schemes::delta::{rates, RateInputs, RateOutputs, Viscosity};

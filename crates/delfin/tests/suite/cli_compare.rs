@@ -1,7 +1,7 @@
 //! Command-line tests of `delfin compare taylor-green`: its figures and summaries, and the bad
 //! input it refuses.
 
-mod common;
+use crate::common;
 
 use common::*;
 use std::fs;

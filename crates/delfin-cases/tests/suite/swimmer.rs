@@ -1,7 +1,7 @@
 //! The undulating NACA0012 swimmer (issue 13; `delfin_cases::swimmer`): the foil's particles,
 //! the pair exclusion across the thin foil, and small runs of both set-ups.
 
-mod common;
+use crate::common;
 
 use delfin_cases::swimmer::fixed::SwimmerFixed;
 use delfin_cases::swimmer::free::Swimmer;

@@ -1,7 +1,7 @@
 //! Command-line tests of `delfin bench`: its JSON results, and the bad input it refuses before
 //! measuring.
 
-mod common;
+use crate::common;
 
 use common::*;
 use serde_json::Value;
