@@ -3,6 +3,7 @@
 
 mod common;
 
+mod lanes;
 mod shift_tracking;
 mod smoothing_lengths;
 mod terms_delta;
