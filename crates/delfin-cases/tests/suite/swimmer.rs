@@ -1,7 +1,7 @@
 //! The undulating NACA0012 swimmer (docs/swimmer.md; `delfin_cases::swimmer`): the foil's particles,
 //! the pair exclusion across the thin foil, and small runs of both set-ups.
 
-mod common;
+use crate::common;
 
 use delfin_cases::numerics::geometry::{fluid_lattice, wall_ghosts, Side};
 use delfin_cases::swimmer::fixed::SwimmerFixed;
