@@ -1,8 +1,10 @@
 //! Two f64 lanes evaluated together: the pair loops take their neighbours two at a time.
 //!
 //! On x86-64 the lanes are one SSE2 register (SSE2 is part of the x86-64 baseline, so the
-//! default generic build uses it); elsewhere (or with the `portable-lanes` feature) they are
-//! a plain pair evaluated lane by lane.
+//! default generic build uses it: `sse2`); elsewhere (or with the `portable-lanes` feature)
+//! they are a plain pair evaluated lane by lane (`portable`). Both are compiled on x86-64,
+//! and a test compares every operation of the two, bit for bit, on ordinary and special
+//! values (`the_sse2_and_portable_lanes_give_the_same_bits`).
 //! Every operation is a correctly rounded IEEE operation applied to each lane, so both
 //! implementations give the same bits, and a lane gives the same bits as the scalar
 //! expression it mirrors. What changes with lanes is only the order of summation: each lane
@@ -11,8 +13,9 @@
 
 use std::ops::{Add, Div, Mul, Neg, Sub};
 
-#[cfg(all(target_arch = "x86_64", not(feature = "portable-lanes")))]
-mod imp {
+#[cfg(target_arch = "x86_64")]
+#[cfg_attr(feature = "portable-lanes", allow(dead_code))]
+mod sse2 {
     use std::arch::x86_64::*;
 
     /// Two f64 lanes.
@@ -95,8 +98,11 @@ mod imp {
     }
 }
 
-#[cfg(any(not(target_arch = "x86_64"), feature = "portable-lanes"))]
-mod imp {
+#[cfg_attr(
+    all(target_arch = "x86_64", not(feature = "portable-lanes")),
+    allow(dead_code)
+)]
+mod portable {
     /// Two f64 lanes.
     #[derive(Debug, Clone, Copy)]
     pub struct F64x2(pub(super) [f64; 2]);
@@ -182,7 +188,11 @@ mod imp {
     }
 }
 
-pub use imp::F64x2;
+#[cfg(all(target_arch = "x86_64", not(feature = "portable-lanes")))]
+pub use sse2::F64x2;
+
+#[cfg(any(not(target_arch = "x86_64"), feature = "portable-lanes"))]
+pub use portable::F64x2;
 
 impl F64x2 {
     /// Lane 0 plus lane 1.
@@ -282,5 +292,64 @@ mod tests {
             F64x2::new(f64::NAN, 1.0).max(F64x2::splat(0.0)).to_array(),
             [0.0, 1.0]
         );
+    }
+
+    /// Every operation of the SSE2 lanes against the lane-by-lane ones, on ordinary values,
+    /// signed zeros, subnormals, infinities and NaN: the two give the same bits, so a build
+    /// with either runs the same pair loops to the same bits.
+    #[cfg(target_arch = "x86_64")]
+    #[test]
+    fn the_sse2_and_portable_lanes_give_the_same_bits() {
+        use super::{portable::F64x2 as P, sse2::F64x2 as S};
+        let xs = [
+            0.3,
+            -1.7,
+            2.5e-300,
+            -1e300,
+            -0.0,
+            0.0,
+            7.25,
+            f64::MIN_POSITIVE,
+            f64::MIN_POSITIVE / 4.0,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            1.0 / 3.0,
+        ];
+        let same = |s: S, p: P, what: &str, a: f64, b: f64| {
+            let (s, p) = (s.to_array(), p.to_array());
+            for k in 0..2 {
+                // NaNs may differ in payload only where both are NaN
+                let equal = s[k].to_bits() == p[k].to_bits() || (s[k].is_nan() && p[k].is_nan());
+                assert!(
+                    equal,
+                    "{what} lane {k} for {a:e}, {b:e}: {} vs {}",
+                    s[k], p[k]
+                );
+            }
+        };
+        for &a in &xs {
+            for &b in &xs {
+                let (sl, sr, pl, pr) = (S::new(a, b), S::new(b, a), P::new(a, b), P::new(b, a));
+                same(sl.add(sr), pl.add(pr), "add", a, b);
+                same(sl.sub(sr), pl.sub(pr), "sub", a, b);
+                same(sl.mul(sr), pl.mul(pr), "mul", a, b);
+                same(sl.quotient(sr), pl.quotient(pr), "div", a, b);
+                same(sl.neg(), pl.neg(), "neg", a, b);
+                same(sl.sqrt(), pl.sqrt(), "sqrt", a, b);
+                same(sl.max(sr), pl.max(pr), "max", a, b);
+                same(sl.max(S::splat(0.0)), pl.max(P::splat(0.0)), "max 0", a, b);
+                let (s2, p2) = (S::splat(2.0), P::splat(2.0));
+                same(
+                    sl.where_greater(sr, s2),
+                    pl.where_greater(pr, p2),
+                    ">",
+                    a,
+                    b,
+                );
+                same(sl.where_less(sr, s2), pl.where_less(pr, p2), "<", a, b);
+                same(S::splat(a), P::splat(a), "splat", a, b);
+            }
+        }
     }
 }

@@ -11,6 +11,7 @@ mod determinism;
 mod fixed_volume;
 mod ftle;
 mod fuzz_inputs;
+mod minimal_case;
 mod pysph_agreement;
 mod restart;
 mod smoothing_lengths;

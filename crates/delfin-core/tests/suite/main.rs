@@ -3,7 +3,6 @@
 
 mod common;
 
-mod lanes;
 mod shift_tracking;
 mod smoothing_lengths;
 mod terms_delta;
