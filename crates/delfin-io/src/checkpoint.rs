@@ -1,8 +1,9 @@
 //! Checkpoint files for exact restart.
 //!
 //! A [`Checkpoint`] is a list of named sections, each a typed array (`f64`,
-//! `u64`, `u32`) or a UTF-8 text (e.g. the resolved case file), plus the name
-//! and version of the program that wrote it. Numbers are stored as raw
+//! `u64`, `u32`), a UTF-8 text (e.g. the resolved case file) or a typed record
+//! (any serde value with named fields, stored as CBOR: [`Checkpoint::put_typed`]),
+//! plus the name and version of the program that wrote it. Numbers are stored as raw
 //! little-endian bytes, so every `f64` comes back bit for bit (NaN payloads,
 //! `-0.0` and subnormals included). Files are written with [`atomic_write`],
 //! so a killed process never leaves a partial checkpoint under the final name.
@@ -16,18 +17,25 @@
 //! | 4 | format version (`u32`, [`FORMAT_VERSION`]) |
 //! | 8 | payload length in bytes (`u64`) |
 //! | 8 | header checksum: [`fnv1a64`] of the 20 bytes above |
-//! | payload | program (`u32` length + UTF-8), section count (`u64`), then per section: name (`u32` length + UTF-8), type tag (`u8`: 1 `f64`, 2 `u64`, 3 `u32`, 4 text), element count (`u64`; bytes for text), data |
+//! | payload | program (`u32` length + UTF-8), section count (`u64`), then per section: name (`u32` length + UTF-8), type tag (`u8`: 1 `f64`, 2 `u64`, 3 `u32`, 4 text, 5 record), element count (`u64`; bytes for text and records), data |
 //! | 8 | checksum: [`fnv1a64`] of everything before it |
 //!
 //! The first four fields (the framing) stay the same in every format version.
+//! Version 2 added the record sections (tag 5); a file of another version is
+//! refused, saying which version it is and which this program reads.
 //! The header checksum tells a truncated file (the header says more bytes
 //! follow than there are) from one whose length field is corrupt.
 
+mod decode;
+
 use crate::atomic_write;
+use decode::parse;
+use serde::de::DeserializeOwned;
+use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// The file format version this code writes and reads.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 const MAGIC: &[u8; 8] = b"DELFINCK";
 /// Magic, version, payload length, header checksum.
@@ -68,7 +76,7 @@ pub enum ErrorKind {
     BadMagic,
     /// The file uses another format version (the one given).
     #[error(
-        "unsupported checkpoint format version {0} (this program reads version {FORMAT_VERSION})"
+        "unsupported checkpoint format version {0} (this program reads version {FORMAT_VERSION}; a checkpoint of another format cannot be resumed: start the run again)"
     )]
     Version(u32),
     /// The file was written by another program or program version.
@@ -92,6 +100,15 @@ pub enum ErrorKind {
     /// No section has the name given.
     #[error("missing section `{0}`")]
     Missing(String),
+    /// A record section does not hold the fields its type has (one missing, or
+    /// of another kind).
+    #[error("section `{name}` is not what this program wrote: {message}")]
+    Record {
+        /// The section name.
+        name: String,
+        /// What does not fit.
+        message: String,
+    },
     /// The section exists but holds another type.
     #[error("section `{name}` holds {found}, not {wanted}")]
     WrongType {
@@ -117,6 +134,7 @@ enum Data {
     U64(Vec<u64>),
     U32(Vec<u32>),
     Text(String),
+    Record(Vec<u8>),
 }
 
 impl Data {
@@ -127,6 +145,7 @@ impl Data {
             Data::U64(v) => (2, "u64", v.len()),
             Data::U32(v) => (3, "u32", v.len()),
             Data::Text(s) => (4, "text", s.len()),
+            Data::Record(b) => (5, "record", b.len()),
         }
     }
 }
@@ -222,6 +241,47 @@ impl Checkpoint {
         self.put(name, Data::Text(text.to_owned()));
     }
 
+    /// Stores `value` as a record section (its serde form, as CBOR: every `f64` to
+    /// the bit), replacing one of the same name as [`Self::put_f64`].
+    ///
+    /// # Panics
+    /// If `value` cannot be serialised (a map with keys that are not strings).
+    pub fn put_typed<T: Serialize>(&mut self, name: &str, value: &T) {
+        let mut bytes = Vec::new();
+        ciborium::into_writer(value, &mut bytes).expect("a record serialises");
+        self.put(name, Data::Record(bytes));
+    }
+
+    /// The record section `name` as a `T`.
+    ///
+    /// # Errors
+    /// [`ErrorKind::Missing`], [`ErrorKind::WrongType`], or [`ErrorKind::Record`]
+    /// where the section does not hold a `T` (a field missing, unknown or of
+    /// another type).
+    pub fn typed<T: DeserializeOwned>(&self, name: &str) -> Result<T, CheckpointError> {
+        let bytes = match self.sections.iter().find(|(n, _)| n == name) {
+            Some((_, Data::Record(b))) => b,
+            Some((_, other)) => {
+                return Err(self.error(ErrorKind::WrongType {
+                    name: name.to_owned(),
+                    found: other.kind().1,
+                    wanted: "record",
+                }))
+            }
+            None => return Err(self.error(ErrorKind::Missing(name.to_owned()))),
+        };
+        ciborium::from_reader(bytes.as_slice()).map_err(|e| {
+            let message = match e {
+                ciborium::de::Error::Semantic(_, m) => m,
+                other => format!("{other:?}"),
+            };
+            self.error(ErrorKind::Record {
+                name: name.to_owned(),
+                message,
+            })
+        })
+    }
+
     fn error(&self, kind: ErrorKind) -> CheckpointError {
         match &self.origin {
             Some(p) => err(p, kind),
@@ -271,6 +331,7 @@ impl Checkpoint {
                 Data::U64(v) => v.iter().for_each(|x| out.extend(x.to_le_bytes())),
                 Data::U32(v) => v.iter().for_each(|x| out.extend(x.to_le_bytes())),
                 Data::Text(s) => out.extend_from_slice(s.as_bytes()),
+                Data::Record(b) => out.extend_from_slice(b),
             }
         }
         let payload_len = (out.len() - HEADER_LEN) as u64;
@@ -300,7 +361,7 @@ impl Checkpoint {
     /// [`ErrorKind::BadMagic`] or [`ErrorKind::Checksum`], never a wrong value.
     ///
     /// # Errors
-    /// Every [`ErrorKind`] except `Write`, `Missing` and `WrongType`.
+    /// Every [`ErrorKind`] except `Write`, `Missing`, `WrongType` and `Record`.
     pub fn read(path: &Path, expected_program: &str) -> Result<Checkpoint, CheckpointError> {
         let bytes = std::fs::read(path).map_err(|e| err(path, ErrorKind::Read(e)))?;
         let mut ck = parse(&bytes, expected_program).map_err(|k| err(path, k))?;
@@ -313,104 +374,4 @@ fn push_str(out: &mut Vec<u8>, s: &str) {
     let len = u32::try_from(s.len()).expect("checkpoint string longer than 4 GiB");
     out.extend_from_slice(&len.to_le_bytes());
     out.extend_from_slice(s.as_bytes());
-}
-
-fn le_u64(b: &[u8]) -> u64 {
-    u64::from_le_bytes(b.try_into().expect("8 bytes"))
-}
-
-/// Decodes little-endian elements of `N` bytes each.
-fn elements<const N: usize, T>(raw: &[u8], from: fn([u8; N]) -> T) -> Vec<T> {
-    let chunks = raw.chunks_exact(N);
-    chunks
-        .map(|c| from(c.try_into().expect("N bytes")))
-        .collect()
-}
-
-fn parse(bytes: &[u8], expected: &str) -> Result<Checkpoint, ErrorKind> {
-    let head = &bytes[..bytes.len().min(8)];
-    if head != &MAGIC[..head.len()] {
-        return Err(ErrorKind::BadMagic);
-    }
-    if bytes.len() < HEADER_LEN {
-        return Err(ErrorKind::Truncated);
-    }
-    if fnv1a64(&bytes[..20]) != le_u64(&bytes[20..28]) {
-        return Err(ErrorKind::Checksum);
-    }
-    let version = u32::from_le_bytes(bytes[8..12].try_into().expect("4 bytes"));
-    if version != FORMAT_VERSION {
-        return Err(ErrorKind::Version(version));
-    }
-    let payload_len = le_u64(&bytes[12..20]);
-    if ((bytes.len() - HEADER_LEN) as u64) < payload_len.saturating_add(8) {
-        return Err(ErrorKind::Truncated);
-    }
-    let end = HEADER_LEN + payload_len as usize;
-    if fnv1a64(&bytes[..end]) != le_u64(&bytes[end..end + 8]) {
-        return Err(ErrorKind::Checksum);
-    }
-    let bad = ErrorKind::Malformed;
-    if bytes.len() > end + 8 {
-        return Err(bad("bytes after the checksum".into()));
-    }
-    let mut r = Cursor(&bytes[HEADER_LEN..end]);
-    let program = r.string().ok_or_else(|| bad("bad program string".into()))?;
-    if program != expected {
-        let expected = expected.to_owned();
-        return Err(ErrorKind::Program {
-            found: program,
-            expected,
-        });
-    }
-    let count = r.u64().ok_or_else(|| bad("no section count".into()))?;
-    let mut ck = Checkpoint::new(&program);
-    for _ in 0..count {
-        let name = r.string().ok_or_else(|| bad("bad section name".into()))?;
-        let short = || bad(format!("section `{name}` runs past the end"));
-        let (tag, n) = r.take(1).zip(r.u64()).ok_or_else(short)?;
-        let size = match tag[0] {
-            1 | 2 => 8,
-            3 => 4,
-            4 => 1,
-            t => return Err(bad(format!("section `{name}` has unknown type tag {t}"))),
-        };
-        let len = n.checked_mul(size).and_then(|l| usize::try_from(l).ok());
-        let raw = len.and_then(|l| r.take(l)).ok_or_else(short)?;
-        let data = match tag[0] {
-            1 => Data::F64(elements(raw, f64::from_le_bytes)),
-            2 => Data::U64(elements(raw, u64::from_le_bytes)),
-            3 => Data::U32(elements(raw, u32::from_le_bytes)),
-            _ => Data::Text(
-                String::from_utf8(raw.to_vec())
-                    .map_err(|_| bad(format!("section `{name}` is not UTF-8")))?,
-            ),
-        };
-        if ck.names().any(|x| x == name) {
-            return Err(bad(format!("section `{name}` appears twice")));
-        }
-        ck.sections.push((name, data));
-    }
-    if !r.0.is_empty() {
-        return Err(bad("bytes after the last section".into()));
-    }
-    Ok(ck)
-}
-
-/// Reads from the front of a byte slice; `None` when too few bytes are left.
-struct Cursor<'a>(&'a [u8]);
-
-impl<'a> Cursor<'a> {
-    fn take(&mut self, n: usize) -> Option<&'a [u8]> {
-        let (a, b) = self.0.split_at_checked(n)?;
-        self.0 = b;
-        Some(a)
-    }
-    fn u64(&mut self) -> Option<u64> {
-        self.take(8).map(le_u64)
-    }
-    fn string(&mut self) -> Option<String> {
-        let len = u32::from_le_bytes(self.take(4)?.try_into().ok()?);
-        String::from_utf8(self.take(len as usize)?.to_vec()).ok()
-    }
 }

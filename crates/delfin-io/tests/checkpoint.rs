@@ -166,18 +166,91 @@ fn other_format_version_is_refused() {
     assert_eq!(&bytes[..8], b"DELFINCK");
     assert_eq!(bytes[8..12], FORMAT_VERSION.to_le_bytes());
     let mut b = bytes.clone();
-    b[8..12].copy_from_slice(&2u32.to_le_bytes());
+    b[8..12].copy_from_slice(&1u32.to_le_bytes());
     // Unpatched header checksum: reported as corruption.
     assert!(matches!(kind(read_bytes(&b)), Some(ErrorKind::Checksum)));
     let sum = fnv1a64(&b[..20]);
     b[20..28].copy_from_slice(&sum.to_le_bytes());
     let e = read_bytes(&b).unwrap_err();
-    assert!(matches!(e.kind, ErrorKind::Version(2)), "{e}");
+    assert!(matches!(e.kind, ErrorKind::Version(1)), "{e}");
     let msg = e.to_string();
     assert!(
-        msg.ends_with("unsupported checkpoint format version 2 (this program reads version 1)"),
+        msg.contains("unsupported checkpoint format version 1 (this program reads version 2;"),
         "{msg}"
     );
+    assert!(
+        msg.contains("start the run again") && !msg.contains('\n'),
+        "{msg}"
+    );
+}
+
+/// A record section of the kind the run's checkpoints hold.
+#[derive(Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+struct Body {
+    name: String,
+    centre: [f64; 2],
+    power: f64,
+    every: Option<f64>,
+    steps: u64,
+}
+
+#[test]
+fn record_sections_round_trip_every_bit_and_refuse_what_does_not_fit() {
+    let nan = f64::from_bits(0x7ff8_0000_dead_beef);
+    let bodies = vec![
+        Body {
+            name: "foil".into(),
+            centre: [-0.0, f64::MIN_POSITIVE / 8.0],
+            power: nan,
+            every: None,
+            steps: u64::MAX,
+        },
+        Body {
+            name: "tank".into(),
+            centre: [0.1, 1.0 / 3.0],
+            power: 1e300,
+            every: Some(0.25),
+            steps: 0,
+        },
+    ];
+    let mut ck = sample();
+    ck.put_typed("bodies", &bodies);
+    let (_d, p) = written(&ck);
+    let back = Checkpoint::read(&p, PROG).unwrap();
+    let read: Vec<Body> = back.typed("bodies").unwrap();
+    for (a, b) in read.iter().zip(&bodies) {
+        assert_eq!(bits(&a.centre), bits(&b.centre));
+        assert_eq!(a.power.to_bits(), b.power.to_bits());
+        assert_eq!((&a.name, a.every, a.steps), (&b.name, b.every, b.steps));
+    }
+    // a field missing, another type, another kind of section, no section
+    #[derive(serde::Serialize)]
+    struct Short {
+        name: String,
+    }
+    ck.put_typed(
+        "bodies",
+        &vec![Short {
+            name: "foil".into(),
+        }],
+    );
+    let e = ck.typed::<Vec<Body>>("bodies").unwrap_err();
+    assert!(matches!(e.kind, ErrorKind::Record { .. }), "{e}");
+    assert!(e.to_string().contains("`centre`"), "{e}");
+    ck.put_typed("bodies", &"text");
+    assert!(ck.typed::<Vec<Body>>("bodies").is_err());
+    assert!(matches!(
+        ck.typed::<Vec<Body>>("x").unwrap_err().kind,
+        ErrorKind::WrongType { .. }
+    ));
+    assert!(matches!(
+        ck.typed::<Vec<Body>>("none").unwrap_err().kind,
+        ErrorKind::Missing(_)
+    ));
+    assert!(matches!(
+        ck.f64s("bodies").unwrap_err().kind,
+        ErrorKind::WrongType { .. }
+    ));
 }
 
 #[test]
