@@ -6,6 +6,7 @@
 mod common;
 
 use common::{path_arg, pvd_datasets, run, stderr, tempdir};
+use delfin_cases::driver::checkpoint::records::{BodyRecord, Clock, RunSettings};
 use delfin_io::checkpoint::Checkpoint;
 use std::fs;
 use std::path::Path;
@@ -147,20 +148,20 @@ fn a_damaged_directory_or_checkpoint_is_refused_before_anything_is_written() {
         fs::write(d.join("checkpoint.bin"), bytes).unwrap();
     });
     // valid checksums, malformed content
-    case("`time`", &|d| {
-        edit_checkpoint(d, |c| c.put_f64("time", &[]))
+    case("`clock`", &|d| {
+        edit_checkpoint(d, |c| c.put_f64("clock", &[]))
     });
-    case("`steps`", &|d| {
-        edit_checkpoint(d, |c| c.put_u64("steps", &[]))
+    case("`clock`", &|d| {
+        edit_checkpoint(d, |c| c.put_typed("clock", &[0.5]))
     });
     case("NaN", &|d| {
-        edit_checkpoint(d, |c| c.put_f64("time", &[f64::NAN]))
+        edit_checkpoint(d, |c| c.put_typed("clock", &clock(f64::NAN, 10)))
     });
     case("-1", &|d| {
-        edit_checkpoint(d, |c| c.put_f64("time", &[-1.0]))
+        edit_checkpoint(d, |c| c.put_typed("clock", &clock(-1.0, 10)))
     });
     case("within the run", &|d| {
-        edit_checkpoint(d, |c| c.put_f64("time", &[5.0]))
+        edit_checkpoint(d, |c| c.put_typed("clock", &clock(5.0, 10)))
     });
     case("position", &|d| {
         edit_checkpoint(d, |c| {
@@ -182,8 +183,8 @@ fn a_damaged_directory_or_checkpoint_is_refused_before_anything_is_written() {
             c.put_f64("mass", &p[1..]);
         })
     });
-    case("run settings", &|d| {
-        edit_checkpoint(d, |c| c.put_f64("run_settings", &[-1.0, 1.0]))
+    case("checkpoint interval", &|d| {
+        edit_checkpoint(d, |c| c.put_typed("run", &settings(Some(-1.0))))
     });
 }
 
@@ -273,4 +274,78 @@ fn every_scheme_checkpoints_and_resumes() {
             "completed"
         );
     }
+}
+
+/// A checkpoint's clock at `time` after `steps` steps.
+fn clock(time: f64, steps: u64) -> Clock {
+    Clock { time, steps }
+}
+
+/// A checkpoint's run settings, with snapshots.
+fn settings(checkpoint_every: Option<f64>) -> RunSettings {
+    RunSettings {
+        checkpoint_every,
+        snapshots: true,
+    }
+}
+
+#[test]
+fn forged_checkpoints_are_refused_before_anything_is_written() {
+    let dir = tempdir();
+    let base = dir.path().join("base");
+    checkpointed("cavity", "2", &base);
+    let mut k = 0;
+    let mut case = |mention: &str, forge: &dyn Fn(&mut Checkpoint)| {
+        k += 1;
+        let d = dir.path().join(format!("f{k}"));
+        copy(&base, &d);
+        edit_checkpoint(&d, forge);
+        refused(&d, mention);
+    };
+    // a step count that would wrap (and move the re-sorts every 50 steps)
+    case("step count", &|c| {
+        let t: Clock = c.typed("clock").unwrap();
+        c.put_typed("clock", &clock(t.time, u64::MAX));
+    });
+    case("id", &|c| {
+        let mut ids = c.u64s("id").unwrap().to_vec();
+        ids[1] = ids[0];
+        c.put_u64("id", &ids);
+    });
+    case("checkpoint interval", &|c| {
+        c.put_typed("run", &settings(Some(f64::NAN)))
+    });
+    // a body without its power (as the checkpoints before the power was kept)
+    case("power", &|c| {
+        let bodies: Vec<BodyRecord> = c.typed("bodies").unwrap();
+        let json: Vec<serde_json::Value> = bodies
+            .iter()
+            .map(|b| {
+                let mut v = serde_json::to_value(b).unwrap();
+                v["loads"].as_object_mut().unwrap().remove("power");
+                v
+            })
+            .collect();
+        c.put_typed("bodies", &json);
+    });
+    case("`bodies`", &|c| {
+        let mut bodies: Vec<BodyRecord> = c.typed("bodies").unwrap();
+        bodies.pop();
+        c.put_typed("bodies", &bodies);
+    });
+}
+
+#[test]
+fn a_checkpoint_of_the_earlier_format_is_refused_saying_why() {
+    let dir = tempdir();
+    let base = dir.path().join("base");
+    checkpointed("cavity", "2", &base);
+    // the same bytes under format version 1 (the header checksum made good)
+    let path = base.join("checkpoint.bin");
+    let mut bytes = fs::read(&path).unwrap();
+    bytes[8..12].copy_from_slice(&1u32.to_le_bytes());
+    let sum = delfin_io::checkpoint::fnv1a64(&bytes[..20]);
+    bytes[20..28].copy_from_slice(&sum.to_le_bytes());
+    fs::write(&path, bytes).unwrap();
+    refused(&base, "format version 1");
 }

@@ -1,21 +1,39 @@
 //! Checkpoints of a run with walls and bodies, for an exact restart: the fluid's arrays in
 //! their current order, the clock, every body's state, step loads and impulse since the last
 //! output, the scheme's carried state (time-step bound, shift statistics) and the resolved
-//! case file. The file format
-//! (`delfin_io::checkpoint`) is versioned and checksummed, and written atomically.
+//! case file. The file format (`delfin_io::checkpoint`) is versioned and checksummed, and
+//! written atomically; the run's settings, clock and bodies are typed sections
+//! ([`records`]), the per-particle arrays typed arrays.
 //!
 //! At every checkpoint the neighbour lists are invalidated, in the running simulation as in a
 //! resumed one, so both visit neighbours in the same order from there on: a resumed run ends
 //! bitwise identical to an uninterrupted one.
 
+pub mod records;
+
 use crate::case::error::CaseError;
 use crate::driver::DriverOptions;
-use delfin_core::{BodyState, Loads, Simulation};
-use delfin_io::checkpoint::Checkpoint;
+use delfin_core::Simulation;
+use delfin_io::checkpoint::{Checkpoint, CheckpointError};
+use records::{BodyRecord, Clock, RunSettings};
 use std::path::Path;
 
 /// Name of the checkpoint file in a run directory.
 pub const FILE: &str = "checkpoint.bin";
+
+/// The section of the resolved case file.
+const CASE: &str = "case";
+/// The typed section of [`RunSettings`].
+const RUN: &str = "run";
+/// The typed section of the [`Clock`].
+const CLOCK: &str = "clock";
+/// The typed section of the [`BodyRecord`]s, in the case's order.
+const BODIES: &str = "bodies";
+/// The scheme's carried state (its own layout, `Scheme::restart_state`).
+const SCHEME: &str = "scheme";
+/// The positions the neighbour lists were built from (absent where the lists were due to be
+/// rebuilt: the resume builds fresh ones).
+const NEIGHBOUR_REFERENCE: &str = "neighbour_reference";
 
 /// The program string a checkpoint records and requires.
 pub fn program() -> String {
@@ -51,18 +69,18 @@ pub fn write(
     resolved: &str,
     options: &DriverOptions,
 ) -> Result<(), CaseError> {
-    let state = sim.scheme().restart_state();
     let mut c = Checkpoint::new(&program());
-    c.put_text("case", resolved);
-    c.put_f64(
-        "run_settings",
-        &[
-            options.checkpoint_every.unwrap_or(f64::NAN),
-            if options.snapshots { 1.0 } else { 0.0 },
-        ],
-    );
-    c.put_f64("time", &[sim.time()]);
-    c.put_u64("steps", &[sim.steps()]);
+    c.put_text(CASE, resolved);
+    let settings = RunSettings {
+        checkpoint_every: options.checkpoint_every,
+        snapshots: options.snapshots,
+    };
+    let clock = Clock {
+        time: sim.time(),
+        steps: sim.steps(),
+    };
+    c.put_typed(RUN, &settings);
+    c.put_typed(CLOCK, &clock);
     let f = &sim.fluid;
     c.put_f64("position", &flat(&f.position));
     c.put_f64("velocity", &flat(&f.velocity));
@@ -74,34 +92,21 @@ pub fn write(
     if let Some(shift) = &f.accumulated_shift {
         c.put_f64("accumulated_shift", &flat(shift));
     }
-    let mut bodies = Vec::new();
-    for b in sim.boundary.bodies() {
-        let s = &b.state;
-        bodies.extend_from_slice(&s.centre);
-        bodies.push(s.orientation);
-        bodies.extend_from_slice(&s.velocity);
-        bodies.push(s.angular_velocity);
-        bodies.extend_from_slice(&s.acceleration);
-        bodies.push(s.angular_acceleration);
-        bodies.extend_from_slice(&b.loads.force);
-        bodies.push(b.loads.torque);
-    }
-    c.put_f64("bodies", &bodies);
-    let mut impulses = Vec::new();
-    for b in sim.boundary.bodies() {
-        impulses.extend_from_slice(&b.impulse.force);
-        impulses.push(b.impulse.torque);
-        impulses.push(b.impulse_duration);
-    }
-    c.put_f64("impulses", &impulses);
-    let powers: Vec<f64> = sim
+    let bodies: Vec<BodyRecord> = sim
         .boundary
         .bodies()
         .iter()
-        .flat_map(|b| [b.loads.power, b.impulse.power])
+        .map(|b| {
+            BodyRecord::new(
+                &b.name,
+                &b.state,
+                &b.loads,
+                (&b.impulse, b.impulse_duration),
+            )
+        })
         .collect();
-    c.put_f64(POWERS, &powers);
-    c.put_f64("scheme", &state);
+    c.put_typed(BODIES, &bodies);
+    c.put_f64(SCHEME, &sim.scheme().restart_state());
     // the positions the neighbour lists were built from: a resume rebuilds the same lists,
     // so writing a checkpoint leaves the run as it is
     if let Some(reference) = sim.neighbour_reference() {
@@ -112,73 +117,30 @@ pub fn write(
     Ok(())
 }
 
-/// The section holding the positions the neighbour lists were built from (absent where the
-/// lists were due to be rebuilt, and in checkpoints of earlier builds, which forced a rebuild
-/// after writing: both resume with fresh lists).
-const NEIGHBOUR_REFERENCE: &str = "neighbour_reference";
+fn io(e: CheckpointError) -> CaseError {
+    CaseError::Checkpoint(e.to_string())
+}
 
-/// Per body: the step power and the work summed since the last output (absent in
-/// checkpoints of earlier builds, whose runs resume with both zero).
-const POWERS: &str = "powers";
-
-const BODY_VALUES: usize = 12;
-/// Per body: impulse (force, torque) and the time it was summed over.
-const IMPULSE_VALUES: usize = 4;
+fn bad(path: &Path, what: String) -> CaseError {
+    CaseError::Checkpoint(format!("{}: {what}", path.display()))
+}
 
 /// The resolved case file, checkpoint interval and snapshot switch stored in a checkpoint.
 pub fn run_settings(path: &Path) -> Result<(String, Option<f64>, bool), CaseError> {
-    let err = |e: delfin_io::checkpoint::CheckpointError| CaseError::Checkpoint(e.to_string());
-    let c = Checkpoint::read(path, &program()).map_err(err)?;
-    let text = c.text("case").map_err(err)?.to_string();
-    let s = c.f64s("run_settings").map_err(err)?;
-    if s.len() != 2 {
-        return Err(CaseError::Checkpoint(format!(
-            "{}: malformed run settings",
-            path.display()
-        )));
-    }
-    let every = (!s[0].is_nan()).then_some(s[0]);
-    if every.is_some_and(|e| !(e.is_finite() && e > 0.0)) || !(s[1] == 0.0 || s[1] == 1.0) {
-        return Err(CaseError::Checkpoint(format!(
-            "{}: malformed run settings",
-            path.display()
-        )));
-    }
-    Ok((text, every, s[1] != 0.0))
+    let c = Checkpoint::read(path, &program()).map_err(io)?;
+    let text = c.text(CASE).map_err(io)?.to_string();
+    let s: RunSettings = c.typed(RUN).map_err(io)?;
+    s.check().map_err(|e| bad(path, e))?;
+    Ok((text, s.checkpoint_every, s.snapshots))
 }
 
-/// Section `name` of `c`, checked to hold `width` values for each of `count` bodies.
-fn per_body<'a>(
-    path: &Path,
-    c: &'a Checkpoint,
-    name: &str,
-    width: usize,
-    count: usize,
-) -> Result<&'a [f64], CaseError> {
-    let values = c
-        .f64s(name)
-        .map_err(|e| CaseError::Checkpoint(e.to_string()))?;
-    if values.len() != width * count {
-        return Err(CaseError::Checkpoint(format!(
-            "{}: section `{name}` holds {} values, the case's {count} bodies need {}",
-            path.display(),
-            values.len(),
-            width * count
-        )));
-    }
-    Ok(values)
-}
-
-/// The one value of section `name`.
-fn single<T: Copy>(path: &Path, values: &[T], name: &str) -> Result<T, CaseError> {
-    match values {
-        [v] => Ok(*v),
-        _ => Err(CaseError::Checkpoint(format!(
-            "{}: section `{name}` holds {} values, not 1",
-            path.display(),
-            values.len()
-        ))),
-    }
+/// Rewrites the resolved case file the checkpoint at `path` holds (atomically), leaving the
+/// rest as it is: a resume to another end time makes the checkpoint the new end's, as
+/// `case.toml` is, so that the directory resumes again.
+pub fn set_case(path: &Path, resolved: &str) -> Result<(), CaseError> {
+    let mut c = Checkpoint::read(path, &program()).map_err(io)?;
+    c.put_text(CASE, resolved);
+    c.write(path).map_err(io)
 }
 
 /// Checks that every value of section `name` satisfies `ok` (described by `what`).
@@ -191,29 +153,24 @@ fn all(
 ) -> Result<(), CaseError> {
     match values.iter().position(|&v| !ok(v)) {
         None => Ok(()),
-        Some(i) => Err(CaseError::Checkpoint(format!(
-            "{}: section `{name}` value {i} is {}, not {what}",
-            path.display(),
-            values[i]
-        ))),
+        Some(i) => Err(bad(
+            path,
+            format!("section `{name}` value {i} is {}, not {what}", values[i]),
+        )),
     }
 }
 
 /// Restores `sim` (built from the same case) from the checkpoint at `path`; returns its time.
-/// Every section is checked first: one time (finite, ≥ 0) and step count, fluid arrays of one
-/// length with finite values (positive densities, masses and smoothing lengths, positions
-/// within three times the case's box), finite body states.
+/// Every section is checked first: the run settings and clock (a finite time ≥ 0, at most
+/// [`records::MAX_STEPS`] steps), fluid arrays of one length with finite values (positive
+/// densities, masses and smoothing lengths, positions within three times the case's box,
+/// distinct ids), one finite record per body of the case, by name.
 pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
-    let err = |e: delfin_io::checkpoint::CheckpointError| CaseError::Checkpoint(e.to_string());
-    let c = Checkpoint::read(path, &program()).map_err(err)?;
-    let time = single(path, c.f64s("time").map_err(err)?, "time")?;
-    if !(time.is_finite() && time >= 0.0) {
-        return Err(CaseError::Checkpoint(format!(
-            "{}: its time {time} is not a finite time ≥ 0",
-            path.display()
-        )));
-    }
-    let steps = single(path, c.u64s("steps").map_err(err)?, "steps")?;
+    let c = Checkpoint::read(path, &program()).map_err(io)?;
+    let settings: RunSettings = c.typed(RUN).map_err(io)?;
+    settings.check().map_err(|e| bad(path, e))?;
+    let clock: Clock = c.typed(CLOCK).map_err(io)?;
+    clock.check().map_err(|e| bad(path, e))?;
     let finite = |v: f64| v.is_finite();
     let positive = |v: f64| v.is_finite() && v > 0.0;
     let (lo, hi) = (sim.domain.lower, sim.domain.upper);
@@ -225,12 +182,12 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
             })
         })
     };
-    let raw = c.f64s("position").map_err(err)?;
+    let raw = c.f64s("position").map_err(io)?;
     if raw.is_empty() || !inside(raw) {
-        return Err(CaseError::Checkpoint(format!(
-            "{}: section `position` is empty or has a position outside the case's box",
-            path.display()
-        )));
+        return Err(bad(
+            path,
+            "section `position` is empty or has a position outside the case's box".into(),
+        ));
     }
     for (name, what, ok) in [
         ("velocity", "finite", &finite as &dyn Fn(f64) -> bool),
@@ -238,22 +195,51 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
         ("pressure", "finite", &finite),
         ("mass", "a finite number > 0", &positive),
         ("smoothing_length", "a finite number > 0", &positive),
-        ("bodies", "finite", &finite),
-        ("impulses", "finite", &finite),
     ] {
-        all(path, c.f64s(name).map_err(err)?, name, what, ok)?;
+        all(path, c.f64s(name).map_err(io)?, name, what, ok)?;
+    }
+    let ids = c.u64s("id").map_err(io)?;
+    let mut sorted = ids.to_vec();
+    sorted.sort_unstable();
+    if let Some(w) = sorted.windows(2).find(|w| w[0] == w[1]) {
+        return Err(bad(
+            path,
+            format!("section `id` holds the particle id {} twice", w[0]),
+        ));
+    }
+    let bodies: Vec<BodyRecord> = c.typed(BODIES).map_err(io)?;
+    let names: Vec<String> = sim
+        .boundary
+        .bodies()
+        .iter()
+        .map(|b| b.name.clone())
+        .collect();
+    if bodies.len() != names.len() {
+        return Err(bad(
+            path,
+            format!(
+                "section `{BODIES}` holds {} bodies, the case has {}",
+                bodies.len(),
+                names.len()
+            ),
+        ));
+    }
+    for (record, name) in bodies.iter().zip(&names) {
+        record
+            .check(name)
+            .map_err(|e| bad(path, format!("section `{BODIES}`: {e}")))?;
     }
     let position = unflat::<2>(raw, "position")?;
     let n = position.len();
     // the count may differ from the one the case builds (particles inserted or removed)
     let f = &mut sim.fluid;
     f.position = position;
-    f.velocity = unflat::<2>(c.f64s("velocity").map_err(err)?, "velocity")?;
-    f.density = c.f64s("density").map_err(err)?.to_vec();
-    f.pressure = c.f64s("pressure").map_err(err)?.to_vec();
-    f.mass = c.f64s("mass").map_err(err)?.to_vec();
-    f.smoothing_length = c.f64s("smoothing_length").map_err(err)?.to_vec();
-    f.id = c.u64s("id").map_err(err)?.to_vec();
+    f.velocity = unflat::<2>(c.f64s("velocity").map_err(io)?, "velocity")?;
+    f.density = c.f64s("density").map_err(io)?.to_vec();
+    f.pressure = c.f64s("pressure").map_err(io)?.to_vec();
+    f.mass = c.f64s("mass").map_err(io)?.to_vec();
+    f.smoothing_length = c.f64s("smoothing_length").map_err(io)?.to_vec();
+    f.id = ids.to_vec();
     let lengths = [
         f.velocity.len(),
         f.density.len(),
@@ -263,91 +249,57 @@ pub fn restore(path: &Path, sim: &mut Simulation<2>) -> Result<f64, CaseError> {
         f.id.len(),
     ];
     if lengths.iter().any(|&l| l != n) {
-        return Err(CaseError::Checkpoint(format!(
-            "{}: fluid arrays of unequal length",
-            path.display()
-        )));
+        return Err(bad(path, "fluid arrays of unequal length".into()));
     }
     // the shifts are tracked where the case asks for them (the same case file)
     let stored = c.has("accumulated_shift");
     match (f.accumulated_shift.is_some(), stored) {
         (true, true) => {
-            let raw = c.f64s("accumulated_shift").map_err(err)?;
+            let raw = c.f64s("accumulated_shift").map_err(io)?;
             all(path, raw, "accumulated_shift", "finite", finite)?;
             let shift = unflat::<2>(raw, "accumulated_shift")?;
             if shift.len() != n {
-                return Err(CaseError::Checkpoint(format!(
-                    "{}: fluid arrays of unequal length",
-                    path.display()
-                )));
+                return Err(bad(path, "fluid arrays of unequal length".into()));
             }
             f.accumulated_shift = Some(shift);
         }
         (false, false) => {}
         (tracked, _) => {
-            return Err(CaseError::Checkpoint(format!(
-                "{}: the case {} the fluid's shifts but the checkpoint {} them",
-                path.display(),
-                if tracked { "tracks" } else { "does not track" },
-                if tracked { "lacks" } else { "holds" },
-            )));
+            return Err(bad(
+                path,
+                format!(
+                    "the case {} the fluid's shifts but the checkpoint {} them",
+                    if tracked { "tracks" } else { "does not track" },
+                    if tracked { "lacks" } else { "holds" },
+                ),
+            ));
         }
     }
     // size the work arrays for the checkpoint's particles and their smoothing lengths
-    sim.resize()
-        .map_err(|e| CaseError::Checkpoint(format!("{}: {e}", path.display())))?;
-    let count = sim.boundary.bodies().len();
-    let bodies = per_body(path, &c, "bodies", BODY_VALUES, count)?;
-    let powers = if c.has(POWERS) {
-        let p = per_body(path, &c, POWERS, 2, count)?;
-        all(path, p, POWERS, "finite", finite)?;
-        p.to_vec()
-    } else {
-        vec![0.0; 2 * count]
-    };
-    for (k, v) in bodies.chunks_exact(BODY_VALUES).enumerate() {
-        let state = BodyState {
-            centre: [v[0], v[1]],
-            orientation: v[2],
-            velocity: [v[3], v[4]],
-            angular_velocity: v[5],
-            acceleration: [v[6], v[7]],
-            angular_acceleration: v[8],
-        };
-        let loads = Loads {
-            force: [v[9], v[10]],
-            torque: v[11],
-            power: powers[2 * k],
-        };
-        sim.boundary.restore_state(k, state, loads);
+    sim.resize().map_err(|e| bad(path, e.to_string()))?;
+    for (k, b) in bodies.iter().enumerate() {
+        sim.boundary.restore_state(k, b.state(), b.loads.into());
+        sim.boundary
+            .restore_impulse(k, b.impulse.into(), b.impulse_duration);
     }
-    let impulses = per_body(path, &c, "impulses", IMPULSE_VALUES, count)?;
-    for (k, v) in impulses.chunks_exact(IMPULSE_VALUES).enumerate() {
-        let impulse = Loads {
-            force: [v[0], v[1]],
-            torque: v[2],
-            power: powers[2 * k + 1],
-        };
-        sim.boundary.restore_impulse(k, impulse, v[3]);
-    }
-    let state = c.f64s("scheme").map_err(err)?;
+    let state = c.f64s(SCHEME).map_err(io)?;
     if !sim.scheme_mut().restore_restart_state(state) {
-        return Err(CaseError::Checkpoint(format!(
-            "{}: the scheme state does not fit this scheme",
-            path.display()
-        )));
+        return Err(bad(
+            path,
+            "the scheme state does not fit this scheme".into(),
+        ));
     }
-    sim.set_clock(time, steps);
+    sim.set_clock(clock.time, clock.steps);
     if c.has(NEIGHBOUR_REFERENCE) {
-        let raw = c.f64s(NEIGHBOUR_REFERENCE).map_err(err)?;
+        let raw = c.f64s(NEIGHBOUR_REFERENCE).map_err(io)?;
         all(path, raw, NEIGHBOUR_REFERENCE, "finite", finite)?;
         let reference = unflat::<2>(raw, NEIGHBOUR_REFERENCE)?;
         sim.restore_neighbours(&reference)
-            .map_err(|e| CaseError::Checkpoint(format!("{}: {e}", path.display())))?;
+            .map_err(|e| bad(path, e.to_string()))?;
     } else {
         sim.invalidate_neighbours();
     }
     let domain = sim.domain;
-    sim.boundary.place(&domain, time);
-    Ok(time)
+    sim.boundary.place(&domain, clock.time);
+    Ok(clock.time)
 }
