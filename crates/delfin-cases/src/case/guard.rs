@@ -125,6 +125,35 @@ pub fn check_length(
     Ok(())
 }
 
+/// Refuses `jobs` runs at once whose memory estimates (their [`Footprint`]s' particles), for
+/// the `jobs` largest together, exceed the machine's memory (unless `limits.allow_large`):
+/// `delfin sweep --jobs`.
+pub fn check_concurrent(particles: &[f64], jobs: usize, limits: Limits) -> Result<(), CaseError> {
+    if limits.allow_large {
+        return Ok(());
+    }
+    concurrent(particles, jobs, machine_memory())
+}
+
+/// [`check_concurrent`] against a memory of `have` bytes (None: unknown, accepted).
+fn concurrent(particles: &[f64], jobs: usize, have: Option<f64>) -> Result<(), CaseError> {
+    let Some(have) = have else {
+        return Ok(());
+    };
+    let mut sizes = particles.to_vec();
+    sizes.sort_by(|a, b| b.total_cmp(a));
+    let at_once = jobs.min(sizes.len());
+    let need: f64 = sizes[..at_once].iter().sum::<f64>() * BYTES_PER_PARTICLE;
+    if at_once > 1 && (need.is_nan() || need > have) {
+        return Err(CaseError::Refused(format!(
+            "--jobs {jobs}: {at_once} runs at once ask for about {}, more than this machine's {} (give fewer --jobs, or pass --allow-large to run anyway)",
+            bytes(need),
+            bytes(have)
+        )));
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -138,5 +167,29 @@ mod tests {
         assert!(check_length(0.0, 2.0, 1e-4, 1e-300, l).is_err());
         assert!(check_length(0.0, 2.0, 1e-4, 1e-300, Limits::NONE).is_ok());
         assert_eq!(bytes(3.2e9), "3.2 GB");
+    }
+
+    #[test]
+    fn runs_at_once_are_refused_above_the_memory_together() {
+        // two runs of 1e6 particles (about 1 GB each) against 1.5 GB
+        let two = [1e6, 1e6, 1e3];
+        assert!(concurrent(&two, 1, Some(1.5e9)).is_ok());
+        let e = concurrent(&two, 2, Some(1.5e9)).unwrap_err().to_string();
+        assert!(
+            e.contains("--jobs 2") && e.contains("2 runs at once"),
+            "{e}"
+        );
+        // --jobs beyond the runs counts the runs
+        assert!(concurrent(&[1e6], 64, Some(1.5e9)).is_ok());
+        assert!(concurrent(&two, 64, None).is_ok());
+        assert!(check_concurrent(
+            &[1e30, 1e30],
+            2,
+            Limits {
+                allow_large: true,
+                ..Limits::default()
+            }
+        )
+        .is_ok());
     }
 }

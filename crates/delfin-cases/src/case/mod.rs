@@ -52,6 +52,13 @@ pub trait Monitor {
     fn after_output(&mut self, _dir: &Path, _sim: &Simulation<2>) -> Result<(), CaseError> {
         Ok(())
     }
+    /// Called on a resume from the checkpoint at time `t`, before any file of the run
+    /// directory `dir` changes: reads back and checks what the monitor's own files carry over
+    /// the checkpoint (the swimmer's FTLE reference configuration); an error refuses the
+    /// resume. Nothing by default.
+    fn resume(&mut self, _dir: &Path, _t: f64) -> Result<(), CaseError> {
+        Ok(())
+    }
     /// A case's own reason to end the run at this output (a body about to leave its tank,
     /// say): the run then stops as an unstable one does, with its outputs kept, its summary
     /// written, this diagnostic in `run.json` and the status `halted`.
@@ -126,6 +133,13 @@ pub trait Case: Send + Sync {
     /// the next run into the directory clears them too. None by default.
     fn files(&self) -> &'static [&'static str] {
         &[]
+    }
+
+    /// The case's numbered files (patterns of [`files`](Self::files) with `{n}`) that a run
+    /// ending at `tf` does not reach, each pattern with the first number past that end: a
+    /// resume to an earlier end removes the old run's files from there on. None by default.
+    fn numbered_past(&self, _tf: f64) -> Vec<(&'static str, u64)> {
+        Vec::new()
     }
 
     /// Entries the run record gains at the start of a run.

@@ -2,9 +2,11 @@
 //! `LockFileEx` on Windows) for as long as a run or resume writes into the directory, and
 //! naming the process that holds it. The operating system releases the lock when the process
 //! ends however it ends, so the file a killed run leaves behind is recognisably stale (it is
-//! not locked) and the next run simply takes it over. The file itself is never removed:
-//! removing a lock file while another process opens it would let two processes hold locks on
-//! two different files.
+//! not locked) and the next run simply takes it over. The file itself is never removed from
+//! a run directory: removing a lock file while another process opens it would let two
+//! processes hold locks on two different files. A lock file that is a symbolic link, or
+//! anything but a plain file, is refused before it is opened (it would write the holder's name
+//! into whatever the link names), and the file opened must be the one looked at.
 
 use crate::case::error::CaseError;
 use std::fs::{File, OpenOptions};
@@ -31,6 +33,19 @@ impl RunLock {
             path: dir.to_path_buf(),
             source,
         };
+        let not_a_lock = |what: &str| {
+            CaseError::Refused(format!(
+                "{} is {what}, not a lock file of delfin's: remove it, or choose another --out",
+                path.display()
+            ))
+        };
+        let before = match std::fs::symlink_metadata(&path) {
+            Ok(m) if m.file_type().is_symlink() => return Err(not_a_lock("a symbolic link")),
+            Ok(m) if !m.is_file() => return Err(not_a_lock("not a plain file")),
+            Ok(m) => Some(m),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => None,
+            Err(e) => return Err(output(e)),
+        };
         let mut file = OpenOptions::new()
             .read(true)
             .write(true)
@@ -38,6 +53,12 @@ impl RunLock {
             .truncate(false)
             .open(&path)
             .map_err(output)?;
+        // the file opened is the one looked at (not a link put in its place meanwhile)
+        let opened = file.metadata().map_err(output)?;
+        let now = std::fs::symlink_metadata(&path).map_err(output)?;
+        if !same_file(&opened, &now) || before.is_some_and(|b| !same_file(&b, &now)) {
+            return Err(not_a_lock("replaced while it was opened"));
+        }
         match fs4::FileExt::try_lock(&file) {
             Ok(()) => {}
             Err(fs4::TryLockError::WouldBlock) => {
@@ -67,6 +88,20 @@ impl RunLock {
     /// The lock file.
     pub fn path(&self) -> &Path {
         &self.path
+    }
+}
+
+/// Whether two metadata describe the same file (Unix: device and inode; elsewhere: both plain
+/// files).
+fn same_file(a: &std::fs::Metadata, b: &std::fs::Metadata) -> bool {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        a.dev() == b.dev() && a.ino() == b.ino() && b.file_type().is_file()
+    }
+    #[cfg(not(unix))]
+    {
+        a.is_file() && b.is_file() && !b.file_type().is_symlink()
     }
 }
 

@@ -37,7 +37,7 @@ pub(super) fn of_run(case: &dyn Case, series: &str, bodies: &[String]) -> Vec<St
 }
 
 /// Whether `pattern` is one a manifest may hold: a plain name, or a folder and a name, of
-/// letters, digits and `._-=` with at most one `{n}`, and neither part `.` or `..` (a forged
+/// letters, digits and `._-=+~` (the characters of a sweep's run names) with at most one `{n}`, and neither part `.` or `..` (a forged
 /// `run.json` cannot make a run remove anything outside its directory).
 pub(super) fn valid(pattern: &str) -> bool {
     let parts: Vec<&str> = pattern.split('/').collect();
@@ -49,7 +49,7 @@ pub(super) fn valid(pattern: &str) -> bool {
                 && *p != ".."
                 && p.replace("{n}", "")
                     .chars()
-                    .all(|c| c.is_ascii_alphanumeric() || "._-=".contains(c))
+                    .all(|c| c.is_ascii_alphanumeric() || "._-=+~".contains(c))
         })
         && (parts.len() == 1 || !parts[0].contains("{n}"))
 }
@@ -142,6 +142,38 @@ pub(super) fn remove(out: &Path, patterns: &[String], files: bool) -> Result<(),
     Ok(())
 }
 
+/// Removes from `out` the files matching `pattern` (a pattern with `{n}`) numbered `from` or
+/// more: the tail of a run past what a resume keeps.
+pub(super) fn remove_numbered(out: &Path, pattern: &str, from: u64) -> Result<(), CaseError> {
+    let (folder, name) = pattern.split_once('/').unwrap_or(("", pattern));
+    let Some((head, tail)) = name.split_once("{n}") else {
+        return Ok(());
+    };
+    if !valid(pattern) {
+        return Ok(());
+    }
+    let dir = out.join(folder);
+    let Ok(entries) = std::fs::read_dir(&dir) else {
+        return Ok(());
+    };
+    for entry in entries.flatten() {
+        let file = entry.file_name();
+        let file = file.to_string_lossy();
+        let number = file
+            .strip_prefix(head)
+            .and_then(|r| r.strip_suffix(tail))
+            .filter(|n| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit()));
+        let is_file = entry.file_type().is_ok_and(|t| t.is_file());
+        // a number too long for 64 bits is past any end
+        if let (true, Some(n)) = (is_file, number) {
+            if n.parse::<u64>().map_or(true, |n| n >= from) {
+                std::fs::remove_file(entry.path()).map_err(CaseError::io(entry.path()))?;
+            }
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -175,6 +207,7 @@ mod tests {
             "frames/vorticity_{n}.png",
             "fluid_{n}.vtu",
             "re=100",
+            "re=1e+3_s=a~b",
         ] {
             assert!(valid(ok), "{ok}");
         }

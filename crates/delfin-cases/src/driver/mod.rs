@@ -24,8 +24,11 @@ mod manifest;
 mod output;
 mod record;
 mod resume;
+mod study;
 
 pub use lock::{RunLock, LOCK_FILE};
+pub use resume::check_extension;
+pub use study::{StudyDir, STUDY_FILE};
 
 pub use output::{BODIES_HEADER, FLUID_HEADER, SHIFT_HEADER};
 
@@ -68,6 +71,24 @@ pub fn prepare_output(dir: &Path) -> Result<(), CaseError> {
     std::fs::write(&probe, b"").map_err(err)?;
     std::fs::remove_file(&probe).map_err(err)?;
     Ok(())
+}
+
+/// Checks that `case` can start within `limits`, writing nothing: its memory estimate, its
+/// set-up, and the steps and outputs its run would take from its first time step
+/// ([`crate::case::guard`]), as a fresh run checks them before it writes. `delfin sweep`
+/// checks every run so before the first starts.
+pub fn check_start(case: &dyn Case, limits: Limits) -> Result<(), CaseError> {
+    crate::case::guard::check_size(case, limits)?;
+    let Setup {
+        parameters,
+        fluid,
+        boundary,
+        domain,
+        tf,
+        output_interval,
+    } = case.setup()?;
+    let sim = Simulation::with_boundary(parameters, fluid, boundary, domain)?;
+    crate::case::guard::check_length(0.0, tf, sim.time_step(), output_interval, limits)
 }
 
 /// Runs `case` from its start, or with `resume` from the checkpoint in `options.out`, into
@@ -202,28 +223,37 @@ fn run_in_pool(
         path: out.clone(),
         source,
     })?;
+    if !resume {
+        // a run never shares a directory with a study (checked again under the lock)
+        study::refuse_run_in_study(out)?;
+    }
     // held until the run ends: a second run or resume into the directory is refused
     let _lock = RunLock::acquire(out)?;
     let plan = if resume {
-        let plan = check_resume(
-            out,
-            &mut sim,
+        let check = resume::Check {
             saved,
             tf,
-            monitor.as_ref(),
-            &names,
+            names: &names,
             shifting,
-            options.snapshots,
-        )?;
+            snapshots: options.snapshots,
+        };
+        let plan = check.run(out, &mut sim, monitor.as_mut())?;
         // everything is checked: from here on the directory is written
         manifest::remove(out, &files, false)?;
-        if plan.restore_case || matches!(start, Start::Extend(_)) {
+        resume::remove_tail(out, &plan, &names, case, tf)?;
+        let extend = matches!(start, Start::Extend(_));
+        if extend {
+            // the checkpoint takes the new end as case.toml does: the directory resumes again
+            checkpoint::set_case(&out.join(checkpoint::FILE), &resolved)?;
+        }
+        if plan.restore_case || extend {
             let case_path = out.join("case.toml");
             delfin_io::atomic_write(&case_path, resolved.as_bytes())
                 .map_err(CaseError::io(&case_path))?;
         }
         Some(plan)
     } else {
+        study::refuse_run_in_study(out)?;
         // a directory never mixes two runs: this run's files and the previous run's go
         let mut doomed = files.clone();
         doomed.extend(manifest::previous(out));
@@ -335,34 +365,4 @@ fn run_in_pool(
         record,
         failure,
     })
-}
-
-/// Restores `sim` from the checkpoint in `out` and checks every file a resume continues; writes
-/// nothing. A checkpoint or directory that does not fit is refused.
-#[allow(clippy::too_many_arguments)]
-fn check_resume(
-    out: &Path,
-    sim: &mut Simulation<2>,
-    resolved: &str,
-    tf: f64,
-    monitor: &dyn crate::case::Monitor,
-    names: &[String],
-    shifting: bool,
-    snapshots: bool,
-) -> Result<resume::Plan, CaseError> {
-    let path = out.join(crate::driver::checkpoint::FILE);
-    let t = crate::driver::checkpoint::restore(&path, sim).map_err(|e| match e {
-        CaseError::Checkpoint(m) => CaseError::Refused(format!("cannot resume: {m}")),
-        other => other,
-    })?;
-    if !(t >= 0.0 && t < tf) {
-        return Err(CaseError::Refused(format!(
-            "cannot resume: {}: its time {t} is not within the run (0 to tf = {tf})",
-            path.display()
-        )));
-    }
-    let tables = Outputs::tables(monitor, names.len(), shifting);
-    let mut prefixes = vec!["fluid".to_string()];
-    prefixes.extend(names.iter().cloned());
-    resume::plan(out, resolved, t, &tables, &prefixes, snapshots)
 }

@@ -1,11 +1,16 @@
 //! What a resume keeps of a run directory, worked out and checked before anything is written:
-//! `case.toml` against the checkpoint's copy, every table's header and rows up to the
-//! checkpoint's time, the same number of outputs in every table, and every ParaView index (or,
-//! where one is missing, its reconstruction from the frames on disk) listing one existing frame
-//! per output. Only when all of it holds does the resume cut the files back and append.
+//! the checkpoint's content, `case.toml` against the checkpoint's copy, every table's header
+//! and rows up to the checkpoint's time, the same number of outputs in every table, every
+//! ParaView index (or, where one is missing, its reconstruction from the frames on disk)
+//! listing one existing frame per output, and the case's own files that carry over the
+//! checkpoint ([`crate::case::Monitor::resume`]). Only when all of it holds does the resume cut
+//! the files back — the tables, the indexes, the frames after the checkpoint and the case's
+//! numbered files past the new end ([`remove_tail`]) — and append.
 
+use super::output::Outputs;
 use crate::case::error::CaseError;
-use crate::case::Case;
+use crate::case::{Case, Monitor};
+use delfin_core::Simulation;
 use delfin_io::table::{CsvAppender, KeptRows};
 use delfin_io::vtk::Collection;
 use std::collections::BTreeSet;
@@ -28,6 +33,85 @@ pub(super) type Table = (&'static str, Vec<String>, usize);
 
 fn refused(message: String) -> CaseError {
     CaseError::Refused(format!("cannot resume: {message}"))
+}
+
+/// What a resume checks its directory against.
+pub(super) struct Check<'a> {
+    /// The resolved case file the checkpoint and `case.toml` were written with.
+    pub(super) saved: &'a str,
+    /// The end time of the resumed run.
+    pub(super) tf: f64,
+    /// The bodies' names.
+    pub(super) names: &'a [String],
+    /// The scheme shifts (the run writes `shift.csv`).
+    pub(super) shifting: bool,
+    /// The run writes ParaView frames.
+    pub(super) snapshots: bool,
+}
+
+impl Check<'_> {
+    /// Restores `sim` from the checkpoint in `out` and checks every file the resume continues,
+    /// the monitor's own included; writes nothing. A checkpoint or directory that does not fit
+    /// is refused.
+    pub(super) fn run(
+        &self,
+        out: &Path,
+        sim: &mut Simulation<2>,
+        monitor: &mut dyn Monitor,
+    ) -> Result<Plan, CaseError> {
+        let cannot = |e: CaseError| match e {
+            CaseError::Checkpoint(m) => refused(m),
+            other => other,
+        };
+        let path = out.join(super::checkpoint::FILE);
+        let t = super::checkpoint::restore(&path, sim).map_err(cannot)?;
+        let tf = self.tf;
+        if !(t >= 0.0 && t < tf) {
+            return Err(refused(format!(
+                "{}: its time {t} is not within the run (0 to tf = {tf})",
+                path.display()
+            )));
+        }
+        let tables = Outputs::tables(monitor, self.names.len(), self.shifting);
+        let plan = plan(
+            out,
+            self.saved,
+            t,
+            &tables,
+            &prefixes(self.names),
+            self.snapshots,
+        )?;
+        monitor.resume(out, t).map_err(cannot)?;
+        Ok(plan)
+    }
+}
+
+/// The particle sets' names: `fluid` and the bodies'.
+fn prefixes(names: &[String]) -> Vec<String> {
+    let mut prefixes = vec!["fluid".to_string()];
+    prefixes.extend(names.iter().cloned());
+    prefixes
+}
+
+/// Removes the old run's files past what the resumed run keeps and writes: every particle
+/// set's frames from the checkpoint's output on (the resumed run writes them again up to its
+/// end), and the case's numbered files past its end `tf` ([`Case::numbered_past`]), so that a
+/// resume to an earlier end leaves no tail of the old run. Called once everything is checked.
+pub(super) fn remove_tail(
+    out: &Path,
+    plan: &Plan,
+    names: &[String],
+    case: &dyn Case,
+    tf: f64,
+) -> Result<(), CaseError> {
+    for prefix in prefixes(names) {
+        let pattern = format!("{prefix}_{{n}}.vtu");
+        super::manifest::remove_numbered(out, &pattern, plan.outputs as u64)?;
+    }
+    for (pattern, from) in case.numbered_past(tf) {
+        super::manifest::remove_numbered(out, pattern, from)?;
+    }
+    Ok(())
 }
 
 /// Checks `out` for a resume at time `t` of the case whose resolved file is `resolved`, with
@@ -104,7 +188,7 @@ pub(super) fn plan(
 /// them (scheme parameters, fluid particles, walls and bodies, domain, output interval) are
 /// the same to the bit. A key such as the towed foil's tank length that follows the end time
 /// by default is written out in the resolved file, so it does not change with it.
-pub(super) fn check_extension(saved: &dyn Case, extended: &dyn Case) -> Result<(), CaseError> {
+pub fn check_extension(saved: &dyn Case, extended: &dyn Case) -> Result<(), CaseError> {
     let table = |c: &dyn Case| -> toml::Table {
         toml::from_str(&c.resolved()).expect("a resolved case parses")
     };
