@@ -7,6 +7,7 @@ mod checks;
 mod commands;
 mod failure;
 mod progress;
+mod signals;
 
 use args::{Cli, Command, CompareCase};
 use failure::Failure;

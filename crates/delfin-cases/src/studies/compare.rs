@@ -4,7 +4,7 @@
 
 use crate::case::error::CaseError;
 use crate::cases::taylor_green::{Metrics, TaylorGreen};
-use crate::driver::{prepare_output, DriverOptions, Progress};
+use crate::driver::{DriverOptions, Progress, StudyDir};
 use crate::studies::taylor_green_runs::{run_taylor_green, RunSummary};
 use delfin_core::schemes::SchemeKind;
 use delfin_plot::{bar_chart, line_chart, Chart, LineStyle, Series};
@@ -31,11 +31,11 @@ pub fn compare_taylor_green(
     progress: &mut (dyn Progress + Send),
 ) -> Result<Vec<SchemeSummary>, CaseError> {
     case.validate()?;
-    prepare_output(out)?;
+    let mut study = StudyDir::open(out, "compare taylor-green")?;
     let mut results = Vec::new();
     for &kind in schemes {
         let options = DriverOptions {
-            out: out.join(kind.name()),
+            out: study.member(kind.name())?,
             snapshots: false,
             threads,
             checkpoint_every: None,
@@ -53,8 +53,11 @@ pub fn compare_taylor_green(
         }
         results.push(SchemeSummary { run, last, max });
     }
+    let before = study.listing();
     write_figures(case, &results, out)?;
     write_summaries(case, &results, out)?;
+    study.record_new(&before)?;
+    study.finish("completed")?;
     Ok(results)
 }
 

@@ -5,7 +5,7 @@
 
 use crate::case::error::CaseError;
 use crate::cases::taylor_green::TaylorGreen;
-use crate::driver::{prepare_output, DriverOptions, Progress};
+use crate::driver::{DriverOptions, Progress, StudyDir};
 use crate::studies::taylor_green_runs::{run_taylor_green, RunSummary};
 use delfin_core::schemes::SchemeKind;
 use delfin_plot::{line_chart, Chart, LineStyle, Series};
@@ -38,12 +38,12 @@ pub fn convergence_study(
     progress: &mut (dyn Progress + Send),
 ) -> Result<Vec<ConvergenceRow>, CaseError> {
     base.validate()?;
-    prepare_output(out)?;
+    let mut study = StudyDir::open(out, "validate taylor-green")?;
     let mut rows = Vec::new();
     for (scheme, resolutions) in plan {
         for &nx in resolutions {
             let case = TaylorGreen { nx, ..base.clone() };
-            let dir = out.join(format!("{}-nx{nx}", scheme.name()));
+            let dir = study.member(&format!("{}-nx{nx}", scheme.name()))?;
             let options = DriverOptions {
                 out: dir,
                 snapshots: false,
@@ -59,7 +59,10 @@ pub fn convergence_study(
             });
         }
     }
+    let before = study.listing();
     write_study(base, &rows, out)?;
+    study.record_new(&before)?;
+    study.finish("completed")?;
     Ok(rows)
 }
 

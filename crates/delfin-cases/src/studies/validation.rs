@@ -5,7 +5,7 @@
 
 use crate::case::error::CaseError;
 use crate::case::{Figures, Study};
-use crate::driver::{prepare_output, DriverOptions, Finished, Progress};
+use crate::driver::{DriverOptions, Finished, Progress, StudyDir};
 use crate::numerics::tables::write_text;
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
@@ -30,13 +30,13 @@ pub fn validate(
     for &n in &resolutions {
         case.with_resolution(n).validate()?;
     }
-    prepare_output(out)?;
+    let mut study = StudyDir::open(out, &format!("validate {}", case.name()))?;
     let finest = *resolutions.iter().max().expect("at least one resolution");
     let mut rows: Vec<(usize, Figures, Option<String>)> = Vec::new();
     let mut finals: Vec<(usize, Finished, PathBuf)> = Vec::new();
     for &n in &resolutions {
         let c = case.with_resolution(n);
-        let dir = out.join(format!("nx{n}"));
+        let dir = study.member(&format!("nx{n}"))?;
         let options = DriverOptions {
             out: dir.clone(),
             threads,
@@ -49,14 +49,18 @@ pub fn validate(
         rows.push((n, figures, finished.failure.clone()));
         finals.push((n, finished, dir));
     }
+    let before = study.listing();
     case.figures(&finals, out)?;
-    write_summary(case.as_ref(), &rows, out)
+    study.record_new(&before)?;
+    let md = write_summary(case.as_ref(), &rows, &mut study)?;
+    study.finish("completed")?;
+    Ok(md)
 }
 
 fn write_summary(
     case: &dyn Study,
     rows: &[(usize, Figures, Option<String>)],
-    out: &Path,
+    study: &mut StudyDir,
 ) -> Result<String, CaseError> {
     let names: Vec<String> = rows
         .first()
@@ -97,7 +101,10 @@ fn write_summary(
     );
     flat.insert("program_version".into(), json!(env!("CARGO_PKG_VERSION")));
     flat.insert("resolved_case".into(), json!(case.resolved()));
-    let write = |name: &str, text: &str| write_text(out, name, text);
+    let mut write = |name: &str, text: &str| {
+        study.file(name)?;
+        write_text(study.path(), name, text)
+    };
     write("summary.md", &md)?;
     write("summary.csv", &csv)?;
     write(

@@ -1,15 +1,18 @@
 //! `delfin sweep CASE --vary KEY=V1,V2,… [--vary …] [--set K=V]… [--jobs N]`: a case over the
 //! product of parameter values, each combination a `delfin run` of its own process (in
 //! sequence, or `--jobs` at a time) into `OUT/KEY=V_…`, then the sweep's table and figures
-//! (`delfin_cases::studies::sweep`). Every combination is resolved and checked before any run starts.
+//! (`delfin_cases::studies::sweep`). Every combination is resolved and checked before any run
+//! starts (`sweep::plan`); the sweep's directory is a study directory
+//! (`delfin_cases::driver::StudyDir`: locked, replacing the previous study, never a run's). A
+//! SIGTERM, SIGINT or SIGHUP is passed on to the running runs, and the sweep stops.
 
 use super::resolve_case;
 use crate::args::SweepArgs;
 use crate::checks;
 use crate::failure::Failure;
-use delfin_cases::case::guard::check_size;
-use delfin_cases::driver::{prepare_output, RunLock};
-use delfin_cases::studies::sweep::{self, SweepRun, Vary};
+use crate::signals;
+use delfin_cases::driver::StudyDir;
+use delfin_cases::studies::sweep::{self, SweepRun};
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
 use std::path::{Path, PathBuf};
@@ -21,18 +24,6 @@ const MAX_JOBS: usize = 256;
 
 /// Runs the sweep of `args`.
 pub fn run(args: &SweepArgs, quiet: bool) -> Result<(), Failure> {
-    let varies: Vec<Vary> = args
-        .vary
-        .iter()
-        .map(|s| sweep::parse_vary(s))
-        .collect::<Result<_, _>>()
-        .map_err(Failure::Input)?;
-    let set_keys: Vec<String> = args
-        .sets
-        .iter()
-        .filter_map(|s| s.split_once('=').map(|(k, _)| k.trim().to_string()))
-        .collect();
-    sweep::check_plan(&varies, &set_keys).map_err(Failure::Input)?;
     if args.jobs == 0 || args.jobs > MAX_JOBS {
         return Err(Failure::Input(format!(
             "invalid --jobs = {}: allowed 1 to {MAX_JOBS} processes",
@@ -40,24 +31,20 @@ pub fn run(args: &SweepArgs, quiet: bool) -> Result<(), Failure> {
         )));
     }
     checks::checkpoint_every(args.checkpoint_every)?;
-    let combos = sweep::combinations(&varies);
-    // every combination resolves, validates and fits before anything runs
-    let mut name = String::new();
-    let mut quantities: &'static [&'static str] = &[];
-    for combo in &combos {
-        let mut sets = args.sets.clone();
-        sets.extend(sweep::sets(combo));
-        let case = resolve_case(&args.case, &sets).map_err(|f| {
-            Failure::Input(format!(
-                "{} (in the run {})",
-                f.message(),
-                sweep::run_name(combo)
-            ))
-        })?;
-        check_size(case.as_ref(), args.guards.limits()).map_err(Failure::from_case_keys)?;
-        name = case.name().to_string();
-        quantities = case.sweep_quantities();
-    }
+    // every combination resolves, validates, fits and has a directory name before anything runs
+    let resolve =
+        |sets: &[String]| resolve_case(&args.case, sets).map_err(|f| f.message().to_string());
+    let (varies, planned) = sweep::plan(
+        &args.vary,
+        &args.sets,
+        args.jobs,
+        args.guards.limits(),
+        &resolve,
+    )
+    .map_err(Failure::Input)?;
+    let first = planned.first().expect("at least one run");
+    let name = first.case.name().to_string();
+    let quantities = first.case.sweep_quantities();
     let threads = match args.threads {
         Some(t) => checks::threads(Some(t))?,
         None => {
@@ -69,18 +56,24 @@ pub fn run(args: &SweepArgs, quiet: bool) -> Result<(), Failure> {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("out").join(format!("sweep-{name}")));
-    prepare_output(&out).map_err(Failure::from_case_keys)?;
-    let _lock = RunLock::acquire(&out).map_err(Failure::from_case_keys)?;
     let exe = std::env::current_exe()
         .map_err(|e| Failure::Run(format!("cannot find the delfin executable: {e}")))?;
-    let bar = progress(quiet, combos.len());
-    let mut runs: Vec<Option<SweepRun>> = vec![None; combos.len()];
+    let mut study =
+        StudyDir::open(&out, &format!("sweep {name}")).map_err(Failure::from_case_keys)?;
+    signals::catch();
+    let bar = progress(quiet, planned.len());
+    let mut runs: Vec<Option<SweepRun>> = vec![None; planned.len()];
     let mut running: Vec<(usize, Child)> = Vec::new();
     let mut next = 0;
-    while next < combos.len() || !running.is_empty() {
-        while next < combos.len() && running.len() < args.jobs {
-            let dir = out.join(sweep::run_name(&combos[next]));
-            let child = spawn(&exe, args, &combos[next], &dir, threads)?;
+    while next < planned.len() || !running.is_empty() {
+        if let Some(s) = signals::received() {
+            return Err(stop(s, &mut running, study));
+        }
+        while next < planned.len() && running.len() < args.jobs {
+            let dir = study
+                .member(&planned[next].name)
+                .map_err(Failure::from_case_keys)?;
+            let child = spawn(&exe, args, &planned[next].combo, &dir, threads)?;
             running.push((next, child));
             next += 1;
         }
@@ -94,8 +87,8 @@ pub fn run(args: &SweepArgs, quiet: bool) -> Result<(), Failure> {
             match done {
                 Some(status) => {
                     let (index, _) = running.swap_remove(k);
-                    let combo = combos[index].clone();
-                    let dir = out.join(sweep::run_name(&combo));
+                    let combo = planned[index].combo.clone();
+                    let dir = out.join(&planned[index].name);
                     remove_if_empty(&dir.join("stderr.txt"));
                     report(&bar, quiet, &combo, status.code());
                     runs[index] = Some(SweepRun {
@@ -112,9 +105,12 @@ pub fn run(args: &SweepArgs, quiet: bool) -> Result<(), Failure> {
         b.finish_and_clear();
     }
     let runs: Vec<SweepRun> = runs.into_iter().flatten().collect();
-    let md = sweep::write_sweep(&name, &varies, &runs, quantities, &out)
+    let md = sweep::write_sweep(&name, &varies, &runs, quantities, &mut study)
         .map_err(Failure::from_case_keys)?;
     let failed = runs.iter().filter(|r| r.exit_code != Some(0)).count();
+    study
+        .finish(if failed > 0 { "failed" } else { "completed" })
+        .map_err(Failure::from_case_keys)?;
     if !quiet {
         println!("{md}");
         println!(
@@ -133,6 +129,24 @@ pub fn run(args: &SweepArgs, quiet: bool) -> Result<(), Failure> {
     Ok(())
 }
 
+/// Passes the signal `s` on to the running runs, waits for them and records the sweep as
+/// stopped.
+fn stop(s: i32, running: &mut [(usize, Child)], study: StudyDir) -> Failure {
+    for (_, child) in running.iter_mut() {
+        signals::terminate(child);
+    }
+    for (_, child) in running.iter_mut() {
+        let _ = child.wait();
+    }
+    let out = study.path().display().to_string();
+    let _ = study.finish("stopped");
+    Failure::Run(format!(
+        "stopped by {}: the {} running runs were stopped with it and no table was written ({out})",
+        signals::name(s),
+        running.len()
+    ))
+}
+
 /// Starts `delfin --quiet run CASE --set … --out DIR` for one combination; its standard error
 /// goes to `DIR/stderr.txt`.
 fn spawn(
@@ -142,7 +156,6 @@ fn spawn(
     dir: &Path,
     threads: usize,
 ) -> Result<Child, Failure> {
-    prepare_output(dir).map_err(Failure::from_case_keys)?;
     let stderr = std::fs::File::create(dir.join("stderr.txt"))
         .map_err(|e| Failure::Run(format!("cannot write {}: {e}", dir.display())))?;
     let mut command = Command::new(exe);

@@ -6,13 +6,13 @@
 //! `sweep.md`, and `sweep.json` with each run's `values`, `dir`, `exit_code` and `figures`)
 //! and figures (`sweep_<quantity>_vs_<key>.png`).
 
-use crate::case::error::CaseError;
-use crate::numerics::plots::plot;
-use crate::numerics::tables::write_text;
-use delfin_plot::{Chart, LineStyle, Series};
-use serde_json::{json, Map, Value};
-use std::fmt::Write as _;
-use std::path::{Path, PathBuf};
+mod table;
+
+pub use table::{figures_of, write_sweep, SweepRun};
+
+use crate::case::guard::{check_concurrent, check_size, Limits};
+use crate::case::Case;
+use std::collections::BTreeMap;
 
 /// One `--vary KEY=V1,V2,…`: a parameter and its values, in the order given.
 #[derive(Debug, Clone, PartialEq)]
@@ -132,214 +132,81 @@ pub fn run_name(combo: &[(String, String)]) -> String {
         .join("_")
 }
 
-/// One finished (or failed) run of a sweep.
-#[derive(Debug, Clone, PartialEq)]
-pub struct SweepRun {
+/// The longest name a directory may have (bytes, as most file systems take).
+pub const MAX_NAME: usize = 255;
+
+/// One run of a planned sweep.
+pub struct Planned {
     /// Its combination.
     pub combo: Vec<(String, String)>,
-    /// Its directory.
-    pub dir: PathBuf,
-    /// What its process exited with (`None`: killed by a signal).
-    pub exit_code: Option<i32>,
+    /// Its directory's name ([`run_name`]).
+    pub name: String,
+    /// Its case, resolved and checked.
+    pub case: Box<dyn Case>,
 }
 
-/// A run's reported figures: `status`, `t_end`, `wall_seconds` from `run.json`, then every
-/// scalar of `summary.json` (numbers, booleans as 0/1, null; arrays and strings left out).
-pub fn figures_of(dir: &Path) -> Map<String, Value> {
-    let read = |name: &str| -> Option<Value> {
-        let text = std::fs::read_to_string(dir.join(name)).ok()?;
-        serde_json::from_str(&text).ok()
-    };
-    let mut out = Map::new();
-    let record = read("run.json").unwrap_or(Value::Null);
-    out.insert(
-        "status".into(),
-        record.get("status").cloned().unwrap_or(json!("missing")),
-    );
-    for key in ["t_end", "wall_seconds"] {
-        out.insert(key.into(), record.get(key).cloned().unwrap_or(Value::Null));
-    }
-    if let Some(Value::Object(summary)) = read("summary.json") {
-        for (k, v) in summary {
-            match v {
-                Value::Number(_) | Value::Null => {
-                    out.insert(k, v);
-                }
-                Value::Bool(b) => {
-                    out.insert(k, json!(u8::from(b)));
-                }
-                _ => {}
-            }
-        }
-    }
-    out
-}
+/// What resolves a list of `--set`s into a checked case (the command line's reading of a
+/// preset or case file), or says why not.
+pub type Resolve<'a> = dyn Fn(&[String]) -> Result<Box<dyn Case>, String> + 'a;
 
-/// Writes the sweep's table and figures into `out` and returns the table as Markdown.
-/// `quantities` are the figures drawn against each numeric varied key (those the runs
-/// report; empty: every numeric one).
-pub fn write_sweep(
-    case: &str,
-    varies: &[Vary],
-    runs: &[SweepRun],
-    quantities: &[&str],
-    out: &Path,
-) -> Result<String, CaseError> {
-    let rows: Vec<Map<String, Value>> = runs.iter().map(|r| figures_of(&r.dir)).collect();
-    let mut columns: Vec<String> = Vec::new();
-    for row in &rows {
-        for k in row.keys() {
-            if !columns.contains(k) {
-                columns.push(k.clone());
-            }
-        }
-    }
-    let keys: Vec<&str> = varies.iter().map(|v| v.key.as_str()).collect();
-    // a summary's echo of a varied parameter (the towed swimmer's `speed`) is its own column
-    columns.retain(|c| !keys.contains(&c.as_str()));
-    // status first, then the figures in the order the runs report them
-    columns.sort_by_key(|c| c != "status");
-    let mut md = format!(
-        "# Sweep of `{case}`\n\n| {} | {} |\n|{}\n",
-        keys.join(" | "),
-        columns.join(" | "),
-        "---|".repeat(keys.len() + columns.len())
-    );
-    let mut csv = format!("{},{}\n", keys.join(","), columns.join(","));
-    let mut json_rows = Vec::new();
-    for (run, row) in runs.iter().zip(&rows) {
-        let values: Vec<&str> = run.combo.iter().map(|(_, v)| v.as_str()).collect();
-        let cells: Vec<String> = columns.iter().map(|c| cell(row.get(c))).collect();
-        let _ = writeln!(md, "| {} | {} |", values.join(" | "), cells.join(" | "));
-        let _ = writeln!(csv, "{},{}", values.join(","), cells.join(","));
-        let values: Map<String, Value> = run
-            .combo
-            .iter()
-            .map(|(k, v)| (k.clone(), json!(v)))
-            .collect();
-        json_rows.push(json!({
-            "values": values,
-            "dir": run.dir.display().to_string(),
-            "exit_code": run.exit_code,
-            "figures": row,
-        }));
-    }
-    let write = |name: &str, text: &str| write_text(out, name, text);
-    write("sweep.md", &md)?;
-    write("sweep.csv", &csv)?;
-    let record = json!({
-        "program_version": env!("CARGO_PKG_VERSION"),
-        "case": case,
-        "vary": varies.iter().map(|v| json!({"key": v.key, "values": v.values})).collect::<Vec<_>>(),
-        "runs": json_rows,
-    });
-    write(
-        "sweep.json",
-        &serde_json::to_string_pretty(&record).expect("json"),
-    )?;
-    draw(varies, runs, &rows, quantities, &columns, out)?;
-    Ok(md)
-}
-
-fn cell(v: Option<&Value>) -> String {
-    match v {
-        Some(Value::Number(n)) => match n.as_f64() {
-            Some(x) => significant(x),
-            None => n.to_string(),
-        },
-        Some(Value::String(s)) => s.clone(),
-        Some(Value::Null) | None => String::new(),
-        Some(other) => other.to_string(),
-    }
-}
-
-/// `x` with six significant digits, without trailing zeros; in exponent form outside
-/// 1e-3 ≤ |x| < 1e6.
-fn significant(x: f64) -> String {
-    if x == 0.0 || !x.is_finite() {
-        return format!("{x}");
-    }
-    let magnitude = x.abs().log10().floor() as i32;
-    if !(-3..6).contains(&magnitude) {
-        return format!("{x:.5e}");
-    }
-    let text = format!("{x:.*}", (5 - magnitude).max(0) as usize);
-    if text.contains('.') {
-        text.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        text
-    }
-}
-
-/// One figure per numeric varied key and quantity: the quantity against the key, one line per
-/// combination of the other keys' values.
-fn draw(
-    varies: &[Vary],
-    runs: &[SweepRun],
-    rows: &[Map<String, Value>],
-    quantities: &[&str],
-    columns: &[String],
-    out: &Path,
-) -> Result<(), CaseError> {
-    let numeric_columns: Vec<&str> = columns
+/// Plans `delfin sweep`, checking everything before anything runs: the `--vary` specs against
+/// themselves and the `--set`s (`fixed`), and every combination — its parameters (`resolve`),
+/// its directory's name (at most [`MAX_NAME`] bytes, and no other combination's), its memory
+/// and the steps and outputs its run would take ([`crate::driver::check_start`]) — and `jobs`
+/// of the largest runs at once against the machine's memory
+/// ([`crate::case::guard::check_concurrent`]). The error names the run it is about.
+pub fn plan(
+    specs: &[String],
+    fixed: &[String],
+    jobs: usize,
+    limits: Limits,
+    resolve: &Resolve,
+) -> Result<(Vec<Vary>, Vec<Planned>), String> {
+    let varies: Vec<Vary> = specs
         .iter()
-        .filter(|c| rows.iter().any(|r| r.get(*c).is_some_and(Value::is_number)))
-        .map(String::as_str)
-        .filter(|c| !["t_end", "wall_seconds"].contains(c))
+        .map(|s| parse_vary(s))
+        .collect::<Result<_, _>>()?;
+    let set_keys: Vec<String> = fixed
+        .iter()
+        .filter_map(|s| s.split_once('=').map(|(k, _)| k.trim().to_string()))
         .collect();
-    let wanted: Vec<&str> = if quantities.is_empty() {
-        numeric_columns.clone()
-    } else {
-        quantities
-            .iter()
-            .copied()
-            .filter(|q| numeric_columns.contains(q))
-            .collect()
-    };
-    for (k, v) in varies.iter().enumerate() {
-        let xs: Option<Vec<f64>> = v.values.iter().map(|s| s.parse::<f64>().ok()).collect();
-        if xs.is_none() || v.values.len() < 2 {
-            continue;
+    check_plan(&varies, &set_keys)?;
+    let mut planned = Vec::new();
+    let mut names: BTreeMap<String, String> = BTreeMap::new();
+    for combo in combinations(&varies) {
+        let name = run_name(&combo);
+        let short = crate::case::file::shorten(&name);
+        if name.len() > MAX_NAME {
+            return Err(format!(
+                "the run {short} would need a directory name of {} bytes, more than {MAX_NAME}: give shorter values to --vary",
+                name.len()
+            ));
         }
-        for q in &wanted {
-            let mut lines: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
-            for (run, row) in runs.iter().zip(rows) {
-                let others: Vec<String> = run
-                    .combo
-                    .iter()
-                    .enumerate()
-                    .filter(|(j, _)| *j != k)
-                    .map(|(_, (key, value))| format!("{key} = {value}"))
-                    .collect();
-                let name = others.join(", ");
-                let x: f64 = run.combo[k].1.parse().unwrap_or(f64::NAN);
-                let y = row.get(*q).and_then(Value::as_f64).unwrap_or(f64::NAN);
-                match lines.iter_mut().find(|(n, _)| *n == name) {
-                    Some((_, pts)) => pts.push((x, y)),
-                    None => lines.push((name, vec![(x, y)])),
-                }
-            }
-            let series: Vec<Series> = lines
-                .into_iter()
-                .map(|(name, mut pts)| {
-                    pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-                    Series::new(name, pts, LineStyle::SolidMarkers)
-                })
-                .collect();
-            let chart = Chart {
-                title: format!("{q} against {}", v.key),
-                x_label: v.key.clone(),
-                y_label: (*q).to_string(),
-                log_y: false,
-            };
-            plot(
-                &out.join(format!("sweep_{q}_vs_{}.png", v.key)),
-                &chart,
-                &series,
-            )?;
+        let given = sets(&combo).join(" ");
+        if let Some(other) = names.insert(name.clone(), given.clone()) {
+            return Err(format!(
+                "the runs `{}` and `{}` would share the directory {short}: give values that differ in letters, digits or ._-+=",
+                crate::case::file::shorten(&other),
+                crate::case::file::shorten(&given)
+            ));
         }
+        let mut all = fixed.to_vec();
+        all.extend(sets(&combo));
+        let within = |e: String| format!("{e} (in the run {short})");
+        let case = resolve(&all).map_err(within)?;
+        check_size(case.as_ref(), limits).map_err(|e| within(e.to_string()))?;
+        planned.push(Planned { combo, name, case });
     }
-    Ok(())
+    let sizes: Vec<f64> = planned
+        .iter()
+        .map(|p| p.case.footprint().particles)
+        .collect();
+    check_concurrent(&sizes, jobs, limits).map_err(|e| e.to_string())?;
+    for p in &planned {
+        crate::driver::check_start(p.case.as_ref(), limits)
+            .map_err(|e| format!("{e} (in the run {})", crate::case::file::shorten(&p.name)))?;
+    }
+    Ok((varies, planned))
 }
 
 #[cfg(test)]
@@ -378,16 +245,6 @@ mod tests {
             ..many.clone()
         };
         assert!(check_plan(&[many, d], &[]).unwrap_err().contains("10000"));
-    }
-
-    #[test]
-    fn numbers_are_written_with_six_significant_digits() {
-        assert_eq!(significant(1.04), "1.04");
-        assert_eq!(significant(0.123456789), "0.123457");
-        assert_eq!(significant(-2.5e-5), "-2.50000e-5");
-        assert_eq!(significant(6.0), "6");
-        assert_eq!(significant(123456.7), "123457");
-        assert_eq!(significant(0.0), "0");
     }
 
     #[test]
