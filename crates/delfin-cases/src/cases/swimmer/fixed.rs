@@ -6,8 +6,9 @@
 //! positive, as the cylinder's `cd`) and its cycle means in `summary.json`.
 
 use super::envelope::ENVELOPE_C;
+pub use super::fixed_monitor::FixedMonitor;
 use super::summary::{self, Kinematics, Series};
-use super::{foil_index, ftle, geometry, Foil};
+use super::{ftle, geometry, Foil};
 use crate::case::checks::{check_positive, check_range};
 use crate::case::error::{CaseError, ParameterError};
 use crate::case::file::CaseInput;
@@ -302,11 +303,7 @@ impl Case for SwimmerFixed {
     }
 
     fn footprint(&self) -> Footprint {
-        let n = self.nx as f64 + 8.0;
-        Footprint {
-            particles: n * n,
-            parameters: "nx",
-        }
+        super::footprint(self.nx, self.length(), self.width)
     }
 
     fn files(&self) -> &'static [&'static str] {
@@ -359,70 +356,5 @@ impl Study for SwimmerFixed {
 
     fn figures(&self, _runs: &StudyRuns, _out: &Path) -> Result<(), CaseError> {
         Ok(())
-    }
-}
-
-/// `series.csv` of the towed swimmer: the foil's head position and speed, the stream-wise and
-/// lateral force and the power the foil spends on the fluid (means since the last output,
-/// summed step by step), `c_x = −2 F_x/(ρ U² L)`, the stream-wise force's pressure and viscous
-/// parts (these two at the last evaluation) and the surface pressure p̄ the loads remove
-/// ([`delfin_core::Body`]).
-pub struct FixedMonitor {
-    speed: f64,
-    /// The FTLE window, where there is one.
-    ftle: Option<ftle::Window>,
-}
-
-impl Monitor for FixedMonitor {
-    fn header(&self) -> Vec<String> {
-        [
-            "t",
-            "x",
-            "u",
-            "fx",
-            "fy",
-            "cx",
-            "power",
-            "fx_pressure",
-            "fx_viscous",
-            "surface_pressure",
-        ]
-        .map(String::from)
-        .to_vec()
-    }
-
-    fn row(&mut self, sim: &Simulation<2>) -> Vec<f64> {
-        let Some(b) = foil_index(sim) else {
-            return vec![f64::NAN; 10];
-        };
-        let body = &sim.boundary.bodies()[b];
-        let loads = sim.boundary.interval_loads(b);
-        let u2 = self.speed * self.speed;
-        let g = &sim.boundary.ghosts;
-        let (mut fx_pressure, mut fx_viscous) = (0.0, 0.0);
-        for k in body.ghost_range() {
-            fx_pressure += g.pressure_force[k][0];
-            fx_viscous += g.viscous_force[k][0];
-        }
-        vec![
-            sim.time(),
-            body.state.centre[0],
-            body.state.velocity[0],
-            loads.force[0],
-            loads.force[1],
-            -2.0 * loads.force[0] / u2,
-            loads.power,
-            fx_pressure,
-            fx_viscous,
-            body.surface_pressure,
-        ]
-    }
-
-    /// The FTLE window's reference and fields.
-    fn after_output(&mut self, dir: &Path, sim: &Simulation<2>) -> Result<(), CaseError> {
-        match self.ftle.as_mut() {
-            Some(window) => window.after_output(dir, sim),
-            None => Ok(()),
-        }
     }
 }

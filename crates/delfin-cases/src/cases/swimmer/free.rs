@@ -8,9 +8,9 @@
 //! it by less than 1 % over two cycles (`summary::terminal`; `summary.json`, null until then).
 
 use super::envelope::ENVELOPE_C;
-use super::kinematics::Undulation;
+pub use super::free_monitor::{FreeMonitor, WALL_CLEARANCE};
 use super::summary::{self, Kinematics, Series};
-use super::{foil_index, ftle, geometry, pictures, Foil};
+use super::{ftle, geometry, pictures, Foil};
 use crate::case::checks::{check_positive, check_range};
 use crate::case::error::{CaseError, ParameterError};
 use crate::case::file::CaseInput;
@@ -319,15 +319,22 @@ impl Case for Swimmer {
     }
 
     fn footprint(&self) -> Footprint {
-        let n = self.nx as f64 + 8.0;
-        Footprint {
-            particles: n * n,
-            parameters: "nx",
-        }
+        super::footprint(self.nx, self.length, self.width)
     }
 
     fn files(&self) -> &'static [&'static str] {
         &FILES
+    }
+
+    /// The pictures `frames/vorticity_NNNN.png` past `tf` (numbered as
+    /// [`FreeMonitor::after_output`] numbers them).
+    fn numbered_past(&self, tf: f64) -> Vec<(&'static str, u64)> {
+        let interval = self.picture_interval;
+        if interval <= 0.0 {
+            return Vec::new();
+        }
+        let last = ((tf + 1e-6 * interval) / interval).floor();
+        vec![(FILES[3], last as u64 + 1)]
     }
 
     fn study(&self) -> Option<&dyn Study> {
@@ -371,111 +378,6 @@ impl Study for Swimmer {
 
     fn figures(&self, _runs: &StudyRuns, _out: &Path) -> Result<(), CaseError> {
         Ok(())
-    }
-}
-
-/// `series.csv` of the free swimmer: the foil's head position and velocity, its angle, the
-/// force and torque on it and the power it spends on the fluid (all three means since the last
-/// output, summed step by step).
-pub struct FreeMonitor {
-    wave: Undulation,
-    tank: ([f64; 2], [f64; 2]),
-    picture_interval: f64,
-    /// The time of the previous output (None before the first of this process).
-    last: Option<f64>,
-    /// The FTLE window, where there is one.
-    ftle: Option<ftle::Window>,
-}
-
-/// The closest a free foil's boundary particles may come to a tank wall, in L, before the run
-/// halts: the body does not collide with the walls (it would pass through the wall's boundary
-/// particles), and the wall's blockage grows as the gap closes. A quarter body length is a
-/// margin (several kernel supports at the resolutions used), not a measured onset of the
-/// wall's effect.
-pub const WALL_CLEARANCE: f64 = 0.25;
-
-impl Monitor for FreeMonitor {
-    /// Halts once a boundary particle of the foil is within [`WALL_CLEARANCE`] of a wall.
-    fn halt(&self, sim: &Simulation<2>) -> Option<String> {
-        let b = foil_index(sim)?;
-        let (lo, hi) = self.tank;
-        let x = &sim.boundary.ghosts.position;
-        let (gap, side) = sim.boundary.bodies()[b]
-            .ghost_range()
-            .flat_map(|k| {
-                [
-                    (x[k][0] - lo[0], "left"),
-                    (hi[0] - x[k][0], "right"),
-                    (x[k][1] - lo[1], "bottom"),
-                    (hi[1] - x[k][1], "top"),
-                ]
-            })
-            .min_by(|a, b| a.0.total_cmp(&b.0))?;
-        (gap < WALL_CLEARANCE).then(|| {
-            format!(
-                "the foil is {gap:.3} L from the tank's {side} wall (at least {WALL_CLEARANCE} L \
-                 kept): lengthen or widen the tank (`length`, `width`, `start`) or shorten the \
-                 run (`cycles`)"
-            )
-        })
-    }
-
-    fn header(&self) -> Vec<String> {
-        [
-            "t", "x", "y", "u", "v", "angle", "fx", "fy", "torque", "power",
-        ]
-        .map(String::from)
-        .to_vec()
-    }
-
-    fn row(&mut self, sim: &Simulation<2>) -> Vec<f64> {
-        let Some(b) = foil_index(sim) else {
-            return vec![f64::NAN; 10];
-        };
-        let body = &sim.boundary.bodies()[b];
-        let loads = sim.boundary.interval_loads(b);
-        let s = &body.state;
-        vec![
-            sim.time(),
-            s.centre[0],
-            s.centre[1],
-            s.velocity[0],
-            s.velocity[1],
-            s.orientation,
-            loads.force[0],
-            loads.force[1],
-            loads.torque,
-            loads.power,
-        ]
-    }
-
-    /// A vorticity picture `frames/vorticity_NNNN.png` at the first output at or after each
-    /// multiple N of the picture interval (named by N, so a resumed run continues the
-    /// sequence; its first output is drawn only if it falls on a multiple); and the FTLE
-    /// window's reference and fields.
-    fn after_output(&mut self, dir: &Path, sim: &Simulation<2>) -> Result<(), CaseError> {
-        if let Some(window) = self.ftle.as_mut() {
-            window.after_output(dir, sim)?;
-        }
-        let interval = self.picture_interval;
-        if interval <= 0.0 {
-            return Ok(());
-        }
-        let eps = 1e-6 * interval;
-        let t = sim.time();
-        let k = ((t + eps) / interval).floor();
-        let crossed = match self.last {
-            Some(last) => k > ((last + eps) / interval).floor(),
-            None => (t - k * interval).abs() < eps,
-        };
-        self.last = Some(t);
-        if !crossed {
-            return Ok(());
-        }
-        let frames = dir.join("frames");
-        std::fs::create_dir_all(&frames).map_err(CaseError::io(&frames))?;
-        let path = frames.join(format!("vorticity_{:04}.png", k as u64));
-        pictures::vorticity(&path, sim, &self.wave, self.tank)
     }
 }
 

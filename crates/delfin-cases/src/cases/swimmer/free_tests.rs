@@ -1,6 +1,7 @@
 //! Unit tests of the free swimmer's set-up and monitor.
 
 use super::*;
+use crate::cases::swimmer::foil_index;
 
 fn at_start(case: &Swimmer) -> Simulation<2> {
     let s = case.setup().expect("setup");

@@ -154,6 +154,24 @@ impl Window {
         Ok(())
     }
 
+    /// On a resume from the checkpoint at time `t`, before any file changes: where the window
+    /// was open at `t` (the output that opened it at or before `t`, the one that closes it
+    /// after), reads back the reference saved when it opened, so that a file that cannot be
+    /// read refuses the resume instead of failing it later (none, from a run of an earlier
+    /// version: then no FTLE files, as in [`Self::after_output`]).
+    pub fn resume(&mut self, dir: &Path, t: f64) -> Result<(), CaseError> {
+        let eps = 1e-9 * t.abs().max(1.0);
+        let every = self.output_interval;
+        // the last output at or before t was the one scheduled at `previous`
+        let previous = ((t + eps) / every).floor() * every;
+        let end = self.start + self.interval - eps;
+        let path = dir.join(REFERENCE_FILE);
+        if previous >= self.start - eps && previous < end && path.is_file() {
+            self.reference = Some(load(&path)?);
+        }
+        Ok(())
+    }
+
     fn take_reference(&self, sim: &Simulation<2>) -> Result<Reference, CaseError> {
         let f = &sim.fluid;
         let shift = f

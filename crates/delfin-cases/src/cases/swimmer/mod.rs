@@ -18,7 +18,9 @@
 
 pub mod envelope;
 pub mod fixed;
+mod fixed_monitor;
 pub mod free;
+mod free_monitor;
 pub mod ftle;
 pub mod geometry;
 pub mod kinematics;
@@ -27,7 +29,7 @@ pub mod pictures;
 pub mod search;
 pub mod summary;
 
-use crate::case::checks::{check_positive, check_range, scheme};
+use crate::case::checks::{check_range, scheme};
 use crate::numerics::geometry::{fluid_lattice, wall_ghosts, Side};
 use crate::numerics::geometry::{ghost_layers, wall_parameters};
 use crate::ParameterError;
@@ -98,7 +100,7 @@ impl Foil {
         check_range("lambda", self.lambda, 0.3, 10.0, "0.3 to 10 body lengths")?;
         check_range("h_max", self.h_max, 0.0, 0.2, "0 to 0.2 body lengths")?;
         envelope(&self.envelope, self.h_max, self.envelope_c)?;
-        check_positive("period", self.period)?;
+        check_range("period", self.period, 0.01, 100.0, "0.01 to 100")?;
         check_range("t0", self.t0, 0.0, 100.0 * self.period, "0 to 100 periods")?;
         check_range("width", self.width, 1.0, 50.0, "1 to 50 body lengths")?;
         check_range("start", self.start, 1.2, 1000.0, "1.2 to 1000 body lengths")?;
@@ -236,6 +238,17 @@ impl Foil {
             boundary,
             domain,
         })
+    }
+}
+
+/// The particles and ghosts of a swimmer's tank of `length` × `width` body lengths at `nx`
+/// particles per chord: the fluid lattice (the foil's area is a small part of it) and four
+/// layers of wall particles on every side.
+pub fn footprint(nx: usize, length: f64, width: f64) -> crate::case::guard::Footprint {
+    let n = nx as f64;
+    crate::case::guard::Footprint {
+        particles: (length * n + 8.0) * (width * n + 8.0),
+        parameters: "nx, length and width",
     }
 }
 

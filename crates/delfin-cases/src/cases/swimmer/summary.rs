@@ -67,7 +67,9 @@ pub fn interval_cycle_means(t: &[f64], y: &[f64], period: f64, tolerance: f64) -
 
 /// Per complete cycle, the duration-weighted mean of `value(i)` over the intervals
 /// `(t[i-1], t[i]]` inside it: the one loop behind [`cycle_means`] and
-/// [`interval_cycle_means`], which differ only in the value they give an interval.
+/// [`interval_cycle_means`], which differ only in the value they give an interval. The
+/// tolerance is at most half a period (outputs sparser than that resolve no cycle), so the
+/// cycles are at most those the samples span, however long the output interval.
 fn windowed_means(
     t: &[f64],
     period: f64,
@@ -75,6 +77,10 @@ fn windowed_means(
     value: impl Fn(usize) -> f64,
 ) -> Vec<f64> {
     let mut means = Vec::new();
+    if period.is_nan() || period <= 0.0 {
+        return means;
+    }
+    let tolerance = tolerance.min(0.5 * period);
     let end = t.last().copied().unwrap_or(0.0);
     let mut k = 0usize;
     loop {
@@ -286,6 +292,15 @@ mod tests {
         let (mean, _, _) = plateau(&m).unwrap();
         assert_eq!(terminal(&m), Some(mean));
         assert_eq!(terminal(&[1.0, 1.0, 1.0, 1.0, 1.0]), None);
+    }
+
+    #[test]
+    fn an_output_interval_far_beyond_the_period_gives_no_more_cycles_than_the_samples_span() {
+        // two outputs 0.02 T apart with an output interval of 1e6 T (a tolerance of 5e5 T)
+        let m = cycle_means(&[0.0, 0.02], &[1.0, 1.0], 1.0, 5e5);
+        assert!(m.len() <= 1, "{} cycle means of 0.02 periods", m.len());
+        let m = interval_cycle_means(&[0.0, 1.0, 2.0], &[0.0, 1.0, 1.0], 1.0, 5e9);
+        assert!(m.len() <= 3, "{} cycle means of 2 periods", m.len());
     }
 
     #[test]

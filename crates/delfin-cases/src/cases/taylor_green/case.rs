@@ -99,7 +99,8 @@ impl Case for TaylorGreen {
     }
 
     fn footprint(&self) -> Footprint {
-        let n = self.nx as f64 + 8.0;
+        // a periodic square of nx × nx particles, no walls
+        let n = self.nx as f64;
         Footprint {
             particles: n * n,
             parameters: "nx",

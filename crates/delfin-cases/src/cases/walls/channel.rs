@@ -292,9 +292,11 @@ impl Case for ChannelCase {
     }
 
     fn footprint(&self) -> Footprint {
-        let n = self.channel.nx as f64 + 8.0;
+        // nx across the channel (and its wall layers), a periodic length of nx/2 cells (at
+        // least a few neighbour radii)
+        let n = self.channel.nx as f64;
         Footprint {
-            particles: n * n,
+            particles: (n + 8.0) * (0.5 * n).max(8.0),
             parameters: "nx",
         }
     }
