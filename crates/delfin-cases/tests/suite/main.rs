@@ -9,6 +9,7 @@ mod conservation;
 mod deformation;
 mod determinism;
 mod fixed_volume;
+mod footprint;
 mod ftle;
 mod fuzz_inputs;
 mod minimal_case;

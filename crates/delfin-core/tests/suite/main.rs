@@ -11,3 +11,4 @@ mod terms_shifting;
 mod terms_walls;
 mod three_d;
 mod three_d_flow;
+mod wall_models;

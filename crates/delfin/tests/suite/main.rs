@@ -10,6 +10,8 @@ mod cli_compare;
 mod cli_misc;
 mod cli_resume_extend;
 mod cli_resume_safety;
+mod cli_rundir;
 mod cli_safety;
+mod cli_studies;
 mod cli_sweep;
 mod cli_taylor_green;

@@ -1,136 +1,16 @@
-//! `delfin sweep CASE --vary KEY=V1,V2,…`: a case run over the Cartesian product of parameter
-//! values, one run directory per combination, and the table and figures of what each run's
-//! `summary.json` (or `run.json`) reports against each varied parameter. The runs themselves
-//! are the driver's, started by the command line as separate processes; this module plans the
-//! combinations, names their directories and writes the sweep's table (`sweep.csv`,
-//! `sweep.md`, and `sweep.json` with each run's `values`, `dir`, `exit_code` and `figures`)
-//! and figures (`sweep_<quantity>_vs_<key>.png`).
+//! The sweep's table and figures: what each run's `run.json` and `summary.json` report, as
+//! `sweep.md`, `sweep.csv`, `sweep.json` and one figure per numeric varied key and quantity,
+//! each recorded in the sweep's study directory before it is written.
 
+use super::Vary;
 use crate::case::error::CaseError;
+use crate::driver::StudyDir;
 use crate::numerics::plots::plot;
 use crate::numerics::tables::write_text;
 use delfin_plot::{Chart, LineStyle, Series};
 use serde_json::{json, Map, Value};
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-
-/// One `--vary KEY=V1,V2,…`: a parameter and its values, in the order given.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Vary {
-    /// The parameter.
-    pub key: String,
-    /// Its values, as written.
-    pub values: Vec<String>,
-}
-
-/// The most runs one sweep may plan.
-pub const MAX_RUNS: usize = 10_000;
-
-/// Reads `KEY=V1,V2,…`; the error names the malformed part.
-pub fn parse_vary(spec: &str) -> Result<Vary, String> {
-    let (key, values) = spec.split_once('=').ok_or_else(|| {
-        format!("--vary `{spec}`: expected KEY=V1,V2,… (e.g. --vary lambda=0.8,1.04,1.3)")
-    })?;
-    let key = key.trim();
-    let bare = |c: char| c.is_ascii_alphanumeric() || c == '_' || c == '-';
-    if key.is_empty() || !key.chars().all(bare) {
-        return Err(format!(
-            "--vary `{spec}`: the key must be a parameter name (letters, digits, _ and -)"
-        ));
-    }
-    let values: Vec<String> = values.split(',').map(|v| v.trim().to_string()).collect();
-    if values.iter().any(String::is_empty) {
-        return Err(format!(
-            "--vary `{spec}`: an empty value (allowed: a comma-separated list of values)"
-        ));
-    }
-    let mut seen = std::collections::BTreeSet::new();
-    for v in &values {
-        if !seen.insert(v) {
-            return Err(format!("--vary `{spec}`: the value `{v}` is given twice"));
-        }
-    }
-    Ok(Vary {
-        key: key.to_string(),
-        values,
-    })
-}
-
-/// Checks a sweep's `--vary` list against itself and the `--set` keys: each key once, none
-/// also set, at most [`MAX_RUNS`] combinations.
-pub fn check_plan(varies: &[Vary], set_keys: &[String]) -> Result<(), String> {
-    if varies.is_empty() {
-        return Err("sweep: give at least one --vary KEY=V1,V2,…".into());
-    }
-    for (k, v) in varies.iter().enumerate() {
-        if varies[..k].iter().any(|w| w.key == v.key) {
-            return Err(format!(
-                "--vary {}: the key is varied twice (allowed: each key once)",
-                v.key
-            ));
-        }
-        if set_keys.contains(&v.key) {
-            return Err(format!(
-                "--vary {}: the key is also given to --set (allowed: one of the two)",
-                v.key
-            ));
-        }
-    }
-    let runs = varies
-        .iter()
-        .try_fold(1usize, |n, v| n.checked_mul(v.values.len()));
-    match runs {
-        Some(n) if n <= MAX_RUNS => Ok(()),
-        _ => Err(format!(
-            "sweep: more than {MAX_RUNS} combinations (allowed: at most {MAX_RUNS} runs)"
-        )),
-    }
-}
-
-/// Every combination of the varied values, the first key varying slowest; each is a list of
-/// `(key, value)` in the order of `varies`.
-pub fn combinations(varies: &[Vary]) -> Vec<Vec<(String, String)>> {
-    let mut combos: Vec<Vec<(String, String)>> = vec![Vec::new()];
-    for v in varies {
-        combos = combos
-            .into_iter()
-            .flat_map(|c| {
-                v.values.iter().map(move |value| {
-                    let mut next = c.clone();
-                    next.push((v.key.clone(), value.clone()));
-                    next
-                })
-            })
-            .collect();
-    }
-    combos
-}
-
-/// The `--set` arguments of a combination.
-pub fn sets(combo: &[(String, String)]) -> Vec<String> {
-    combo.iter().map(|(k, v)| format!("{k}={v}")).collect()
-}
-
-/// The run directory's name of a combination: `key=value` joined by `_`, characters other
-/// than letters, digits, `.`, `-`, `+`, `=` and `_` written as `~`.
-pub fn run_name(combo: &[(String, String)]) -> String {
-    let clean = |s: &str| -> String {
-        s.chars()
-            .map(|c| {
-                if c.is_ascii_alphanumeric() || "._-+=".contains(c) {
-                    c
-                } else {
-                    '~'
-                }
-            })
-            .collect()
-    };
-    combo
-        .iter()
-        .map(|(k, v)| format!("{}={}", clean(k), clean(v)))
-        .collect::<Vec<_>>()
-        .join("_")
-}
 
 /// One finished (or failed) run of a sweep.
 #[derive(Debug, Clone, PartialEq)]
@@ -145,17 +25,22 @@ pub struct SweepRun {
 
 /// A run's reported figures: `status`, `t_end`, `wall_seconds` from `run.json`, then every
 /// scalar of `summary.json` (numbers, booleans as 0/1, null; arrays and strings left out).
-pub fn figures_of(dir: &Path) -> Map<String, Value> {
+/// The status is `failed` where the run's process did not exit with 0 (`exit_code`) while
+/// its record says it completed, or is still running, or is missing: a process that aborted
+/// after writing its record.
+pub fn figures_of(dir: &Path, exit_code: Option<i32>) -> Map<String, Value> {
     let read = |name: &str| -> Option<Value> {
         let text = std::fs::read_to_string(dir.join(name)).ok()?;
         serde_json::from_str(&text).ok()
     };
     let mut out = Map::new();
     let record = read("run.json").unwrap_or(Value::Null);
-    out.insert(
-        "status".into(),
-        record.get("status").cloned().unwrap_or(json!("missing")),
-    );
+    let mut status = record.get("status").cloned().unwrap_or(json!("missing"));
+    let claims = ["completed", "running", "missing"];
+    if exit_code != Some(0) && status.as_str().is_some_and(|s| claims.contains(&s)) {
+        status = json!("failed");
+    }
+    out.insert("status".into(), status);
     for key in ["t_end", "wall_seconds"] {
         out.insert(key.into(), record.get(key).cloned().unwrap_or(Value::Null));
     }
@@ -175,17 +60,20 @@ pub fn figures_of(dir: &Path) -> Map<String, Value> {
     out
 }
 
-/// Writes the sweep's table and figures into `out` and returns the table as Markdown.
-/// `quantities` are the figures drawn against each numeric varied key (those the runs
-/// report; empty: every numeric one).
+/// Writes the sweep's table and figures into its study directory and returns the table as
+/// Markdown. `quantities` are the figures drawn against each numeric varied key (those the
+/// runs report; empty: every numeric one).
 pub fn write_sweep(
     case: &str,
     varies: &[Vary],
     runs: &[SweepRun],
     quantities: &[&str],
-    out: &Path,
+    study: &mut StudyDir,
 ) -> Result<String, CaseError> {
-    let rows: Vec<Map<String, Value>> = runs.iter().map(|r| figures_of(&r.dir)).collect();
+    let rows: Vec<Map<String, Value>> = runs
+        .iter()
+        .map(|r| figures_of(&r.dir, r.exit_code))
+        .collect();
     let columns = columns(varies, &rows);
     let keys: Vec<&str> = varies.iter().map(|v| v.key.as_str()).collect();
     let mut md = format!(
@@ -213,7 +101,10 @@ pub fn write_sweep(
             "figures": row,
         }));
     }
-    let write = |name: &str, text: &str| write_text(out, name, text);
+    let mut write = |name: &str, text: &str| {
+        study.file(name)?;
+        write_text(study.path(), name, text)
+    };
     write("sweep.md", &md)?;
     write("sweep.csv", &csv)?;
     let record = json!({
@@ -226,7 +117,9 @@ pub fn write_sweep(
         "sweep.json",
         &serde_json::to_string_pretty(&record).expect("json"),
     )?;
-    draw(varies, runs, &rows, quantities, &columns, out)?;
+    draw(varies, runs, &rows, quantities, &columns, &mut |name| {
+        study.file(name)
+    })?;
     Ok(md)
 }
 
@@ -268,7 +161,7 @@ fn draw(
     rows: &[Map<String, Value>],
     quantities: &[&str],
     columns: &[String],
-    out: &Path,
+    file: &mut dyn FnMut(&str) -> Result<PathBuf, CaseError>,
 ) -> Result<Vec<PathBuf>, CaseError> {
     let mut drawn = Vec::new();
     let numeric_columns: Vec<&str> = columns
@@ -322,7 +215,7 @@ fn draw(
                 y_label: (*q).to_string(),
                 log_y: false,
             };
-            let path = out.join(format!("sweep_{q}_vs_{}.png", v.key));
+            let path = file(&format!("sweep_{q}_vs_{}.png", v.key))?;
             plot(&path, &chart, &series)?;
             drawn.push(path);
         }
@@ -335,37 +228,24 @@ mod tests {
     use super::*;
 
     #[test]
-    fn vary_specs_parse_and_malformed_ones_are_named() {
-        let v = parse_vary("lambda=0.8, 1.04,1.3").unwrap();
-        assert_eq!(v.key, "lambda");
-        assert_eq!(v.values, ["0.8", "1.04", "1.3"]);
-        assert!(parse_vary("lambda").unwrap_err().contains("KEY=V1,V2"));
-        assert!(parse_vary("=1,2").unwrap_err().contains("key"));
-        assert!(parse_vary("a=1,,2").unwrap_err().contains("empty"));
-        assert!(parse_vary("a=1,1").unwrap_err().contains("twice"));
-    }
-
-    #[test]
-    fn plans_are_checked() {
-        let a = parse_vary("a=1,2").unwrap();
-        let b = parse_vary("b=x,y,z").unwrap();
-        assert!(check_plan(&[a.clone(), b.clone()], &[]).is_ok());
-        assert!(check_plan(&[], &[]).is_err());
-        assert!(check_plan(&[a.clone(), a.clone()], &[])
-            .unwrap_err()
-            .contains("twice"));
-        assert!(check_plan(std::slice::from_ref(&a), &["a".into()])
-            .unwrap_err()
-            .contains("--set"));
-        let many = Vary {
-            key: "c".into(),
-            values: (0..101).map(|k| k.to_string()).collect(),
-        };
-        let d = Vary {
-            key: "d".into(),
-            ..many.clone()
-        };
-        assert!(check_plan(&[many, d], &[]).unwrap_err().contains("10000"));
+    fn a_run_whose_process_failed_is_listed_as_failed_whatever_its_record_says() {
+        let dir = tempfile::tempdir().unwrap();
+        let member = dir.path().join("a=1");
+        std::fs::create_dir_all(&member).unwrap();
+        // run.json said "completed" before the process aborted
+        std::fs::write(member.join("run.json"), r#"{"status": "completed"}"#).unwrap();
+        let runs = [SweepRun {
+            combo: vec![("a".into(), "1".into())],
+            dir: member,
+            exit_code: Some(134),
+        }];
+        let vary = super::super::parse_vary("a=1").unwrap();
+        let mut study = StudyDir::open(dir.path(), "sweep x").unwrap();
+        let md = write_sweep("x", &[vary], &runs, &[], &mut study).unwrap();
+        let text = std::fs::read_to_string(dir.path().join("sweep.json")).unwrap();
+        let record: Value = serde_json::from_str(&text).unwrap();
+        assert_eq!(record["runs"][0]["figures"]["status"], "failed", "{record}");
+        assert!(!md.contains("completed"), "{md}");
     }
 
     #[test]
@@ -376,23 +256,6 @@ mod tests {
         assert_eq!(significant(6.0), "6");
         assert_eq!(significant(123456.7), "123457");
         assert_eq!(significant(0.0), "0");
-    }
-
-    #[test]
-    fn combinations_are_the_product_with_the_first_key_slowest() {
-        let a = parse_vary("a=1,2").unwrap();
-        let b = parse_vary("b=x,y,z").unwrap();
-        let c = combinations(&[a, b]);
-        assert_eq!(c.len(), 6);
-        assert_eq!(sets(&c[0]), ["a=1", "b=x"]);
-        assert_eq!(sets(&c[2]), ["a=1", "b=z"]);
-        assert_eq!(sets(&c[3]), ["a=2", "b=x"]);
-        assert_eq!(run_name(&c[4]), "a=2_b=y");
-        assert_eq!(
-            run_name(&[("s".into(), "a/b c".into())]),
-            "s=a~b~c",
-            "no path separators in a run's name"
-        );
     }
 }
 
@@ -456,7 +319,9 @@ pub fn redraw(dir: &Path, out: &Path, quantities: &[&str]) -> Result<Vec<PathBuf
         rows.push(run["figures"].as_object().cloned().unwrap_or_default());
     }
     let columns = columns(&varies, &rows);
-    draw(&varies, &runs, &rows, quantities, &columns, out)
+    draw(&varies, &runs, &rows, quantities, &columns, &mut |name| {
+        Ok(out.join(name))
+    })
 }
 
 /// The case a finished sweep in `dir` ran, as its `sweep.json` names it.
