@@ -200,9 +200,42 @@ where
 
 /// Creates the scheme for `parameters`, monomorphised over its kernel; refuses an integrator
 /// the scheme does not step with.
+///
+/// The schemes of the two dimensions are instantiated once, in this crate ([`build_2d`],
+/// [`build_3d`]); this generic entry hands over to them, so that a crate that runs a
+/// simulation links the schemes' code instead of compiling its own copy of every scheme,
+/// kernel and pass (optimised builds do not share generic instances between crates).
 pub fn build<const D: usize>(
     parameters: SchemeParameters,
 ) -> Result<Box<dyn Scheme<D>>, SchemeError>
+where
+    Dim<D>: Rotations<D>,
+{
+    use std::any::Any;
+    let built: Box<dyn Any> = match D {
+        2 => Box::new(build_2d(parameters)?),
+        3 => Box::new(build_3d(parameters)?),
+        // `Dim<D>: Rotations<D>` holds for these two alone
+        _ => unreachable!("a simulation has 2 or 3 dimensions"),
+    };
+    Ok(*built
+        .downcast::<Box<dyn Scheme<D>>>()
+        .expect("the scheme of the dimension asked for"))
+}
+
+/// [`build`] in two dimensions, compiled here once.
+#[inline(never)]
+pub fn build_2d(parameters: SchemeParameters) -> Result<Box<dyn Scheme<2>>, SchemeError> {
+    build_in::<2>(parameters)
+}
+
+/// [`build`] in three dimensions, compiled here once.
+#[inline(never)]
+pub fn build_3d(parameters: SchemeParameters) -> Result<Box<dyn Scheme<3>>, SchemeError> {
+    build_in::<3>(parameters)
+}
+
+fn build_in<const D: usize>(parameters: SchemeParameters) -> Result<Box<dyn Scheme<D>>, SchemeError>
 where
     Dim<D>: Rotations<D>,
 {

@@ -223,42 +223,6 @@ fn draw(
     Ok(drawn)
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn a_run_whose_process_failed_is_listed_as_failed_whatever_its_record_says() {
-        let dir = tempfile::tempdir().unwrap();
-        let member = dir.path().join("a=1");
-        std::fs::create_dir_all(&member).unwrap();
-        // run.json said "completed" before the process aborted
-        std::fs::write(member.join("run.json"), r#"{"status": "completed"}"#).unwrap();
-        let runs = [SweepRun {
-            combo: vec![("a".into(), "1".into())],
-            dir: member,
-            exit_code: Some(134),
-        }];
-        let vary = super::super::parse_vary("a=1").unwrap();
-        let mut study = StudyDir::open(dir.path(), "sweep x").unwrap();
-        let md = write_sweep("x", &[vary], &runs, &[], &mut study).unwrap();
-        let text = std::fs::read_to_string(dir.path().join("sweep.json")).unwrap();
-        let record: Value = serde_json::from_str(&text).unwrap();
-        assert_eq!(record["runs"][0]["figures"]["status"], "failed", "{record}");
-        assert!(!md.contains("completed"), "{md}");
-    }
-
-    #[test]
-    fn numbers_are_written_with_six_significant_digits() {
-        assert_eq!(significant(1.04), "1.04");
-        assert_eq!(significant(0.123456789), "0.123457");
-        assert_eq!(significant(-2.5e-5), "-2.50000e-5");
-        assert_eq!(significant(6.0), "6");
-        assert_eq!(significant(123456.7), "123457");
-        assert_eq!(significant(0.0), "0");
-    }
-}
-
 /// The columns of a sweep's table: every figure any run reports, status first, without the
 /// varied keys (a summary's echo of a varied parameter, the towed swimmer's `speed`, is the
 /// key's own column).
@@ -340,4 +304,40 @@ fn read_record(dir: &Path) -> Result<(PathBuf, Value), CaseError> {
     let record = serde_json::from_str(&text)
         .map_err(|e| CaseError::Refused(format!("{}: {e}", path.display())))?;
     Ok((path, record))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_run_whose_process_failed_is_listed_as_failed_whatever_its_record_says() {
+        let dir = tempfile::tempdir().unwrap();
+        let member = dir.path().join("a=1");
+        std::fs::create_dir_all(&member).unwrap();
+        // run.json said "completed" before the process aborted
+        std::fs::write(member.join("run.json"), r#"{"status": "completed"}"#).unwrap();
+        let runs = [SweepRun {
+            combo: vec![("a".into(), "1".into())],
+            dir: member,
+            exit_code: Some(134),
+        }];
+        let vary = super::super::parse_vary("a=1").unwrap();
+        let mut study = StudyDir::open(dir.path(), "sweep x").unwrap();
+        let md = write_sweep("x", &[vary], &runs, &[], &mut study).unwrap();
+        let text = std::fs::read_to_string(dir.path().join("sweep.json")).unwrap();
+        let record: Value = serde_json::from_str(&text).unwrap();
+        assert_eq!(record["runs"][0]["figures"]["status"], "failed", "{record}");
+        assert!(!md.contains("completed"), "{md}");
+    }
+
+    #[test]
+    fn numbers_are_written_with_six_significant_digits() {
+        assert_eq!(significant(1.04), "1.04");
+        assert_eq!(significant(0.123456789), "0.123457");
+        assert_eq!(significant(-2.5e-5), "-2.50000e-5");
+        assert_eq!(significant(6.0), "6");
+        assert_eq!(significant(123456.7), "123457");
+        assert_eq!(significant(0.0), "0");
+    }
 }
