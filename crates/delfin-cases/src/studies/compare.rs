@@ -1,12 +1,11 @@
-//! The 2020 report's Taylor–Green comparison (docs/cases.md §9.4): run several schemes on one case and write the
-//! figure set — `decay.png` (log scale, with the exact curve), `l1.png`, `linf.png`,
+//! The 2020 report's Taylor–Green comparison (docs/cases.md §9.4): several schemes' runs of one
+//! case (a sweep over `scheme`, run by the command line) read back and drawn as the figure set — `decay.png` (log scale, with the exact curve), `l1.png`, `linf.png`,
 //! `p_l1.png`, `runtime.png` — and `summary.csv` / `summary.md`.
 
 use crate::case::error::CaseError;
 use crate::cases::taylor_green::{Metrics, TaylorGreen};
-use crate::driver::{DriverOptions, Progress, StudyDir};
-use crate::studies::taylor_green_runs::{run_taylor_green, RunSummary};
-use delfin_core::schemes::SchemeKind;
+use crate::driver::StudyDir;
+use crate::studies::taylor_green_runs::RunSummary;
 use delfin_plot::{bar_chart, line_chart, Chart, LineStyle, Series};
 use std::fmt::Write as _;
 use std::path::Path;
@@ -22,26 +21,10 @@ pub struct SchemeSummary {
     pub max: Metrics,
 }
 
-/// Runs `schemes` on `case` into `out/<scheme>/` and writes the figures and summaries to `out`.
-pub fn compare_taylor_green(
-    case: &TaylorGreen,
-    schemes: &[SchemeKind],
-    out: &Path,
-    threads: usize,
-    progress: &mut (dyn Progress + Send),
-) -> Result<Vec<SchemeSummary>, CaseError> {
-    case.validate()?;
-    let mut study = StudyDir::open(out, "compare taylor-green")?;
-    let mut results = Vec::new();
-    for &kind in schemes {
-        let options = DriverOptions {
-            out: study.member(kind.name())?,
-            snapshots: false,
-            threads,
-            checkpoint_every: None,
-            stop_at: None,
-        };
-        let run = run_taylor_green(&case.with_scheme(kind), &options, progress)?;
+impl SchemeSummary {
+    /// The summary of one scheme's finished run in `dir` (a member of the comparison).
+    pub fn read(dir: &Path) -> Result<SchemeSummary, CaseError> {
+        let run = RunSummary::read(dir)?;
         let last = run.metrics.last().copied().unwrap_or_default();
         let mut max = Metrics::default();
         for m in &run.metrics {
@@ -51,14 +34,22 @@ pub fn compare_taylor_green(
             max.p_l1_global = max.p_l1_global.max(m.p_l1_global);
             max.t = max.t.max(m.t);
         }
-        results.push(SchemeSummary { run, last, max });
+        Ok(SchemeSummary { run, last, max })
     }
+}
+
+/// Writes the comparison's figures and summaries of `results` (the schemes' runs of `case`,
+/// in their order) into `study`.
+pub fn write_comparison(
+    case: &TaylorGreen,
+    results: &[SchemeSummary],
+    study: &mut StudyDir,
+) -> Result<(), CaseError> {
     let before = study.listing();
-    write_figures(case, &results, out)?;
-    write_summaries(case, &results, out)?;
-    study.record_new(&before)?;
-    study.finish("completed")?;
-    Ok(results)
+    let out = study.path().to_path_buf();
+    write_figures(case, results, &out)?;
+    write_summaries(case, results, &out)?;
+    study.record_new(&before)
 }
 
 fn series(results: &[SchemeSummary], pick: impl Fn(&Metrics) -> f64) -> Vec<Series> {

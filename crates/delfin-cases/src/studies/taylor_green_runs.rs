@@ -1,5 +1,6 @@
 //! Runs of the Taylor–Green vortex for the comparison and convergence studies: the case run
-//! by the one driver ([`crate::driver`]), with its metrics read back from `metrics.csv`.
+//! by the one driver ([`crate::driver`]), or a finished run read back from its directory
+//! (`run.json` and `metrics.csv`).
 
 use crate::case::error::CaseError;
 use crate::case::guard::Limits;
@@ -7,6 +8,7 @@ use crate::cases::taylor_green::{Metrics, TaylorGreen};
 use crate::driver::{DriverOptions, Progress};
 use crate::numerics::tables::{column, read_csv};
 use serde_json::Value;
+use std::path::Path;
 
 /// What a finished run reports.
 #[derive(Debug, Clone)]
@@ -45,12 +47,26 @@ pub fn run_taylor_green_with_limits(
 ) -> Result<RunSummary, CaseError> {
     case.validate()?;
     let finished = crate::driver::run_with_limits(case, options, false, limits, progress)?;
-    let (header, rows) = read_csv(&options.out.join("metrics.csv"))?;
+    let metrics = read_metrics(&options.out)?;
+    Ok(RunSummary {
+        scheme: case.scheme.name().to_string(),
+        particles: finished.sim.fluid.len(),
+        steps: finished.sim.steps(),
+        wall_seconds: finished.record["wall_seconds"].as_f64().unwrap_or(0.0),
+        metrics,
+        record: finished.record,
+        failure: finished.failure,
+    })
+}
+
+/// The metrics at every output time that the run in `dir` wrote to its `metrics.csv`.
+pub fn read_metrics(dir: &Path) -> Result<Vec<Metrics>, CaseError> {
+    let (header, rows) = read_csv(&dir.join("metrics.csv"))?;
     let columns: Vec<Vec<f64>> = Metrics::HEADER
         .iter()
         .map(|name| column(&header, &rows, name))
         .collect();
-    let metrics = (0..rows.len())
+    Ok((0..rows.len())
         .map(|k| Metrics {
             t: columns[0][k],
             decay: columns[1][k],
@@ -61,14 +77,33 @@ pub fn run_taylor_green_with_limits(
             p_l1_global: columns[6][k],
             ke: columns[7][k],
         })
-        .collect();
-    Ok(RunSummary {
-        scheme: case.scheme.name().to_string(),
-        particles: finished.sim.fluid.len(),
-        steps: finished.sim.steps(),
-        wall_seconds: finished.record["wall_seconds"].as_f64().unwrap_or(0.0),
-        metrics,
-        record: finished.record,
-        failure: finished.failure,
-    })
+        .collect())
+}
+
+impl RunSummary {
+    /// The summary of the finished run in `dir`, read from its `run.json` and `metrics.csv`.
+    pub fn read(dir: &Path) -> Result<RunSummary, CaseError> {
+        let path = dir.join("run.json");
+        let text = std::fs::read_to_string(&path).map_err(CaseError::io(&path))?;
+        let record: Value = serde_json::from_str(&text)
+            .map_err(|e| CaseError::Refused(format!("{}: {e}", path.display())))?;
+        let failure = match record["status"].as_str() {
+            Some("completed") => None,
+            _ => Some(
+                record["error"]
+                    .as_str()
+                    .unwrap_or("the run did not complete")
+                    .to_string(),
+            ),
+        };
+        Ok(RunSummary {
+            scheme: record["scheme"].as_str().unwrap_or("").to_string(),
+            particles: record["particles"].as_u64().unwrap_or(0) as usize,
+            steps: record["steps"].as_u64().unwrap_or(0),
+            wall_seconds: record["wall_seconds"].as_f64().unwrap_or(0.0),
+            metrics: read_metrics(dir)?,
+            record,
+            failure,
+        })
+    }
 }

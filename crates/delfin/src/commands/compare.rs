@@ -1,13 +1,20 @@
-//! `delfin compare taylor-green`: several schemes on the Taylor–Green vortex, with the
-//! comparison figures and summary tables.
+//! `delfin compare taylor-green`: an alias of `delfin sweep taylor-green --vary scheme=…`
+//! with the vortex's parameters as options of their own (`--nx 50` for `--set nx=50`, the
+//! schemes as `--schemes`), each scheme's run in `OUT/<scheme>/`. The options are read and
+//! checked as `taylor-green` reads them (an error names the option) before the sweep plans
+//! its runs; the sweep's table is written as any sweep's, and the alias adds the comparison's
+//! figures and summaries, read back from the runs' directories
+//! (`delfin_cases::studies::compare`). A scheme that goes unstable is a result of the
+//! comparison (listed `unstable`); a run that fails otherwise fails the command.
 
+use super::sweep::launch;
 use super::taylor_green_input;
-use crate::args::CompareArgs;
+use crate::args::{CompareArgs, GuardArgs, SweepArgs};
 use crate::checks;
 use crate::failure::Failure;
-use crate::progress::Bar;
 use delfin_cases::case::located;
-use delfin_cases::studies::compare::compare_taylor_green;
+use delfin_cases::studies::compare::{write_comparison, SchemeSummary};
+use delfin_cases::studies::sweep;
 use delfin_cases::taylor_green::TaylorGreen;
 use delfin_core::schemes::SchemeKind;
 
@@ -18,9 +25,67 @@ pub fn run(a: &CompareArgs, quiet: bool) -> Result<(), Failure> {
     case.validate()
         .map_err(|e| Failure::input(located(&input, e)))?;
     let schemes = checks::schemes(a.schemes.as_deref(), &SchemeKind::ALL)?;
-    let mut bar = Bar::new(quiet);
+    for (k, s) in schemes.iter().enumerate() {
+        if schemes[..k].contains(s) {
+            return Err(Failure::Input(format!(
+                "invalid --schemes: {} is given twice (allowed: each scheme once)",
+                s.name()
+            )));
+        }
+    }
     let threads = checks::threads(a.case.threads)?;
-    let results = compare_taylor_green(&case, &schemes, &a.out, threads, &mut bar)?;
+    let names: Vec<&str> = schemes.iter().map(|s| s.name()).collect();
+    let c = &a.case;
+    let sets = [
+        format!("nx={}", c.nx),
+        format!("perturb={:?}", c.flow.perturb),
+        format!("re={:?}", c.flow.re),
+        format!("tf={:?}", c.flow.tf),
+        format!("output_interval={:?}", c.output_interval),
+    ];
+    let args = SweepArgs {
+        case: "taylor-green".into(),
+        vary: vec![format!("scheme={}", names.join(","))],
+        sets: sets.to_vec(),
+        jobs: 1,
+        threads: Some(threads),
+        out: Some(a.out.clone()),
+        snapshots: false,
+        checkpoint_every: None,
+        guards: GuardArgs {
+            allow_large: false,
+            allow_long: false,
+        },
+    };
+    // each scheme's run in a directory named after the scheme alone
+    let by_scheme = |combo: &[(String, String)]| combo[0].1.clone();
+    let mut done = launch(&args, "compare", &by_scheme, quiet)?;
+    sweep::write_sweep(
+        &done.case,
+        &done.varies,
+        &done.runs,
+        done.quantities,
+        &mut done.study,
+    )
+    .map_err(Failure::from_case_keys)?;
+    let mut results = Vec::new();
+    let mut failed = Vec::new();
+    for r in &done.runs {
+        match SchemeSummary::read(&r.dir) {
+            Ok(s) if r.exit_code == Some(0) || s.run.record["status"] == "unstable" => {
+                results.push(s)
+            }
+            _ => failed.push(r.combo[0].1.clone()),
+        }
+    }
+    write_comparison(&case, &results, &mut done.study).map_err(Failure::from_case_keys)?;
+    let out = done.study.path().to_path_buf();
+    let status = if failed.is_empty() {
+        "completed"
+    } else {
+        "failed"
+    };
+    done.study.finish(status).map_err(Failure::from_case_keys)?;
     if !quiet {
         for r in &results {
             let status = r.run.failure.as_deref().unwrap_or("completed");
@@ -35,7 +100,14 @@ pub fn run(a: &CompareArgs, quiet: bool) -> Result<(), Failure> {
                 status
             );
         }
-        println!("figures and summary in {}", a.out.display());
+        println!("figures and summary in {}", out.display());
+    }
+    if !failed.is_empty() {
+        return Err(Failure::Run(format!(
+            "the runs of {} failed (their errors are in {}/<scheme>/run.json and stderr.txt); the figures show the other schemes",
+            failed.join(", "),
+            out.display()
+        )));
     }
     Ok(())
 }

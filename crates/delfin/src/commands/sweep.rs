@@ -24,6 +24,70 @@ const MAX_JOBS: usize = 256;
 
 /// Runs the sweep of `args`.
 pub fn run(args: &SweepArgs, quiet: bool) -> Result<(), Failure> {
+    let mut done = launch(args, "sweep", &sweep::run_name, quiet)?;
+    let md = sweep::write_sweep(
+        &done.case,
+        &done.varies,
+        &done.runs,
+        done.quantities,
+        &mut done.study,
+    )
+    .map_err(Failure::from_case_keys)?;
+    let failed = done.failed();
+    let out = done.study.path().to_path_buf();
+    let runs = done.runs.len();
+    done.study
+        .finish(if failed > 0 { "failed" } else { "completed" })
+        .map_err(Failure::from_case_keys)?;
+    if !quiet {
+        println!("{md}");
+        println!(
+            "{runs} runs ({failed} failed); table and figures in {}",
+            out.display()
+        );
+    }
+    if failed > 0 {
+        return Err(Failure::Run(format!(
+            "{failed} of {runs} sweep runs failed (their errors are in each run's run.json and stderr.txt); the table in {} lists them",
+            out.display()
+        )));
+    }
+    Ok(())
+}
+
+/// What names a run's directory after its combination of `(key, value)`.
+pub type RunName = dyn Fn(&[(String, String)]) -> String;
+
+/// The runs of a sweep, every one ended, in their still open study directory.
+pub struct Launched {
+    /// The case's name.
+    pub case: String,
+    /// The varied parameters.
+    pub varies: Vec<sweep::Vary>,
+    /// Each combination's run, in the order of the plan.
+    pub runs: Vec<SweepRun>,
+    /// The quantities the case's sweep table reports.
+    pub quantities: &'static [&'static str],
+    /// The study directory (`study.json` still says `running`).
+    pub study: StudyDir,
+}
+
+impl Launched {
+    /// How many runs ended with an exit status other than 0.
+    pub fn failed(&self) -> usize {
+        self.runs.iter().filter(|r| r.exit_code != Some(0)).count()
+    }
+}
+
+/// Plans the sweep of `args` (every combination checked before any runs), opens its study
+/// directory for the command `command` (`sweep`, `compare`), names each run's directory with
+/// `name` and runs them all, `--jobs` at a time.
+pub fn launch(
+    args: &SweepArgs,
+    command: &str,
+    name: &RunName,
+    quiet: bool,
+) -> Result<Launched, Failure> {
     if args.jobs == 0 || args.jobs > MAX_JOBS {
         return Err(Failure::Input(format!(
             "invalid --jobs = {}: allowed 1 to {MAX_JOBS} processes",
@@ -34,7 +98,7 @@ pub fn run(args: &SweepArgs, quiet: bool) -> Result<(), Failure> {
     // every combination resolves, validates, fits and has a directory name before anything runs
     let resolve =
         |sets: &[String]| resolve_case(&args.case, sets).map_err(|f| f.message().to_string());
-    let (varies, planned) = sweep::plan(
+    let (varies, mut planned) = sweep::plan(
         &args.vary,
         &args.sets,
         args.jobs,
@@ -42,8 +106,11 @@ pub fn run(args: &SweepArgs, quiet: bool) -> Result<(), Failure> {
         &resolve,
     )
     .map_err(Failure::Input)?;
+    for p in &mut planned {
+        p.name = name(&p.combo);
+    }
     let first = planned.first().expect("at least one run");
-    let name = first.case.name().to_string();
+    let case = first.case.name().to_string();
     let quantities = first.case.sweep_quantities();
     let threads = match args.threads {
         Some(t) => checks::threads(Some(t))?,
@@ -55,11 +122,11 @@ pub fn run(args: &SweepArgs, quiet: bool) -> Result<(), Failure> {
     let out = args
         .out
         .clone()
-        .unwrap_or_else(|| PathBuf::from("out").join(format!("sweep-{name}")));
+        .unwrap_or_else(|| PathBuf::from("out").join(format!("sweep-{case}")));
     let exe = std::env::current_exe()
         .map_err(|e| Failure::Run(format!("cannot find the delfin executable: {e}")))?;
     let mut study =
-        StudyDir::open(&out, &format!("sweep {name}")).map_err(Failure::from_case_keys)?;
+        StudyDir::open(&out, &format!("{command} {case}")).map_err(Failure::from_case_keys)?;
     signals::catch();
     let bar = progress(quiet, planned.len());
     let mut runs: Vec<Option<SweepRun>> = vec![None; planned.len()];
@@ -90,7 +157,7 @@ pub fn run(args: &SweepArgs, quiet: bool) -> Result<(), Failure> {
                     let combo = planned[index].combo.clone();
                     let dir = out.join(&planned[index].name);
                     remove_if_empty(&dir.join("stderr.txt"));
-                    report(&bar, quiet, &combo, status.code());
+                    report(&bar, quiet, &planned[index].name, status.code());
                     runs[index] = Some(SweepRun {
                         combo,
                         dir,
@@ -104,29 +171,13 @@ pub fn run(args: &SweepArgs, quiet: bool) -> Result<(), Failure> {
     if let Some(b) = &bar {
         b.finish_and_clear();
     }
-    let runs: Vec<SweepRun> = runs.into_iter().flatten().collect();
-    let md = sweep::write_sweep(&name, &varies, &runs, quantities, &mut study)
-        .map_err(Failure::from_case_keys)?;
-    let failed = runs.iter().filter(|r| r.exit_code != Some(0)).count();
-    study
-        .finish(if failed > 0 { "failed" } else { "completed" })
-        .map_err(Failure::from_case_keys)?;
-    if !quiet {
-        println!("{md}");
-        println!(
-            "{} runs ({failed} failed); table and figures in {}",
-            runs.len(),
-            out.display()
-        );
-    }
-    if failed > 0 {
-        return Err(Failure::Run(format!(
-            "{failed} of {} sweep runs failed (their errors are in each run's run.json and stderr.txt); the table in {} lists them",
-            runs.len(),
-            out.display()
-        )));
-    }
-    Ok(())
+    Ok(Launched {
+        case,
+        varies,
+        runs: runs.into_iter().flatten().collect(),
+        quantities,
+        study,
+    })
 }
 
 /// Passes the signal `s` on to the running runs, waits for them and records the sweep as
@@ -208,13 +259,13 @@ fn progress(quiet: bool, total: usize) -> Option<ProgressBar> {
     Some(bar)
 }
 
-fn report(bar: &Option<ProgressBar>, quiet: bool, combo: &[(String, String)], code: Option<i32>) {
+fn report(bar: &Option<ProgressBar>, quiet: bool, name: &str, code: Option<i32>) {
     let what = match code {
         Some(0) => "done".to_string(),
         Some(c) => format!("exit {c}"),
         None => "killed".to_string(),
     };
-    let line = format!("{}: {what}", sweep::run_name(combo));
+    let line = format!("{name}: {what}");
     match bar {
         Some(b) => {
             b.inc(1);

@@ -124,6 +124,72 @@ fn compare_writes_figures_and_summaries() {
     }
 }
 
+#[test]
+fn compare_is_the_sweep_over_scheme_with_the_same_runs() {
+    let tmp = tempdir();
+    let cmp = tmp.path().join("cmp");
+    let swp = tmp.path().join("swp");
+    let o = run(&[
+        "compare",
+        "taylor-green",
+        "--nx",
+        "16",
+        "--tf",
+        "0.05",
+        "--perturb",
+        "0.1",
+        "--schemes",
+        "wcsph,delta-plus",
+        "--threads",
+        "1",
+        "--out",
+        &path_arg(&cmp),
+    ]);
+    assert_success(&o, "compare taylor-green");
+    let o = run(&[
+        "sweep",
+        "taylor-green",
+        "--vary",
+        "scheme=wcsph,delta-plus",
+        "--set",
+        "nx=16",
+        "--set",
+        "tf=0.05",
+        "--set",
+        "perturb=0.1",
+        "--threads",
+        "1",
+        "--out",
+        &path_arg(&swp),
+    ]);
+    assert_success(&o, "sweep taylor-green");
+    for scheme in ["wcsph", "delta-plus"] {
+        let a = fs::read(cmp.join(scheme).join("metrics.csv")).expect("compare's metrics");
+        let b = fs::read(swp.join(format!("scheme={scheme}")).join("metrics.csv"))
+            .expect("sweep's metrics");
+        assert_eq!(a, b, "{scheme}: compare and sweep ran different runs");
+    }
+    // the sweep's table beside the comparison's, in the scheme order given
+    let table = fs::read_to_string(cmp.join("sweep.csv")).expect("sweep.csv");
+    let rows: Vec<&str> = table.lines().skip(1).collect();
+    assert_eq!(rows.len(), 2, "sweep.csv:\n{table}");
+    assert!(rows[0].starts_with("wcsph,") && rows[1].starts_with("delta-plus,"));
+    let study = read_json(&cmp.join("study.json"));
+    assert_eq!(json_str(&study, "command"), "compare taylor-green");
+    assert_eq!(json_str(&study, "status"), "completed");
+}
+
+#[test]
+fn compare_refuses_a_scheme_given_twice() {
+    let tmp = tempdir();
+    let out = tmp.path().join("cmp");
+    assert_input_error(
+        &compare_args(&["--nx", "16", "--schemes", "edac,edac"], &out),
+        &out,
+        &["--schemes", "edac", "twice"],
+    );
+}
+
 // ---- Regression tests for defects found and fixed. ----
 
 #[test]
