@@ -67,7 +67,7 @@ fn kinetic_energy_decays_at_the_exact_rate() {
     // KE ∝ e^{2bt}; at t = 0.5 and nx = 32, δ⁺-SPH and EDAC follow it to a few per cent (the
     // 2020 report's decay figures, docs/cases.md §9.4, show both within a few per cent of the exact decay). WCSPH
     // and TVF are left out: on the unperturbed lattice they go unstable in PySPH as in delfin
-    // (tests/pysph_agreement.rs checks them against PySPH instead).
+    // (tests/suite/pysph_agreement.rs checks them against PySPH instead).
     let case = TaylorGreen {
         nx: 32,
         tf: 0.5,
