@@ -4,7 +4,7 @@
 //! wall, and the rigid-body integrator of a free body that no fluid touches (2D and 3D).
 //!
 //! The fluid's momentum change against the loads (Newton's third law at the interface) is
-//! tested in `delfin-cases/tests/walls_momentum.rs`.
+//! tested in `delfin-cases/tests/suite/walls_momentum.rs`.
 
 // index loops over the dimension mirror the papers' component notation, as in the library
 #![allow(clippy::needless_range_loop)]
