@@ -96,7 +96,7 @@ pub enum Viscosity {
 impl Viscosity {
     /// The coefficient and pair form in `d` dimensions of `term` at viscosity `nu` (physical
     /// where `nu > 0`, otherwise the artificial one with coefficient `alpha`), reference
-    /// density `rho0` and sound speed `c0` (equations.md §2).
+    /// density `rho0` and sound speed `c0` (docs/theory.md §4.2–4.4).
     pub fn new(term: ViscousTerm, d: usize, nu: f64, rho0: f64, alpha: f64, c0: f64) -> Self {
         if nu > 0.0 {
             let k_nu = term.factor(d) * nu;

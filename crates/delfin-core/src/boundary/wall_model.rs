@@ -1,7 +1,7 @@
 //! How the ghosts of a wall or body get their values and how the loads on it are summed: the
 //! wall model, chosen per body.
 //!
-//! - [`WallModel::Extrapolated`] — the δ family's (equations.md §4–5): ghost pressure a
+//! - [`WallModel::Extrapolated`] — the δ family's (docs/theory.md §11.2–11.3): ghost pressure a
 //!   Shepard interpolation of the fluid's with the body force and the wall acceleration (Adami,
 //!   Hu & Adams 2012, JCP 231:7057, Eq. 27), density by the inverse equation of state, velocity
 //!   mirrored for the wall condition (Adami et al. 2012, Eq. 22–23; Marrone et al. 2011, CMAME

@@ -17,7 +17,7 @@ use common::{grad_w, lattice, unit_periodic, Rng};
 use delfin_core::Kernel;
 
 #[test]
-fn every_rate_matches_the_brute_force_sums_of_equations_md() {
+fn every_rate_matches_the_brute_force_sums_of_the_theory() {
     // negative and positive pressures, so that TIC takes both branches
     let s = State::random(1, 0.25, 0.0, 2.0);
     for (rdgc, tic) in [(false, false), (true, false), (true, true)] {
