@@ -5,36 +5,9 @@
 
 use crate::common;
 
-use common::{path_arg, run, stderr, tempdir};
+use common::{path_arg, results, run, same_files, stderr, tempdir};
 use std::fs;
 use std::path::{Path, PathBuf};
-
-/// Every file under `dir` (its folders too, such as the swimmer's `frames/`) but the lock and
-/// `run.json` (which holds wall-clock times), with its bytes, sorted by path.
-fn contents(dir: &Path) -> Vec<(String, Vec<u8>)> {
-    let mut v = Vec::new();
-    for e in fs::read_dir(dir).unwrap().map(|e| e.unwrap()) {
-        let name = e.file_name().to_string_lossy().into_owned();
-        if e.file_type().unwrap().is_dir() {
-            let inner = contents(&e.path());
-            v.extend(inner.into_iter().map(|(n, b)| (format!("{name}/{n}"), b)));
-        } else if name != ".delfin.lock" && name != "run.json" {
-            v.push((name, fs::read(e.path()).unwrap()));
-        }
-    }
-    v.sort();
-    v
-}
-
-/// Asserts that two run directories hold the same files with the same bytes.
-fn same_files(a: &Path, b: &Path) {
-    let (a, b) = (contents(a), contents(b));
-    let names = |c: &[(String, Vec<u8>)]| c.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
-    assert_eq!(names(&a), names(&b));
-    for ((name, x), (_, y)) in a.iter().zip(&b) {
-        assert!(x == y, "{name} differs");
-    }
-}
 
 /// `delfin run CASE` with `sets` (each `key=value`) and checkpoints every `every` into `out`.
 fn checkpointed(case: &str, sets: &[String], every: &str, out: &Path) {
@@ -51,7 +24,7 @@ fn checkpointed(case: &str, sets: &[String], every: &str, out: &Path) {
 /// `delfin resume dir --set set` is refused with exit 2 and a one-line error mentioning every
 /// fragment, and no file changes.
 fn refused(dir: &Path, set: &str, fragments: &[&str]) {
-    let before = contents(dir);
+    let before = results(dir);
     let o = run(&["resume", &path_arg(dir), "--set", set, "--quiet"]);
     let err = stderr(&o);
     assert_eq!(o.status.code(), Some(2), "{set}: {err}");
@@ -60,7 +33,7 @@ fn refused(dir: &Path, set: &str, fragments: &[&str]) {
         assert!(err.contains(f), "`{f}` not in: {err}");
     }
     assert!(
-        contents(dir) == before,
+        results(dir) == before,
         "{set}: a refused resume changed a file"
     );
 }

@@ -5,36 +5,9 @@
 
 use crate::common;
 
-use common::{path_arg, read_json, run, stderr, tempdir};
+use common::{path_arg, read_json, results, run, same_files, stderr, tempdir};
 use std::fs;
 use std::path::Path;
-
-/// Every file under `dir` (its folders too) but the lock and `run.json` (which holds
-/// wall-clock times), with its bytes, sorted by path.
-fn contents(dir: &Path) -> Vec<(String, Vec<u8>)> {
-    let mut v = Vec::new();
-    for e in fs::read_dir(dir).unwrap().map(|e| e.unwrap()) {
-        let name = e.file_name().to_string_lossy().into_owned();
-        if e.file_type().unwrap().is_dir() {
-            let inner = contents(&e.path());
-            v.extend(inner.into_iter().map(|(n, b)| (format!("{name}/{n}"), b)));
-        } else if name != ".delfin.lock" && name != "run.json" {
-            v.push((name, fs::read(e.path()).unwrap()));
-        }
-    }
-    v.sort();
-    v
-}
-
-/// Asserts that two run directories hold the same files with the same bytes.
-fn same_files(a: &Path, b: &Path) {
-    let (a, b) = (contents(a), contents(b));
-    let names = |c: &[(String, Vec<u8>)]| c.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
-    assert_eq!(names(&a), names(&b));
-    for ((name, x), (_, y)) in a.iter().zip(&b) {
-        assert!(x == y, "{name} differs");
-    }
-}
 
 /// `delfin ARGS…` succeeds.
 fn ok(args: &[String]) {
@@ -159,7 +132,7 @@ fn a_corrupt_ftle_reference_is_refused_before_any_file_changes() {
     bytes[k] ^= 0x40;
     fs::write(&path, &bytes).unwrap();
     // every file but the lock, which names the process that checked the directory
-    let files = |d: &Path| (contents(d), fs::read(d.join("run.json")).unwrap());
+    let files = |d: &Path| (results(d), fs::read(d.join("run.json")).unwrap());
     let before = files(&a);
     refused(&resume(&a, &[]), &["ftle_reference.bin"]);
     assert!(files(&a) == before, "a refused resume changed a file");

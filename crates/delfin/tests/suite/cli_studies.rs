@@ -5,27 +5,10 @@
 
 use crate::common;
 
-use common::{delfin, path_arg, run, stderr, tempdir};
+use common::{delfin, path_arg, run, stderr, tempdir, tree};
 use std::fs;
 use std::path::Path;
 use std::time::{Duration, Instant};
-
-/// Every file under `dir` (its folders too), the lock and `run.json` included, with its
-/// bytes, sorted by path.
-fn everything(dir: &Path) -> Vec<(String, Vec<u8>)> {
-    let mut v = Vec::new();
-    for e in fs::read_dir(dir).unwrap().map(|e| e.unwrap()) {
-        let name = e.file_name().to_string_lossy().into_owned();
-        if e.file_type().unwrap().is_dir() {
-            let inner = everything(&e.path());
-            v.extend(inner.into_iter().map(|(n, b)| (format!("{name}/{n}"), b)));
-        } else {
-            v.push((name, fs::read(e.path()).unwrap()));
-        }
-    }
-    v.sort();
-    v
-}
 
 /// `delfin ARGS…` succeeds.
 fn ok(args: &[String]) {
@@ -119,15 +102,15 @@ fn runs_and_sweeps_keep_to_their_own_directories() {
         args.extend(["--out".to_string(), path_arg(out)]);
         args
     };
-    let before = everything(&r);
+    let before = tree(&r, &[]);
     refused(&sweep_into(&r), &["run.json"]);
-    assert!(everything(&r) == before, "a refused sweep changed the run");
+    assert!(tree(&r, &[]) == before, "a refused sweep changed the run");
     ok(&sweep_into(&s));
-    let before = everything(&s);
+    let before = tree(&s, &[]);
     let mut args = strings(&["run", "cavity", "--set", "nx=10", "--set", "tf=0.05"]);
     args.extend(["--out".to_string(), path_arg(&s), "--quiet".to_string()]);
     refused(&args, &["sweep"]);
-    assert!(everything(&s) == before, "a refused run changed the sweep");
+    assert!(tree(&s, &[]) == before, "a refused run changed the sweep");
 }
 
 #[cfg(target_os = "linux")]

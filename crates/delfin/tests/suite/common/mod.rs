@@ -310,3 +310,37 @@ pub fn assert_input_error(args: &[String], out: &Path, mentions: &[&str]) {
         out.display()
     );
 }
+
+/// Every file under `dir` (its folders too, such as the swimmer's `frames/`) whose name is not
+/// in `skip`, with its bytes, sorted by path.
+pub fn tree(dir: &Path, skip: &[&str]) -> Vec<(String, Vec<u8>)> {
+    let mut v = Vec::new();
+    for e in std::fs::read_dir(dir).unwrap().map(|e| e.unwrap()) {
+        let name = e.file_name().to_string_lossy().into_owned();
+        if e.file_type().unwrap().is_dir() {
+            let inner = tree(&e.path(), skip);
+            v.extend(inner.into_iter().map(|(n, b)| (format!("{name}/{n}"), b)));
+        } else if !skip.contains(&name.as_str()) {
+            v.push((name, std::fs::read(e.path()).unwrap()));
+        }
+    }
+    v.sort();
+    v
+}
+
+/// The files of a run directory that its results are: all but the lock and `run.json` (which
+/// holds wall-clock times).
+pub fn results(dir: &Path) -> Vec<(String, Vec<u8>)> {
+    tree(dir, &[".delfin.lock", "run.json"])
+}
+
+/// Asserts that two run directories hold the same result files ([`results`]) with the same
+/// bytes.
+pub fn same_files(a: &Path, b: &Path) {
+    let (a, b) = (results(a), results(b));
+    let names = |c: &[(String, Vec<u8>)]| c.iter().map(|(n, _)| n.clone()).collect::<Vec<_>>();
+    assert_eq!(names(&a), names(&b));
+    for ((name, x), (_, y)) in a.iter().zip(&b) {
+        assert!(x == y, "{name} differs");
+    }
+}
