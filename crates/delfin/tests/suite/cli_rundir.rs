@@ -147,6 +147,35 @@ fn a_period_out_of_range_is_named() {
     assert!(!err.contains("t0"), "{err}");
 }
 
+#[test]
+fn a_swimmer_too_large_for_the_machine_is_refused_by_check_and_run() {
+    // about 3e8 particles, every value in range: the memory guard refuses before a set-up
+    let big = [
+        "--set",
+        "nx=400",
+        "--set",
+        "length=100",
+        "--set",
+        "width=20",
+    ];
+    for case in ["swimmer", "swimmer-fixed"] {
+        let mut args = vec!["check", case];
+        args.extend(big);
+        refused(&strings(&args), &["memory", "--allow-large"]);
+        let dir = tempdir();
+        let out = dir.path().join("run");
+        let out_arg = path_arg(&out);
+        let mut args = vec!["run", case, "--out", out_arg.as_str()];
+        args.extend(big);
+        refused(&strings(&args), &["memory", "--allow-large"]);
+        assert!(
+            !out.exists(),
+            "a refused {case} run wrote {}",
+            out.display()
+        );
+    }
+}
+
 #[cfg(unix)]
 #[test]
 fn a_lock_file_that_is_a_link_is_refused_and_its_target_kept() {
