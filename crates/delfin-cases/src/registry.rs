@@ -8,13 +8,14 @@ use crate::case::Case;
 pub use crate::case::Entry;
 
 /// Every case, in the order `delfin presets` lists them.
-pub const CASES: [Entry; 8] = [
+pub const CASES: [Entry; 9] = [
     crate::cases::walls::cavity::ENTRY,
     crate::cases::walls::channel::POISEUILLE,
     crate::cases::walls::channel::COUETTE,
     crate::cases::walls::hydrostatic::ENTRY,
     crate::cases::walls::cylinder::ENTRY,
     crate::cases::swimmer::fixed::ENTRY,
+    crate::cases::swimmer::rigid_foil::ENTRY,
     crate::cases::swimmer::free::ENTRY,
     crate::cases::taylor_green::ENTRY,
 ];

@@ -339,3 +339,61 @@ fn validate_writes_tables_figures_and_a_flat_validation_json() {
         &["nx", "10 to 400"],
     );
 }
+
+#[test]
+fn the_rigid_foils_study_reports_its_drag_against_the_dns() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("foil");
+    // two coarse, short runs in a short tank: the study's files and figures, not its values
+    let args = [
+        "validate",
+        "foil",
+        "--nx",
+        "30,32",
+        "--set",
+        "tf=0.3",
+        "--set",
+        "average_from=0.1",
+        "--set",
+        "length=2.5",
+        "--set",
+        "width=1",
+        "--out",
+        p(&out),
+        "--quiet",
+    ];
+    ok(&run(&args), "validate foil");
+    for f in [
+        "summary.md",
+        "summary.csv",
+        "cd.png",
+        "orders.md",
+        "validation.json",
+    ] {
+        assert!(out.join(f).is_file(), "{f}");
+    }
+    let v: serde_json::Value =
+        serde_json::from_str(&fs::read_to_string(out.join("validation.json")).unwrap()).unwrap();
+    let get = |k: &str| {
+        v[k].as_f64()
+            .unwrap_or_else(|| panic!("{k} missing from {v}"))
+    };
+    assert_eq!(get("cd_reference"), 0.1212);
+    for n in [30, 32] {
+        let cd = get(&format!("cd_nx{n}"));
+        // a towed body feels drag: the mean stream-wise force opposes the tow
+        assert!(cd > 0.0, "nx = {n}: Cd = {cd}");
+        let e = get(&format!("cd_relative_error_nx{n}"));
+        assert!((e - (cd / 0.1212 - 1.0)).abs() < 1e-12, "nx = {n}");
+        // the member's own summary says the same
+        let s: serde_json::Value = serde_json::from_str(
+            &fs::read_to_string(out.join(format!("nx{n}")).join("summary.json")).unwrap(),
+        )
+        .unwrap();
+        assert_eq!(s["cd"].as_f64(), Some(cd), "nx = {n}");
+    }
+    input_error(
+        &run(&["check", "foil", "--set", "average_from=5"]),
+        &["average_from", "below tf"],
+    );
+}

@@ -26,6 +26,7 @@ pub mod geometry;
 pub mod kinematics;
 pub mod picture;
 pub mod pictures;
+pub mod rigid_foil;
 pub mod search;
 pub mod summary;
 
