@@ -1,5 +1,5 @@
 //! `foil` — the rigid NACA0012 at zero incidence towed at a constant speed U through fluid at
-//! rest (docs/cases.md §7.5): the towed swimmer of `fixed.rs` with no body wave
+//! rest (docs/cases.md §7.4): the towed swimmer of `fixed.rs` with no body wave
 //! (`h_max = 0`), the check of the foil's walls and loads that a swimmer study owes its readers.
 //! Units: the chord c, the speed U and ρ0 are 1, so that the time unit is c/U and
 //! `re` = U c/ν. Its drag coefficient `C_d = 2 F_d/(ρ U² c)` and the pressure and friction parts
