@@ -21,8 +21,9 @@
 //! | 8 | checksum: [`fnv1a64`] of everything before it |
 //!
 //! The first four fields (the framing) stay the same in every format version.
-//! Version 2 added the record sections (tag 5); a file of another version is
-//! refused, saying which version it is and which this program reads.
+//! Version 2 added the record sections (tag 5); version 3 the pressure part of each body's
+//! loads to the run's body records. A file of another version is refused, saying which
+//! version it is and which this program reads.
 //! The header checksum tells a truncated file (the header says more bytes
 //! follow than there are) from one whose length field is corrupt.
 
@@ -35,7 +36,7 @@ use serde::Serialize;
 use std::path::{Path, PathBuf};
 
 /// The file format version this code writes and reads.
-pub const FORMAT_VERSION: u32 = 2;
+pub const FORMAT_VERSION: u32 = 3;
 
 const MAGIC: &[u8; 8] = b"DELFINCK";
 /// Magic, version, payload length, header checksum.

@@ -25,7 +25,14 @@ fn sizes(name: &str) -> Vec<Vec<&'static str>> {
             vec!["nx=30", "length=8", "width=3", "cycles=0.1"],
         ],
         "foil" => vec![
-            vec!["nx=30", "length=2.5", "width=1", "start=1.5", "tf=0.1", "average_from=0"],
+            vec![
+                "nx=30",
+                "length=2.5",
+                "width=1",
+                "start=1.5",
+                "tf=0.1",
+                "average_from=0",
+            ],
             vec!["nx=30", "width=3", "tf=0.1", "average_from=0"],
         ],
         "taylor-green" => vec![vec!["nx=16"], vec!["nx=50"]],

@@ -122,7 +122,9 @@ where
 {
     let mut out = *loads;
     for k in 0..D {
+        // the added mass acts through the ghosts' pressures: a pressure load
         out.force[k] += s * v[k];
+        out.pressure[k] += s * v[k];
     }
     for k in 0..<Dim<D> as Rotations<D>>::ANGULAR {
         let unit = Dim::<D>::angular_unit(k);
@@ -217,6 +219,39 @@ mod tests {
             g.pressure_per_acceleration[k] = [-0.2 * n[0] - 0.04 * n[1], -0.2 * n[1] + 0.04 * n[0]];
         }
         (b, Domain::periodic([0.0; 2], [4.0; 2]))
+    }
+
+    #[test]
+    fn the_loads_carry_their_pressure_part_through_the_implicit_solve() {
+        let (mut b, domain) = light_disc();
+        for k in 0..8 {
+            b.ghosts.viscous_force[k] = [0.001 * k as f64, -0.0005];
+        }
+        b.begin_step();
+        b.sum_stage_loads(&domain);
+        let l = b.bodies()[0].stage_loads;
+        let g = &b.ghosts;
+        for a in 0..2 {
+            let p: f64 = (0..8).map(|k| g.pressure_force[k][a]).sum();
+            let v: f64 = (0..8).map(|k| g.viscous_force[k][a]).sum();
+            assert!((l.pressure[a] - p).abs() < 1e-15, "pressure part {a}");
+            assert!(
+                (l.force[a] - l.pressure[a] - v).abs() < 1e-15,
+                "viscous part {a}"
+            );
+        }
+        // the added mass acts through the ghosts' pressures: the solve changes the pressure
+        // part by what it changes the force, and leaves the viscous part
+        b.solve_free_bodies(&[0.0; 2], &domain);
+        let s = b.bodies()[0].stage_loads;
+        for a in 0..2 {
+            assert!(s.force[a] != l.force[a], "the solve changed no force");
+            let viscous = |x: &crate::Loads<2>| x.force[a] - x.pressure[a];
+            assert!(
+                (viscous(&s) - viscous(&l)).abs() < 1e-15,
+                "viscous part {a}"
+            );
+        }
     }
 
     #[test]

@@ -39,6 +39,10 @@ where
 {
     /// Force.
     pub force: Vector<D>,
+    /// The pressure part of `force` (the rest is the viscous part): the pressure forces of
+    /// the fluid on the body's boundary particles, summed and weighted as `force` is, so that
+    /// an interval's mean splits the mean force exactly.
+    pub pressure: Vector<D>,
     /// Torque.
     pub torque: Angular<D>,
     /// The power the body's surface spends on the fluid, `−Σ_g F_g·u_g` over its boundary
@@ -57,6 +61,7 @@ where
     pub fn zero() -> Self {
         Loads {
             force: [0.0; D],
+            pressure: [0.0; D],
             torque: Dim::<D>::zero(),
             power: 0.0,
         }
@@ -64,12 +69,14 @@ where
 
     /// `self + s other`.
     pub fn add_scaled(&self, s: f64, other: &Loads<D>) -> Loads<D> {
-        let mut force = self.force;
+        let (mut force, mut pressure) = (self.force, self.pressure);
         for k in 0..D {
             force[k] += s * other.force[k];
+            pressure[k] += s * other.pressure[k];
         }
         Loads {
             force,
+            pressure,
             torque: Dim::<D>::add_scaled(&self.torque, s, &other.torque),
             power: self.power + s * other.power,
         }
@@ -77,12 +84,14 @@ where
 
     /// `self / d`.
     pub fn divided(&self, d: f64) -> Loads<D> {
-        let mut force = self.force;
-        for f in force.iter_mut() {
-            *f /= d;
+        let (mut force, mut pressure) = (self.force, self.pressure);
+        for k in 0..D {
+            force[k] /= d;
+            pressure[k] /= d;
         }
         Loads {
             force,
+            pressure,
             torque: Dim::<D>::divide(&self.torque, d),
             power: self.power / d,
         }

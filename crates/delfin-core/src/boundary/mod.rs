@@ -241,6 +241,7 @@ where
                 for k in 0..D {
                     f[k] = g.pressure_force[i][k] + g.viscous_force[i][k];
                     loads.force[k] += f[k];
+                    loads.pressure[k] += g.pressure_force[i][k];
                     loads.power -= f[k] * g.wall_velocity[i][k];
                 }
                 loads.torque =

@@ -175,7 +175,9 @@ fn other_format_version_is_refused() {
     assert!(matches!(e.kind, ErrorKind::Version(1)), "{e}");
     let msg = e.to_string();
     assert!(
-        msg.contains("unsupported checkpoint format version 1 (this program reads version 2;"),
+        msg.contains(&format!(
+            "unsupported checkpoint format version 1 (this program reads version {FORMAT_VERSION};"
+        )),
         "{msg}"
     );
     assert!(

@@ -9,7 +9,8 @@ use std::path::Path;
 /// `series.csv` of the towed swimmer: the foil's head position and speed, the stream-wise and
 /// lateral force and the power the foil spends on the fluid (means since the last output,
 /// summed step by step), `c_x = −2 F_x/(ρ U² L)`, the stream-wise force's pressure and viscous
-/// parts (these two at the last evaluation) and the surface pressure p̄ the loads remove
+/// parts (means since the last output too, so that they add up to `F_x`) and the surface
+/// pressure p̄ the loads remove
 /// ([`delfin_core::Body`]).
 pub struct FixedMonitor {
     pub(super) speed: f64,
@@ -42,12 +43,8 @@ impl Monitor for FixedMonitor {
         let body = &sim.boundary.bodies()[b];
         let loads = sim.boundary.interval_loads(b);
         let u2 = self.speed * self.speed;
-        let g = &sim.boundary.ghosts;
-        let (mut fx_pressure, mut fx_viscous) = (0.0, 0.0);
-        for k in body.ghost_range() {
-            fx_pressure += g.pressure_force[k][0];
-            fx_viscous += g.viscous_force[k][0];
-        }
+        let fx_pressure = loads.pressure[0];
+        let fx_viscous = loads.force[0] - fx_pressure;
         vec![
             sim.time(),
             body.state.centre[0],

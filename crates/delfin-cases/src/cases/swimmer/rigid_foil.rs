@@ -5,9 +5,9 @@
 //! `re` = U c/ν. Its drag coefficient `C_d = 2 F_d/(ρ U² c)` and the pressure and friction parts
 //! of it are averaged over `t ≥ average_from` and compared with a 2D DNS at Re = 1000 (Kouser,
 //! Xiong, Yang & Peng 2021, Int. J. Micro Air Veh. 13; the friction/pressure split of a
-//! finite-element run of the same flow, `data/references.toml`). The total is the loads' mean
-//! over each output interval (`c_x` of `series.csv`); the parts are the ghosts' pressure and
-//! viscous forces at each output, so their sum matches the total only on average.
+//! finite-element run of the same flow, `data/references.toml`). The total and its parts are
+//! the loads' means over each output interval (`cx`, `fx_pressure` and `fx_viscous` of
+//! `series.csv`), so that the parts add up to the total.
 
 use super::fixed::SwimmerFixed;
 use super::summary;
@@ -120,8 +120,8 @@ impl RigidFoil {
         }
     }
 
-    /// Cd, its pressure and friction parts and their sum, each a mean over `t ≥ average_from`,
-    /// and the change of Cd between the window's halves, from the run's `series.csv`.
+    /// Cd and its pressure and friction parts, each a mean over `t ≥ average_from`, and the
+    /// change of Cd between the window's halves, from the run's `series.csv`.
     fn drag(&self, dir: &Path) -> Result<Vec<(String, f64)>, CaseError> {
         let (h, rows) = read_csv(&dir.join("series.csv"))?;
         let t = column(&h, &rows, "t");
@@ -139,7 +139,6 @@ impl RigidFoil {
             ("cd".into(), mean(&cd)),
             ("cd_pressure".into(), p),
             ("cd_friction".into(), f),
-            ("cd_parts_sum".into(), p + f),
             (
                 "cd_half_window_change".into(),
                 half_window_change(&t, &cd, self.average_from).unwrap_or(f64::NAN),

@@ -66,6 +66,8 @@ impl Clock {
 pub struct LoadsRecord {
     /// Force.
     pub force: [f64; 2],
+    /// The pressure part of the force.
+    pub pressure: [f64; 2],
     /// Torque.
     pub torque: f64,
     /// Power the body spends on the fluid.
@@ -76,6 +78,7 @@ impl From<&Loads<2>> for LoadsRecord {
     fn from(l: &Loads<2>) -> Self {
         LoadsRecord {
             force: l.force,
+            pressure: l.pressure,
             torque: l.torque,
             power: l.power,
         }
@@ -86,6 +89,7 @@ impl From<LoadsRecord> for Loads<2> {
     fn from(l: LoadsRecord) -> Self {
         Loads {
             force: l.force,
+            pressure: l.pressure,
             torque: l.torque,
             power: l.power,
         }

@@ -319,8 +319,8 @@ impl Cylinder {
     }
 }
 
-/// `series.csv` of the cylinder: drag and lift coefficients (averaged since the last output),
-/// the drag's pressure and viscous parts (at the last evaluation of the step), the position and
+/// `series.csv` of the cylinder: drag and lift coefficients and the drag's pressure and viscous
+/// parts (each averaged since the last output, so that the parts add up to the drag), the position and
 /// the surface pressure p̄ (the mean ghost pressure the loads remove, [`delfin_core::Body`]).
 pub struct CylinderMonitor;
 
@@ -340,21 +340,19 @@ impl Monitor for CylinderMonitor {
     }
     fn row(&mut self, sim: &Simulation<2>) -> Vec<f64> {
         let (cd, cl) = Cylinder::coefficients(sim);
-        let Some(body) = sim.boundary.bodies().iter().find(|b| b.name == "cylinder") else {
+        let bodies = sim.boundary.bodies();
+        let Some(index) = bodies.iter().position(|b| b.name == "cylinder") else {
             return vec![sim.time(), cd, cl, f64::NAN, f64::NAN, f64::NAN, f64::NAN];
         };
-        let g = &sim.boundary.ghosts;
-        let (mut p, mut v) = (0.0, 0.0);
-        for k in body.ghost_range() {
-            p += g.pressure_force[k][0];
-            v += g.viscous_force[k][0];
-        }
+        let body = &bodies[index];
+        let loads = sim.boundary.interval_loads(index);
+        let p = loads.pressure[0];
         vec![
             sim.time(),
             cd,
             cl,
             -2.0 * p,
-            -2.0 * v,
+            -2.0 * (loads.force[0] - p),
             body.state.centre[0],
             body.surface_pressure,
         ]
