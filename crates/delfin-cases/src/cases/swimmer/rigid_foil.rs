@@ -327,3 +327,38 @@ impl Study for RigidFoil {
         write_text(out, "orders.md", &md)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_references_are_those_of_the_reference_data_file() {
+        let text = include_str!("../../../data/naca0012-zero-incidence.csv");
+        let rows: Vec<Vec<&str>> = text
+            .lines()
+            .filter(|l| !l.starts_with('#') && !l.starts_with("re,"))
+            .map(|l| l.split(',').collect())
+            .collect();
+        let row = |source: &str| {
+            rows.iter()
+                .find(|r| r[0] == "1000" && r[4] == source)
+                .unwrap_or_else(|| panic!("no Re = 1000 row of {source}"))
+        };
+        let refs = crate::numerics::references::of(ENTRY.name);
+        let get = |k: &str| refs.get(k).and_then(Value::as_f64).expect(k);
+        let num = |s: &str| s.parse::<f64>().unwrap();
+        assert_eq!(get("cd_reference"), num(row("source_1")[1]));
+        assert_eq!(get("cd_friction_reference"), num(row("source_2")[2]));
+        assert_eq!(get("cd_pressure_reference"), num(row("source_2")[3]));
+    }
+
+    #[test]
+    fn the_foil_is_the_towed_swimmer_without_a_body_wave() {
+        let t = RigidFoil::default().towed();
+        assert_eq!(t.h_max, 0.0);
+        assert_eq!((t.speed, t.period, t.lambda), (1.0, 1.0, 1.0));
+        assert_eq!(t.cycles, RigidFoil::default().tf);
+        assert_eq!(t.ftle_interval, 0.0);
+    }
+}
