@@ -229,17 +229,9 @@ impl Study for RigidFoil {
 
     fn measure(&self, _finished: &Finished, dir: &Path) -> Result<Figures, CaseError> {
         let mut figures = self.drag(dir)?;
-        let refs = crate::numerics::references::of(ENTRY.name);
         for q in QUANTITIES {
-            let reference = refs
-                .get(&format!("{q}_reference"))
-                .and_then(Value::as_f64)
-                .unwrap_or(f64::NAN);
-            let value = figures
-                .iter()
-                .find(|(k, _)| k == q)
-                .map_or(f64::NAN, |f| f.1);
-            figures.push((format!("{q}_relative_error"), value / reference - 1.0));
+            let error = value(&figures, q) / reference(q) - 1.0;
+            figures.push((format!("{q}_relative_error"), error));
         }
         Ok(figures)
     }
@@ -259,8 +251,6 @@ impl Study for RigidFoil {
     /// `cd.png` (Cd against t at every resolution, with the DNS value) and `orders.md` (the
     /// observed order of each figure's error between successive resolutions).
     fn figures(&self, runs: &StudyRuns, out: &Path) -> Result<(), CaseError> {
-        let refs = crate::numerics::references::of(ENTRY.name);
-        let reference = refs.get("cd_reference").and_then(Value::as_f64);
         let mut series = Vec::new();
         let mut end = 0.0f64;
         for (n, _, dir) in runs {
@@ -276,13 +266,12 @@ impl Study for RigidFoil {
                 LineStyle::Solid,
             ));
         }
-        if let Some(r) = reference {
-            series.push(Series::new(
-                format!("DNS, Cd = {r}"),
-                vec![(1.0, r), (end, r)],
-                LineStyle::Dashed,
-            ));
-        }
+        let r = reference("cd");
+        series.push(Series::new(
+            format!("DNS, Cd = {r}"),
+            vec![(1.0, r), (end, r)],
+            LineStyle::Dashed,
+        ));
         let chart = Chart {
             title: format!("Rigid NACA0012, Re = {}: drag coefficient", self.re),
             x_label: "t U/c".into(),
@@ -299,14 +288,7 @@ impl Study for RigidFoil {
                 let d = self.drag(dir)?;
                 let e = QUANTITIES
                     .iter()
-                    .map(|q| {
-                        let r = refs
-                            .get(&format!("{q}_reference"))
-                            .and_then(Value::as_f64)
-                            .unwrap_or(f64::NAN);
-                        let v = d.iter().find(|(k, _)| k == q).map_or(f64::NAN, |f| f.1);
-                        (v - r).abs()
-                    })
+                    .map(|q| (value(&d, q) - reference(q)).abs())
                     .collect();
                 Ok((*n, e))
             })
@@ -326,6 +308,22 @@ impl Study for RigidFoil {
         }
         write_text(out, "orders.md", &md)
     }
+}
+
+/// The reference value of the figure `q` (`data/references.toml`, `[foil]`).
+fn reference(q: &str) -> f64 {
+    crate::numerics::references::of(ENTRY.name)
+        .get(&format!("{q}_reference"))
+        .and_then(Value::as_f64)
+        .unwrap_or(f64::NAN)
+}
+
+/// The figure named `q` in `figures` (NaN where there is none).
+fn value(figures: &[(String, f64)], q: &str) -> f64 {
+    figures
+        .iter()
+        .find(|(k, _)| k == q)
+        .map_or(f64::NAN, |f| f.1)
 }
 
 #[cfg(test)]
