@@ -396,4 +396,8 @@ fn the_rigid_foils_study_reports_its_drag_against_the_dns() {
         &run(&["check", "foil", "--set", "average_from=5"]),
         &["average_from", "below tf"],
     );
+    input_error(
+        &run(&["check", "foil", "--set", "viscous_term=laplace"]),
+        &["viscous_term", "monaghan, morris"],
+    );
 }

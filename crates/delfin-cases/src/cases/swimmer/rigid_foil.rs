@@ -11,7 +11,7 @@
 
 use super::fixed::SwimmerFixed;
 use super::summary;
-use crate::case::checks::check_range;
+use crate::case::checks::{check_range, viscous_term};
 use crate::case::error::{CaseError, ParameterError};
 use crate::case::file::CaseInput;
 use crate::case::guard::Footprint;
@@ -21,7 +21,7 @@ use crate::driver::Finished;
 use crate::numerics::plots::plot;
 use crate::numerics::signal::{half_window_change, window_mean};
 use crate::numerics::tables::{column, read_csv, write_text};
-use delfin_core::{SchemeKind, Simulation};
+use delfin_core::{SchemeKind, Simulation, ViscousTerm};
 use delfin_plot::{Chart, LineStyle, Series};
 use serde::{Deserialize, Serialize};
 use serde_json::{json, Map, Value};
@@ -67,6 +67,11 @@ pub struct RigidFoil {
     pub closed: bool,
     /// Hold the fluid's total volume.
     pub fixed_volume: bool,
+    /// The viscous term's pair form: `monaghan` (the default) or `morris` (no lattice bias on
+    /// a shear, but not invariant under a rigid rotation, which a towed foil at zero incidence
+    /// does not make; docs/theory.md §4.2–4.3).
+    #[serde(with = "crate::case::names::viscous_term")]
+    pub viscous_term: ViscousTerm,
 }
 
 impl Default for RigidFoil {
@@ -86,6 +91,7 @@ impl Default for RigidFoil {
             tic: towed.tic,
             closed: towed.closed,
             fixed_volume: towed.fixed_volume,
+            viscous_term: ViscousTerm::Monaghan,
         }
     }
 }
@@ -161,6 +167,7 @@ impl Case for RigidFoil {
                 allowed: "from 0 to below tf",
             });
         }
+        viscous_term(self.scheme, self.viscous_term)?;
         self.towed().validate()
     }
 
@@ -178,7 +185,9 @@ impl Case for RigidFoil {
 
     fn setup(&self) -> Result<Setup, ParameterError> {
         self.validate()?;
-        self.towed().setup()
+        let mut setup = self.towed().setup()?;
+        setup.parameters.viscosity.term = viscous_term(self.scheme, self.viscous_term)?;
+        Ok(setup)
     }
 
     fn monitor(&self) -> Box<dyn Monitor + Send> {
