@@ -108,7 +108,7 @@ pub enum Command {
 }
 
 /// The resource guards' overrides.
-#[derive(Args, Debug, Clone, Copy)]
+#[derive(Args, Debug, Clone, Copy, Default)]
 pub struct GuardArgs {
     /// Run even where the memory estimate (1 KiB per particle) exceeds this machine's memory.
     #[arg(long)]

@@ -1,7 +1,13 @@
-//! Post-processing on particle fields: neighbourhood means and SPH vorticity.
+//! Post-processing: neighbourhood means and SPH vorticity on particle fields, and the observed
+//! order of convergence between two resolutions.
 
 use delfin_core::neighbours::{CellGrid, NeighbourList};
 use delfin_core::{CubicSpline, Domain, Kernel, KernelKind, QuinticSpline, WendlandC2};
+
+/// Observed order of convergence between errors `coarse` at `n_coarse` and `fine` at `n_fine`.
+pub fn observed_order(coarse: f64, fine: f64, n_coarse: usize, n_fine: usize) -> f64 {
+    (coarse / fine).ln() / (n_fine as f64 / n_coarse as f64).ln()
+}
 
 /// Plain mean of `values` over each particle's neighbourhood `r < radius`, itself included
 /// (PySPH's `ComputeAveragePressure`).

@@ -24,10 +24,7 @@ pub struct ConvergenceRow {
     pub run: RunSummary,
 }
 
-/// Observed order of convergence between errors `coarse` at `n_coarse` and `fine` at `n_fine`.
-pub fn observed_order(coarse: f64, fine: f64, n_coarse: usize, n_fine: usize) -> f64 {
-    (coarse / fine).ln() / (n_fine as f64 / n_coarse as f64).ln()
-}
+pub use crate::numerics::analysis::observed_order;
 
 /// Runs `schemes` × `resolutions` (each scheme may have its own list) and writes the study.
 pub fn convergence_study(

@@ -52,10 +52,8 @@ pub fn run(a: &CompareArgs, quiet: bool) -> Result<(), Failure> {
         out: Some(a.out.clone()),
         snapshots: false,
         checkpoint_every: None,
-        guards: GuardArgs {
-            allow_large: false,
-            allow_long: false,
-        },
+        // the comparison's own limits, as before it was a sweep: the default guards
+        guards: GuardArgs::default(),
     };
     // each scheme's run in a directory named after the scheme alone
     let by_scheme = |combo: &[(String, String)]| combo[0].1.clone();

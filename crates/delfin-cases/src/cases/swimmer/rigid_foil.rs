@@ -18,6 +18,7 @@ use crate::case::guard::Footprint;
 use crate::case::{typed, Entry};
 use crate::case::{Case, Figures, Monitor, Setup, Study, StudyRuns};
 use crate::driver::Finished;
+use crate::numerics::analysis::observed_order;
 use crate::numerics::plots::plot;
 use crate::numerics::signal::{half_window_change, window_mean};
 use crate::numerics::tables::{column, read_csv, write_text};
@@ -303,8 +304,7 @@ impl Study for RigidFoil {
             })
             .collect::<Result<_, CaseError>>()?;
         for w in errors.windows(2) {
-            let ratio = w[1].0 as f64 / w[0].0 as f64;
-            let order = |k: usize| (w[0].1[k] / w[1].1[k]).ln() / ratio.ln();
+            let order = |k: usize| observed_order(w[0].1[k], w[1].1[k], w[0].0, w[1].0);
             let _ = writeln!(
                 md,
                 "| {} | {} | {:.2} | {:.2} | {:.2} |",
