@@ -42,6 +42,6 @@ pub use domain::Domain;
 pub use kernel::{CubicSpline, Kernel, KernelKind, QuinticSpline, WendlandC2};
 pub use neighbours::NeighbourList;
 pub use particles::ParticleSet;
-pub use schemes::{SchemeKind, SchemeParameters, TicForm};
+pub use schemes::{SchemeKind, SchemeParameters};
 pub use simulation::{Simulation, StepError};
 pub use viscosity::ViscousTerm;

@@ -71,26 +71,3 @@ pub mod optional_viscous_term {
         super::viscous_term::parse(&String::deserialize(d)?).map(Some)
     }
 }
-
-/// `tic_form = "conservative"`: a [`delfin_core::TicForm`] by its name.
-pub mod tic_form {
-    use delfin_core::TicForm;
-    use serde::{Deserialize, Deserializer, Serializer};
-
-    /// Writes the form's name.
-    pub fn serialize<S: Serializer>(form: &TicForm, s: S) -> Result<S::Ok, S::Error> {
-        s.serialize_str(form.name())
-    }
-
-    /// Reads a form's name; refuses any other, listing the forms.
-    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<TicForm, D::Error> {
-        let name = String::deserialize(d)?;
-        TicForm::parse(&name).ok_or_else(|| {
-            serde::de::Error::custom(format!(
-                "unknown TIC form `{}` (allowed: {})",
-                crate::case::file::shorten(&name),
-                TicForm::allowed()
-            ))
-        })
-    }
-}

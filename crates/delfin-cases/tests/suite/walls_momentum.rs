@@ -11,7 +11,7 @@ use delfin_cases::Case;
 use delfin_core::boundary::FreeDofs;
 use delfin_core::{
     BodyState, Boundary, Domain, RigidMotion, SchemeKind, SchemeParameters, Simulation, Slip,
-    TicForm, ViscousTerm,
+    ViscousTerm,
 };
 
 /// Newton's third law at the interface: over a step, the fluid's momentum change equals the
@@ -58,24 +58,14 @@ fn fluid_momentum_change_equals_minus_body_impulse() {
 fn free_body_and_fluid_conserve_momentum() {
     // with either pair form of the viscous term: both are antisymmetric pair by pair
     for term in ViscousTerm::ALL {
-        let drift = free_disc_momentum_drift(term, None);
-        assert!(drift < 1e-12, "{term:?}: drift {drift:e}");
+        free_disc_conserves_momentum(term);
     }
-    // and with TIC in its conservative form, whose pairs are symmetric too
-    let drift = free_disc_momentum_drift(ViscousTerm::Monaghan, Some(TicForm::Conservative));
-    assert!(drift < 1e-12, "TIC, conservative: drift {drift:e}");
-    // the difference form is not, and the same measure sees it
-    let drift = free_disc_momentum_drift(ViscousTerm::Monaghan, Some(TicForm::Difference));
-    assert!(drift > 1e-8, "TIC, difference: drift {drift:e}");
 }
 
-/// The largest change of the total momentum of fluid and disc over 20 steps, per unit of the
-/// disc's initial momentum, with viscous term `term` and TIC off or in form `tic`.
-fn free_disc_momentum_drift(term: ViscousTerm, tic: Option<TicForm>) -> f64 {
+fn free_disc_conserves_momentum(term: ViscousTerm) {
     let dx = 1.0 / 32.0;
     let mut prm = SchemeParameters::preset(SchemeKind::DeltaSph, dx, 1.0, 10.0, 0.01, 1.0);
-    prm.tic = tic.is_some();
-    prm.tic_form = tic.unwrap_or_default();
+    prm.tic = false;
     prm.viscosity.term = term;
     let (c, r) = ([0.5, 0.5], 0.15);
     let fluid = unit_box_around_disc(dx, prm.h(), c, r);
@@ -112,14 +102,14 @@ fn free_disc_momentum_drift(term: ViscousTerm, tic: Option<TicForm>) -> f64 {
     }
     let p1 = total(&sim);
     let v = sim.boundary.bodies()[0].state.velocity;
-    // the fluid has taken up momentum from the body, and is in tension behind it (where
-    // TIC's forms differ from the symmetric one)
+    // the fluid has taken up momentum from the body, and the sum is unchanged
     assert!(v[0] < 0.2 - 1e-4, "body speed {v:?}");
-    let lowest = sim.fluid.pressure.iter().fold(0.0f64, |a, &p| a.min(p));
-    assert!(lowest < -1e-3, "lowest pressure {lowest}");
-    (0..2)
-        .map(|k| (p1[k] - p0[k]).abs() / (mass * 0.2))
-        .fold(0.0, f64::max)
+    for k in 0..2 {
+        assert!(
+            (p1[k] - p0[k]).abs() < 1e-12 * mass * 0.2,
+            "{term:?}, axis {k}: {p0:?} → {p1:?}"
+        );
+    }
 }
 
 /// Free bodies need the δ family's stage coupling; the reference schemes refuse them.

@@ -179,9 +179,8 @@ where
 
     /// Sets each body's [`Body::surface_pressure`] from the latest extrapolation, summed in
     /// ghost order, and the pressure the loads pass removes from each pair: for closed bodies
-    /// when `remove`, the surface pressure where it is negative; `floor` otherwise (TIC's
-    /// conservative floor, the same the fluid's pairs take, or 0).
-    pub(crate) fn update_load_references(&mut self, remove: bool, floor: f64) {
+    /// when `remove`, the surface pressure where it is negative; 0 otherwise.
+    pub(crate) fn update_load_references(&mut self, remove: bool) {
         let g = &self.ghosts;
         for (body, reference) in self.bodies.iter_mut().zip(&mut self.load_reference) {
             let (mut sum_wp, mut sum_w) = (0.0, 0.0);
@@ -193,7 +192,7 @@ where
             *reference = if remove && body.closed {
                 body.surface_pressure.min(0.0)
             } else {
-                floor
+                0.0
             };
         }
     }

@@ -9,7 +9,6 @@ mod carried;
 pub mod delta;
 pub mod edac;
 mod parameters;
-mod tension;
 pub mod tvf;
 pub mod wcsph;
 
@@ -17,7 +16,6 @@ pub use parameters::{
     DensityDiffusion, IntegratorKind, SchemeFamily, SchemeKind, SchemeParameters, Shifting,
     TimeStep, TvfParameters, UnknownScheme, ViscousParameters, WcsphParameters,
 };
-pub use tension::{pressure_floor, TicForm};
 
 use crate::boundary::{Boundary, WallModel};
 use crate::context::Evaluation;
@@ -96,8 +94,6 @@ pub enum SchemeError {
         /// The models the scheme implements.
         implemented: &'static [WallModel],
     },
-    /// TIC's conservative form raises the pressure of a free surface (`schemes/tension.rs`).
-    ConservativeTicWithFreeSurface,
     /// The scheme does not step with this integrator.
     Integrator {
         /// The scheme's name.
@@ -130,10 +126,6 @@ impl std::fmt::Display for SchemeError {
                     names.join(", ")
                 )
             }
-            SchemeError::ConservativeTicWithFreeSurface => write!(
-                f,
-                "tic_form = \"conservative\" needs a flow without a free surface (it raises the pressure everywhere, and a free surface would be pushed apart); use tic_form = \"difference\""
-            ),
             SchemeError::Integrator { scheme, integrator } => write!(
                 f,
                 "scheme `{scheme}` does not step with the `{integrator}` integrator"
@@ -277,9 +269,6 @@ where
     };
     if !accepted {
         return Err(wrong_integrator());
-    }
-    if parameters.tic && parameters.tic_form == TicForm::Conservative && parameters.free_surface {
-        return Err(SchemeError::ConservativeTicWithFreeSurface);
     }
     Ok(match parameters.kind.family() {
         SchemeFamily::Delta => with_kernel!(DeltaSph),

@@ -20,18 +20,10 @@ use delfin_core::Kernel;
 fn every_rate_matches_the_brute_force_sums_of_the_theory() {
     // negative and positive pressures, so that TIC takes both branches
     let s = State::random(1, 0.25, 0.0, 2.0);
-    let floor = delfin_core::schemes::pressure_floor(&s.p);
-    assert!(floor < 0.0);
-    for (rdgc, tic, pressure_floor) in [
-        (false, false, 0.0),
-        (true, false, 0.0),
-        (true, true, 0.0),
-        (true, false, floor),
-    ] {
+    for (rdgc, tic) in [(false, false), (true, false), (true, true)] {
         let sw = Switches {
             rdgc,
             tic,
-            pressure_floor,
             delta: 0.1,
             body_force: [0.3, -9.81],
         };
@@ -77,22 +69,11 @@ fn magnitude(v: &[[f64; 2]], w: impl Fn(usize) -> f64) -> f64 {
 }
 
 #[test]
-fn the_symmetric_pressure_and_viscous_terms_conserve_momentum_and_only_tics_difference_form_does_not(
-) {
+fn the_symmetric_pressure_and_viscous_terms_conserve_momentum_and_tic_does_not() {
     // pressures of both signs about a mean, random masses, volumes and velocities
     let s = State::random(2, 0.25, 0.5, 2.0);
     let plain = evaluate(&s, PLAIN);
     let tic = evaluate(&s, Switches { tic: true, ..PLAIN });
-    // TIC's conservative form: every pair p_i + p_j − 2p_f
-    let floor = delfin_core::schemes::pressure_floor(&s.p);
-    assert!(floor < 0.0, "the state has tension");
-    let conservative = evaluate(
-        &s,
-        Switches {
-            pressure_floor: floor,
-            ..PLAIN
-        },
-    );
     let total = |v: &[[f64; 2]]| {
         let mut t = [0.0; 2];
         for (i, a) in v.iter().enumerate() {
@@ -102,11 +83,7 @@ fn the_symmetric_pressure_and_viscous_terms_conserve_momentum_and_only_tics_diff
         }
         t[0].hypot(t[1])
     };
-    for (name, v) in [
-        ("pressure", &plain.du),
-        ("viscosity", &plain.viscous),
-        ("pressure, TIC's conservative form", &conservative.du),
-    ] {
+    for (name, v) in [("pressure", &plain.du), ("viscosity", &plain.viscous)] {
         let scale = magnitude(v, |i| s.mass(i));
         // m_i (p_i + p_j)/ρ_i ∇_i W_ij V_j = V_i V_j (p_i + p_j) ∇_i W_ij is antisymmetric in
         // (i, j), and so is V_i V_j π_ij ∇_i W_ij: the sum cancels pair by pair up to the

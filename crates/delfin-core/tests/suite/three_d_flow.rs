@@ -85,7 +85,6 @@ fn lattice_rate(n: usize) -> f64 {
             grad_rho: &vec![[0.0; 3]; m],
             rdgc: false,
             tic: false,
-            pressure_floor: 0.0,
             lambda: None,
             delta: 0.1,
             c0: C0,

@@ -17,8 +17,8 @@ use crate::case::{typed, Entry};
 use crate::case::{Case, Figures, Monitor, Setup, Study, StudyRuns};
 use crate::driver::Finished;
 use delfin_core::boundary::Towed;
+use delfin_core::SchemeKind;
 use delfin_core::{RigidMotion, Simulation};
-use delfin_core::{SchemeKind, TicForm};
 use serde::{Deserialize, Serialize};
 use serde_json::{json, Value};
 use std::path::Path;
@@ -91,10 +91,6 @@ pub struct SwimmerFixed {
     /// forces where the fluid is in tension, and the foil swims backward; docs/swimmer.md).
     /// Off, the symmetric pressure term makes the loads exactly the fluid's momentum change.
     pub tic: bool,
-    /// The form TIC takes (`difference`, Sun et al. 2018's, the default; or `conservative`,
-    /// whose loads are exactly the fluid's reaction): `delfin_core::TicForm`, docs/theory.md §4.5.
-    #[serde(with = "crate::case::names::tic_form")]
-    pub tic_form: TicForm,
     /// Remove a negative surface pressure from the foil's pair loads where TIC is on (the
     /// cylinder's closed-body treatment, `delfin_core::Body::closed`; on by default, and
     /// without effect while `tic` is off).
@@ -138,7 +134,6 @@ impl Default for SwimmerFixed {
             output_interval: 0.025,
             scheme: SchemeKind::DeltaPlus,
             tic: false,
-            tic_form: TicForm::Difference,
             closed: true,
             fixed_volume: false,
             search_low: 0.1,
@@ -168,7 +163,6 @@ impl SwimmerFixed {
             reference_speed: self.speed,
             scheme: self.scheme,
             tic: self.tic,
-            tic_form: self.tic_form,
             closed: self.closed,
             fixed_volume: self.fixed_volume,
         }

@@ -19,8 +19,8 @@ use crate::case::{typed, Entry};
 use crate::case::{Case, Figures, Monitor, Setup, Study, StudyRuns};
 use crate::driver::Finished;
 use delfin_core::boundary::FreeDofs;
+use delfin_core::SchemeKind;
 use delfin_core::{RigidMotion, Simulation};
-use delfin_core::{SchemeKind, TicForm};
 use serde::{Deserialize, Serialize};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -101,10 +101,6 @@ pub struct Swimmer {
     /// forces where the fluid is in tension, and the foil swims backward; docs/swimmer.md).
     /// Off, the symmetric pressure term makes the loads exactly the fluid's momentum change.
     pub tic: bool,
-    /// The form TIC takes (`difference`, Sun et al. 2018's, the default; or `conservative`,
-    /// whose loads are exactly the fluid's reaction): `delfin_core::TicForm`, docs/theory.md §4.5.
-    #[serde(with = "crate::case::names::tic_form")]
-    pub tic_form: TicForm,
     /// Remove a negative surface pressure from the foil's pair loads where TIC is on (the
     /// cylinder's closed-body treatment, `delfin_core::Body::closed`; on by default, and
     /// without effect while `tic` is off).
@@ -142,7 +138,6 @@ impl Default for Swimmer {
             picture_interval: 0.5,
             scheme: SchemeKind::DeltaPlus,
             tic: false,
-            tic_form: TicForm::Difference,
             closed: true,
             fixed_volume: false,
             ftle_start: 3.0,
@@ -193,7 +188,6 @@ impl Swimmer {
             reference_speed: 0.0,
             scheme: self.scheme,
             tic: self.tic,
-            tic_form: self.tic_form,
             closed: self.closed,
             fixed_volume: self.fixed_volume,
         }

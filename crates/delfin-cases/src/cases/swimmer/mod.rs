@@ -35,7 +35,7 @@ use crate::numerics::geometry::{fluid_lattice, wall_ghosts, Side};
 use crate::numerics::geometry::{ghost_layers, wall_parameters};
 use crate::ParameterError;
 use delfin_core::{BodyState, Boundary, Domain, ParticleSet, RigidMotion, Shape, Slip};
-use delfin_core::{SchemeKind, SchemeParameters, TicForm};
+use delfin_core::{SchemeKind, SchemeParameters};
 use envelope::{envelope, largest_amplitude, EnvelopeKind};
 use geometry::FoilLattice;
 use kinematics::{ThinFoil, Undulation};
@@ -71,8 +71,6 @@ pub struct Foil {
     pub scheme: SchemeKind,
     /// Tensile-instability control.
     pub tic: bool,
-    /// Its form (`delfin_core::TicForm`).
-    pub tic_form: TicForm,
     /// The closed-body load correction.
     pub closed: bool,
     /// Hold the fluid's total volume (`SchemeParameters::fixed_volume`).
@@ -165,7 +163,6 @@ impl Foil {
         let nu = 1.0 / (self.period * self.re);
         let mut prm = wall_parameters(kind, dx, 1.0, c0, nu, wave.phase_speed());
         prm.tic = prm.tic && self.tic;
-        prm.tic_form = self.tic_form;
         prm.fixed_volume = self.fixed_volume;
         let lattice = FoilLattice {
             chord: 1.0,

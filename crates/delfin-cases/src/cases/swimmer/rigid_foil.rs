@@ -22,7 +22,7 @@ use crate::numerics::analysis::observed_order;
 use crate::numerics::plots::plot;
 use crate::numerics::signal::{half_window_change, window_mean};
 use crate::numerics::tables::{column, read_csv, write_text};
-use delfin_core::{SchemeKind, Simulation, TicForm, ViscousTerm};
+use delfin_core::{SchemeKind, Simulation, ViscousTerm};
 use delfin_plot::{Chart, LineStyle, Series};
 use serde::{Deserialize, Serialize};
 use serde_json::{json, Map, Value};
@@ -64,10 +64,6 @@ pub struct RigidFoil {
     pub scheme: SchemeKind,
     /// Tensile-instability control (off, as the swimmers').
     pub tic: bool,
-    /// The form TIC takes (`difference`, Sun et al. 2018's, the default; or `conservative`,
-    /// whose loads are exactly the fluid's reaction): `delfin_core::TicForm`, docs/theory.md §4.5.
-    #[serde(with = "crate::case::names::tic_form")]
-    pub tic_form: TicForm,
     /// Remove a negative surface pressure from the loads where TIC is on.
     pub closed: bool,
     /// Hold the fluid's total volume.
@@ -94,7 +90,6 @@ impl Default for RigidFoil {
             output_interval: towed.output_interval,
             scheme: towed.scheme,
             tic: towed.tic,
-            tic_form: towed.tic_form,
             closed: towed.closed,
             fixed_volume: towed.fixed_volume,
             viscous_term: ViscousTerm::Monaghan,
@@ -125,7 +120,6 @@ impl RigidFoil {
             output_interval: self.output_interval,
             scheme: self.scheme,
             tic: self.tic,
-            tic_form: self.tic_form,
             closed: self.closed,
             fixed_volume: self.fixed_volume,
             ftle_interval: 0.0,

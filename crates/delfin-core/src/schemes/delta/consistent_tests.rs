@@ -74,7 +74,6 @@ fn rates_of(
         grad_rho: &zero,
         rdgc: false,
         tic: false,
-        pressure_floor: 0.0,
         lambda: None,
         delta: 0.1,
         c0: 10.0,

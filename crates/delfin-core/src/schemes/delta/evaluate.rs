@@ -10,7 +10,7 @@ use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::particles::ParticleSet;
-use crate::schemes::{pressure_floor, SchemeError, TicForm};
+use crate::schemes::SchemeError;
 use crate::smoothing::{Lengths, LengthsRef};
 use crate::viscosity::Viscosity;
 use rayon::prelude::*;
@@ -114,14 +114,6 @@ where
         let list = context.list();
         let mut body_force = [0.0; D];
         body_force.copy_from_slice(&prm.body_force[..D]);
-        // TIC's form (schemes/tension.rs): the difference form's switch, or the floor of the
-        // conservative form, taken over the fluid and the ghosts
-        let difference_tic = prm.tic && prm.tic_form == TicForm::Difference;
-        let floor = if prm.tic && prm.tic_form == TicForm::Conservative {
-            pressure_floor(src.p)
-        } else {
-            0.0
-        };
         let inputs = RateInputs {
             domain,
             list,
@@ -133,8 +125,7 @@ where
             volume: &self.volume,
             grad_rho: &self.grad_rho,
             rdgc,
-            tic: difference_tic,
-            pressure_floor: floor,
+            tic: prm.tic,
             lambda: surface.then(|| &self.lambda[..n]),
             delta: prm.diffusion.delta,
             c0: prm.c0,
@@ -166,7 +157,7 @@ where
         }
         let prm = &self.parameters;
         if walls {
-            boundary.update_load_references(difference_tic, floor);
+            boundary.update_load_references(prm.tic);
             let src = context.view(fluid);
             let loads = LoadInputs {
                 domain,

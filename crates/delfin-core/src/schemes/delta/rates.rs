@@ -6,8 +6,7 @@
 //!   gradient term is dropped);
 //! - momentum `Du_i/Dt = −(1/ρ_i) Σ_j F_ij ∇_i W_ij V_j + K ν (ρ0/ρ_i) Σ_j π_ij ∇_i W_ij V_j + f`,
 //!   `F_ij = p_j + p_i` unless tensile-instability control is on, `p_i < 0` and i is not in a
-//!   free-surface region, then `p_j − p_i` (Sun et al. 2018, AOR 72:60, Eq. 9); with TIC's
-//!   conservative form, `p_j + p_i − 2p_f` for every pair (`schemes/tension.rs`);
+//!   free-surface region, then `p_j − p_i` (Sun et al. 2018, AOR 72:60, Eq. 9);
 //!   `π_ij = u_ji·r_ji / |r_ji|²`, `K = 2(d + 2)`; or, with Morris et al. (1997)'s pair form
 //!   (`viscosity.rs`), `2ν (ρ0/ρ_i) Σ_j u_ij (r_ij·∇_i W_ij)/|r_ij|² V_j`.
 //!
@@ -56,11 +55,8 @@ pub struct RateInputs<'a, const D: usize, L> {
     pub grad_rho: &'a [Vector<D>],
     /// Use the density gradient in ψ.
     pub rdgc: bool,
-    /// Tensile-instability control in its difference form (`schemes/tension.rs`).
+    /// Tensile-instability control.
     pub tic: bool,
-    /// The conservative form's floor `p_f` (`schemes/tension.rs`): every pair takes
-    /// `p_i + p_j − 2p_f`; 0 where that form is not on.
-    pub pressure_floor: f64,
     /// The free-surface indicator λ of the fluid particles, where the flow has a free surface:
     /// TIC is off where `λ_i ≤ INTERIOR_LAMBDA` (docs/theory.md §6.4).
     pub lambda: Option<&'a [f64]>,
@@ -154,9 +150,7 @@ fn rates_with<
                 .lambda
                 .is_some_and(|l| l[i] <= super::surface::INTERIOR_LAMBDA);
             let tic = inp.tic && !surface;
-            // with the conservative form, p_i − 2p_f (exactly p_i where p_f = 0)
-            let p_i_own = if tic && p_i < 0.0 { -p_i } else { p_i };
-            let p_i_term = F64x2::splat(p_i_own - 2.0 * inp.pressure_floor);
+            let p_i_term = F64x2::splat(if tic && p_i < 0.0 { -p_i } else { p_i });
             let z = F64x2::splat(0.0);
             let mut divergence = z;
             let mut pressure = [z; D];

@@ -9,7 +9,6 @@ pub use groups::{
 };
 pub use kind::{IntegratorKind, SchemeFamily, SchemeKind, UnknownScheme};
 
-use super::tension::TicForm;
 use crate::kernel::KernelKind;
 
 /// Fully resolved parameters of a scheme. Built from a preset by [`SchemeParameters::preset`]
@@ -49,8 +48,6 @@ pub struct SchemeParameters {
     pub shifting: Shifting,
     /// Tensile-instability control (Sun et al. 2018, AOR 72:60, Eq. 9; on in δ⁺-SPH).
     pub tic: bool,
-    /// The form TIC takes where it is on (`schemes/tension.rs`; docs/theory.md §4.1, §4.5).
-    pub tic_form: TicForm,
     /// Freeze the diffusive terms (the δ-term and the viscous term) over the RK4 stages (Sun et
     /// al. 2017 §3.3).
     pub frozen_diffusion: bool,
@@ -95,7 +92,6 @@ impl SchemeParameters {
             viscosity: ViscousParameters::default(),
             shifting: Shifting::default(),
             tic: true,
-            tic_form: TicForm::Difference,
             frozen_diffusion: true,
             free_surface: false,
             fixed_volume: false,
@@ -251,7 +247,6 @@ impl SchemeParameters {
             ("delta", format!("{}", self.diffusion.delta)),
             ("rdgc", format!("{}", self.diffusion.rdgc)),
             ("tic", format!("{}", self.tic)),
-            ("tic_form", self.tic_form.name().to_string()),
             ("frozen_diffusion", format!("{}", self.frozen_diffusion)),
             (
                 "artificial_alpha",

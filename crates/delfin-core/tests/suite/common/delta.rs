@@ -80,8 +80,6 @@ impl State {
 pub struct Switches {
     pub rdgc: bool,
     pub tic: bool,
-    /// TIC's conservative floor (0: not that form).
-    pub pressure_floor: f64,
     pub delta: f64,
     pub body_force: [f64; 2],
 }
@@ -89,7 +87,6 @@ pub struct Switches {
 pub const PLAIN: Switches = Switches {
     rdgc: false,
     tic: false,
-    pressure_floor: 0.0,
     delta: 0.1,
     body_force: [0.0, 0.0],
 };
@@ -153,7 +150,6 @@ pub fn evaluate_with(s: &State, sw: Switches, viscosity: Viscosity) -> Rates {
         grad_rho: &grad_rho,
         rdgc: sw.rdgc,
         tic: sw.tic,
-        pressure_floor: sw.pressure_floor,
         lambda: None,
         delta: sw.delta,
         c0: C0,
@@ -229,7 +225,7 @@ pub fn reference(s: &State, sw: Switches) -> Rates {
                 s.p[j] - s.p[i]
             } else {
                 s.p[j] + s.p[i]
-            } - 2.0 * sw.pressure_floor;
+            };
             let pi_ij = (u_ji[0] * r_ji[0] + u_ji[1] * r_ji[1]) / (r * r);
             for k in 0..2 {
                 pres[k] += f_ij * dw[k] * v;
