@@ -16,7 +16,7 @@ use crate::boundary::{Boundary, Ghosts, SeparationScratch};
 use crate::counters::Counters;
 use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
-use crate::neighbours::{GridError, NeighbourList, NeighbourSearch};
+use crate::neighbours::{GridError, NeighbourList, NeighbourSearch, Rebuild};
 use crate::particles::ParticleSet;
 use crate::smoothing::{LengthsRef, SmoothingLengths};
 use crate::vector::Vector;
@@ -186,10 +186,16 @@ impl<const D: usize> Evaluation<D> {
         Dim<D>: Rotations<D>,
     {
         if self.has_ghosts() {
-            boundary.place(domain, time);
+            // `boundary.place`, in its two timed halves
+            let start = Instant::now();
+            boundary.move_bodies(time);
+            self.counters.time("body motion", start);
+            let start = Instant::now();
+            boundary.place_ghosts(domain, time);
             let n = self.n_fluid;
             self.sources.x[..n].copy_from_slice(&fluid.position);
             self.sources.x[n..].copy_from_slice(&boundary.ghosts.position);
+            self.counters.time("ghost placement", start);
         }
         let positions = if self.has_ghosts() {
             &self.sources.x
@@ -197,8 +203,13 @@ impl<const D: usize> Evaluation<D> {
             &fluid.position
         };
         let start = Instant::now();
-        if self.search.update(positions, domain)? {
+        if let Some(reason) = self.search.update_split(positions, domain, self.n_fluid)? {
             self.counters.neighbour_builds += 1;
+            match reason {
+                Rebuild::Fluid => self.counters.rebuilds_by_fluid += 1,
+                Rebuild::Ghosts => self.counters.rebuilds_by_ghosts += 1,
+                Rebuild::Fresh => {}
+            }
             self.counters.time("neighbour lists", start);
         }
         if self.has_ghosts() && boundary.has_separations() {
@@ -310,6 +321,19 @@ impl<const D: usize> Evaluation<D> {
     pub(crate) fn count_pass(&mut self, name: &'static str, start: Instant) {
         let list = self.separated.as_ref().unwrap_or(&self.search.list);
         self.counters.timed_pass(name, list, start);
+    }
+
+    /// Records one pass over the ghosts' rows of the current lists named `name` that started
+    /// at `start` (the ghost extrapolation and the loads visit only those).
+    pub(crate) fn count_ghost_pass(&mut self, name: &'static str, start: Instant) {
+        let list = self.separated.as_ref().unwrap_or(&self.search.list);
+        let pairs = list.pairs_from(self.n_fluid);
+        self.counters.timed_rows(name, pairs, start);
+    }
+
+    /// Times work that is not a pair pass, named `name`, that started at `start`.
+    pub(crate) fn count_work(&mut self, name: &'static str, start: Instant) {
+        self.counters.time(name, start);
     }
 
     /// Records one pair pass over the current lists without timing it.

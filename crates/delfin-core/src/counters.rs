@@ -12,6 +12,10 @@ pub struct Counters {
     pub passes: u64,
     /// Neighbour list builds.
     pub neighbour_builds: u64,
+    /// Of those, the builds a fluid particle's motion forced (more than half the skin).
+    pub rebuilds_by_fluid: u64,
+    /// Of those, the builds the boundary particles alone forced (a moving or deforming body).
+    pub rebuilds_by_ghosts: u64,
     /// Right-hand-side evaluations.
     pub evaluations: u64,
     /// Wall time and pair visits of each named pass (and of the neighbour-list builds), in the
@@ -34,7 +38,7 @@ pub struct PassTiming {
 
 impl Counters {
     /// Number of distinct pass names a scheme can time.
-    pub const TIMING_SLOTS: usize = 8;
+    pub const TIMING_SLOTS: usize = 16;
 
     /// Records one pair pass over `list`.
     pub(crate) fn pass(&mut self, list: &NeighbourList) {
@@ -54,6 +58,20 @@ impl Counters {
         self.passes += 1;
         self.pair_visits += pairs;
         self.add_time(name, pairs, seconds);
+    }
+
+    /// Records one pass over `pairs` of the lists' pairs (the rows it visits) named `name`
+    /// that started at `start`.
+    pub(crate) fn timed_rows(
+        &mut self,
+        name: &'static str,
+        pairs: usize,
+        start: std::time::Instant,
+    ) {
+        let seconds = start.elapsed().as_secs_f64();
+        self.passes += 1;
+        self.pair_visits += pairs as u64;
+        self.add_time(name, pairs as u64, seconds);
     }
 
     /// Adds the wall time since `start` to the timing named `name` (work that is not a pair

@@ -338,12 +338,20 @@ pub struct CompareArgs {
 /// Options of `bench`.
 #[derive(Args, Debug)]
 pub struct BenchArgs {
-    /// Comma-separated schemes (default: delta-plus, wcsph, tvf, edac).
-    #[arg(long, value_delimiter = ',')]
+    /// Measure a registered case or a case file (the swimmer, the towed cylinder, …) in place
+    /// of the Taylor–Green vortex, from its initial state; its scheme is the case's own.
+    #[arg(long)]
+    pub case: Option<String>,
+    /// With --case: override a parameter, key=value (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE", requires = "case")]
+    pub sets: Vec<String>,
+    /// Comma-separated schemes (default: delta-plus, wcsph, tvf, edac; not with --case).
+    #[arg(long, value_delimiter = ',', conflicts_with = "case")]
     pub schemes: Option<Vec<String>>,
-    /// Comma-separated resolutions.
-    #[arg(long, value_delimiter = ',', default_value = "100,200")]
-    pub nx: Vec<usize>,
+    /// Comma-separated resolutions (default: 100,200; with --case: the case's own nx, or one
+    /// measurement per value given).
+    #[arg(long, value_delimiter = ',')]
+    pub nx: Option<Vec<usize>>,
     /// Comma-separated thread counts.
     #[arg(long, value_delimiter = ',', default_value = "1,2")]
     pub threads: Vec<usize>,

@@ -63,7 +63,7 @@ impl From<CaseError> for Failure {
     }
 }
 
-/// A command-line parse error as a failure of one line (clap's first line names the option and
+/// A command-line parse error as a failure of one line (clap's first lines name the option and
 /// the problem); a request for help or the version prints it and exits 0.
 pub fn from_clap(e: clap::Error) -> Failure {
     use clap::error::ErrorKind;
@@ -75,7 +75,19 @@ pub fn from_clap(e: clap::Error) -> Failure {
     ) {
         e.exit();
     }
+    // clap's message up to its first blank line (a list it introduces with a colon, such as
+    // the missing arguments, continues on indented lines), joined into one
     let text = e.to_string();
-    let line = text.lines().next().unwrap_or("error: invalid arguments");
-    Failure::Input(line.strip_prefix("error: ").unwrap_or(line).to_string())
+    let line = text
+        .lines()
+        .take_while(|l| !l.trim().is_empty())
+        .map(str::trim)
+        .collect::<Vec<_>>()
+        .join(" ");
+    let line = if line.is_empty() {
+        "invalid arguments"
+    } else {
+        line.strip_prefix("error: ").unwrap_or(&line)
+    };
+    Failure::Input(line.to_string())
 }

@@ -80,7 +80,10 @@ pub(super) fn end(
         "counters".into(),
         json!({
             "pair_visits": counters.pair_visits, "passes": counters.passes,
-            "neighbour_builds": counters.neighbour_builds, "evaluations": counters.evaluations,
+            "neighbour_builds": counters.neighbour_builds,
+            "rebuilds_by_fluid": counters.rebuilds_by_fluid,
+            "rebuilds_by_ghosts": counters.rebuilds_by_ghosts,
+            "evaluations": counters.evaluations,
         }),
     );
     obj.insert("mass_total".into(), json!(sim.fluid.total_mass()));

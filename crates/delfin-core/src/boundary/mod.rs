@@ -201,6 +201,13 @@ where
     /// bodies, then places every ghost (position, normal, wall velocity and acceleration) from
     /// its body's state and shape.
     pub fn place(&mut self, domain: &Domain<D>, t: f64) {
+        self.move_bodies(t);
+        self.place_ghosts(domain, t);
+    }
+
+    /// The first half of [`Boundary::place`]: each prescribed body's state at `t`, and each
+    /// free deforming body's mass properties (its shape at `t`).
+    pub fn move_bodies(&mut self, t: f64) {
         for body in &mut self.bodies {
             if let RigidMotion::Prescribed(k) = &body.motion {
                 body.state = k.state(t);
@@ -223,6 +230,11 @@ where
                 ));
             }
         }
+    }
+
+    /// The second half of [`Boundary::place`]: the boundary particles of every body where its
+    /// state (and shape) at `t` puts them.
+    pub fn place_ghosts(&mut self, domain: &Domain<D>, t: f64) {
         for body in &self.bodies {
             self.ghosts.place_body(body, domain, t);
         }

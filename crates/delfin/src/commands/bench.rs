@@ -1,9 +1,11 @@
 //! `delfin bench`: particle-steps per second and nanoseconds per neighbour pair, per scheme,
-//! resolution and thread count.
+//! resolution and thread count, on the Taylor–Green vortex or on any case (`--case`).
 
+use super::resolve_case;
 use crate::args::BenchArgs;
 use crate::checks;
 use crate::failure::Failure;
+use delfin_cases::case::guard::{check_size, Limits};
 use delfin_cases::studies::bench::{run_bench, BenchConfig};
 use delfin_core::schemes::SchemeKind;
 
@@ -15,10 +17,14 @@ const DEFAULT_SCHEMES: [SchemeKind; 4] = [
     SchemeKind::Edac,
 ];
 
+/// The resolutions measured when `--nx` is not given (without `--case`).
+const DEFAULT_NX: [usize; 2] = [100, 200];
+
 /// Checks every option (and that the results can be written) before measuring.
 pub fn run(b: &BenchArgs, quiet: bool) -> Result<(), Failure> {
     let schemes = checks::schemes(b.schemes.as_deref(), &DEFAULT_SCHEMES)?;
-    checks::nx_list(&b.nx, true)?;
+    let nx = b.nx.clone().unwrap_or_else(|| DEFAULT_NX.to_vec());
+    checks::nx_list(&nx, true)?;
     checks::thread_counts(&b.threads)?;
     if !(b.work > 0.0 && b.work <= 1e12) {
         return Err(Failure::Input(format!(
@@ -26,10 +32,28 @@ pub fn run(b: &BenchArgs, quiet: bool) -> Result<(), Failure> {
             b.work
         )));
     }
+    let cases = match &b.case {
+        None => Vec::new(),
+        Some(name) => match &b.nx {
+            None => vec![resolve_case(name, &b.sets)?],
+            Some(list) => list
+                .iter()
+                .map(|n| {
+                    let mut sets = b.sets.clone();
+                    sets.push(format!("nx={n}"));
+                    resolve_case(name, &sets)
+                })
+                .collect::<Result<_, _>>()?,
+        },
+    };
+    for case in &cases {
+        check_size(case.as_ref(), Limits::default()).map_err(Failure::from)?;
+    }
     checks::output_parent(&b.out)?;
     let config = BenchConfig {
         schemes,
-        nx: b.nx.clone(),
+        nx,
+        cases,
         threads: b.threads.clone(),
         work: b.work,
         out: Some(b.out.clone()),

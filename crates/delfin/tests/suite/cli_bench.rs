@@ -121,3 +121,113 @@ fn bench_checks_its_output_path_before_measuring() {
         );
     }
 }
+
+#[test]
+fn bench_measures_a_case_with_its_body_passes_and_rebuild_reasons() {
+    let tmp = tempdir();
+    let out = tmp.path().join("bench.json");
+    // the smallest swimmer the case accepts: 30 particles per chord in a 3 × 1 tank
+    let o = run(&[
+        "bench",
+        "--case",
+        "swimmer",
+        "--set",
+        "length=3",
+        "--set",
+        "start=2",
+        "--set",
+        "width=1",
+        "--nx",
+        "30",
+        "--threads",
+        "1",
+        "--work",
+        "1",
+        "--out",
+        &path_arg(&out),
+    ]);
+    assert_success(&o, "bench --case swimmer");
+    let doc = read_json(&out);
+    assert_eq!(json_str(&doc, "case"), "swimmer");
+    let results = doc
+        .get("results")
+        .and_then(Value::as_array)
+        .unwrap_or_else(|| panic!("bench.json has no results array: {doc}"));
+    assert_eq!(results.len(), 1, "bench.json results: {results:?}");
+    let r = &results[0];
+    assert_eq!(json_str(r, "case"), "swimmer");
+    assert_eq!(json_str(r, "scheme"), "delta-plus");
+    assert_eq!(json_u64(r, "nx"), 30);
+    assert!(
+        json_u64(r, "ghosts") > 0,
+        "the foil has boundary particles: {r}"
+    );
+    // the rebuilds are split by reason, and the parts never exceed the whole
+    let builds = json_u64(r, "neighbour_builds");
+    let (fluid, ghosts) = (
+        json_u64(r, "rebuilds_by_fluid"),
+        json_u64(r, "rebuilds_by_ghosts"),
+    );
+    assert!(fluid + ghosts <= builds, "{fluid} + {ghosts} > {builds}");
+    let passes = r
+        .get("passes")
+        .and_then(Value::as_array)
+        .unwrap_or_else(|| panic!("bench.json has no passes array: {r}"));
+    let names: Vec<&str> = passes
+        .iter()
+        .filter_map(|p| p.get("name").and_then(Value::as_str))
+        .collect();
+    // everything a free deforming body adds to a step, timed by name
+    for name in [
+        "body motion",
+        "ghost placement",
+        "separation",
+        "ghost extrapolation",
+        "loads",
+        "body solve",
+    ] {
+        assert!(names.contains(&name), "no pass {name} in {names:?}");
+    }
+    // the shares are parts of the timed steps
+    let total: f64 = passes.iter().map(|p| json_f64(p, "share_of_step")).sum();
+    assert!(total > 0.0 && total <= 1.0 + 1e-9, "shares sum to {total}");
+}
+
+#[test]
+fn bench_refuses_a_bad_case_without_writing() {
+    let tmp = tempdir();
+    let out = tmp.path().join("bench.json");
+    let args = |extra: &[&str]| {
+        let mut a: Vec<String> = ["bench", "--work", "1"]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        a.extend(extra.iter().map(|s| s.to_string()));
+        a.push("--out".into());
+        a.push(path_arg(&out));
+        a
+    };
+    assert_input_error(&args(&["--case", "nosuch"]), &out, &["nosuch", "swimmer"]);
+    assert_input_error(
+        &args(&["--case", "swimmer", "--set", "nx=abc"]),
+        &out,
+        &["nx", "integer"],
+    );
+    assert_input_error(
+        &args(&["--case", "swimmer", "--nx", "12"]),
+        &out,
+        &["nx", "30"],
+    );
+    assert_input_error(
+        &args(&["--case", "swimmer", "--set", "bogus=1"]),
+        &out,
+        &["bogus"],
+    );
+    // a scheme list belongs to the vortex's table; --set needs a case to apply to
+    assert_input_error(
+        &args(&["--case", "swimmer", "--schemes", "edac"]),
+        &out,
+        &["--case", "--schemes"],
+    );
+    assert_input_error(&args(&["--set", "nx=40"]), &out, &["--case"]);
+}

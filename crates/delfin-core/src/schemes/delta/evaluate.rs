@@ -158,39 +158,50 @@ where
         let prm = &self.parameters;
         if walls {
             boundary.update_load_references(prm.tic);
-            let src = context.view(fluid);
-            let loads = LoadInputs {
-                domain,
-                list: context.list(),
-                n_fluid: n,
-                lengths,
-                x: src.x,
-                u: src.u,
-                rho: src.rho,
-                p: src.p,
-                mass: src.mass,
-                volume: &self.volume,
-                viscosity,
-            };
-            let start = Instant::now();
-            let Boundary {
-                ghosts,
-                load_reference,
-                ..
-            } = boundary;
-            if diffuse {
-                ghost_loads::<K, D, true, L>(&loads, load_reference, ghosts);
-            } else {
-                ghost_loads::<K, D, false, L>(&loads, load_reference, ghosts);
+            // the loads pass's inputs, built twice: the counters are updated between
+            macro_rules! load_inputs {
+                () => {{
+                    let src = context.view(fluid);
+                    LoadInputs {
+                        domain,
+                        list: context.list(),
+                        n_fluid: n,
+                        lengths,
+                        x: src.x,
+                        u: src.u,
+                        rho: src.rho,
+                        p: src.p,
+                        mass: src.mass,
+                        volume: &self.volume,
+                        viscosity,
+                    }
+                }};
             }
-            boundary.sum_stage_loads(domain);
+            let start = Instant::now();
+            {
+                let loads = load_inputs!();
+                let Boundary {
+                    ghosts,
+                    load_reference,
+                    ..
+                } = &mut *boundary;
+                if diffuse {
+                    ghost_loads::<K, D, true, L>(&loads, load_reference, ghosts);
+                } else {
+                    ghost_loads::<K, D, false, L>(&loads, load_reference, ghosts);
+                }
+                boundary.sum_stage_loads(domain);
+            }
+            context.count_ghost_pass("loads", start);
             if boundary.has_free_bodies() {
+                let start = Instant::now();
                 let mut f = [0.0; D];
                 f.copy_from_slice(&prm.body_force[..D]);
                 boundary.solve_free_bodies(&f, domain);
+                let loads = load_inputs!();
                 take_up_pressure_changes::<K, D, L>(&loads, &boundary.ghosts, &mut self.du);
+                context.count_work("body solve", start);
             }
-            context.count_pass("loads", start);
         }
         Ok(())
     }

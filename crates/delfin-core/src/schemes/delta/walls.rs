@@ -43,7 +43,7 @@ where
         };
         let start = std::time::Instant::now();
         extrapolate::<K, D, L>(&inputs, &mut boundary.ghosts);
-        context.count_pass("ghost extrapolation", start);
+        context.count_ghost_pass("ghost extrapolation", start);
         let g = &boundary.ghosts;
         context.gather_ghosts(g);
         self.volume[n..].copy_from_slice(&g.volume);
