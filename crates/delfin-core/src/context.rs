@@ -85,6 +85,8 @@ pub struct Evaluation<const D: usize> {
     /// The lists without the pairs a thin body comes between, where a body separates pairs
     /// (`boundary/separation.rs`); the passes then read these.
     separated: Option<NeighbourList>,
+    /// The full lists have changed since `separated` was last filtered from them.
+    lists_changed: bool,
     separation_scratch: SeparationScratch<D>,
 }
 
@@ -104,6 +106,7 @@ impl<const D: usize> Evaluation<D> {
             skin_fraction: settings.skin_fraction,
             nominal: (settings.h, settings.dx),
             separated: None,
+            lists_changed: true,
             separation_scratch: SeparationScratch::default(),
         }
     }
@@ -204,6 +207,7 @@ impl<const D: usize> Evaluation<D> {
         };
         let start = Instant::now();
         if let Some(reason) = self.search.update_split(positions, domain, self.n_fluid)? {
+            self.lists_changed = true;
             self.counters.neighbour_builds += 1;
             match reason {
                 Rebuild::Fluid => self.counters.rebuilds_by_fluid += 1,
@@ -214,6 +218,7 @@ impl<const D: usize> Evaluation<D> {
         }
         if self.has_ghosts() && boundary.has_separations() {
             let start = Instant::now();
+            let fresh = self.lists_changed || self.separated.is_none();
             let out = self.separated.get_or_insert_with(NeighbourList::default);
             boundary.separate(
                 &mut self.separation_scratch,
@@ -223,7 +228,9 @@ impl<const D: usize> Evaluation<D> {
                 time,
                 &self.search.list,
                 out,
+                fresh,
             );
+            self.lists_changed = false;
             self.counters.time("separation", start);
         } else {
             self.separated = None;
@@ -304,6 +311,7 @@ impl<const D: usize> Evaluation<D> {
         reference: &[Vector<D>],
         domain: &Domain<D>,
     ) -> Result<(), GridError> {
+        self.lists_changed = true;
         self.search.rebuild_from(reference, domain)
     }
 

@@ -164,6 +164,7 @@ where
         t,
         &list,
         &mut separated,
+        true,
     );
     Ok(separated)
 }

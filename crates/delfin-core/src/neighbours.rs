@@ -15,6 +15,7 @@ use rayon::prelude::*;
 
 mod error;
 mod rows;
+pub use rows::Row;
 
 use error::max_cells;
 pub use error::{BoxTooSmall, GridError};

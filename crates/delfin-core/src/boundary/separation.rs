@@ -9,8 +9,8 @@
 //! pass (renormalisation, density gradient, rates, loads, extrapolation, shifting) then reads
 //! the filtered lists, so the exclusion is the same for all of them, and symmetric.
 //!
-//! The test runs on body-frame points (`R⁻¹ (x − x_c)`, minimum image): a fluid particle is
-//! tested at its position, a ghost of the separating body at its anchor
+//! The test runs on body-frame points (`R⁻¹ (x − x_c)`, minimum image), each charted once per
+//! evaluation by the body ([`Separation::chart`]): a fluid particle is tested at its position, a ghost of the separating body at its anchor
 //! ([`Separation::anchor`]; per-side ghost layers anchor each ghost on its own side), any other
 //! ghost at its position. The filtered lists are a function of the full lists and the current
 //! positions only, so they are thread-count independent and a resumed run (whose lists are
@@ -19,32 +19,55 @@
 use super::Boundary;
 use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
-use crate::neighbours::NeighbourList;
+use crate::neighbours::{NeighbourList, Row};
 use crate::vector::Vector;
 use rayon::prelude::*;
 
 /// What keeps particles on the two sides of a thin body apart.
+///
+/// The pair test runs on each point's *chart*: whatever the body computes from a body-frame
+/// point once per point and evaluation (for a foil, the chordwise coordinate and the offset
+/// from its centre line), so that the test of each of the many pairs is a few operations on
+/// two charts and never evaluates the body's shape again. A point far from the body has no
+/// chart, and no pair of it is tested.
 pub trait Separation<const D: usize>: Send + Sync + std::fmt::Debug {
-    /// A cheap bound: false where no segment of neighbour length from `p` (body frame, time
-    /// `t`) can pass through the body.
-    fn near(&self, p: &Vector<D>, t: f64) -> bool;
-
     /// The point that stands for the body's own ghost `k` (its index among the body's ghosts),
     /// now at body-frame `position`: by default the position itself.
     fn anchor(&self, _k: usize, position: &Vector<D>, _t: f64) -> Vector<D> {
         *position
     }
 
-    /// True when the body lies between the body-frame points `a` and `b` at time `t`.
-    fn separates(&self, a: &Vector<D>, b: &Vector<D>, t: f64) -> bool;
+    /// The chart of the body-frame point `p` at time `t`, all that
+    /// [`Separation::separates_charts`] reads of it; `None` where a cheap bound shows that no
+    /// segment of neighbour length from `p` can pass through the body.
+    fn chart(&self, p: &Vector<D>, t: f64) -> Option<Vector<D>>;
+
+    /// True when the body lies between the points charted `a` and `b`.
+    fn separates_charts(&self, a: &Vector<D>, b: &Vector<D>) -> bool;
+
+    /// True where the body-frame point `p` is near the body at time `t` (it has a chart).
+    fn near(&self, p: &Vector<D>, t: f64) -> bool {
+        self.chart(p, t).is_some()
+    }
+
+    /// True when the body lies between the body-frame points `a` and `b` at time `t` (never
+    /// where one of them is far from it), as the filtered lists decide it.
+    fn separates(&self, a: &Vector<D>, b: &Vector<D>, t: f64) -> bool {
+        match (self.chart(a, t), self.chart(b, t)) {
+            (Some(a), Some(b)) => self.separates_charts(&a, &b),
+            _ => false,
+        }
+    }
 }
 
-/// Per separating body, the body-frame test point of every source and whether it is near.
+/// Per separating body, the chart of every source's test point and whether it is near; per
+/// source, whether its row was tested at the last filtering.
 #[derive(Debug, Default)]
 pub(crate) struct SeparationScratch<const D: usize> {
     points: Vec<Vec<Vector<D>>>,
     near: Vec<Vec<bool>>,
     bodies: Vec<usize>,
+    tested: Vec<bool>,
 }
 
 impl<const D: usize> Boundary<D>
@@ -58,6 +81,9 @@ where
 
     /// Writes into `out` the pairs of `full` that no separating body comes between, at time
     /// `t`; `x` holds the sources (fluid below `n_fluid`, then the ghosts, already placed).
+    /// Unless `fresh`, `out` holds the filtering of the same `full` by the last call with
+    /// `scratch`, and only the rows near a body now or then are written again (a row near
+    /// none both times is `full`'s, copied then).
     #[allow(clippy::too_many_arguments)]
     pub(crate) fn separate(
         &self,
@@ -68,6 +94,7 @@ where
         t: f64,
         full: &NeighbourList,
         out: &mut NeighbourList,
+        fresh: bool,
     ) {
         scratch.bodies.clear();
         scratch
@@ -94,16 +121,31 @@ where
                         &state.orientation,
                         &domain.displacement(&x[i], &state.centre),
                     );
-                    *p = match i.checked_sub(n_fluid) {
+                    let point = match i.checked_sub(n_fluid) {
                         Some(g) if own.contains(&g) => sep.anchor(g - own.start, &local, t),
                         _ => local,
                     };
-                    *n = sep.near(p, t);
+                    let chart = sep.chart(&point, t);
+                    *n = chart.is_some();
+                    *p = chart.unwrap_or([0.0; D]);
                 });
         }
+        let fresh = fresh || scratch.tested.len() != x.len();
+        scratch.tested.resize(x.len(), false);
         let bodies = &scratch.bodies;
-        let (points, near) = (&scratch.points, &scratch.near);
-        full.filter_into(out, |i, j| {
+        let (points, near, before) = (&scratch.points, &scratch.near, &scratch.tested);
+        // a pair is tested only where both points are near a body: a row near none is copied
+        // (or, where it was near none at the last filtering of the same lists, left as it is)
+        let row = |i: usize| {
+            if near.iter().any(|nr| nr[i]) {
+                Row::Test
+            } else if fresh || before[i] {
+                Row::Copy
+            } else {
+                Row::Unchanged
+            }
+        };
+        full.filter_rows_into(out, row, |i, j| {
             !bodies.iter().enumerate().any(|(slot, &b)| {
                 let (pts, nr) = (&points[slot], &near[slot]);
                 nr[i]
@@ -112,8 +154,102 @@ where
                         .separation
                         .as_deref()
                         .expect("separating body")
-                        .separates(&pts[i], &pts[j], t)
+                        .separates_charts(&pts[i], &pts[j])
             })
         });
+        let near = &scratch.near;
+        scratch
+            .tested
+            .par_iter_mut()
+            .enumerate()
+            .for_each(|(i, t)| *t = near.iter().any(|nr| nr[i]));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::boundary::{BodyState, RigidMotion, Slip};
+    use crate::neighbours::NeighbourSearch;
+
+    /// A flat plate of half-length `half` along the body's x axis.
+    #[derive(Debug)]
+    struct Plate {
+        half: f64,
+        reach: f64,
+    }
+
+    impl Separation<2> for Plate {
+        fn chart(&self, p: &[f64; 2], _t: f64) -> Option<[f64; 2]> {
+            (p[0].abs() < self.half + self.reach && p[1].abs() < self.reach).then_some(*p)
+        }
+        fn separates_charts(&self, a: &[f64; 2], b: &[f64; 2]) -> bool {
+            if a[1] * b[1] >= 0.0 {
+                return false;
+            }
+            let x = a[0] + (b[0] - a[0]) * a[1] / (a[1] - b[1]);
+            x.abs() <= self.half
+        }
+    }
+
+    fn rows(list: &NeighbourList, n: usize) -> Vec<Vec<u32>> {
+        (0..n).map(|i| list.of(i).to_vec()).collect()
+    }
+
+    #[test]
+    fn rows_left_unchanged_between_filterings_are_those_a_fresh_filtering_writes() {
+        let domain = Domain {
+            lower: [0.0, 0.0],
+            upper: [2.0, 1.0],
+            periodic: [false, false],
+        };
+        // scattered points (a fixed linear congruential sequence)
+        let mut seed = 12345u64;
+        let mut next = || {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let x: Vec<[f64; 2]> = (0..3000).map(|_| [2.0 * next(), next()]).collect();
+        let mut search = NeighbourSearch::new(0.08, 0.0);
+        search.update(&x, &domain).expect("grid");
+        let full = &search.list;
+        let mut b = Boundary::new();
+        let state = BodyState::<2>::at_rest([0.7, 0.5]);
+        b.add_body("plate", RigidMotion::Fixed, Slip::NoSlip, state, &[], 0);
+        let reach = 0.08;
+        b.set_separation(0, Box::new(Plate { half: 0.3, reach }));
+        let (mut scratch, mut out) = (SeparationScratch::default(), NeighbourList::default());
+        let mut previous: Option<Vec<Vec<u32>>> = None;
+        for step in 0..8 {
+            // the plate moves by more than the reach over the steps, and turns
+            let state = &mut b.bodies_mut()[0].state;
+            state.centre = [0.7 + 0.07 * step as f64, 0.5 + 0.01 * step as f64];
+            state.orientation = 0.05 * step as f64;
+            b.separate(
+                &mut scratch,
+                &x,
+                x.len(),
+                &domain,
+                0.0,
+                full,
+                &mut out,
+                step == 0,
+            );
+            let (mut s, mut fresh) = (SeparationScratch::default(), NeighbourList::default());
+            b.separate(&mut s, &x, x.len(), &domain, 0.0, full, &mut fresh, true);
+            let got = rows(&out, x.len());
+            assert_eq!(got, rows(&fresh, x.len()), "step {step}");
+            // the filter removes pairs, and which ones changes as the plate moves
+            assert!(
+                fresh.pairs() < full.pairs(),
+                "step {step}: nothing separated"
+            );
+            if let Some(p) = &previous {
+                assert_ne!(p, &got, "step {step}: the same pairs as before");
+            }
+            previous = Some(got);
+        }
     }
 }

@@ -36,6 +36,19 @@ impl NeighbourList {
     /// Writes into `out` the pairs `(i, j)` of these lists for which `keep(i, j)`, in the same
     /// order (the stride is kept, so `out` allocates only when it grows).
     pub fn filter_into(&self, out: &mut NeighbourList, keep: impl Fn(usize, usize) -> bool + Sync) {
+        self.filter_rows_into(out, |_| Row::Test, keep);
+    }
+
+    /// As [`NeighbourList::filter_into`], row by row as `row(i)` says: a [`Row::Test`] row
+    /// keeps the pairs `keep` accepts, a [`Row::Copy`] row is copied whole, and a
+    /// [`Row::Unchanged`] row of `out` is left as it is (where it already holds what the row
+    /// would be given: these lists and `out` have not changed since it was written).
+    pub fn filter_rows_into(
+        &self,
+        out: &mut NeighbourList,
+        row: impl Fn(usize) -> Row + Sync,
+        keep: impl Fn(usize, usize) -> bool + Sync,
+    ) {
         let n = self.count.len();
         let stride = self.stride;
         out.stride = stride;
@@ -48,14 +61,35 @@ impl NeighbourList {
             .zip(out.count.par_iter_mut())
             .enumerate()
             .for_each(|(i, (slots, count))| {
-                let mut c = 0;
-                for &j in self.of(i) {
-                    if keep(i, j as usize) {
-                        slots[c] = j;
-                        c += 1;
+                let full = self.of(i);
+                match row(i) {
+                    Row::Unchanged => {}
+                    Row::Copy => {
+                        slots[..full.len()].copy_from_slice(full);
+                        *count = full.len() as u32;
+                    }
+                    Row::Test => {
+                        let mut c = 0;
+                        for &j in full {
+                            if keep(i, j as usize) {
+                                slots[c] = j;
+                                c += 1;
+                            }
+                        }
+                        *count = c as u32;
                     }
                 }
-                *count = c as u32;
             });
     }
+}
+
+/// How [`NeighbourList::filter_rows_into`] writes one row.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Row {
+    /// Every pair tested.
+    Test,
+    /// The row copied whole.
+    Copy,
+    /// The output's row left as it is.
+    Unchanged,
 }

@@ -206,18 +206,20 @@ impl ThinFoil {
 }
 
 impl Separation<2> for ThinFoil {
-    fn near(&self, p: &[f64; 2], t: f64) -> bool {
+    /// `[ξ, y − h(ξ, t)]`: the chordwise coordinate and the offset from the centre line.
+    fn chart(&self, p: &[f64; 2], t: f64) -> Option<[f64; 2]> {
         let l = self.wave.l;
         let xi = -p[0];
         if xi < -self.reach || xi > l + self.reach {
-            return false;
+            return None;
         }
         // a boundary particle is tested at its anchor on the centre line, up to the support
         // (< the reach) and the thickness (< 0.06 L) from its position; a segment no longer
         // than the reach from there that crosses the centre line starts within
         // (2 reaches + 0.06 L)(1 + the steepest slope) of it, vertically
-        let (dy, _) = self.offset(p, t);
-        dy.abs() < (2.0 * self.reach + 0.5 * super::geometry::THICKNESS * l) * (1.0 + self.slope)
+        let (dy, xi) = self.offset(p, t);
+        let band = (2.0 * self.reach + 0.5 * super::geometry::THICKNESS * l) * (1.0 + self.slope);
+        (dy.abs() < band).then_some([xi, dy])
     }
 
     fn anchor(&self, k: usize, _position: &[f64; 2], t: f64) -> [f64; 2] {
@@ -226,9 +228,9 @@ impl Separation<2> for ThinFoil {
         [-xi, h + side * 1e-6 * self.wave.l]
     }
 
-    fn separates(&self, a: &[f64; 2], b: &[f64; 2], t: f64) -> bool {
-        let (da, xa) = self.offset(a, t);
-        let (db, xb) = self.offset(b, t);
+    fn separates_charts(&self, a: &[f64; 2], b: &[f64; 2]) -> bool {
+        let [xa, da] = *a;
+        let [xb, db] = *b;
         if da * db >= 0.0 {
             return false;
         }
