@@ -120,6 +120,7 @@ fn passes(c: &mut Criterion) {
                 k_nu: 8.0 * 0.01,
                 rho0: 1.0,
             },
+            viscous_correction: &[],
             shift_velocity: None,
             body_force: [0.0; 2],
         };
@@ -139,6 +140,7 @@ fn passes(c: &mut Criterion) {
             delta: inputs.delta,
             c0: inputs.c0,
             viscosity: inputs.viscosity,
+            viscous_correction: &[],
             shift_velocity: None,
             body_force: inputs.body_force,
         };

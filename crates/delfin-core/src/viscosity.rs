@@ -17,6 +17,14 @@
 //! its ghosts (`boundary/loads.rs`). An inviscid run (ν = 0) takes the artificial viscosity
 //! `α h c0 ρ0` (Sun et al. 2017 §2.2) in Monaghan's form whichever is chosen.
 
+use crate::domain::Domain;
+use crate::kernel::Kernel;
+use crate::lanes::F64x2;
+use crate::neighbours::NeighbourList;
+use crate::pairs::{for_each_neighbour_pair, padding_distance, pair_geometry_x2, Image};
+use crate::smoothing::Lengths;
+use crate::vector::Vector;
+use rayon::prelude::*;
 use std::sync::OnceLock;
 
 /// Which pair form the physical viscous term takes.
@@ -27,17 +35,25 @@ pub enum ViscousTerm {
     Monaghan,
     /// `2ν Σ u_ij (r_ij·∇W)/r² V`, Morris et al. 1997's form.
     Morris,
+    /// `K ν Σ φ_ij π_ij ∇W V`, Monaghan's form with the pair factor `φ_ij` that makes the
+    /// fourth moment of each particle's support isotropic ([`Correction`]).
+    Corrected,
 }
 
 impl ViscousTerm {
     /// Every form.
-    pub const ALL: [ViscousTerm; 2] = [ViscousTerm::Monaghan, ViscousTerm::Morris];
+    pub const ALL: [ViscousTerm; 3] = [
+        ViscousTerm::Monaghan,
+        ViscousTerm::Morris,
+        ViscousTerm::Corrected,
+    ];
 
     /// The case-file name.
     pub fn name(self) -> &'static str {
         match self {
             ViscousTerm::Monaghan => "monaghan",
             ViscousTerm::Morris => "morris",
+            ViscousTerm::Corrected => "corrected",
         }
     }
 
@@ -55,10 +71,11 @@ impl ViscousTerm {
         Self::ALL.into_iter().find(|v| v.name() == name)
     }
 
-    /// The pair sum's coefficient of ν: `K = 2(d + 2)` for Monaghan's form, 2 for Morris's.
+    /// The pair sum's coefficient of ν: `K = 2(d + 2)` for Monaghan's form and the corrected
+    /// one, 2 for Morris's.
     pub fn factor(self, d: usize) -> f64 {
         match self {
-            ViscousTerm::Monaghan => 2.0 * (d as f64 + 2.0),
+            ViscousTerm::Monaghan | ViscousTerm::Corrected => 2.0 * (d as f64 + 2.0),
             ViscousTerm::Morris => 2.0,
         }
     }
@@ -79,6 +96,14 @@ pub enum Viscosity {
     Morris {
         /// 2ν.
         two_nu: f64,
+        /// ρ0.
+        rho0: f64,
+    },
+    /// `K ν ρ0` with `K = 2(d + 2)`, the pair term Monaghan's times the pair factor `φ_ij`
+    /// ([`Correction`]).
+    Corrected {
+        /// `K ν`.
+        k_nu: f64,
         /// ρ0.
         rho0: f64,
     },
@@ -103,6 +128,7 @@ impl Viscosity {
             match term {
                 ViscousTerm::Monaghan => Viscosity::Physical { k_nu, rho0 },
                 ViscousTerm::Morris => Viscosity::Morris { two_nu: k_nu, rho0 },
+                ViscousTerm::Corrected => Viscosity::Corrected { k_nu, rho0 },
             }
         } else {
             Viscosity::Artificial { alpha, c0, rho0 }
@@ -115,15 +141,212 @@ impl Viscosity {
         matches!(self, Viscosity::Morris { .. })
     }
 
+    /// True for the corrected Monaghan form (the rates and the loads then need the particles'
+    /// [`Correction`]s).
+    #[inline(always)]
+    pub fn is_corrected(&self) -> bool {
+        matches!(self, Viscosity::Corrected { .. })
+    }
+
     /// The coefficient at smoothing length `h`.
     #[inline(always)]
     pub fn coefficient(&self, h: f64) -> f64 {
         match *self {
-            Viscosity::Physical { k_nu, rho0 } => k_nu * rho0,
+            Viscosity::Physical { k_nu, rho0 } | Viscosity::Corrected { k_nu, rho0 } => k_nu * rho0,
             Viscosity::Morris { two_nu, rho0 } => two_nu * rho0,
             Viscosity::Artificial { alpha, c0, rho0 } => alpha * h * c0 * rho0,
         }
     }
+}
+
+/// The most quartic monomials of a direction (15, in 3D; 5 in 2D).
+pub const MAX_QUARTICS: usize = 15;
+
+/// A particle's fourth-moment correction: the coefficients `c_α` of the quartic
+/// `C_i(e) = Σ_α c_α e^α` over the monomials of [`quartic_exponents`], unused entries zero.
+/// The corrected form's pair factor is `φ_ij = (C_i(e_ij) + C_j(e_ij))/2`, or `C_i(e_ij)` where
+/// j is a ghost; `C_i ≡ 1` is Monaghan's form (docs/theory.md §4.6).
+pub type Correction = [f64; MAX_QUARTICS];
+
+const QUARTICS_1: [[u8; 3]; 1] = [[4, 0, 0]];
+const QUARTICS_2: [[u8; 3]; 5] = [[4, 0, 0], [3, 1, 0], [2, 2, 0], [1, 3, 0], [0, 4, 0]];
+const QUARTICS_3: [[u8; 3]; 15] = [
+    [4, 0, 0],
+    [3, 1, 0],
+    [3, 0, 1],
+    [2, 2, 0],
+    [2, 1, 1],
+    [2, 0, 2],
+    [1, 3, 0],
+    [1, 2, 1],
+    [1, 1, 2],
+    [1, 0, 3],
+    [0, 4, 0],
+    [0, 3, 1],
+    [0, 2, 2],
+    [0, 1, 3],
+    [0, 0, 4],
+];
+
+/// The exponents of the quartic monomials `e^α = Π_k e_k^{α_k}` in `d` dimensions.
+#[inline(always)]
+pub fn quartic_exponents(d: usize) -> &'static [[u8; 3]] {
+    match d {
+        1 => &QUARTICS_1,
+        2 => &QUARTICS_2,
+        _ => &QUARTICS_3,
+    }
+}
+
+/// The quartic monomials `r^α` of the components of `r` (not normalised), in the order of
+/// [`quartic_exponents`]; generic over plain numbers and lanes.
+#[inline(always)]
+fn quartics<T, const D: usize>(r: &[T; D], one: T) -> [T; MAX_QUARTICS]
+where
+    T: Copy + std::ops::Mul<Output = T>,
+{
+    let mut powers = [[one; 5]; D];
+    for k in 0..D {
+        for p in 1..5 {
+            powers[k][p] = powers[k][p - 1] * r[k];
+        }
+    }
+    let mut m = [one; MAX_QUARTICS];
+    for (a, e) in quartic_exponents(D).iter().enumerate() {
+        let mut v = powers[0][e[0] as usize];
+        for k in 1..D {
+            v = v * powers[k][e[k] as usize];
+        }
+        m[a] = v;
+    }
+    m
+}
+
+/// `C(e)` for the pair separation `r` with `|r|² = r2`: `Σ_α c_α r^α / r2²`.
+#[inline(always)]
+pub fn correction_at<const D: usize>(c: &Correction, r: &Vector<D>, r2: f64) -> f64 {
+    let m = quartics::<f64, D>(r, 1.0);
+    let mut sum = 0.0;
+    for a in 0..quartic_exponents(D).len() {
+        sum += c[a] * m[a];
+    }
+    sum / (r2 * r2)
+}
+
+/// The correction that is 1 in every direction, `(Σ_k e_k²)² = Σ_α (2!/Π_k (α_k/2)!) e^α`
+/// over the even α: Monaghan's form.
+pub fn isotropic_correction(d: usize) -> Correction {
+    let mut c = [0.0; MAX_QUARTICS];
+    for (a, e) in quartic_exponents(d).iter().enumerate() {
+        if e.iter().all(|&p| p % 2 == 0) {
+            // 2!/Π (α_k/2)!: 1 for e_k⁴, 2 for e_k² e_l²
+            c[a] = if e.contains(&4) { 1.0 } else { 2.0 };
+        }
+    }
+    c
+}
+
+/// The isotropic fourth moment of the continuum, `T_abcd = (δ_ab δ_cd + δ_ac δ_bd +
+/// δ_ad δ_bc)/(d + 2)`, component α: `Π_k (α_k − 1)!!/(d + 2)`, zero where an α_k is odd.
+fn isotropic_moment(d: usize) -> Correction {
+    let mut t = [0.0; MAX_QUARTICS];
+    for (a, e) in quartic_exponents(d).iter().enumerate() {
+        if e.iter().all(|&p| p % 2 == 0) {
+            let double_factorial: f64 = e.iter().map(|&p| if p == 4 { 3.0 } else { 1.0 }).product();
+            t[a] = double_factorial / (d as f64 + 2.0);
+        }
+    }
+    t
+}
+
+/// Solves `A c = T` ([`isotropic_moment`]) for the first `n` unknowns by Gaussian elimination
+/// with partial pivoting; `None` where a pivot is below `1e-10` of the largest diagonal entry.
+fn solve_correction(mut a: [[f64; MAX_QUARTICS]; MAX_QUARTICS], d: usize) -> Option<Correction> {
+    let n = quartic_exponents(d).len();
+    let mut b = isotropic_moment(d);
+    let scale = (0..n).map(|k| a[k][k].abs()).fold(0.0, f64::max);
+    if !(scale > 0.0 && scale.is_finite()) {
+        return None;
+    }
+    for col in 0..n {
+        let mut pivot = col;
+        for row in col + 1..n {
+            if a[row][col].abs() > a[pivot][col].abs() {
+                pivot = row;
+            }
+        }
+        if a[pivot][col].abs() <= 1e-10 * scale {
+            return None;
+        }
+        a.swap(col, pivot);
+        b.swap(col, pivot);
+        for row in col + 1..n {
+            let factor = a[row][col] / a[col][col];
+            for k in col..n {
+                a[row][k] -= factor * a[col][k];
+            }
+            b[row] -= factor * b[col];
+        }
+    }
+    let mut c = [0.0; MAX_QUARTICS];
+    for row in (0..n).rev() {
+        let mut v = b[row];
+        for k in row + 1..n {
+            v -= a[row][k] * c[k];
+        }
+        c[row] = v / a[row][row];
+    }
+    Some(c)
+}
+
+/// Fills `out` (one entry per destination particle, the fluid) with each particle's
+/// [`Correction`]: the `C_i` for which `Σ_j w_ij C_i(e_ij) e_ij⊗e_ij⊗e_ij⊗e_ij = T`
+/// ([`isotropic_moment`]), `w_ij = −V_j F_ij |r_ij|²` (`∇_i W_ij = F_ij r_ij`), over the
+/// particle's neighbour list (fluid and ghosts) in list order, so that the bits do not depend
+/// on the thread count. Componentwise that is the linear system `Σ_β A_αβ c_β = T_α`,
+/// `A_αβ = Σ_j w_ij e_ij^(α+β)`. A particle whose system is singular (too few directions in
+/// its support) takes the isotropic correction, Monaghan's form.
+pub fn fourth_moment_corrections<K: Kernel<D>, const D: usize, L: Lengths>(
+    domain: &Domain<D>,
+    list: &NeighbourList,
+    lengths: L,
+    x: &[Vector<D>],
+    volume: &[f64],
+    out: &mut [Correction],
+) {
+    let image = Image::of(domain);
+    let far = padding_distance::<K, D>(lengths.largest());
+    let n = quartic_exponents(D).len();
+    out.par_iter_mut().enumerate().for_each(|(i, c_i)| {
+        let xi = &x[i];
+        let h_i = lengths.of(i);
+        let z = F64x2::splat(0.0);
+        let one = F64x2::splat(1.0);
+        let mut a = [[z; MAX_QUARTICS]; MAX_QUARTICS];
+        for_each_neighbour_pair(list.of(i), |ja, jb, pad| {
+            let h = lengths.pair_lanes(h_i, ja, jb);
+            let (r_ij, r2, _w, f) =
+                pair_geometry_x2::<K, D, L>(&image, xi, &x[ja], &x[jb], h, pad.then_some(far));
+            // w e^α e^β = −V F r2 r^α r^β / r2⁴
+            let q = -(f * F64x2::new(volume[ja], volume[jb])) / (r2 * r2 * r2);
+            let m = quartics::<F64x2, D>(&r_ij, one);
+            for p in 0..n {
+                let qm = q * m[p];
+                for c in p..n {
+                    a[p][c] = a[p][c] + qm * m[c];
+                }
+            }
+        });
+        let mut sums = [[0.0; MAX_QUARTICS]; MAX_QUARTICS];
+        for p in 0..n {
+            for c in p..n {
+                let v = a[p][c].sum();
+                sums[p][c] = v;
+                sums[c][p] = v;
+            }
+        }
+        *c_i = solve_correction(sums, D).unwrap_or_else(|| isotropic_correction(D));
+    });
 }
 
 #[cfg(test)]
@@ -137,6 +360,6 @@ mod tests {
         }
         assert_eq!(ViscousTerm::parse("fatehi"), None);
         assert_eq!(ViscousTerm::default(), ViscousTerm::Monaghan);
-        assert_eq!(ViscousTerm::allowed(), "monaghan, morris");
+        assert_eq!(ViscousTerm::allowed(), "monaghan, morris, corrected");
     }
 }

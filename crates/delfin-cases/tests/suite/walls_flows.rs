@@ -210,8 +210,12 @@ fn spinning_disc_feels_the_circular_couette_torque() {
 /// The disc's and the ring's torque over the circular-Couette value, with the viscous term
 /// in the form given.
 fn circular_couette_torques(term: ViscousTerm) -> (f64, f64) {
+    circular_couette_torques_at(term, 1.0 / 40.0)
+}
+
+/// [`circular_couette_torques`] at the spacing `dx` (R1 = 0.25, R2 = 0.5).
+fn circular_couette_torques_at(term: ViscousTerm, dx: f64) -> (f64, f64) {
     let (r1, r2, omega, nu) = (0.25, 0.5, 1.0, 0.1);
-    let dx = 1.0 / 40.0;
     let c = [0.0, 0.0];
     let prm = {
         let mut p = SchemeParameters::preset(
@@ -333,4 +337,78 @@ fn the_morris_viscous_term_removes_the_wall_flows_lattice_bias() {
         "disc torque ratio {disc}, μ ∂u/∂n gives {laplacian_traction}"
     );
     assert!((ring + 1.0).abs() < 0.15, "ring torque ratio {ring}");
+}
+
+/// The corrected Monaghan form (`viscous_term = "corrected"`, docs/theory.md §4.6) has
+/// neither the lattice bias nor Morris's error on turning walls: its pair force lies along
+/// r_ij with a coefficient corrected per particle for the support's fourth moment. Measured:
+/// Poiseuille RMS 0.59 % at nx = 20 (Monaghan 2.5 %), Couette plates 1.0060 and 1.0062 at
+/// nx = 20 (Monaghan 0.965); the spinning disc 0.947 and the ring 0.948 of the exact torque at
+/// R1 = 10 Δx (Monaghan 0.939, 0.937; Morris 0.623 on the disc), 0.970 at R1 = 20 Δx
+/// (`circular_couette_study`): what is left converges at first order with Δx, the walls' error
+/// (the staircase of the lattice fluid against the polar ghosts), not the operator's. Bounds:
+/// 1 % for the channels, 7 % for the torques.
+#[test]
+fn the_corrected_viscous_term_removes_the_lattice_bias_and_turns_bodies_right() {
+    let steady = |flow, nx| {
+        let c = Channel {
+            nx,
+            tf: 1.0,
+            output_interval: 0.5,
+            viscous_term: ViscousTerm::Corrected,
+            ..Default::default()
+        };
+        let case = ChannelCase {
+            flow,
+            channel: c.clone(),
+        };
+        let f = run(&case, &options("corrected", 2));
+        (c.errors(flow, &f.sim).0, f, c)
+    };
+    let (poiseuille, _, _) = steady(ChannelFlow::Poiseuille, 20);
+    let (_, f, c) = steady(ChannelFlow::Couette, 20);
+    let lx = f.sim.domain.length()[0];
+    let tau = Channel::RHO0 * c.nu() * Channel::U_MAX / Channel::LENGTH;
+    let bodies = f.sim.boundary.bodies();
+    let (bottom, top) = (bodies[0].loads.force[0], -bodies[1].loads.force[0]);
+    let (disc, ring) = circular_couette_torques(ViscousTerm::Corrected);
+    eprintln!(
+        "corrected: Poiseuille RMS {poiseuille}, Couette plates {} {}, disc {disc}, ring {ring}",
+        bottom / (tau * lx),
+        top / (tau * lx)
+    );
+    assert!(poiseuille < 0.01, "Poiseuille RMS {poiseuille}");
+    for (name, force) in [("bottom", bottom), ("top", top)] {
+        let ratio = force / (tau * lx);
+        assert!((ratio - 1.0).abs() < 0.01, "{name}: ratio {ratio}");
+    }
+    assert!((disc - 1.0).abs() < 0.07, "disc torque ratio {disc}");
+    assert!((ring + 1.0).abs() < 0.07, "ring torque ratio {ring}");
+}
+
+/// The circular Couette torques of every form at R1/Δx = 10, 15 and 20, printed (a study, not
+/// a check: `cargo test --release -p delfin-cases --test suite circular_couette_study --
+/// --ignored --nocapture`; docs/validation.md, "The viscous term's pair form").
+#[test]
+#[ignore]
+fn circular_couette_study() {
+    let terms: Vec<ViscousTerm> = std::env::var("TERMS")
+        .map(|v| {
+            v.split(',')
+                .map(|t| ViscousTerm::parse(t).unwrap())
+                .collect()
+        })
+        .unwrap_or_else(|_| ViscousTerm::ALL.to_vec());
+    let per_r1: Vec<f64> = std::env::var("R1_DX")
+        .map(|v| v.split(',').map(|t| t.parse().unwrap()).collect())
+        .unwrap_or_else(|_| vec![10.0, 15.0, 20.0]);
+    for term in terms {
+        for &n in &per_r1 {
+            let (disc, ring) = circular_couette_torques_at(term, 0.25 / n);
+            eprintln!(
+                "{} R1/dx = {n}: disc {disc:.4}, ring {ring:.4}",
+                term.name()
+            );
+        }
+    }
 }

@@ -3,7 +3,9 @@
 //! `F_g = Σ_i m_i [ ((p_i + p_g)/ρ_i) ∇_i W_ig V_g − K ν (ρ0/ρ_i) π_ig ∇_i W_ig V_g ]`, the pair
 //! terms of δ⁺-SPH's momentum equation (Sun et al. 2017, CMAME 315:25, Eq. 3) in their symmetric
 //! form (or Morris et al. 1997's viscous pair form, `2ν (ρ0/ρ_i) u_ig (r_ig·∇_i W_ig)/r² V_g`,
-//! where the scheme takes it). Tensile-instability control (`p_g − p_i` where `p_i < 0`, Sun et al. 2018, AOR 72:60,
+//! where the scheme takes it, or the corrected form's `φ_ig π_ig`, `φ_ig = C_i(e_ig)` the
+//! fluid particle's fourth-moment correction, `viscosity.rs`; its pair force lies along r_ig as
+//! Monaghan's, so the torque about the body needs no lever). Tensile-instability control (`p_g − p_i` where `p_i < 0`, Sun et al. 2018, AOR 72:60,
 //! Eq. 9) stabilises the fluid particle's own acceleration; applied to the loads it would erase
 //! the suction behind a body (measured: the towed cylinder's pressure drag at Re = 40 drops by
 //! a third), so the loads keep `p_i + p_g`, as docs/theory.md §12.1–12.2 writes them. With TIC off the
@@ -30,8 +32,8 @@ use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
 use crate::pairs::pair_geometry;
 use crate::smoothing::Lengths;
-use crate::vector::{dot, Vector};
-use crate::viscosity::Viscosity;
+use crate::vector::{dot, norm2, Vector};
+use crate::viscosity::{correction_at, Correction, Viscosity};
 use rayon::prelude::*;
 
 /// Inputs of the loads pass (the same arrays the rates pass reads, fluid then ghosts).
@@ -48,6 +50,9 @@ pub(crate) struct LoadInputs<'a, const D: usize, L> {
     pub volume: &'a [f64],
     /// K ν ρ0 (or α h c0 ρ0, at the fluid particle's h).
     pub viscosity: Viscosity,
+    /// With the corrected viscous term, the fluid's fourth-moment corrections (the rates
+    /// pass's); empty otherwise.
+    pub viscous_correction: &'a [Correction],
 }
 
 /// Fills the ghosts' pressure forces and, when `VISCOUS`, their viscous forces (and with Morris
@@ -144,6 +149,14 @@ fn ghost_load<K: Kernel<D>, const D: usize, const VISCOUS: bool, const MORRIS: b
                     for (c, row) in lever.iter_mut().enumerate() {
                         row[k] += r_ig[c] * force;
                     }
+                }
+            } else if inp.viscosity.is_corrected() {
+                // the rates pass's pair factor of a ghost source, C_i(e_ig) (`rates.rs`)
+                let r2 = norm2(&r_ig);
+                let phi = correction_at::<D>(&inp.viscous_correction[i], &r_ig, r2);
+                let pv = -dot(&u_gi, &r_ig) / r2 * fv * phi * m_over_rho;
+                for k in 0..D {
+                    viscous[k] -= pv * r_ig[k];
                 }
             } else {
                 let pv = -dot(&u_gi, &r_ig) / (r * r) * fv * m_over_rho;

@@ -304,3 +304,117 @@ fn the_morris_viscous_term_has_no_lattice_bias() {
         }
     }
 }
+
+/// The corrected Monaghan form (`viscous_term = "corrected"`, docs/theory.md §4.6).
+fn corrected() -> delfin_core::schemes::delta::Viscosity {
+    delfin_core::schemes::delta::Viscosity::Corrected {
+        k_nu: 8.0 * NU,
+        rho0: RHO0,
+    }
+}
+
+#[test]
+fn the_corrected_viscous_term_is_exact_for_quadratic_fields_in_any_orientation() {
+    // The per-particle fourth-moment correction makes Σ_j w_ij φ_ij e⊗e⊗e⊗e the continuum's
+    // isotropic (δδ + δδ + δδ)/(d + 2), so that the pair sum of any quadratic field is the
+    // continuum limit of the K = 2(d + 2) form, ν (∇²u + 2 ∇(∇·u)), to round-off, on the
+    // unturned, 22.5° and 45° lattices alike (Monaghan's form: 0.960 to 1.040 of it for the
+    // shear, above). The particles read are two supports inside, so that all their
+    // neighbours have full supports (the same correction).
+    let a = 2.0;
+    // (u(x), ν (∇²u + 2 ∇(∇·u)))
+    type Field = (fn(&[f64; 2]) -> [f64; 2], [f64; 2]);
+    let fields: [Field; 5] = [
+        // shear a (y², 0): ∇²u = (2a, 0), ∇·u = 0
+        (|x| [2.0 * x[1] * x[1], 0.0], [2.0 * a * NU, 0.0]),
+        // compression a (x², 0): ∇²u = ∇(∇·u) = (2a, 0)
+        (|x| [2.0 * x[0] * x[0], 0.0], [6.0 * a * NU, 0.0]),
+        // a (x y, 0): ∇²u = 0, ∇·u = a y, ∇(∇·u) = (0, a)
+        (|x| [2.0 * x[0] * x[1], 0.0], [0.0, 2.0 * a * NU]),
+        // a (0, x²): ∇²u = (0, 2a), ∇·u = 0
+        (|x| [0.0, 2.0 * x[0] * x[0]], [0.0, 2.0 * a * NU]),
+        // a (y², x y): ∇²u = (2a, 0), ∇·u = a x, ∇(∇·u) = (a, 0)
+        (
+            |x| [2.0 * x[1] * x[1], 2.0 * x[0] * x[1]],
+            [4.0 * a * NU, 0.0],
+        ),
+    ];
+    let scale = 2.0 * a * NU;
+    for theta in [0.0, std::f64::consts::PI / 8.0, std::f64::consts::PI / 4.0] {
+        for (f, (u, want)) in fields.iter().enumerate() {
+            let s = State::new(
+                open_box::<2>(),
+                turned_lattice(theta),
+                |_, x| u(x),
+                |_, _| RHO0,
+                |_, _| 0.0,
+            );
+            let r = evaluate_with(&s, PLAIN, corrected());
+            let mut count = 0;
+            for i in (0..s.x.len()).filter(|&i| interior(&s.x[i], 0.0, 1.5, 2.0 * SUPPORT)) {
+                count += 1;
+                let v = r.viscous[i];
+                for k in 0..2 {
+                    assert!(
+                        (v[k] - want[k]).abs() < 1e-10 * scale,
+                        "θ = {theta}, field {f}: {v:?}, want {want:?}"
+                    );
+                }
+            }
+            assert!(count > 30, "{count}");
+        }
+    }
+}
+
+#[test]
+fn the_corrected_viscous_term_is_rotation_invariant_and_conserves_momentum_pair_by_pair() {
+    // On an irregular cloud (a lattice perturbed by ±0.4 Δx, volumes ±10 %) with a random
+    // velocity, the pair forces m_i a_i are central with a symmetric coefficient, so their
+    // sum and the sum of their torques vanish to round-off; and a rigid motion
+    // u = U + ω × (x − x0) gives u_ij·r_ij = 0, so no force at all.
+    let mut rng = Rng::new(7);
+    let domain = open_box::<2>();
+    let x = lattice(N, DX, 0.0, 0.4, &mut rng, &domain);
+    let mut s = State::new(domain, x, |_, _| [0.0; 2], |_, _| RHO0, |_, _| 0.0);
+    for i in 0..s.x.len() {
+        s.u[i] = [rng.between(-1.0, 1.0), rng.between(-1.0, 1.0)];
+        s.rho[i] = RHO0 * (1.0 + rng.between(-0.01, 0.01));
+        s.volume[i] = DX * DX * (1.0 + rng.between(-0.1, 0.1));
+    }
+    let r = evaluate_with(&s, PLAIN, corrected());
+    let (mut force, mut torque, mut size, mut lever) = ([0.0; 2], 0.0, 0.0, 0.0);
+    for i in 0..s.x.len() {
+        let m = s.mass(i);
+        let f = [m * r.viscous[i][0], m * r.viscous[i][1]];
+        force[0] += f[0];
+        force[1] += f[1];
+        torque += s.x[i][0] * f[1] - s.x[i][1] * f[0];
+        size += f[0].hypot(f[1]);
+        lever += s.x[i][0].hypot(s.x[i][1]) * f[0].hypot(f[1]);
+    }
+    assert!(size > 0.0);
+    assert!(
+        force[0].abs() < 1e-13 * size && force[1].abs() < 1e-13 * size,
+        "net force {force:?} of {size}"
+    );
+    assert!(
+        torque.abs() < 1e-13 * lever,
+        "net torque {torque} of {lever}"
+    );
+    // the same cloud turning rigidly: the random shear's forces were `size`; these are
+    // round-off
+    let (u0, omega, c) = ([0.3, -0.2], 1.7, [0.5, 0.4]);
+    for i in 0..s.x.len() {
+        let x = s.x[i];
+        s.u[i] = [u0[0] - omega * (x[1] - c[1]), u0[1] + omega * (x[0] - c[0])];
+    }
+    let rigid = evaluate_with(&s, PLAIN, corrected());
+    for i in 0..s.x.len() {
+        let m = s.mass(i);
+        let v = rigid.viscous[i];
+        assert!(
+            m * v[0].hypot(v[1]) < 1e-12 * size,
+            "rigid rotation: {v:?} at {i}"
+        );
+    }
+}

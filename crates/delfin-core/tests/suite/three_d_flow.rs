@@ -92,6 +92,7 @@ fn lattice_rate(n: usize) -> f64 {
                 k_nu: 10.0 * NU,
                 rho0: 1.0,
             },
+            viscous_correction: &[],
             shift_velocity: None,
             body_force: [0.0; 3],
         },

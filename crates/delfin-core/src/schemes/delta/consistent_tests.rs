@@ -81,6 +81,7 @@ fn rates_of(
             k_nu: 0.08,
             rho0: 1.0,
         },
+        viscous_correction: &[],
         shift_velocity: shift,
         body_force: [0.0; 2],
     };

@@ -12,7 +12,7 @@ use crate::kernel::Kernel;
 use crate::particles::ParticleSet;
 use crate::schemes::SchemeError;
 use crate::smoothing::{Lengths, LengthsRef};
-use crate::viscosity::Viscosity;
+use crate::viscosity::{fourth_moment_corrections, Viscosity};
 use rayon::prelude::*;
 use std::time::Instant;
 
@@ -109,6 +109,18 @@ where
             let recompute = diffuse || !prm.shifting.frozen_velocity;
             self.shift_velocity(fluid, boundary, domain, context, lengths, recompute);
         }
+        if diffuse && viscosity.is_corrected() {
+            let start = Instant::now();
+            fourth_moment_corrections::<K, D, L>(
+                domain,
+                context.list(),
+                lengths,
+                context.view(fluid).x,
+                &self.volume,
+                &mut self.viscous_correction[..n],
+            );
+            context.count_pass("viscous corrections", start);
+        }
         let prm = &self.parameters;
         let src = context.view(fluid);
         let list = context.list();
@@ -130,6 +142,7 @@ where
             delta: prm.diffusion.delta,
             c0: prm.c0,
             viscosity,
+            viscous_correction: &self.viscous_correction,
             shift_velocity: consistent.then_some(&self.shift_velocity[..]),
             body_force,
         };
@@ -171,6 +184,7 @@ where
                 mass: src.mass,
                 volume: &self.volume,
                 viscosity,
+                viscous_correction: &self.viscous_correction,
             };
             let start = Instant::now();
             let Boundary {

@@ -7,7 +7,8 @@
 //! bodies, gathering of positions and neighbour update: pressure from the linear EOS → fluid
 //! values into the sources → ghost values from the fluid (`walls.rs`) → renormalised density
 //! gradient, tensor and gradient in one pass (only when the diffusive terms are evaluated and
-//! RDGC is on) → continuity + momentum → (with `fixed_volume`, the volume rate removed from
+//! RDGC is on) → (the corrected viscous term only, with the diffusive terms) the fluid's
+//! fourth-moment corrections (`viscosity.rs`) → continuity + momentum → (with `fixed_volume`, the volume rate removed from
 //! continuity: `volume.rs`) → loads on the bodies. After the integration step,
 //! particle shifting (`shift_step.rs`; with a free surface, along it only: `surface.rs`).
 //!
@@ -42,6 +43,7 @@ use crate::integrator::{StageRates, StageTarget, Stages};
 use crate::kernel::Kernel;
 use crate::particles::ParticleSet;
 use crate::vector::{norm, Vector};
+use crate::viscosity::{Correction, ViscousTerm, MAX_QUARTICS};
 use std::marker::PhantomData;
 
 /// δ-SPH family scheme, monomorphised over kernel `K` and dimension `D`.
@@ -62,6 +64,8 @@ pub struct DeltaSph<K: Kernel<D>, const D: usize> {
     lambda: Vec<f64>,
     /// Consistent shifting: δu of the fluid, then 0 for the ghosts.
     shift_velocity: Vec<Vector<D>>,
+    /// The corrected viscous term only: the fluid's fourth-moment corrections.
+    viscous_correction: Vec<Correction>,
     /// Consistent shifting: the transport velocity u + δu of the fluid.
     transport: Vec<Vector<D>>,
     slip: Vec<Slip>,
@@ -92,6 +96,7 @@ where
             shift: Vec::new(),
             lambda: Vec::new(),
             shift_velocity: Vec::new(),
+            viscous_correction: Vec::new(),
             transport: Vec::new(),
             slip: Vec::new(),
             statistics: ShiftStatistics::default(),
@@ -192,6 +197,9 @@ where
         self.volume.resize(all, 0.0);
         self.grad_rho.resize(all, z);
         self.shift.resize(n, z);
+        if self.parameters.viscosity.term == ViscousTerm::Corrected {
+            self.viscous_correction.resize(n, [0.0; MAX_QUARTICS]);
+        }
         if self.consistent() {
             self.shift_velocity.resize(all, z);
             self.shift_velocity[n..].fill(z);
@@ -368,6 +376,7 @@ where
             + bytes(&self.shift)
             + bytes(&self.lambda)
             + bytes(&self.shift_velocity)
+            + bytes(&self.viscous_correction)
             + bytes(&self.transport)
     }
 }

@@ -30,7 +30,7 @@ use crate::neighbours::NeighbourList;
 use crate::pairs::{for_each_neighbour_pair, padding_distance, pair_geometry_x2, Image};
 use crate::smoothing::Lengths;
 use crate::vector::Vector;
-use crate::viscosity::Viscosity;
+use crate::viscosity::{correction_at, Correction, Viscosity};
 use rayon::prelude::*;
 
 /// Inputs of the rates pass.
@@ -66,6 +66,10 @@ pub struct RateInputs<'a, const D: usize, L> {
     pub c0: f64,
     /// The viscous coefficient.
     pub viscosity: Viscosity,
+    /// With the corrected viscous term, the fourth-moment corrections of the fluid
+    /// (`viscosity.rs`), one per destination particle; a source beyond them (a ghost) takes
+    /// the destination's. Empty otherwise.
+    pub viscous_correction: &'a [Correction],
     /// The shifting velocity δu of the fluid, then 0 for the ghosts, with consistent shifting.
     pub shift_velocity: Option<&'a [Vector<D>]>,
     /// Body force.
@@ -91,20 +95,34 @@ pub fn rates<K: Kernel<D>, const D: usize, const DIFFUSE: bool, L: Lengths>(
 ) {
     // monomorphised on consistent shifting, so that the classic loop is unchanged
     // and on the viscous term's pair form
-    match (inp.shift_velocity, inp.viscosity.is_morris()) {
-        (Some(du), false) => rates_with::<K, D, DIFFUSE, true, false, L>(inp, out, du),
-        (None, false) => rates_with::<K, D, DIFFUSE, false, false, L>(inp, out, &[]),
-        (Some(du), true) => rates_with::<K, D, DIFFUSE, true, true, L>(inp, out, du),
-        (None, true) => rates_with::<K, D, DIFFUSE, false, true, L>(inp, out, &[]),
+    let form = if inp.viscosity.is_morris() {
+        MORRIS
+    } else if inp.viscosity.is_corrected() {
+        CORRECTED
+    } else {
+        MONAGHAN
+    };
+    match (inp.shift_velocity, form) {
+        (Some(du), MORRIS) => rates_with::<K, D, DIFFUSE, true, MORRIS, L>(inp, out, du),
+        (None, MORRIS) => rates_with::<K, D, DIFFUSE, false, MORRIS, L>(inp, out, &[]),
+        (Some(du), CORRECTED) => rates_with::<K, D, DIFFUSE, true, CORRECTED, L>(inp, out, du),
+        (None, CORRECTED) => rates_with::<K, D, DIFFUSE, false, CORRECTED, L>(inp, out, &[]),
+        (Some(du), _) => rates_with::<K, D, DIFFUSE, true, MONAGHAN, L>(inp, out, du),
+        (None, _) => rates_with::<K, D, DIFFUSE, false, MONAGHAN, L>(inp, out, &[]),
     }
 }
+
+/// The viscous term's pair forms, as `rates_with`'s `FORM`.
+const MONAGHAN: u8 = 0;
+const MORRIS: u8 = 1;
+const CORRECTED: u8 = 2;
 
 fn rates_with<
     K: Kernel<D>,
     const D: usize,
     const DIFFUSE: bool,
     const SHIFT: bool,
-    const MORRIS: bool,
+    const FORM: u8,
     L: Lengths,
 >(
     inp: &RateInputs<D, L>,
@@ -212,10 +230,27 @@ fn rates_with<
                     }
                     // (r_ji·∇_i W_ij)/r² = −f
                     diffusion = diffusion - psi * fv;
-                    if MORRIS {
+                    if FORM == MORRIS {
                         // u_ij (r_ij·∇_i W_ij)/r² V_j = −u_ji f V_j
                         for k in 0..D {
                             viscous[k] = viscous[k] - fv * u_ji[k];
+                        }
+                    } else if FORM == CORRECTED {
+                        // φ_ij π_ij ∇_i W_ij V_j, φ_ij = (C_i(e_ij) + C_j(e_ij))/2 (C_i for a
+                        // ghost j); the padding lane's φ is finite and its fv zero
+                        let r = r_ij.map(F64x2::to_array);
+                        let r2s = r2.to_array();
+                        let mut phi = [0.0; 2];
+                        for (lane, j) in [a, b].into_iter().enumerate() {
+                            let mut s = [0.0; D];
+                            for k in 0..D {
+                                s[k] = r[k][lane];
+                            }
+                            phi[lane] = pair_factor(inp.viscous_correction, i, j, &s, r2s[lane]);
+                        }
+                        let pv = -u_dot_r / r2 * fv * F64x2::new(phi[0], phi[1]);
+                        for k in 0..D {
+                            viscous[k] = viscous[k] + pv * r_ij[k];
                         }
                     } else {
                         // π_ij ∇_i W_ij V_j with π_ij = u_ji·r_ji/r² = −u_ji·r_ij/r²
@@ -249,4 +284,22 @@ fn rates_with<
                 }
             }
         });
+}
+
+/// The corrected form's pair factor of destination `i` and source `j` at separation `r_ij`
+/// (`|r_ij|² = r2`): `(C_i(e_ij) + C_j(e_ij))/2`, or `C_i(e_ij)` where `j` is a ghost (beyond the
+/// fluid's corrections). The loads on the bodies take the same (`boundary/loads.rs`).
+#[inline(always)]
+pub(crate) fn pair_factor<const D: usize>(
+    corrections: &[Correction],
+    i: usize,
+    j: usize,
+    r_ij: &Vector<D>,
+    r2: f64,
+) -> f64 {
+    let c_i = correction_at::<D>(&corrections[i], r_ij, r2);
+    match corrections.get(j) {
+        Some(c_j) => 0.5 * (c_i + correction_at::<D>(c_j, r_ij, r2)),
+        None => c_i,
+    }
 }

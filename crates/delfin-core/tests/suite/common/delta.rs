@@ -138,6 +138,20 @@ pub fn evaluate_with(s: &State, sw: Switches, viscosity: Viscosity) -> Rates {
     } else {
         vec![[0.0; 2]; n]
     };
+    // the corrected form's fourth-moment corrections, as the scheme computes them (every
+    // particle is fluid here)
+    let mut correction = Vec::new();
+    if viscosity.is_corrected() {
+        correction = vec![[0.0; delfin_core::viscosity::MAX_QUARTICS]; n];
+        delfin_core::viscosity::fourth_moment_corrections::<K, 2, Uniform>(
+            &s.domain,
+            &list,
+            Uniform { h: H, dx: DX },
+            &s.x,
+            &s.volume,
+            &mut correction,
+        );
+    }
     let inputs = RateInputs {
         domain: &s.domain,
         list: &list,
@@ -154,6 +168,7 @@ pub fn evaluate_with(s: &State, sw: Switches, viscosity: Viscosity) -> Rates {
         delta: sw.delta,
         c0: C0,
         viscosity,
+        viscous_correction: &correction,
         shift_velocity: None,
         body_force: sw.body_force,
     };
