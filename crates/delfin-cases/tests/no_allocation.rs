@@ -75,12 +75,21 @@ fn time_steps_do_not_allocate() {
     }
     // with walls and bodies: the towed cylinder, the heaving disc, and the swimmer free (a
     // deforming free body: its mass properties every evaluation) and towed
-    let presets: [Box<dyn Case>; 4] = [
+    let presets: [Box<dyn Case>; 5] = [
         Box::new(Cylinder {
             nx: 6,
             tf: Some(4.0),
             length: Some(14.0),
             width: 6.0,
+            ..Default::default()
+        }),
+        // the corrected viscous term's extra pass (its corrections are sized with the fluid)
+        Box::new(Cylinder {
+            nx: 6,
+            tf: Some(4.0),
+            length: Some(14.0),
+            width: 6.0,
+            viscous_term: delfin_core::ViscousTerm::Corrected,
             ..Default::default()
         }),
         Box::new(Hydrostatic {

@@ -13,8 +13,19 @@
 //!   the lattice gives to 8e-4 in any orientation; the pair force lies along u_ij, so linear
 //!   momentum is conserved and angular momentum is not exactly.
 //!
-//! Both are antisymmetric pair by pair, so the loads on a body stay minus the pair forces of
-//! its ghosts (`boundary/loads.rs`). An inviscid run (ν = 0) takes the artificial viscosity
+//! - Corrected (delfin's own, docs/theory.md §4.6): Monaghan's pair term times the symmetric
+//!   pair factor `φ_ij = (C_i(e_ij) + C_j(e_ij))/2` (`C_i(e_ij)` where j is a ghost), where
+//!   `C_i(e) = Σ_α c_α e^α` is a quartic in the pair direction solved per particle from its own
+//!   neighbours ([`fourth_moment_corrections`]) so that the weighted fourth moment
+//!   `Σ_j (−V_j F_ij |r_ij|²) C_i(e_ij) e_ij⊗e_ij⊗e_ij⊗e_ij` is the continuum's isotropic
+//!   `(δδ + δδ + δδ)/(d + 2)`. Where the correction is uniform (the lattice in any orientation)
+//!   the pair sum of every quadratic field is `ν (∇²u + 2∇(∇·u))`, Monaghan's continuum limit,
+//!   exactly: the square lattice's anisotropy is removed. The pair force still lies along r_ij
+//!   with a coefficient symmetric in i and j, so linear and angular momentum are conserved pair
+//!   by pair and a rigid rotation feels none.
+//!
+//! All three are antisymmetric pair by pair, so the loads on a body stay minus the pair forces
+//! of its ghosts (`boundary/loads.rs`). An inviscid run (ν = 0) takes the artificial viscosity
 //! `α h c0 ρ0` (Sun et al. 2017 §2.2) in Monaghan's form whichever is chosen.
 
 use crate::domain::Domain;

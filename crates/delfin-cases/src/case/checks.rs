@@ -4,8 +4,8 @@
 
 use super::error::{short_value, ParameterError};
 
-/// Refuses a viscous term's pair form the scheme `kind` does not take: Morris's form is for the
-/// δ family only (WCSPH, TVF and EDAC have their own viscous terms).
+/// Refuses a viscous term's pair form the scheme `kind` does not take: Morris's form and the
+/// corrected one are for the δ family only (WCSPH, TVF and EDAC have their own viscous terms).
 pub fn viscous_term(
     kind: delfin_core::SchemeKind,
     term: delfin_core::ViscousTerm,
@@ -80,7 +80,7 @@ mod tests {
     use delfin_core::{SchemeKind, ViscousTerm};
 
     #[test]
-    fn morris_is_refused_outside_the_delta_family() {
+    fn morris_and_corrected_are_refused_outside_the_delta_family() {
         let morris = ViscousTerm::Morris;
         assert_eq!(viscous_term(SchemeKind::DeltaPlus, morris), Ok(morris));
         let monaghan = ViscousTerm::Monaghan;
@@ -88,7 +88,14 @@ mod tests {
         for kind in [SchemeKind::Wcsph, SchemeKind::Tvf, SchemeKind::Edac] {
             let e = viscous_term(kind, morris).unwrap_err();
             assert_eq!((e.field, e.value.as_str()), ("viscous_term", "morris"));
+            let e = viscous_term(kind, ViscousTerm::Corrected).unwrap_err();
+            assert_eq!((e.field, e.value.as_str()), ("viscous_term", "corrected"));
         }
+        let corrected = ViscousTerm::Corrected;
+        assert_eq!(
+            viscous_term(SchemeKind::DeltaPlus, corrected),
+            Ok(corrected)
+        );
     }
 
     #[test]
