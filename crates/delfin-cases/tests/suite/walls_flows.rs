@@ -344,10 +344,13 @@ fn the_morris_viscous_term_removes_the_wall_flows_lattice_bias() {
 /// r_ij with a coefficient corrected per particle for the support's fourth moment. Measured:
 /// Poiseuille RMS 0.59 % at nx = 20 (Monaghan 2.5 %), Couette plates 1.0060 and 1.0062 at
 /// nx = 20 (Monaghan 0.965); the spinning disc 0.947 and the ring 0.948 of the exact torque at
-/// R1 = 10 Δx (Monaghan 0.939, 0.937; Morris 0.623 on the disc), 0.970 at R1 = 20 Δx
-/// (`circular_couette_study`): what is left converges at first order with Δx, the walls' error
-/// (the staircase of the lattice fluid against the polar ghosts), not the operator's. Bounds:
-/// 1 % for the channels, 7 % for the torques.
+/// R1 = 10 Δx (Monaghan 0.939, 0.937; Morris 0.623 on the disc), 0.960 at 15 Δx and 0.970 at
+/// 20 Δx (`circular_couette_study`): what is left shrinks at about first order with Δx; the
+/// walls (the staircase of the lattice fluid against the polar ghosts) are the likely cause,
+/// not shown separately. Bounds: 1 % for the channels (the Poiseuille target of
+/// docs/cases.md §3.3, applied to the plates too); 7 % for the torques, the measured 5.3 % with
+/// a margin (the Monaghan test's 8 % over its 6.1 %): the validation target of 2 % is not met
+/// at R1 = 10 Δx (docs/validation.md).
 #[test]
 fn the_corrected_viscous_term_removes_the_lattice_bias_and_turns_bodies_right() {
     let steady = |flow, nx| {
