@@ -342,6 +342,10 @@ pub struct BenchArgs {
     /// of the Taylor–Green vortex, from its initial state; its scheme is the case's own.
     #[arg(long)]
     pub case: Option<String>,
+    /// Measure from the checkpoint of a run directory (its case as it was run, from the state
+    /// it reached: lists, bodies and flow as a long run has them), in place of a case's start.
+    #[arg(long, value_name = "DIR", conflicts_with_all = ["case", "schemes", "nx"])]
+    pub from: Option<PathBuf>,
     /// With --case: override a parameter, key=value (repeatable).
     #[arg(long = "set", value_name = "KEY=VALUE", requires = "case")]
     pub sets: Vec<String>,

@@ -11,7 +11,7 @@ use delfin_core::counters::{Counters, PassTiming};
 use delfin_core::schemes::SchemeKind;
 use delfin_core::Simulation;
 use serde_json::json;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// What to measure.
@@ -23,6 +23,9 @@ pub struct BenchConfig {
     /// Cases to measure in place of the Taylor–Green vortex (`schemes` and `nx` are then not
     /// used), each as resolved: one row per case and thread count.
     pub cases: Vec<Box<dyn Case>>,
+    /// A checkpoint the cases start from (the one case it was written with), in place of
+    /// their initial state.
+    pub start: Option<PathBuf>,
     /// Thread counts.
     pub threads: Vec<usize>,
     /// Target particle-steps per measurement (sets the number of steps).
@@ -46,6 +49,8 @@ pub struct BenchResult {
     pub particles: usize,
     /// Boundary particles (the ghosts of walls and bodies; none for a periodic flow).
     pub ghosts: usize,
+    /// The time the measurement started from (0, or a checkpoint's).
+    pub t_start: f64,
     /// Timed steps.
     pub steps: u64,
     /// Wall seconds of the timed steps.
@@ -129,8 +134,14 @@ pub fn measure(
     })
 }
 
-/// Runs one measurement on `case` as resolved, from its initial state.
-pub fn measure_case(case: &dyn Case, threads: usize, work: f64) -> Result<BenchResult, CaseError> {
+/// Runs one measurement on `case` as resolved, from its initial state or from the checkpoint
+/// at `start` (written by a run of the case).
+pub fn measure_case(
+    case: &dyn Case,
+    start: Option<&Path>,
+    threads: usize,
+    work: f64,
+) -> Result<BenchResult, CaseError> {
     let nx = case
         .parameters_json()
         .get("nx")
@@ -144,7 +155,10 @@ pub fn measure_case(case: &dyn Case, threads: usize, work: f64) -> Result<BenchR
             domain,
             ..
         } = case.setup()?;
-        let sim = Simulation::with_boundary(parameters, fluid, boundary, domain)?;
+        let mut sim = Simulation::with_boundary(parameters, fluid, boundary, domain)?;
+        if let Some(path) = start {
+            crate::driver::checkpoint::restore(path, &mut sim)?;
+        }
         time_steps(sim, case.name(), nx, threads, work)
     })
 }
@@ -168,6 +182,7 @@ fn time_steps(
     work: f64,
 ) -> Result<BenchResult, CaseError> {
     let particles = sim.fluid.len();
+    let t_start = sim.time();
     for _ in 0..3 {
         sim.step(f64::INFINITY)?;
     }
@@ -190,6 +205,7 @@ fn time_steps(
         threads,
         particles,
         ghosts: sim.boundary.ghosts.len(),
+        t_start,
         steps,
         seconds,
         particle_steps_per_second: particles as f64 * steps as f64 / seconds,
@@ -220,7 +236,8 @@ pub fn run_bench(config: &BenchConfig, quiet: bool) -> Result<Vec<BenchResult>, 
     if with_cases {
         for case in &config.cases {
             for &threads in &config.threads {
-                record(measure_case(case.as_ref(), threads, config.work)?);
+                let start = config.start.as_deref();
+                record(measure_case(case.as_ref(), start, threads, config.work)?);
             }
         }
     } else {
@@ -236,7 +253,11 @@ pub fn run_bench(config: &BenchConfig, quiet: bool) -> Result<Vec<BenchResult>, 
         print_passes(&results);
     }
     if let Some(out) = &config.out {
-        let text = serde_json::to_string_pretty(&json_record(&results)).expect("json");
+        let mut doc = json_record(&results);
+        if let Some(path) = &config.start {
+            doc["from"] = json!(path.display().to_string());
+        }
+        let text = serde_json::to_string_pretty(&doc).expect("json");
         delfin_io::atomic_write(out, text.as_bytes()).map_err(CaseError::io(out))?;
     }
     Ok(results)
@@ -332,7 +353,7 @@ fn json_record(results: &[BenchResult]) -> serde_json::Value {
             json!({
                 "case": r.case,
                 "scheme": r.scheme.name(), "nx": r.nx, "particles": r.particles,
-                "ghosts": r.ghosts, "threads": r.threads,
+                "ghosts": r.ghosts, "threads": r.threads, "t_start": r.t_start,
                 "steps": r.steps, "seconds": r.seconds,
                 "particle_steps_per_second": r.particle_steps_per_second,
                 "ns_per_pair_per_core": r.ns_per_pair,

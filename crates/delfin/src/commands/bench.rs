@@ -5,9 +5,14 @@ use super::resolve_case;
 use crate::args::BenchArgs;
 use crate::checks;
 use crate::failure::Failure;
+use delfin_cases::case::file::CaseInput;
 use delfin_cases::case::guard::{check_size, Limits};
+use delfin_cases::driver::checkpoint;
+use delfin_cases::registry::names;
 use delfin_cases::studies::bench::{run_bench, BenchConfig};
+use delfin_cases::Case;
 use delfin_core::schemes::SchemeKind;
+use std::path::{Path, PathBuf};
 
 /// The schemes measured when `--schemes` is not given.
 const DEFAULT_SCHEMES: [SchemeKind; 4] = [
@@ -32,19 +37,12 @@ pub fn run(b: &BenchArgs, quiet: bool) -> Result<(), Failure> {
             b.work
         )));
     }
-    let cases = match &b.case {
-        None => Vec::new(),
-        Some(name) => match &b.nx {
-            None => vec![resolve_case(name, &b.sets)?],
-            Some(list) => list
-                .iter()
-                .map(|n| {
-                    let mut sets = b.sets.clone();
-                    sets.push(format!("nx={n}"));
-                    resolve_case(name, &sets)
-                })
-                .collect::<Result<_, _>>()?,
-        },
+    let (cases, start) = match &b.from {
+        Some(dir) => {
+            let (case, path) = checkpointed_case(dir)?;
+            (vec![case], Some(path))
+        }
+        None => (requested_cases(b)?, None),
     };
     for case in &cases {
         check_size(case.as_ref(), Limits::default()).map_err(Failure::from)?;
@@ -54,9 +52,45 @@ pub fn run(b: &BenchArgs, quiet: bool) -> Result<(), Failure> {
         schemes,
         nx,
         cases,
+        start,
         threads: b.threads.clone(),
         work: b.work,
         out: Some(b.out.clone()),
     };
     run_bench(&config, quiet).map(|_| ()).map_err(Failure::from)
+}
+
+/// The cases `--case` (with `--set` and `--nx`) names: one per resolution given.
+fn requested_cases(b: &BenchArgs) -> Result<Vec<Box<dyn Case>>, Failure> {
+    match &b.case {
+        None => Ok(Vec::new()),
+        Some(name) => match &b.nx {
+            None => Ok(vec![resolve_case(name, &b.sets)?]),
+            Some(list) => list
+                .iter()
+                .map(|n| {
+                    let mut sets = b.sets.clone();
+                    sets.push(format!("nx={n}"));
+                    resolve_case(name, &sets)
+                })
+                .collect(),
+        },
+    }
+}
+
+/// The case a run directory's checkpoint was written with, and the checkpoint's path.
+fn checkpointed_case(dir: &Path) -> Result<(Box<dyn Case>, PathBuf), Failure> {
+    let path = dir.join(checkpoint::FILE);
+    if !path.is_file() {
+        return Err(Failure::Input(format!(
+            "--from {}: no checkpoint in the directory (run with --checkpoint-every T)",
+            dir.display()
+        )));
+    }
+    let (text, _, _) = checkpoint::run_settings(&path)
+        .map_err(|e| Failure::Input(format!("--from {}: {e}", dir.display())))?;
+    let input =
+        CaseInput::from_text(&dir.join("case.toml"), &text, &names()).map_err(Failure::input)?;
+    let case = delfin_cases::registry::parse(&input).map_err(Failure::input)?;
+    Ok((case, path))
 }

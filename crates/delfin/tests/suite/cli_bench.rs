@@ -231,3 +231,49 @@ fn bench_refuses_a_bad_case_without_writing() {
     );
     assert_input_error(&args(&["--set", "nx=40"]), &out, &["--case"]);
 }
+
+#[test]
+fn bench_measures_from_a_run_directorys_checkpoint() {
+    let tmp = tempdir();
+    let dir = tmp.path().join("run");
+    let o = run(&[
+        "--quiet",
+        "run",
+        "swimmer",
+        "--set",
+        "nx=30",
+        "--set",
+        "length=3",
+        "--set",
+        "start=2",
+        "--set",
+        "width=1",
+        "--set",
+        "cycles=0.03",
+        "--checkpoint-every",
+        "0.02",
+        "--no-snapshots",
+        "--out",
+        &path_arg(&dir),
+    ]);
+    assert_success(&o, "the run that writes a checkpoint");
+    let out = tmp.path().join("bench.json");
+    let args = |from: &std::path::Path| -> Vec<String> {
+        ["bench", "--threads", "1", "--work", "1", "--out"]
+            .iter()
+            .map(|s| s.to_string())
+            .chain([path_arg(&out), "--from".into(), path_arg(from)])
+            .collect()
+    };
+    // a directory without a checkpoint is refused before anything is measured or written
+    assert_input_error(&args(tmp.path()), &out, &["--from", "checkpoint"]);
+    let o = run(&args(&dir));
+    assert_success(&o, "bench --from");
+    let doc = read_json(&out);
+    assert!(json_str(&doc, "from").ends_with("checkpoint.bin"), "{doc}");
+    let r = &doc["results"][0];
+    assert_eq!(json_str(r, "case"), "swimmer");
+    // the measurement starts where the checkpoint stands, not at t = 0
+    let t = json_f64(r, "t_start");
+    assert!(t > 0.0 && t <= 0.03, "t_start = {t}");
+}
