@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Regression guard on instruction counts (not wall time): runs small fixed Taylor–Green cases
-# under `valgrind --tool=callgrind`, single-threaded, and compares the total instructions with
+# and a small free swimmer (the body path) under `valgrind --tool=callgrind`, single-threaded, and compares the total instructions with
 # the values recorded in docs/callgrind-baseline.txt. Fails if any grew by more than the
 # tolerance (default 3 %). Instruction counts are repeatable for the same binary and inputs.
 #
@@ -20,21 +20,30 @@ cargo build --release --quiet
 baseline=docs/callgrind-baseline.txt
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-cases=("delta-plus --nx 20 --tf 0.2" "edac --nx 20 --tf 0.1" "wcsph --nx 20 --tf 0.1")
+cases=("delta-plus --nx 20 --tf 0.2" "edac --nx 20 --tf 0.1" "wcsph --nx 20 --tf 0.1"
+       "swimmer nx=30 length=3 start=2 width=1 cycles=0.05")
 status=0
 [ $record = 1 ] && echo "# scheme and options, total instructions (callgrind, 1 thread); scripts/callgrind-guard.sh --record" > "$baseline.new"
 for c in "${cases[@]}"; do
   set -- $c
   scheme=$1; shift
-  valgrind --tool=callgrind --callgrind-out-file="$work/cg.out" target/release/delfin --quiet taylor-green \
-    --scheme "$scheme" "$@" --perturb 0.2 --threads 1 --no-snapshots --out "$work/run" > /dev/null 2> "$work/vg.log"
+  if [ "$scheme" = swimmer ]; then
+    # the body path: the free swimmer (ghosts, thin-body filter, loads, body solve), small
+    sets=()
+    for kv in "$@"; do sets+=(--set "$kv"); done
+    valgrind --tool=callgrind --callgrind-out-file="$work/cg.out" target/release/delfin --quiet run swimmer \
+      "${sets[@]}" --threads 1 --no-snapshots --out "$work/run-$scheme" > /dev/null 2> "$work/vg.log"
+  else
+    valgrind --tool=callgrind --callgrind-out-file="$work/cg.out" target/release/delfin --quiet taylor-green \
+      --scheme "$scheme" "$@" --perturb 0.2 --threads 1 --no-snapshots --out "$work/run-$scheme" > /dev/null 2> "$work/vg.log"
+  fi
   total=$(grep -E "^(summary|totals):" "$work/cg.out" | head -1 | awk '{print $2}')
   key="$scheme $*"
   if [ $record = 1 ]; then
     echo "$key,$total" >> "$baseline.new"
     echo "$key: $total instructions (recorded)"
   else
-    ref=$(grep -F "$key," "$baseline" | cut -d, -f2)
+    ref=$(grep -F "$key," "$baseline" | cut -d, -f2 || true)
     if [ -z "$ref" ]; then echo "$key: no baseline in $baseline" >&2; status=1; continue; fi
     change=$(python3 -c "print(f'{100.0*($total-$ref)/$ref:+.2f}')")
     verdict=$(python3 -c "print('ok' if $total <= $ref*(1+$tolerance/100) else 'REGRESSION')")
