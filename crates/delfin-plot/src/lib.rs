@@ -24,6 +24,7 @@
 //! ```
 #![warn(missing_docs)]
 
+mod animation;
 mod axis;
 mod bar;
 mod colour;
@@ -35,6 +36,7 @@ mod line;
 mod render;
 mod stroke;
 
+pub use animation::animate;
 pub use bar::bar_chart;
 pub use field::{field_image, ColourMap, FieldImage};
 pub use line::line_chart;

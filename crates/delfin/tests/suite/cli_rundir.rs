@@ -109,9 +109,23 @@ fn a_resume_to_an_earlier_end_removes_the_old_runs_tail() {
     same_files(&a, &b);
     assert!(!a.join("fluid_00010.vtu").exists() && !a.join("foil_00010.vtu").exists());
     assert!(!a.join("frames/vorticity_0005.png").exists());
+    // the animation holds the pictures left, one frame each
+    let frames = std::fs::read_dir(a.join("frames")).unwrap().count() as u32;
+    assert_eq!(frames, 5);
+    assert_eq!(animation_frames(&a.join("vorticity_animation.png")), frames);
     // and it resumes again
     ok(&resume(&a, &[]));
     same_files(&a, &b);
+}
+
+/// The frame count of an animated PNG's `acTL` chunk.
+fn animation_frames(path: &std::path::Path) -> u32 {
+    let bytes = std::fs::read(path).unwrap_or_else(|e| panic!("{path:?}: {e}"));
+    let at = bytes
+        .windows(4)
+        .position(|w| w == b"acTL")
+        .unwrap_or_else(|| panic!("{path:?} is not animated"));
+    u32::from_be_bytes(bytes[at + 4..at + 8].try_into().unwrap())
 }
 
 #[test]

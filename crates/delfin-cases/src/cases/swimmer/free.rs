@@ -27,7 +27,7 @@ use std::path::{Path, PathBuf};
 
 /// The files a free swimmer's run writes beside the driver's: its summary, pictures and
 /// picture sequence, and the FTLE window's fields.
-pub const FILES: [&str; 9] = [
+pub const FILES: [&str; 10] = [
     "summary.json",
     "velocity.png",
     "vorticity.png",
@@ -37,7 +37,11 @@ pub const FILES: [&str; 9] = [
     ftle::FILES[2],
     ftle::FILES[3],
     ftle::FILES[4],
+    ANIMATION,
 ];
+
+/// The picture sequence as one animated PNG, written at the end of a run.
+pub const ANIMATION: &str = "vorticity_animation.png";
 
 /// The registry entry.
 pub const ENTRY: Entry = Entry {
@@ -319,7 +323,8 @@ impl Case for Swimmer {
             sim,
             &self.foil().wave(),
             self.tank(),
-        )
+        )?;
+        pictures::animation(dir, &dir.join(ANIMATION)).map(|_| ())
     }
 
     fn sweep_quantities(&self) -> &'static [&'static str] {
@@ -345,7 +350,9 @@ impl Case for Swimmer {
     fn redraw(&self, dir: &Path, out: &Path) -> Result<Vec<PathBuf>, CaseError> {
         let series = Series::read(&dir.join("series.csv"))?;
         let summary = summary::free(&series, &self.kinematics());
-        Ok(vec![self.draw_velocity(&series, &summary, out)?])
+        let mut drawn = vec![self.draw_velocity(&series, &summary, out)?];
+        drawn.extend(pictures::animation(dir, &out.join(ANIMATION))?);
+        Ok(drawn)
     }
 
     /// The pictures `frames/vorticity_NNNN.png` past `tf` (numbered as

@@ -2,7 +2,8 @@
 //! means and the body-wave speed c_p for scale) and vorticity fields with the deformed foil's
 //! outline (`vorticity.png` at the end of the run, and `frames/vorticity_NNNN.png` every
 //! `picture_interval`, numbered by time so that a resumed run continues the sequence); and
-//! the FTLE fields of `ftle.rs` (`ftle_forward.png`, `ftle_backward.png`).
+//! the FTLE fields of `ftle.rs` (`ftle_forward.png`, `ftle_backward.png`); and the picture
+//! sequence as one looping animated PNG (`vorticity_animation.png`).
 
 use super::foil_index;
 use super::geometry::half_thickness;
@@ -12,7 +13,7 @@ use crate::numerics::plots::{plot, vorticity_picture};
 use delfin_core::boundary::Deformation;
 use delfin_core::Simulation;
 use delfin_plot::{field_image, Chart, ColourMap, FieldImage, LineStyle, Series};
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 /// The deformed foil's outline in the world frame at the simulation's time: the upper surface
 /// from the head to the tail and the lower back, through the body wave and the rigid motion.
@@ -164,4 +165,38 @@ pub fn velocity(
         log_y: false,
     };
     plot(path, &chart, &[history, means, wave])
+}
+
+/// How long each picture of the sequence is shown in the animation.
+pub const FRAME_MS: u16 = 200;
+
+/// Assembles `dir/frames/vorticity_NNNN.png`, in the order of N, into the looping animated
+/// PNG `out` (at least two pictures; fewer: nothing written, `None`).
+pub fn animation(dir: &Path, out: &Path) -> Result<Option<PathBuf>, CaseError> {
+    let frames_dir = dir.join("frames");
+    let mut frames: Vec<(u64, PathBuf)> = match std::fs::read_dir(&frames_dir) {
+        Ok(entries) => entries
+            .filter_map(Result::ok)
+            .filter_map(|e| {
+                let name = e.file_name().into_string().ok()?;
+                let digits = name.strip_prefix("vorticity_")?.strip_suffix(".png")?;
+                if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
+                    return None;
+                }
+                Some((digits.parse().ok()?, e.path()))
+            })
+            .collect(),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => Vec::new(),
+        Err(e) => return Err(CaseError::io(&frames_dir)(e)),
+    };
+    if frames.len() < 2 {
+        return Ok(None);
+    }
+    frames.sort();
+    let paths: Vec<PathBuf> = frames.into_iter().map(|(_, p)| p).collect();
+    delfin_plot::animate(&paths, out, FRAME_MS).map_err(|e| CaseError::Plot {
+        path: out.to_path_buf(),
+        message: e.to_string(),
+    })?;
+    Ok(Some(out.to_path_buf()))
 }
