@@ -42,6 +42,9 @@ pub struct FieldImage<'a> {
     pub range: Option<(f64, f64)>,
     /// Closed polylines (body outlines) drawn in black on top, clipped to the window.
     pub outlines: Vec<Vec<[f64; 2]>>,
+    /// Leave the inside of every outline as background: the particles that a body's outline
+    /// cuts paint only the fluid's side of it.
+    pub masked: bool,
     /// The colour map (diverging by default).
     pub colours: ColourMap,
 }
@@ -160,6 +163,50 @@ fn rasterise(image: &FieldImage, (w, h): (usize, usize)) -> Vec<f64> {
         .collect()
 }
 
+/// Sets to NaN (background) the pixels of the `w` × `h` grid whose centres lie inside the
+/// closed polygon `poly` (pixel coordinates; even–odd rule), row by row from the crossings of
+/// the row's centre line with the polygon's edges.
+fn mask_inside(pixels: &mut [f64], (w, h): (usize, usize), poly: &[[f64; 2]]) {
+    let n = poly.len();
+    if n < 3 {
+        return;
+    }
+    let (mut top, mut bottom) = (f64::INFINITY, f64::NEG_INFINITY);
+    for p in poly {
+        top = top.min(p[1]);
+        bottom = bottom.max(p[1]);
+    }
+    let j0 = (top - 0.5).ceil().max(0.0) as usize;
+    let j1 = ((bottom - 0.5).floor()).min(h as f64 - 1.0);
+    if j1 < 0.0 {
+        return;
+    }
+    let mut crossings = Vec::new();
+    for j in j0..=j1 as usize {
+        let y = j as f64 + 0.5;
+        crossings.clear();
+        for k in 0..n {
+            let (a, b) = (poly[k], poly[(k + 1) % n]);
+            // half-open in y, so a vertex on the line is counted once
+            if (a[1] <= y) != (b[1] <= y) {
+                crossings.push(a[0] + (y - a[1]) * (b[0] - a[0]) / (b[1] - a[1]));
+            }
+        }
+        crossings.sort_by(f64::total_cmp);
+        for pair in crossings.chunks_exact(2) {
+            // pixel centres i + ½ within [pair[0], pair[1]]
+            let i0 = (pair[0] - 0.5).ceil().max(0.0) as usize;
+            let i1 = (pair[1] - 0.5).floor().min(w as f64 - 1.0);
+            if i1 < 0.0 {
+                continue;
+            }
+            for i in i0..=i1 as usize {
+                pixels[j * w + i] = f64::NAN;
+            }
+        }
+    }
+}
+
 /// Widest tick label of `axis` in supersampled pixels.
 fn label_width(root: &Area, axis: &Axis) -> Result<i32, PlotError> {
     let style = TextStyle::from(font(TICK_PT));
@@ -225,7 +272,23 @@ fn draw(root: &Area, image: &FieldImage, range: (f64, f64)) -> Result<(), PlotEr
         .draw()?;
 
     let (w, h) = (pw as usize, ph as usize);
-    for (k, v) in rasterise(image, (w, h)).into_iter().enumerate() {
+    let mut pixels = rasterise(image, (w, h));
+    if image.masked {
+        for outline in &image.outlines {
+            // in the plot's pixels, row 0 at the top
+            let poly: Vec<[f64; 2]> = outline
+                .iter()
+                .map(|p| {
+                    [
+                        (p[0] - lo[0]) / dx * f64::from(pw),
+                        (hi[1] - p[1]) / dy * f64::from(ph),
+                    ]
+                })
+                .collect();
+            mask_inside(&mut pixels, (w, h), &poly);
+        }
+    }
+    for (k, v) in pixels.into_iter().enumerate() {
         let c = if v.is_nan() {
             BACKGROUND
         } else {

@@ -13,7 +13,8 @@ pub fn plot(path: &Path, chart: &Chart, series: &[Series]) -> Result<(), CaseErr
     })
 }
 
-/// A picture of the vorticity of `sim` in `window`, with closed `outlines` drawn on top.
+/// A picture of the vorticity of `sim` in `window`, with closed `outlines` drawn on top and
+/// their insides left as background.
 pub fn vorticity_picture(
     path: &Path,
     title: String,
@@ -36,6 +37,7 @@ pub fn vorticity_picture(
         window,
         range: None,
         outlines,
+        masked: true,
         ..Default::default()
     };
     delfin_plot::field_image(path, &image).map_err(|e| CaseError::Plot {

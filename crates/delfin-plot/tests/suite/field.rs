@@ -309,3 +309,64 @@ fn a_million_particles_render_quickly() {
     assert!(secs < 10.0, "{secs} s");
     decode(&p);
 }
+
+#[test]
+fn a_masked_outline_leaves_its_inside_as_background_and_nothing_else_changes() {
+    let dir = tempfile::tempdir().unwrap();
+    // particles everywhere, inside the circle too (a body's own particles)
+    let (_, _, image) = cylinder(true);
+    let pos = lattice([-2.0, -2.0], [8.0, 2.0], 0.02, |_| false);
+    let vals: Vec<f64> = pos.iter().map(|p| 1.0 + p[1]).collect();
+    let plain = FieldImage {
+        positions: &pos,
+        values: &vals,
+        range: Some((0.0, 2.0)),
+        ..image
+    };
+    let masked = FieldImage {
+        masked: true,
+        ..plain.clone()
+    };
+    let (a, b) = (
+        out(dir.path(), "field_masked.png"),
+        dir.path().join("plain.png"),
+    );
+    field_image(&a, &masked).unwrap();
+    field_image(&b, &plain).unwrap();
+    let (pa, pb) = (decode(&a), decode(&b));
+    let w = WIDTH as usize;
+    let changed: Vec<(usize, usize)> = (0..pa.len())
+        .filter(|&k| pa[k] != pb[k])
+        .map(|k| (k % w, k / w))
+        .collect();
+    // the disc's inside (diameter 1 of the window's 3 in y: about a third of the plot's
+    // height across) turned background, and nothing else changed
+    assert!(changed.len() > 5000, "{} pixels changed", changed.len());
+    // every changed pixel is background, or the outline's anti-aliased stroke over it
+    // (a grey between black and background); most are background
+    let background = [215, 215, 215];
+    let mut plain_background = 0;
+    for &(x, y) in &changed {
+        let c = pa[y * w + x];
+        assert!(
+            c[0] == c[1] && c[1] == c[2] && c[0] <= 215,
+            "pixel ({x}, {y}): {c:?}"
+        );
+        plain_background += usize::from(c == background);
+    }
+    assert!(
+        10 * plain_background > 9 * changed.len(),
+        "{plain_background} of {}",
+        changed.len()
+    );
+    let (x0, x1) = (
+        changed.iter().map(|c| c.0).min().unwrap(),
+        changed.iter().map(|c| c.0).max().unwrap(),
+    );
+    let (y0, y1) = (
+        changed.iter().map(|c| c.1).min().unwrap(),
+        changed.iter().map(|c| c.1).max().unwrap(),
+    );
+    // a disc: as wide as high
+    assert!((x1 - x0).abs_diff(y1 - y0) <= 3, "{}×{}", x1 - x0, y1 - y0);
+}

@@ -120,6 +120,7 @@ pub fn ftle(
         window,
         range: Some((0.0, if top > 0.0 { top } else { 1.0 })),
         outlines: vec![outline],
+        masked: true,
         colours: ColourMap::Sequential,
     };
     field_image(path, &image).map_err(|e| CaseError::Plot {
