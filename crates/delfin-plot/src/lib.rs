@@ -72,16 +72,34 @@ pub struct Series {
     pub points: Vec<(f64, f64)>,
     /// How the series is drawn.
     pub style: LineStyle,
+    /// Error bars: empty for none, else one half-length per point (a bar from `y − e` to
+    /// `y + e`; a non-finite or non-positive `e` draws none).
+    pub errors: Vec<f64>,
 }
 
 impl Series {
-    /// Convenience constructor.
+    /// Convenience constructor (no error bars).
     pub fn new(name: impl Into<String>, points: Vec<(f64, f64)>, style: LineStyle) -> Self {
         Self {
             name: name.into(),
             points,
             style,
+            errors: Vec::new(),
         }
+    }
+
+    /// The series with error bars of half-lengths `errors`, one per point.
+    pub fn with_errors(mut self, errors: Vec<f64>) -> Self {
+        self.errors = errors;
+        self
+    }
+
+    /// The error bar of point `k`, where it has one.
+    fn error(&self, k: usize) -> Option<f64> {
+        self.errors
+            .get(k)
+            .copied()
+            .filter(|e| e.is_finite() && *e > 0.0)
     }
 }
 

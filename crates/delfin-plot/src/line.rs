@@ -19,8 +19,15 @@ use std::path::Path;
 /// (a log axis covers the positive values only). Named series are listed in a
 /// framed legend, placed in the corner of the plot where it hides the least data.
 pub fn line_chart(path: &Path, chart: &Chart, series: &[Series]) -> Result<(), PlotError> {
-    let y_of = |p: &(f64, f64)| p.1;
-    let ys = || series.iter().flat_map(|s| s.points.iter().map(y_of));
+    // the points, and the ends of their error bars
+    let ys = || {
+        series.iter().flat_map(|s| {
+            s.points.iter().enumerate().flat_map(move |(k, p)| {
+                let e = s.error(k).unwrap_or(0.0);
+                [p.1, p.1 - e, p.1 + e]
+            })
+        })
+    };
     let y = if chart.log_y {
         let (lo, hi) = log_range(ys(), 0.03);
         Axis::log(lo, hi)
@@ -88,6 +95,29 @@ fn draw(root: &Area, chart: &Chart, series: &[Series], x: Axis, y: Axis) -> Resu
         if !s.name.is_empty() {
             let anno = ctx.draw_series(std::iter::empty::<Circle<(f64, f64), i32>>())?;
             add_legend(anno, s, c);
+        }
+    }
+    // Error bars under the markers: a vertical stroke with caps.
+    for (i, s) in series.iter().enumerate() {
+        for (k, &(px_, py)) in s.points.iter().enumerate() {
+            let Some(e) = s.error(k) else { continue };
+            let (lo, hi) = (py - e, py + e);
+            if !(x.accepts(px_) && y.accepts(lo) && y.accepts(hi)) {
+                continue;
+            }
+            let (a, b) = (ctx.backend_coord(&(px_, lo)), ctx.backend_coord(&(px_, hi)));
+            let cap = px(5.0);
+            let width = f64::from(px(1.75));
+            stroke(root, &[a, b], width, colour(i), None)?;
+            for end in [a, b] {
+                stroke(
+                    root,
+                    &[(end.0 - cap, end.1), (end.0 + cap, end.1)],
+                    width,
+                    colour(i),
+                    None,
+                )?;
+            }
         }
     }
     // Markers on top of every line, so reference points stay visible.

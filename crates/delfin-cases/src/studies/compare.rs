@@ -59,6 +59,7 @@ fn series(results: &[SchemeSummary], pick: impl Fn(&Metrics) -> f64) -> Vec<Seri
             name: r.run.scheme.clone(),
             points: r.run.metrics.iter().map(|m| (m.t, pick(m))).collect(),
             style: LineStyle::Solid,
+            errors: Vec::new(),
         })
         .collect()
 }
@@ -93,6 +94,7 @@ fn write_figures(
                 .map(|m| (m.t, m.decay_exact))
                 .collect(),
             style: LineStyle::Dashed,
+            errors: Vec::new(),
         });
     }
     // Errors span three decades between schemes, so they are drawn on log axes (the first

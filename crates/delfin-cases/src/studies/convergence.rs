@@ -155,6 +155,7 @@ fn write_study(base: &TaylorGreen, rows: &[ConvergenceRow], out: &Path) -> Resul
                 name: row.scheme.name().to_string(),
                 points: Vec::new(),
                 style: LineStyle::Markers,
+                errors: Vec::new(),
             });
         }
         if let Some(s) = series_l1.last_mut() {

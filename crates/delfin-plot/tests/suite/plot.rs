@@ -287,3 +287,36 @@ fn unwritable_path_is_an_error_not_a_panic() {
     let p = dir.path().join("missing").join("x.png");
     assert!(line_chart(&p, &Chart::default(), &[]).is_err());
 }
+
+#[test]
+fn error_bars_ink_above_and_below_their_points_and_widen_the_axis() {
+    // Markers alone against markers with bars: a bar of half-length 0.2 on a y range of
+    // about 0.05–0.57 spans a fifth of the plot's height at each point, so each inks at least
+    // a few dozen pixels more (the stroke is 1.75 px wide), and the axis grows to hold them.
+    let dir = tempfile::tempdir().unwrap();
+    let pts = vec![(0.04, 0.05), (0.12, 0.36), (0.2, 0.57)];
+    let chart = Chart {
+        title: "speed against h_max".into(),
+        x_label: "h_max".into(),
+        y_label: "speed".into(),
+        log_y: false,
+    };
+    let plain = out(dir.path(), "bars_none.png");
+    let barred = out(dir.path(), "bars.png");
+    line_chart(
+        &plain,
+        &chart,
+        &[Series::new("", pts.clone(), LineStyle::Markers)],
+    )
+    .unwrap();
+    // the last point has none (NaN): no bar, no error
+    let errors = vec![0.2, 0.2, f64::NAN];
+    line_chart(
+        &barred,
+        &chart,
+        &[Series::new("", pts, LineStyle::Markers).with_errors(errors)],
+    )
+    .unwrap();
+    let (a, b) = (inked_pixels(&plain), inked_pixels(&barred));
+    assert!(b >= a + 2 * 40, "markers {a}, with bars {b}");
+}

@@ -185,7 +185,9 @@ fn draw(
             continue;
         }
         for q in &wanted {
-            let mut lines: Vec<(String, Vec<(f64, f64)>)> = Vec::new();
+            // the spread of a speed's plateau, where the run reports one
+            let spread = SPEEDS.contains(q).then_some(SPREAD);
+            let mut lines: Vec<(String, Vec<(f64, f64, f64)>)> = Vec::new();
             for (run, row) in runs.iter().zip(rows) {
                 let others: Vec<String> = run
                     .combo
@@ -197,22 +199,38 @@ fn draw(
                 let name = others.join(", ");
                 let x: f64 = run.combo[k].1.parse().unwrap_or(f64::NAN);
                 let y = row.get(*q).and_then(Value::as_f64).unwrap_or(f64::NAN);
+                let e = spread
+                    .and_then(|s| row.get(s))
+                    .and_then(Value::as_f64)
+                    .unwrap_or(f64::NAN);
                 match lines.iter_mut().find(|(n, _)| *n == name) {
-                    Some((_, pts)) => pts.push((x, y)),
-                    None => lines.push((name, vec![(x, y)])),
+                    Some((_, pts)) => pts.push((x, y, e)),
+                    None => lines.push((name, vec![(x, y, e)])),
                 }
             }
+            let bars = lines.iter().any(|(_, p)| p.iter().any(|p| p.2 > 0.0));
             let series: Vec<Series> = lines
                 .into_iter()
                 .map(|(name, mut pts)| {
                     pts.sort_by(|a, b| a.0.total_cmp(&b.0));
-                    Series::new(name, pts, LineStyle::SolidMarkers)
+                    let errors = pts.iter().map(|p| p.2).collect();
+                    let pts = pts.iter().map(|p| (p.0, p.1)).collect();
+                    Series::new(name, pts, LineStyle::SolidMarkers).with_errors(errors)
                 })
                 .collect();
             let chart = Chart {
-                title: format!("{q} against {}", v.key),
-                x_label: v.key.clone(),
-                y_label: (*q).to_string(),
+                title: format!(
+                    "{} against {}{}",
+                    label(q),
+                    label(&v.key),
+                    if bars {
+                        " (bars: ± s.d. of the plateau's cycle means)"
+                    } else {
+                        ""
+                    }
+                ),
+                x_label: label(&v.key),
+                y_label: label(q),
                 log_y: false,
             };
             let path = file(&format!("sweep_{q}_vs_{}.png", v.key))?;
@@ -221,6 +239,40 @@ fn draw(
         }
     }
     Ok(drawn)
+}
+
+/// The speeds whose figures carry the spread of their plateau as error bars.
+const SPEEDS: [&str; 3] = ["swimming_speed", "terminal_velocity", "plateau_speed"];
+/// The summary's spread of the plateau: the standard deviation of its cycle-mean speeds.
+const SPREAD: &str = "plateau_speed_sd";
+
+/// How a figure names a summary's quantity or a case's key: in words, with its symbol and
+/// unit where it has them (lengths in body lengths L, times in periods T); other names as
+/// they are.
+fn label(name: &str) -> String {
+    match name {
+        "swimming_speed" => "swimming speed U (L/T)",
+        "terminal_velocity" => "terminal speed U∞ (L/T)",
+        "plateau_speed" => "plateau speed (L/T)",
+        "terminal_velocity_over_phase_speed" => "terminal speed over body-wave speed U∞/c_p",
+        "phase_speed" => "body-wave speed c_p (L/T)",
+        "strouhal" => "Strouhal number St = 2 h_max f / U",
+        "slip_ratio" => "slip ratio U / c_p",
+        "mean_power" => "mean power P̄",
+        "cost_of_transport" => "cost of transport P̄ / (M U)",
+        "mean_cx" => "stream-wise force coefficient c_x",
+        "mean_fx" => "stream-wise force F_x",
+        "settled_mean_fx" => "settled stream-wise force F_x",
+        "mean_thrust" => "mean thrust",
+        "mean_drag" => "mean drag",
+        "re" => "Reynolds number Re",
+        "h_max" => "tail amplitude h_max (L)",
+        "lambda" => "body wavelength λ (L)",
+        "speed" => "tow speed U (L/T)",
+        "nx" => "resolution nx",
+        other => other,
+    }
+    .to_string()
 }
 
 /// The columns of a sweep's table: every figure any run reports, status first, without the
