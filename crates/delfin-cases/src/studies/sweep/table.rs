@@ -187,7 +187,7 @@ fn draw(
         for q in &wanted {
             // the spread of a speed's plateau, where the run reports one
             let spread = SPEEDS.contains(q).then_some(SPREAD);
-            let mut lines: Vec<(String, Vec<(f64, f64, f64)>)> = Vec::new();
+            let mut lines: Vec<(String, Vec<Point>)> = Vec::new();
             for (run, row) in runs.iter().zip(rows) {
                 let others: Vec<String> = run
                     .combo
@@ -240,6 +240,9 @@ fn draw(
     }
     Ok(drawn)
 }
+
+/// A figure's point: the key's value, the quantity's, and its error bar's half-length.
+type Point = (f64, f64, f64);
 
 /// The speeds whose figures carry the spread of their plateau as error bars.
 const SPEEDS: [&str; 3] = ["swimming_speed", "terminal_velocity", "plateau_speed"];
