@@ -7,6 +7,7 @@
 
 use super::envelope::{EnvelopeKind, ENVELOPE_C};
 pub use super::fixed_monitor::FixedMonitor;
+use super::geometry::BoundaryKind;
 use super::summary::{self, Kinematics, Series};
 use super::{ftle, geometry, Foil};
 use crate::case::checks::{check_positive, check_range};
@@ -98,6 +99,9 @@ pub struct SwimmerFixed {
     /// Hold the fluid's total volume Σ m/ρ (off by default):
     /// `delfin_core::SchemeParameters::fixed_volume`, measured in docs/validation.md.
     pub fixed_volume: bool,
+    /// The foil's boundary particles: `lattice` (the default: the lattice points below each
+    /// side's surface) or `fitted` (layers along the surface's normals; docs/theory.md §14.5).
+    pub boundary: BoundaryKind,
     /// `validate swimmer-fixed`: the lower end of the speed range searched for zero force.
     pub search_low: f64,
     /// `validate swimmer-fixed`: the upper end of the range.
@@ -136,6 +140,7 @@ impl Default for SwimmerFixed {
             tic: false,
             closed: true,
             fixed_volume: false,
+            boundary: BoundaryKind::Lattice,
             search_low: 0.1,
             search_high: 0.8,
             search_tolerance: 0.01,
@@ -165,6 +170,7 @@ impl SwimmerFixed {
             tic: self.tic,
             closed: self.closed,
             fixed_volume: self.fixed_volume,
+            boundary: self.boundary,
         }
     }
 

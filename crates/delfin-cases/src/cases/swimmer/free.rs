@@ -9,6 +9,7 @@
 
 use super::envelope::{EnvelopeKind, ENVELOPE_C};
 pub use super::free_monitor::{FreeMonitor, WALL_CLEARANCE};
+use super::geometry::BoundaryKind;
 use super::summary::{self, Kinematics, Series};
 use super::{ftle, geometry, pictures, Foil};
 use crate::case::checks::{check_positive, check_range};
@@ -108,6 +109,9 @@ pub struct Swimmer {
     /// Hold the fluid's total volume Σ m/ρ (off by default):
     /// `delfin_core::SchemeParameters::fixed_volume`, measured in docs/validation.md.
     pub fixed_volume: bool,
+    /// The foil's boundary particles: `lattice` (the default: the lattice points below each
+    /// side's surface) or `fitted` (layers along the surface's normals; docs/theory.md §14.5).
+    pub boundary: BoundaryKind,
     /// Start t0 of the FTLE window (`ftle.rs`).
     pub ftle_start: f64,
     /// Length τ of the FTLE window (0: no FTLE fields and no shift bookkeeping).
@@ -140,6 +144,7 @@ impl Default for Swimmer {
             tic: false,
             closed: true,
             fixed_volume: false,
+            boundary: BoundaryKind::Lattice,
             ftle_start: 3.0,
             ftle_interval: 0.0,
         }
@@ -190,6 +195,7 @@ impl Swimmer {
             tic: self.tic,
             closed: self.closed,
             fixed_volume: self.fixed_volume,
+            boundary: self.boundary,
         }
     }
 

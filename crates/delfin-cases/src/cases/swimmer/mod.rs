@@ -37,7 +37,7 @@ use crate::ParameterError;
 use delfin_core::{BodyState, Boundary, Domain, ParticleSet, RigidMotion, Shape, Slip};
 use delfin_core::{SchemeKind, SchemeParameters};
 use envelope::{envelope, largest_amplitude, EnvelopeKind};
-use geometry::FoilLattice;
+use geometry::{BoundaryKind, FoilLattice};
 use kinematics::{ThinFoil, Undulation};
 
 /// The body wave and the tank, shared by both set-ups (lengths in L, times in T).
@@ -75,6 +75,8 @@ pub struct Foil {
     pub closed: bool,
     /// Hold the fluid's total volume (`SchemeParameters::fixed_volume`).
     pub fixed_volume: bool,
+    /// The foil's boundary particles: on the lattice, or body-fitted layers.
+    pub boundary: BoundaryKind,
 }
 
 /// What the set-up builds: the scheme parameters, fluid, walls and body, box, and the foil's
@@ -195,7 +197,7 @@ impl Foil {
             &tank,
             id,
         );
-        let sided = lattice.boundary_points();
+        let sided = lattice.boundary(self.boundary);
         let points: Vec<_> = sided
             .iter()
             .map(|s| {

@@ -10,6 +10,7 @@
 //! `series.csv`), so that the parts add up to the total.
 
 use super::fixed::SwimmerFixed;
+use super::geometry::BoundaryKind;
 use super::summary;
 use crate::case::checks::{check_range, viscous_term};
 use crate::case::error::{CaseError, ParameterError};
@@ -68,6 +69,9 @@ pub struct RigidFoil {
     pub closed: bool,
     /// Hold the fluid's total volume.
     pub fixed_volume: bool,
+    /// The foil's boundary particles: `lattice` (the default: the lattice points below each
+    /// side's surface) or `fitted` (layers along the surface's normals; docs/theory.md §14.5).
+    pub boundary: BoundaryKind,
     /// The viscous term's pair form: `monaghan` (the default) or `morris` (no lattice bias on
     /// a shear, but not invariant under a rigid rotation, which a towed foil at zero incidence
     /// does not make; docs/theory.md §4.2–4.3).
@@ -92,6 +96,7 @@ impl Default for RigidFoil {
             tic: towed.tic,
             closed: towed.closed,
             fixed_volume: towed.fixed_volume,
+            boundary: towed.boundary,
             viscous_term: ViscousTerm::Monaghan,
         }
     }
@@ -122,6 +127,7 @@ impl RigidFoil {
             tic: self.tic,
             closed: self.closed,
             fixed_volume: self.fixed_volume,
+            boundary: self.boundary,
             ftle_interval: 0.0,
             ..SwimmerFixed::default()
         }
