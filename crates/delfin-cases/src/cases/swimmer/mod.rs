@@ -17,6 +17,7 @@
 //! body's x in `bodies.csv` (its head) grows as it swims.
 
 pub mod envelope;
+pub mod fitted;
 pub mod fixed;
 mod fixed_monitor;
 pub mod free;
