@@ -71,3 +71,29 @@ pub mod optional_viscous_term {
         super::viscous_term::parse(&String::deserialize(d)?).map(Some)
     }
 }
+
+/// `naca = "0012"`: a symmetric NACA four-digit section by its name, kept as the name; a bare
+/// number (`naca = 12`, or `--set naca=2412`, which TOML reads as an integer) is read as the
+/// four digits it stands for, so that the range check names the section the user meant.
+pub mod naca {
+    use serde::{Deserialize, Deserializer};
+
+    /// A name or a number of up to four digits.
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum Given {
+        Name(String),
+        Number(i64),
+    }
+
+    /// Reads the section's name (a string, or a number written as four digits).
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<String, D::Error> {
+        match Given::deserialize(d)? {
+            Given::Name(s) => Ok(s),
+            Given::Number(n) if (0..=9999).contains(&n) => Ok(format!("{n:04}")),
+            Given::Number(n) => Err(serde::de::Error::custom(format!(
+                "`{n}` is not a NACA four-digit name (allowed: \"00TT\", TT from 04 to 30)"
+            ))),
+        }
+    }
+}

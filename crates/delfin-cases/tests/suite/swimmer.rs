@@ -6,7 +6,7 @@ use crate::common;
 use delfin_cases::numerics::geometry::{fluid_lattice, wall_ghosts, Side};
 use delfin_cases::swimmer::fixed::SwimmerFixed;
 use delfin_cases::swimmer::free::Swimmer;
-use delfin_cases::swimmer::geometry::FoilLattice;
+use delfin_cases::swimmer::geometry::{FoilLattice, THICKNESS};
 use delfin_cases::swimmer::kinematics::{ThinFoil, Undulation};
 use delfin_core::{
     BodyState, Boundary, Domain, RigidMotion, SchemeKind, SchemeParameters, Simulation, Slip,
@@ -29,6 +29,7 @@ fn two_pressures(rho_above: f64, separated: bool, steps: usize) -> (Simulation<2
         dx,
         support: prm.support(),
         h: prm.h(),
+        thickness: THICKNESS,
     };
     let fluid = fluid_lattice(
         lo,
@@ -84,7 +85,7 @@ fn two_pressures(rho_above: f64, separated: bool, steps: usize) -> (Simulation<2
             .map(|s| (-s.point.position[0], s.side))
             .collect();
         let reach = prm.support() * (1.0 + prm.skin);
-        boundary.set_separation(b, Box::new(ThinFoil::new(still, anchors, reach)));
+        boundary.set_separation(b, Box::new(ThinFoil::new(still, anchors, reach, THICKNESS)));
     }
     let domain = Domain {
         lower: [-1.0, -1.0],
@@ -516,4 +517,55 @@ fn the_fitted_boundary_runs_stable_on_the_foil_and_both_swimmers() {
         "{message}"
     );
     assert!(foil.validate().is_ok());
+}
+
+/// The section of each swimmer case is a symmetric NACA four-digit name: a number is read as
+/// its four digits, anything else outside 0004–0030 is refused naming the key, and a thicker
+/// section makes a heavier free body (its mass is the fluid density times its area).
+#[test]
+fn the_naca_key_sets_the_section_and_refuses_other_names() {
+    use delfin_cases::case::file::CaseInput;
+    use delfin_cases::swimmer::geometry::{area, naca_thickness};
+    let parse = |case: &str, set: &str| {
+        let mut input = CaseInput::from_preset(case);
+        input
+            .apply_sets(&[set.to_string()])
+            .map_err(|e| e.to_string())?;
+        delfin_cases::registry::parse(&input).map_err(|e| e.to_string())
+    };
+    for case in ["foil", "swimmer-fixed", "swimmer"] {
+        for bad in ["naca=2412", "naca=0003", "naca=0031", "naca=\"x\""] {
+            let e = match parse(case, bad) {
+                Err(e) => e,
+                Ok(c) => match c.setup() {
+                    Err(e) => e.to_string(),
+                    Ok(_) => panic!("{case}: {bad} accepted"),
+                },
+            };
+            assert!(
+                e.contains("naca") && e.contains("00TT"),
+                "{case} {bad}: {e}"
+            );
+        }
+        let c = parse(case, "naca=12").unwrap_or_else(|e| panic!("{case}: {e}"));
+        assert!(c.resolved().contains("naca = \"0012\""), "{case}");
+    }
+    assert_eq!(naca_thickness("0018"), Some(0.18));
+    let thick = Swimmer {
+        naca: "0018".into(),
+        ..Default::default()
+    };
+    let s = delfin_cases::Case::setup(&thick).expect("set-up");
+    let b = s
+        .boundary
+        .bodies()
+        .iter()
+        .position(|b| b.name == "foil")
+        .unwrap();
+    match &s.boundary.bodies()[b].motion {
+        delfin_core::RigidMotion::Free { mass, .. } => {
+            assert!((mass - area(1.0, 0.18)).abs() < 1e-12, "mass {mass}")
+        }
+        other => panic!("the free swimmer is {other:?}"),
+    }
 }

@@ -2,7 +2,7 @@
 //! layers at depths (k + ½)Δx below each side's surface along its normals, from feet equally
 //! spaced in arc length, with the strips' volumes; the surface's arc-length parametrisation.
 
-use super::geometry::{FoilLattice, SidedPoint, A, THICKNESS};
+use super::geometry::{FoilLattice, SidedPoint, A};
 use delfin_core::GhostPoint;
 use std::f64::consts::PI;
 
@@ -37,7 +37,7 @@ impl FoilLattice {
     /// signed arc σ and its depth.
     pub fn fitted_layers(&self) -> Vec<FittedPoint> {
         let dx = self.dx;
-        let curve = Surface::new(self.chord, dx / 32.0);
+        let curve = Surface::new(self.chord, self.thickness, dx / 32.0);
         let arc = curve.side_arc();
         let m = (arc / dx).round().max(1.0) as usize;
         let ds = arc / m as f64;
@@ -159,6 +159,8 @@ pub struct Foot {
 /// grid of u and inverted there; the lower surface is its mirror image.
 pub struct Surface {
     l: f64,
+    /// Thickness as a fraction of the chord.
+    t: f64,
     /// `(u, σ)` at the table's nodes, 0 ≤ u ≤ 1.
     table: Vec<(f64, f64)>,
     /// The upper surface, sampled every `step` of arc: `(σ, ξ, y)`.
@@ -166,12 +168,17 @@ pub struct Surface {
 }
 
 impl Surface {
-    /// The surface of a foil of chord `l`, sampled for distances every `step` of arc.
-    pub fn new(l: f64, step: f64) -> Self {
+    /// The surface of a foil of chord `l` and thickness `t` (a fraction of the chord), sampled
+    /// for distances every `step` of arc.
+    pub fn new(l: f64, t: f64, step: f64) -> Self {
         let n = 8192;
         let mut table = Vec::with_capacity(n + 1);
         let mut sigma = 0.0;
-        let speed = |u: f64| Self::derivatives(l, u).0.hypot(Self::derivatives(l, u).1);
+        let speed = |u: f64| {
+            Self::derivatives(l, t, u)
+                .0
+                .hypot(Self::derivatives(l, t, u).1)
+        };
         table.push((0.0, 0.0));
         for i in 0..n {
             // Simpson on each interval: the integrand is smooth in u
@@ -181,6 +188,7 @@ impl Surface {
         }
         let mut s = Surface {
             l,
+            t,
             table,
             samples: Vec::new(),
         };
@@ -188,23 +196,20 @@ impl Surface {
         s.samples = (0..=count)
             .map(|i| {
                 let u = s.u_at(sigma * i as f64 / count as f64);
-                (sigma * i as f64 / count as f64, l * u * u, Self::y(l, u))
+                (sigma * i as f64 / count as f64, l * u * u, Self::y(l, t, u))
             })
             .collect();
         s
     }
 
     /// `Y(u) = y_t(L u²)`.
-    fn y(l: f64, u: f64) -> f64 {
-        5.0 * THICKNESS
-            * l
-            * u
-            * (A[0] + u * (A[1] + u * u * (A[2] + u * u * (A[3] + u * u * A[4]))))
+    fn y(l: f64, t: f64, u: f64) -> f64 {
+        5.0 * t * l * u * (A[0] + u * (A[1] + u * u * (A[2] + u * u * (A[3] + u * u * A[4]))))
     }
 
     /// `(dξ/du, dY/du, d²ξ/du², d²Y/du²)`.
-    fn derivatives(l: f64, u: f64) -> (f64, f64, f64, f64) {
-        let c = 5.0 * THICKNESS * l;
+    fn derivatives(l: f64, t: f64, u: f64) -> (f64, f64, f64, f64) {
+        let c = 5.0 * t * l;
         let u2 = u * u;
         let dy = c
             * (A[0] + 2.0 * A[1] * u + u2 * u * (4.0 * A[2] + u2 * (6.0 * A[3] + u2 * 8.0 * A[4])));
@@ -231,11 +236,11 @@ impl Surface {
     pub fn at(&self, sigma: f64, side: f64) -> Foot {
         let on = side;
         let u = self.u_at(sigma);
-        let (dxi, dy, ddxi, ddy) = Self::derivatives(self.l, u);
+        let (dxi, dy, ddxi, ddy) = Self::derivatives(self.l, self.t, u);
         let speed = dxi.hypot(dy);
         Foot {
             // the outward normal (−dY, on dξ)/|r'| in (ξ, y), x_b = −ξ
-            position: [-self.l * u * u, on * Self::y(self.l, u)],
+            position: [-self.l * u * u, on * Self::y(self.l, self.t, u)],
             normal: [dy / speed, on * dxi / speed],
             curvature: (ddxi * dy - dxi * ddy) / (speed * speed * speed),
         }
@@ -267,7 +272,7 @@ fn segment_distance(p: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
 #[cfg(test)]
 mod fitted_tests {
     use super::*;
-    use crate::cases::swimmer::geometry::{half_thickness, half_thickness_slope};
+    use crate::cases::swimmer::geometry::{half_thickness, half_thickness_slope, THICKNESS};
 
     fn foil(nx: usize) -> FoilLattice {
         let dx = 1.0 / nx as f64;
@@ -276,6 +281,7 @@ mod fitted_tests {
             dx,
             support: 4.0 * dx,
             h: 2.0 * dx,
+            thickness: THICKNESS,
         }
     }
 
@@ -286,13 +292,16 @@ mod fitted_tests {
     fn fitted_particles_lie_below_their_side_at_their_depths() {
         for nx in [30, 60, 120] {
             let f = foil(nx);
-            let curve = Surface::new(1.0, f.dx / 32.0);
+            let curve = Surface::new(1.0, THICKNESS, f.dx / 32.0);
             let layers = f.fitted_layers();
             for p in &layers {
                 let [x, y] = p.point.point.position;
                 let side = p.point.side;
                 assert!((0.0..1.0).contains(&-x), "nx {nx}: {p:?}");
-                assert!(half_thickness(-x, 1.0) - side * y > 0.0, "nx {nx}: {p:?}");
+                assert!(
+                    half_thickness(-x, 1.0, THICKNESS) - side * y > 0.0,
+                    "nx {nx}: {p:?}"
+                );
                 let k = p.depth / f.dx - 0.5;
                 assert!((k - k.round()).abs() < 1e-9 && k.round() < 4.0, "{p:?}");
                 let d = curve.distance(&p.point.point.position, side);
@@ -300,7 +309,10 @@ mod fitted_tests {
                 let n = p.point.point.normal;
                 assert!((n[0].hypot(n[1]) - 1.0).abs() < 1e-12);
                 // the first layer is inside the foil wherever it is more than Δx thick
-                if p.sigma > 0.0 && k.round() == 0.0 && half_thickness(-x, 1.0) > 0.5 * f.dx {
+                if p.sigma > 0.0
+                    && k.round() == 0.0
+                    && half_thickness(-x, 1.0, THICKNESS) > 0.5 * f.dx
+                {
                     assert!(f.inside(x, y), "nx {nx}: {p:?}");
                 }
             }
@@ -321,9 +333,10 @@ mod fitted_tests {
         for nx in [30, 60, 120] {
             let f = foil(nx);
             let dx = f.dx;
-            let curve = Surface::new(1.0, dx / 32.0);
+            let curve = Surface::new(1.0, THICKNESS, dx / 32.0);
             let s = curve.side_arc();
-            let turn = std::f64::consts::PI - 1.0f64.atan2(-half_thickness_slope(1.0, 1.0));
+            let turn =
+                std::f64::consts::PI - 1.0f64.atan2(-half_thickness_slope(1.0, 1.0, THICKNESS));
             let deficit = turn * (0.5 + 1.5 + 2.5 + 3.5) * dx * dx;
             let layers = f.fitted_layers();
             for side in [1.0, -1.0] {
@@ -346,7 +359,7 @@ mod fitted_tests {
                 let mut area = 0.0;
                 for i in 0..(1.0 / g).round() as i64 {
                     let xi = (i as f64 + 0.5) * g;
-                    let yt = half_thickness(xi, 1.0);
+                    let yt = half_thickness(xi, 1.0, THICKNESS);
                     let rows = ((yt + 4.0 * dx) / g).ceil() as i64;
                     for j in -rows..=rows {
                         let y = (j as f64 + 0.5) * g;

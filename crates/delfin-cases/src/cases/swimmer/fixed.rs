@@ -102,6 +102,10 @@ pub struct SwimmerFixed {
     /// The foil's boundary particles: `lattice` (the default: the lattice points below each
     /// side's surface) or `fitted` (layers along the surface's normals; docs/theory.md §14.5).
     pub boundary: BoundaryKind,
+    /// The foil's section: a symmetric NACA four-digit name `00TT`, TT its thickness in per
+    /// cent of the chord, 04 to 30 (`"0012"`, the default, the paper's).
+    #[serde(deserialize_with = "crate::case::names::naca::deserialize")]
+    pub naca: String,
     /// `validate swimmer-fixed`: the lower end of the speed range searched for zero force.
     pub search_low: f64,
     /// `validate swimmer-fixed`: the upper end of the range.
@@ -141,6 +145,7 @@ impl Default for SwimmerFixed {
             closed: true,
             fixed_volume: false,
             boundary: BoundaryKind::Lattice,
+            naca: "0012".to_string(),
             search_low: 0.1,
             search_high: 0.8,
             search_tolerance: 0.01,
@@ -171,6 +176,7 @@ impl SwimmerFixed {
             closed: self.closed,
             fixed_volume: self.fixed_volume,
             boundary: self.boundary,
+            naca: self.naca.clone(),
         }
     }
 
@@ -201,7 +207,7 @@ impl SwimmerFixed {
             period: self.period,
             h_max: self.h_max,
             phase_speed: self.lambda / self.period,
-            mass: geometry::area(1.0),
+            mass: geometry::area(1.0, self.foil().thickness()),
             output_interval: self.output_interval,
         }
     }
@@ -292,7 +298,7 @@ impl Case for SwimmerFixed {
             ftle: ftle::Window::new(
                 (self.ftle_start, self.ftle_interval),
                 self.output_interval,
-                self.foil().wave(),
+                (self.foil().wave(), self.foil().thickness()),
                 ([0.0, 0.0], [self.length(), self.width]),
             ),
         })

@@ -116,6 +116,10 @@ pub struct Swimmer {
     /// The foil's boundary particles: `lattice` (the default: the lattice points below each
     /// side's surface) or `fitted` (layers along the surface's normals; docs/theory.md §14.5).
     pub boundary: BoundaryKind,
+    /// The foil's section: a symmetric NACA four-digit name `00TT`, TT its thickness in per
+    /// cent of the chord, 04 to 30 (`"0012"`, the default, the paper's).
+    #[serde(deserialize_with = "crate::case::names::naca::deserialize")]
+    pub naca: String,
     /// Start t0 of the FTLE window (`ftle.rs`).
     pub ftle_start: f64,
     /// Length τ of the FTLE window (0: no FTLE fields and no shift bookkeeping).
@@ -149,6 +153,7 @@ impl Default for Swimmer {
             closed: true,
             fixed_volume: false,
             boundary: BoundaryKind::Lattice,
+            naca: "0012".to_string(),
             ftle_start: 3.0,
             ftle_interval: 0.0,
         }
@@ -200,6 +205,7 @@ impl Swimmer {
             closed: self.closed,
             fixed_volume: self.fixed_volume,
             boundary: self.boundary,
+            naca: self.naca.clone(),
         }
     }
 
@@ -217,7 +223,7 @@ impl Swimmer {
             period: self.period,
             h_max: self.h_max,
             phase_speed: self.lambda / self.period,
-            mass: geometry::area(1.0),
+            mass: geometry::area(1.0, self.foil().thickness()),
             output_interval: self.output_interval,
         }
     }
@@ -279,7 +285,7 @@ impl Case for Swimmer {
     fn setup(&self) -> Result<Setup, ParameterError> {
         self.validate()?;
         let motion = RigidMotion::Free {
-            mass: geometry::area(1.0),
+            mass: geometry::area(1.0, self.foil().thickness()),
             // the deforming shape's inertia comes from its mass points (`set_shape`)
             inertia: 0.0,
             dofs: FreeDofs {
@@ -307,13 +313,14 @@ impl Case for Swimmer {
     fn monitor(&self) -> Box<dyn Monitor + Send> {
         Box::new(FreeMonitor {
             wave: self.foil().wave(),
+            thickness: self.foil().thickness(),
             tank: self.tank(),
             picture_interval: self.picture_interval,
             last: None,
             ftle: ftle::Window::new(
                 (self.ftle_start, self.ftle_interval),
                 self.output_interval,
-                self.foil().wave(),
+                (self.foil().wave(), self.foil().thickness()),
                 self.tank(),
             ),
         })
@@ -328,6 +335,7 @@ impl Case for Swimmer {
             &dir.join("vorticity.png"),
             sim,
             &self.foil().wave(),
+            self.foil().thickness(),
             self.tank(),
         )?;
         pictures::animation(dir, &dir.join(ANIMATION)).map(|_| ())

@@ -13,6 +13,8 @@ use std::path::Path;
 /// output, summed step by step).
 pub struct FreeMonitor {
     pub(super) wave: Undulation,
+    /// The foil's thickness as a fraction of its chord.
+    pub(super) thickness: f64,
     pub(super) tank: ([f64; 2], [f64; 2]),
     pub(super) picture_interval: f64,
     /// The time of the previous output (None before the first of this process).
@@ -116,6 +118,6 @@ impl Monitor for FreeMonitor {
         let frames = dir.join("frames");
         std::fs::create_dir_all(&frames).map_err(CaseError::io(&frames))?;
         let path = frames.join(format!("vorticity_{:04}.png", k as u64));
-        pictures::vorticity(&path, sim, &self.wave, self.tank)
+        pictures::vorticity(&path, sim, &self.wave, self.thickness, self.tank)
     }
 }

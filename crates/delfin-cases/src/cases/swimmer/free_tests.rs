@@ -20,6 +20,7 @@ fn the_run_halts_once_the_foil_nears_a_wall() {
     let sim = at_start(&case);
     let monitor = |tank| FreeMonitor {
         wave: case.foil().wave(),
+        thickness: case.foil().thickness(),
         tank,
         picture_interval: 0.0,
         last: None,

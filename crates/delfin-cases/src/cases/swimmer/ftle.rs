@@ -78,6 +78,8 @@ pub struct Window {
     start: f64,
     interval: f64,
     wave: Undulation,
+    /// The foil's thickness as a fraction of its chord.
+    thickness: f64,
     tank: ([f64; 2], [f64; 2]),
     /// The run's time between outputs.
     output_interval: f64,
@@ -88,18 +90,20 @@ pub struct Window {
 }
 
 impl Window {
-    /// The window `[start, start + interval]` of a swimmer with body wave `wave` in `tank`,
-    /// whose run writes an output every `output_interval`; `None` when `interval` is 0 (off).
+    /// The window `[start, start + interval]` of a swimmer with body wave `wave` and
+    /// thickness `thickness` (a fraction of the chord) in `tank`, whose run writes an output
+    /// every `output_interval`; `None` when `interval` is 0 (off).
     pub fn new(
         (start, interval): (f64, f64),
         output_interval: f64,
-        wave: Undulation,
+        (wave, thickness): (Undulation, f64),
         tank: ([f64; 2], [f64; 2]),
     ) -> Option<Window> {
         (interval > 0.0).then_some(Window {
             start,
             interval,
             wave,
+            thickness,
             tank,
             output_interval,
             reference: None,
@@ -186,7 +190,7 @@ impl Window {
             volume: volumes(sim),
             smoothing_length: f.smoothing_length.clone(),
             list: neighbours(sim)?,
-            outline: pictures::outline(sim, &self.wave),
+            outline: pictures::outline(sim, &self.wave, self.thickness),
             window: pictures::window(sim, &self.wave, self.tank),
         })
     }
@@ -284,7 +288,7 @@ impl Window {
             (&f.position, &backward),
             sim.scheme().parameters().dx,
             pictures::window(sim, &self.wave, self.tank),
-            pictures::outline(sim, &self.wave),
+            pictures::outline(sim, &self.wave, self.thickness),
             period,
         )
     }

@@ -39,30 +39,41 @@ pub enum BoundaryKind {
     Fitted,
 }
 
-/// Maximum thickness as a fraction of the chord (NACA 0012).
+/// Maximum thickness as a fraction of the chord of the default section (NACA 0012).
 pub const THICKNESS: f64 = 0.12;
+
+/// The thickness (a fraction of the chord) of the symmetric NACA four-digit section `name`
+/// (`"00TT"`: TT per cent, from 04 to 30); `None` for any other name.
+pub fn naca_thickness(name: &str) -> Option<f64> {
+    let digits = name.strip_prefix("00")?;
+    if digits.len() != 2 || !digits.bytes().all(|b| b.is_ascii_digit()) {
+        return None;
+    }
+    let t: u32 = digits.parse().ok()?;
+    (4..=30).contains(&t).then(|| f64::from(t) / 100.0)
+}
 
 /// NACA 4-digit coefficients of Eq. 1 (open trailing edge).
 pub(super) const A: [f64; 5] = [0.2969, -0.1260, -0.3516, 0.2843, -0.1015];
 
-/// Half-thickness `y_t(ξ)` of a NACA0012 foil of chord `l` (0 outside the chord).
-pub fn half_thickness(xi: f64, l: f64) -> f64 {
+/// Half-thickness `y_t(ξ)` of a symmetric NACA four-digit foil of chord `l` and thickness `t`
+/// (a fraction of the chord; 0 outside the chord).
+pub fn half_thickness(xi: f64, l: f64, t: f64) -> f64 {
     if !(0.0..=l).contains(&xi) {
         return 0.0;
     }
     let s = xi / l;
-    5.0 * THICKNESS * l * (A[0] * s.sqrt() + s * (A[1] + s * (A[2] + s * (A[3] + s * A[4]))))
+    5.0 * t * l * (A[0] * s.sqrt() + s * (A[1] + s * (A[2] + s * (A[3] + s * A[4]))))
 }
 
 /// Its slope `dy_t/dξ` (unbounded at the head: ξ is kept ≥ 10⁻⁶ L).
-pub fn half_thickness_slope(xi: f64, l: f64) -> f64 {
+pub fn half_thickness_slope(xi: f64, l: f64, t: f64) -> f64 {
     let s = (xi / l).clamp(1e-6, 1.0);
-    5.0 * THICKNESS
-        * (0.5 * A[0] / s.sqrt() + A[1] + s * (2.0 * A[2] + s * (3.0 * A[3] + s * 4.0 * A[4])))
+    5.0 * t * (0.5 * A[0] / s.sqrt() + A[1] + s * (2.0 * A[2] + s * (3.0 * A[3] + s * 4.0 * A[4])))
 }
 
 /// The foil's area `2 ∫ y_t dξ` (Gauss–Legendre in √ξ, exact for the polynomial in √ξ).
-pub fn area(l: f64) -> f64 {
+pub fn area(l: f64, t: f64) -> f64 {
     // with ξ = L u², dξ = 2 L u du: 2 ∫₀¹ y_t(L u²) 2 L u du, a polynomial of degree 9 in u
     let (nodes, weights) = (
         [
@@ -83,7 +94,7 @@ pub fn area(l: f64) -> f64 {
     let mut sum = 0.0;
     for (x, w) in nodes.iter().zip(weights) {
         let u = 0.5 * (x + 1.0);
-        sum += 0.5 * w * 2.0 * half_thickness(l * u * u, l) * 2.0 * l * u;
+        sum += 0.5 * w * 2.0 * half_thickness(l * u * u, l, t) * 2.0 * l * u;
     }
     sum
 }
@@ -99,6 +110,8 @@ pub struct FoilLattice {
     pub support: f64,
     /// Smoothing length of the boundary particles.
     pub h: f64,
+    /// Maximum thickness as a fraction of the chord ([`THICKNESS`] for the NACA 0012).
+    pub thickness: f64,
 }
 
 /// One side's boundary particle: its point, and its side (+1 upper, −1 lower) and chord
@@ -119,13 +132,13 @@ impl FoilLattice {
 
     /// True where a lattice point (body frame) lies inside the undeformed foil.
     pub fn inside(&self, x_b: f64, y: f64) -> bool {
-        y.abs() < half_thickness(-x_b, self.chord)
+        y.abs() < half_thickness(-x_b, self.chord, self.thickness)
     }
 
     /// The lattice points inside the foil with their volumes: the mass points of a free body.
     pub fn mass_points(&self) -> Vec<([f64; 2], f64)> {
         let (n, dx) = (self.per_chord() as i64, self.dx);
-        let rows = (0.5 * THICKNESS * self.chord / dx).ceil() as i64 + 1;
+        let rows = (0.5 * self.thickness * self.chord / dx).ceil() as i64 + 1;
         let mut points = Vec::new();
         for m in 0..n {
             let x_b = -(m as f64 + 0.5) * dx;
@@ -143,13 +156,13 @@ impl FoilLattice {
     pub fn boundary_points(&self) -> Vec<SidedPoint> {
         let (n, dx, l) = (self.per_chord() as i64, self.dx, self.chord);
         let reach = (self.support / dx).ceil() as i64 + 1;
-        let rows = (0.5 * THICKNESS * l / dx).ceil() as i64 + reach + 1;
+        let rows = (0.5 * self.thickness * l / dx).ceil() as i64 + reach + 1;
         let mut out = Vec::new();
         for side in [1.0, -1.0] {
             for m in 0..n {
                 let xi = (m as f64 + 0.5) * dx;
-                let yt = half_thickness(xi, l);
-                let slope = half_thickness_slope(xi, l);
+                let yt = half_thickness(xi, l, self.thickness);
+                let slope = half_thickness_slope(xi, l, self.thickness);
                 let norm = slope.hypot(1.0);
                 // (−y_t', s) in (ξ, y); x_b = −ξ flips the first component
                 let normal = [slope / norm, side / norm];
@@ -195,7 +208,7 @@ impl FoilLattice {
         for k in -n..=n {
             let x = xi + k as f64 * step;
             if (0.0..=l).contains(&x) {
-                d = d.min((x - xi).hypot(side * half_thickness(x, l) - y));
+                d = d.min((x - xi).hypot(side * half_thickness(x, l, self.thickness) - y));
             }
         }
         d
@@ -228,16 +241,64 @@ mod tests {
         // maximum thickness 0.12 L near ξ = 0.3 L
         let l = 1.0;
         let max = (0..=1000)
-            .map(|k| 2.0 * half_thickness(k as f64 / 1000.0, l))
+            .map(|k| 2.0 * half_thickness(k as f64 / 1000.0, l, THICKNESS))
             .fold(0.0, f64::max);
         assert!((max - 0.12).abs() < 2e-4, "{max}");
         // the tabulated NACA0012 area, 0.0822 L² (open trailing edge)
-        let a = area(l);
+        let a = area(l, THICKNESS);
         assert!((a - 0.08220).abs() < 1e-4, "{a}");
         // slope by finite differences
         let (x, e) = (0.4, 1e-6);
-        let fd = (half_thickness(x + e, l) - half_thickness(x - e, l)) / (2.0 * e);
-        assert!((fd - half_thickness_slope(x, l)).abs() < 1e-8);
+        let fd =
+            (half_thickness(x + e, l, THICKNESS) - half_thickness(x - e, l, THICKNESS)) / (2.0 * e);
+        assert!((fd - half_thickness_slope(x, l, THICKNESS)).abs() < 1e-8);
+    }
+
+    #[test]
+    fn naca_names_give_their_thickness_and_others_none() {
+        assert_eq!(naca_thickness("0012"), Some(0.12));
+        assert_eq!(naca_thickness("0004"), Some(0.04));
+        assert_eq!(naca_thickness("0030"), Some(0.30));
+        for bad in [
+            "2412", "0003", "0031", "012", "00012", "00a1", "00", "", "NACA0012",
+        ] {
+            assert_eq!(naca_thickness(bad), None, "{bad}");
+        }
+    }
+
+    #[test]
+    fn the_section_scales_with_its_thickness_and_the_lattice_fills_it() {
+        // y_t is linear in t: so are the area and the slope
+        for t in [0.06, 0.2] {
+            let r = t / THICKNESS;
+            assert!((area(1.0, t) - r * area(1.0, THICKNESS)).abs() < 1e-14);
+            for xi in [0.01, 0.3, 0.9] {
+                let (a, b) = (
+                    half_thickness(xi, 1.0, t),
+                    half_thickness(xi, 1.0, THICKNESS),
+                );
+                assert!((a - r * b).abs() < 1e-15, "t {t} ξ {xi}");
+            }
+            let nx = 100;
+            let dx = 1.0 / nx as f64;
+            let f = FoilLattice {
+                chord: 1.0,
+                dx,
+                support: 4.0 * dx,
+                h: 2.0 * dx,
+                thickness: t,
+            };
+            // the lattice area within 5 %, as for the NACA 0012 below
+            let m: f64 = f.mass_points().iter().map(|p| p.1).sum();
+            assert!((m - area(1.0, t)).abs() < 0.05 * area(1.0, t), "t {t}: {m}");
+            for p in f.boundary_points() {
+                let [x, y] = p.point.position;
+                assert!(
+                    half_thickness(-x, 1.0, t) - p.side * y > 0.0,
+                    "t {t}: {p:?}"
+                );
+            }
+        }
     }
 
     #[test]
@@ -249,15 +310,19 @@ mod tests {
                 dx,
                 support: 4.0 * dx,
                 h: 2.0 * dx,
+                thickness: THICKNESS,
             };
             let m: f64 = f.mass_points().iter().map(|p| p.1).sum();
-            assert!((m - area(1.0)).abs() < 0.05 * area(1.0), "nx {nx}: {m}");
+            assert!(
+                (m - area(1.0, THICKNESS)).abs() < 0.05 * area(1.0, THICKNESS),
+                "nx {nx}: {m}"
+            );
             let b = f.boundary_points();
             assert!(!b.is_empty());
             // every particle lies below its side's surface, normal outward
             for p in &b {
                 let [x, y] = p.point.position;
-                let yt = half_thickness(-x, 1.0);
+                let yt = half_thickness(-x, 1.0, THICKNESS);
                 assert!(yt - p.side * y > 0.0);
                 assert!((p.point.normal[0].hypot(p.point.normal[1]) - 1.0).abs() < 1e-12);
                 assert!(p.point.normal[1] * p.side > 0.0);

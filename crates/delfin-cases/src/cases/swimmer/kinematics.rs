@@ -183,17 +183,21 @@ pub struct ThinFoil {
     pub anchors: Vec<(f64, f64)>,
     /// The neighbour lists' radius: the reach of the cheap bound.
     pub reach: f64,
+    /// The foil's thickness as a fraction of its chord.
+    pub thickness: f64,
     /// [`Undulation::steepest_slope`].
     slope: f64,
 }
 
 impl ThinFoil {
-    /// The exclusion for `wave`, with the boundary particles' `(ξ, side)` and the lists' radius.
-    pub fn new(wave: Undulation, anchors: Vec<(f64, f64)>, reach: f64) -> Self {
+    /// The exclusion for `wave`, with the boundary particles' `(ξ, side)`, the lists' radius
+    /// and the foil's thickness (a fraction of the chord).
+    pub fn new(wave: Undulation, anchors: Vec<(f64, f64)>, reach: f64, thickness: f64) -> Self {
         ThinFoil {
             wave,
             anchors,
             reach,
+            thickness,
             slope: wave.steepest_slope(),
         }
     }
@@ -214,11 +218,11 @@ impl Separation<2> for ThinFoil {
             return None;
         }
         // a boundary particle is tested at its anchor on the centre line, up to the support
-        // (< the reach) and the thickness (< 0.06 L) from its position; a segment no longer
+        // (< the reach) and the half-thickness from its position; a segment no longer
         // than the reach from there that crosses the centre line starts within
-        // (2 reaches + 0.06 L)(1 + the steepest slope) of it, vertically
+        // (2 reaches + the half-thickness)(1 + the steepest slope) of it, vertically
         let (dy, xi) = self.offset(p, t);
-        let band = (2.0 * self.reach + 0.5 * super::geometry::THICKNESS * l) * (1.0 + self.slope);
+        let band = (2.0 * self.reach + 0.5 * self.thickness * l) * (1.0 + self.slope);
         (dy.abs() < band).then_some([xi, dy])
     }
 
@@ -242,7 +246,7 @@ impl Separation<2> for ThinFoil {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cases::swimmer::geometry::{area, FoilLattice};
+    use crate::cases::swimmer::geometry::{area, FoilLattice, THICKNESS};
     use delfin_core::boundary::MassProperties;
 
     fn laws() -> Vec<Undulation> {
@@ -318,8 +322,8 @@ mod tests {
         let t = 1.3;
         for &xi in &[0.25, 0.5, 0.8, 0.97] {
             for side in [1.0, -1.0] {
-                let yt = crate::cases::swimmer::geometry::half_thickness(xi, l);
-                let s = crate::cases::swimmer::geometry::half_thickness_slope(xi, l);
+                let yt = crate::cases::swimmer::geometry::half_thickness(xi, l, THICKNESS);
+                let s = crate::cases::swimmer::geometry::half_thickness_slope(xi, l, THICKNESS);
                 let nr = s.hypot(1.0);
                 let n = [s / nr, side / nr];
                 let e = 1e-6;
@@ -327,7 +331,7 @@ mod tests {
                     law.point(
                         &[
                             -x,
-                            side * crate::cases::swimmer::geometry::half_thickness(x, l),
+                            side * crate::cases::swimmer::geometry::half_thickness(x, l, THICKNESS),
                         ],
                         &n,
                         t,
@@ -353,6 +357,7 @@ mod tests {
             dx: 1.0 / 100.0,
             support: 0.04,
             h: 0.02,
+            thickness: THICKNESS,
         };
         let points = f.mass_points();
         let rest = MassProperties::of(&law, &points, 0.0);
@@ -388,7 +393,7 @@ mod tests {
         }
         let lattice_area: f64 = points.iter().map(|p| p.1).sum();
         assert!(
-            (lattice_area - area(1.0)).abs() < 0.01 * area(1.0),
+            (lattice_area - area(1.0, THICKNESS)).abs() < 0.01 * area(1.0, THICKNESS),
             "{lattice_area}"
         );
         // the shear's Jacobian is 1: the deformed area of a cell is its area (∂y'/∂y = 1, ∂x'/∂x = 1)
@@ -406,7 +411,7 @@ mod tests {
     #[test]
     fn the_thin_foil_separates_its_two_sides_but_not_its_wake() {
         let law = Undulation::paper(1.0, 0.083, 1.04, 1.0, 1.0);
-        let sep = ThinFoil::new(law, vec![(0.9, 1.0), (0.9, -1.0)], 0.05);
+        let sep = ThinFoil::new(law, vec![(0.9, 1.0), (0.9, -1.0)], 0.05, THICKNESS);
         for &t in &[0.0, 1.5] {
             let h = |xi: f64| law.lateral(xi, t).h;
             let above = [-0.95, h(0.95) + 0.01];

@@ -38,7 +38,7 @@ use crate::ParameterError;
 use delfin_core::{BodyState, Boundary, Domain, ParticleSet, RigidMotion, Shape, Slip};
 use delfin_core::{SchemeKind, SchemeParameters};
 use envelope::{envelope, largest_amplitude, EnvelopeKind};
-use geometry::{BoundaryKind, FoilLattice};
+use geometry::{naca_thickness, BoundaryKind, FoilLattice, THICKNESS};
 use kinematics::{ThinFoil, Undulation};
 
 /// The body wave and the tank, shared by both set-ups (lengths in L, times in T).
@@ -78,6 +78,8 @@ pub struct Foil {
     pub fixed_volume: bool,
     /// The foil's boundary particles: on the lattice, or body-fitted layers.
     pub boundary: BoundaryKind,
+    /// The foil's section: a symmetric NACA four-digit name, `00TT` ([`naca_thickness`]).
+    pub naca: String,
 }
 
 /// What the set-up builds: the scheme parameters, fluid, walls and body, box, and the foil's
@@ -115,6 +117,13 @@ impl Foil {
                 allowed: "at least start + 0.5 body lengths (the head must start inside the tank), at most 1000",
             });
         }
+        if naca_thickness(&self.naca).is_none() {
+            return Err(ParameterError {
+                field: "naca",
+                value: self.naca.clone(),
+                allowed: "a symmetric NACA four-digit section `00TT`, its thickness TT from 04 to 30 per cent of the chord (\"0012\" by default)",
+            });
+        }
         if !matches!(self.scheme, SchemeKind::DeltaPlus | SchemeKind::DeltaSph) {
             return Err(ParameterError {
                 field: "scheme",
@@ -139,6 +148,12 @@ impl Foil {
     /// The largest half-amplitude along the chord (`h_max` for the paper's envelope).
     pub fn reach(&self) -> f64 {
         largest_amplitude(&self.wave().envelope)
+    }
+
+    /// The section's thickness as a fraction of the chord (the NACA 0012's if the name has
+    /// not been validated).
+    pub fn thickness(&self) -> f64 {
+        naca_thickness(&self.naca).unwrap_or(THICKNESS)
     }
 
     /// Lattice spacing.
@@ -172,6 +187,7 @@ impl Foil {
             dx,
             support: prm.support(),
             h: prm.h(),
+            thickness: self.thickness(),
         };
         let head = self.head();
         let (lo, hi) = ([0.0, 0.0], [self.length, self.width]);
@@ -227,7 +243,8 @@ impl Foil {
             },
         );
         let reach = prm.support() * (1.0 + prm.skin);
-        boundary.set_separation(b, Box::new(ThinFoil::new(wave, anchors, reach)));
+        let thin = ThinFoil::new(wave, anchors, reach, self.thickness());
+        boundary.set_separation(b, Box::new(thin));
         boundary.set_closed(b, self.closed);
         let domain = Domain {
             lower: [-1.0, -1.0],

@@ -15,9 +15,10 @@ use delfin_core::Simulation;
 use delfin_plot::{field_image, Chart, ColourMap, FieldImage, LineStyle, Series};
 use std::path::{Path, PathBuf};
 
-/// The deformed foil's outline in the world frame at the simulation's time: the upper surface
+/// The deformed foil's outline (of `thickness`, a fraction of the chord) in the world frame at
+/// the simulation's time: the upper surface
 /// from the head to the tail and the lower back, through the body wave and the rigid motion.
-pub fn outline(sim: &Simulation<2>, wave: &Undulation) -> Vec<[f64; 2]> {
+pub fn outline(sim: &Simulation<2>, wave: &Undulation, thickness: f64) -> Vec<[f64; 2]> {
     let Some(b) = foil_index(sim) else {
         return Vec::new();
     };
@@ -34,7 +35,7 @@ pub fn outline(sim: &Simulation<2>, wave: &Undulation) -> Vec<[f64; 2]> {
     upper
         .chain(lower)
         .map(|(xi, side)| {
-            let reference = [-xi, side * half_thickness(xi, wave.l)];
+            let reference = [-xi, side * half_thickness(xi, wave.l, thickness)];
             let p = wave.point(&reference, &[0.0, 0.0], sim.time()).position;
             [
                 s.centre[0] + cos * p[0] - sin * p[1],
@@ -63,11 +64,12 @@ pub fn window(
     )
 }
 
-/// Draws the vorticity around the foil into `path`.
+/// Draws the vorticity around the foil (of `thickness`, a fraction of the chord) into `path`.
 pub fn vorticity(
     path: &Path,
     sim: &Simulation<2>,
     wave: &Undulation,
+    thickness: f64,
     tank: ([f64; 2], [f64; 2]),
 ) -> Result<(), CaseError> {
     let title = format!("vorticity, t = {:.2} T", sim.time() / wave.period);
@@ -76,7 +78,7 @@ pub fn vorticity(
         title,
         sim,
         window(sim, wave, tank),
-        vec![outline(sim, wave)],
+        vec![outline(sim, wave, thickness)],
         "(1/T)",
     )
 }

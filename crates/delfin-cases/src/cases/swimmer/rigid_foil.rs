@@ -72,6 +72,10 @@ pub struct RigidFoil {
     /// The foil's boundary particles: `lattice` (the default: the lattice points below each
     /// side's surface) or `fitted` (layers along the surface's normals; docs/theory.md §14.5).
     pub boundary: BoundaryKind,
+    /// The foil's section: a symmetric NACA four-digit name `00TT`, TT its thickness in per
+    /// cent of the chord, 04 to 30 (`"0012"`, the default, the paper's).
+    #[serde(deserialize_with = "crate::case::names::naca::deserialize")]
+    pub naca: String,
     /// The viscous term's pair form: `monaghan` (the default) or `morris` (no lattice bias on
     /// a shear, but not invariant under a rigid rotation, which a towed foil at zero incidence
     /// does not make; docs/theory.md §4.2–4.3).
@@ -97,6 +101,7 @@ impl Default for RigidFoil {
             closed: towed.closed,
             fixed_volume: towed.fixed_volume,
             boundary: towed.boundary,
+            naca: towed.naca,
             viscous_term: ViscousTerm::Monaghan,
         }
     }
@@ -128,6 +133,7 @@ impl RigidFoil {
             closed: self.closed,
             fixed_volume: self.fixed_volume,
             boundary: self.boundary,
+            naca: self.naca.clone(),
             ftle_interval: 0.0,
             ..SwimmerFixed::default()
         }
@@ -245,9 +251,12 @@ impl Study for RigidFoil {
 
     fn measure(&self, _finished: &Finished, dir: &Path) -> Result<Figures, CaseError> {
         let mut figures = self.drag(dir)?;
-        for q in QUANTITIES {
-            let error = value(&figures, q) / reference(q) - 1.0;
-            figures.push((format!("{q}_relative_error"), error));
+        // the reference is the NACA 0012's: another section is measured, not compared
+        if self.naca == "0012" {
+            for q in QUANTITIES {
+                let error = value(&figures, q) / reference(q) - 1.0;
+                figures.push((format!("{q}_relative_error"), error));
+            }
         }
         Ok(figures)
     }
@@ -282,19 +291,31 @@ impl Study for RigidFoil {
                 LineStyle::Solid,
             ));
         }
-        let r = reference("cd");
-        series.push(Series::new(
-            format!("DNS, Cd = {r}"),
-            vec![(1.0, r), (end, r)],
-            LineStyle::Dashed,
-        ));
+        if self.naca == "0012" {
+            let r = reference("cd");
+            series.push(Series::new(
+                format!("DNS, Cd = {r}"),
+                vec![(1.0, r), (end, r)],
+                LineStyle::Dashed,
+            ));
+        }
         let chart = Chart {
-            title: format!("Rigid NACA0012, Re = {}: drag coefficient", self.re),
+            title: format!(
+                "Rigid NACA{}, Re = {}: drag coefficient",
+                self.naca, self.re
+            ),
             x_label: "t U/c".into(),
             y_label: "Cd".into(),
             log_y: false,
         };
         plot(&out.join("cd.png"), &chart, &series)?;
+        if self.naca != "0012" {
+            let note = format!(
+                "The reference is the NACA 0012's: the orders of the errors are not computed for the NACA {}.\n",
+                self.naca
+            );
+            return write_text(out, "orders.md", &note);
+        }
         let mut md = String::from(
             "| from | to | order of Cd's error | of the pressure part's | of the friction part's |\n|---|---|---|---|---|\n",
         );
