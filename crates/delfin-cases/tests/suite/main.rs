@@ -17,6 +17,7 @@ mod pysph_agreement;
 mod restart;
 mod smoothing_lengths;
 mod swimmer;
+mod swimmer_shapes;
 mod walls_at_rest;
 mod walls_flows;
 mod walls_momentum;
