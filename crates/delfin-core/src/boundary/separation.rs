@@ -45,6 +45,14 @@ pub trait Separation<const D: usize>: Send + Sync + std::fmt::Debug {
     /// True when the body lies between the points charted `a` and `b`.
     fn separates_charts(&self, a: &Vector<D>, b: &Vector<D>) -> bool;
 
+    /// The side of the body the point charted `c` lies on, +1 or −1, where two points on one
+    /// side are never separated ([`Separation::separates_charts`] false for them); 0 where
+    /// the chart does not tell (the default). The filter skips the pair test of two points
+    /// with the same nonzero side.
+    fn side(&self, _c: &Vector<D>) -> i8 {
+        0
+    }
+
     /// True where the body-frame point `p` is near the body at time `t` (it has a chart).
     fn near(&self, p: &Vector<D>, t: f64) -> bool {
         self.chart(p, t).is_some()
@@ -60,12 +68,16 @@ pub trait Separation<const D: usize>: Send + Sync + std::fmt::Debug {
     }
 }
 
-/// Per separating body, the chart of every source's test point and whether it is near; per
-/// source, whether its row was tested at the last filtering.
+/// The near code of a point whose side the chart does not tell.
+const UNKNOWN_SIDE: i8 = 2;
+
+/// Per separating body, the chart of every source's test point and whether it is near (0:
+/// far; near: its side, +1 or −1, or [`UNKNOWN_SIDE`]); per source, whether its row was tested
+/// at the last filtering.
 #[derive(Debug, Default)]
 pub(crate) struct SeparationScratch<const D: usize> {
     points: Vec<Vec<Vector<D>>>,
-    near: Vec<Vec<bool>>,
+    near: Vec<Vec<i8>>,
     bodies: Vec<usize>,
     tested: Vec<bool>,
 }
@@ -111,7 +123,7 @@ where
             let points = &mut scratch.points[slot];
             let near = &mut scratch.near[slot];
             points.resize(x.len(), [0.0; D]);
-            near.resize(x.len(), false);
+            near.resize(x.len(), 0);
             points
                 .par_iter_mut()
                 .zip(near.par_iter_mut())
@@ -126,7 +138,11 @@ where
                         _ => local,
                     };
                     let chart = sep.chart(&point, t);
-                    *n = chart.is_some();
+                    *n = match chart.as_ref().map(|c| sep.side(c)) {
+                        None => 0,
+                        Some(side @ (1 | -1)) => side,
+                        Some(_) => UNKNOWN_SIDE,
+                    };
                     *p = chart.unwrap_or([0.0; D]);
                 });
         }
@@ -137,7 +153,7 @@ where
         // a pair is tested only where both points are near a body: a row near none is copied
         // (or, where it was near none at the last filtering of the same lists, left as it is)
         let row = |i: usize| {
-            if near.iter().any(|nr| nr[i]) {
+            if near.iter().any(|nr| nr[i] != 0) {
                 Row::Test
             } else if fresh || before[i] {
                 Row::Copy
@@ -148,8 +164,11 @@ where
         full.filter_rows_into(out, row, |i, j| {
             !bodies.iter().enumerate().any(|(slot, &b)| {
                 let (pts, nr) = (&points[slot], &near[slot]);
-                nr[i]
-                    && nr[j]
+                let (a, c) = (nr[i], nr[j]);
+                // both near, and not known to lie on one side
+                a != 0
+                    && c != 0
+                    && (a != c || a == UNKNOWN_SIDE)
                     && self.bodies[b]
                         .separation
                         .as_deref()
@@ -162,7 +181,7 @@ where
             .tested
             .par_iter_mut()
             .enumerate()
-            .for_each(|(i, t)| *t = near.iter().any(|nr| nr[i]));
+            .for_each(|(i, t)| *t = near.iter().any(|nr| nr[i] != 0));
     }
 }
 
@@ -182,6 +201,9 @@ mod tests {
     impl Separation<2> for Plate {
         fn chart(&self, p: &[f64; 2], _t: f64) -> Option<[f64; 2]> {
             (p[0].abs() < self.half + self.reach && p[1].abs() < self.reach).then_some(*p)
+        }
+        fn side(&self, c: &[f64; 2]) -> i8 {
+            c[1].partial_cmp(&0.0).map_or(0, |o| o as i8)
         }
         fn separates_charts(&self, a: &[f64; 2], b: &[f64; 2]) -> bool {
             if a[1] * b[1] >= 0.0 {
@@ -241,6 +263,20 @@ mod tests {
             b.separate(&mut s, &x, x.len(), &domain, 0.0, full, &mut fresh, true);
             let got = rows(&out, x.len());
             assert_eq!(got, rows(&fresh, x.len()), "step {step}");
+            // a pair is left out exactly where the plate separates it (the side test that
+            // skips most pairs changes nothing)
+            let plate = Plate { half: 0.3, reach };
+            let s = &b.bodies()[0].state;
+            let local = |p: &[f64; 2]| {
+                Dim::<2>::unrotate(&s.orientation, &domain.displacement(p, &s.centre))
+            };
+            for (i, row) in rows(full, x.len()).iter().enumerate() {
+                let kept = fresh.of(i);
+                for &j in row {
+                    let cut = plate.separates(&local(&x[i]), &local(&x[j as usize]), 0.0);
+                    assert_eq!(kept.contains(&j), !cut, "step {step}: pair ({i}, {j})");
+                }
+            }
             // the filter removes pairs, and which ones changes as the plate moves
             assert!(
                 fresh.pairs() < full.pairs(),

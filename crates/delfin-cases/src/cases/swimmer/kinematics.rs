@@ -232,6 +232,18 @@ impl Separation<2> for ThinFoil {
         [-xi, h + side * 1e-6 * self.wave.l]
     }
 
+    /// The sign of the offset from the centre line: two points with offsets of one sign are
+    /// never separated (`separates_charts` needs `da · db < 0`).
+    fn side(&self, c: &[f64; 2]) -> i8 {
+        if c[1] > 0.0 {
+            1
+        } else if c[1] < 0.0 {
+            -1
+        } else {
+            0
+        }
+    }
+
     fn separates_charts(&self, a: &[f64; 2], b: &[f64; 2]) -> bool {
         let [xa, da] = *a;
         let [xb, db] = *b;
