@@ -9,8 +9,8 @@ use crate::case::checks::check_range;
 use crate::ParameterError;
 use serde::{Deserialize, Serialize};
 
-/// What the `envelope` key names, read once from the case file (`"paper"` or
-/// `"quadratic"`; any other name is refused there, with both listed).
+/// What the `envelope` key names, read once from the case file (`"paper"`, `"quadratic"`,
+/// `"carangiform"` or `"anguilliform"`; any other name is refused there, with all listed).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum EnvelopeKind {
@@ -18,7 +18,19 @@ pub enum EnvelopeKind {
     Paper,
     /// `envelope_c0 + envelope_c1 ξ + envelope_c2 ξ²`, scaled to h_max at the tail.
     Quadratic,
+    /// Videler & Hess's carangiform shape, `0.02 − 0.0825 ξ + 0.1625 ξ²` ([`CARANGIFORM`]),
+    /// scaled to h_max at the tail (0.1 in their scale).
+    Carangiform,
+    /// The anguilliform shape of Kern & Koumoutsakos, `0.03125 + ξ` ([`ANGUILLIFORM`]),
+    /// scaled to h_max at the tail (0.125 in their scale).
+    Anguilliform,
 }
+
+/// Videler & Hess 1984 (JEB 109:209)'s carangiform envelope `(c0, c1, c2)` on a unit chord.
+pub const CARANGIFORM: [f64; 3] = [0.02, -0.0825, 0.1625];
+
+/// Kern & Koumoutsakos 2006 (JEB 209:4841)'s anguilliform envelope `(c0, c1, c2)`, `∝ ξ + 0.03125`.
+pub const ANGUILLIFORM: [f64; 3] = [0.03125, 1.0, 0.0];
 
 /// The quadratic envelope's default shape `(c0, c1, c2)`: `h_max ξ²`.
 pub const ENVELOPE_C: [f64; 3] = [0.0, 0.0, 1.0];
@@ -36,6 +48,19 @@ pub fn envelope(shape: EnvelopeKind, h_max: f64, c: [f64; 3]) -> Result<Envelope
             value: "paper".into(),
             allowed: "quadratic where envelope_c0, envelope_c1 or envelope_c2 is set (the paper's envelope has no coefficients)",
         }),
+        EnvelopeKind::Carangiform | EnvelopeKind::Anguilliform if c != ENVELOPE_C => {
+            Err(ParameterError {
+                field: "envelope",
+                value: if shape == EnvelopeKind::Carangiform {
+                    "carangiform".into()
+                } else {
+                    "anguilliform".into()
+                },
+                allowed: "quadratic where envelope_c0, envelope_c1 or envelope_c2 is set (a named envelope has its own coefficients)",
+            })
+        }
+        EnvelopeKind::Carangiform => envelope(EnvelopeKind::Quadratic, h_max, CARANGIFORM),
+        EnvelopeKind::Anguilliform => envelope(EnvelopeKind::Quadratic, h_max, ANGUILLIFORM),
         EnvelopeKind::Quadratic => {
             for (field, v) in ["envelope_c0", "envelope_c1", "envelope_c2"].iter().zip(c) {
                 check_range(field, v, -1000.0, 1000.0, "-1000 to 1000")?;
@@ -107,6 +132,25 @@ mod tests {
     }
 
     #[test]
+    fn the_named_envelopes_are_their_quadratics_and_take_no_coefficients() {
+        for (kind, c) in [
+            (EnvelopeKind::Carangiform, CARANGIFORM),
+            (EnvelopeKind::Anguilliform, ANGUILLIFORM),
+        ] {
+            let named = envelope(kind, 0.1, ENVELOPE_C).unwrap();
+            assert_eq!(named, envelope(EnvelopeKind::Quadratic, 0.1, c).unwrap());
+            assert!((named.at(1.0).0 - 0.1).abs() < 1e-15, "{kind:?}");
+            assert_eq!(
+                envelope(kind, 0.1, [0.0, 1.0, 0.0]).unwrap_err().field,
+                "envelope"
+            );
+        }
+        // Videler & Hess's own scale: 0.02 at the head
+        let e = envelope(EnvelopeKind::Carangiform, 0.1, ENVELOPE_C).unwrap();
+        assert!((e.at(0.0).0 - 0.02).abs() < 1e-15);
+    }
+
+    #[test]
     fn the_largest_amplitude_finds_an_inner_maximum() {
         // 0.05 + ξ − ξ², 0.05 at the tail, scaled to 0.02 there: 0.3 × 0.4 at ξ = 0.5
         let e = envelope(EnvelopeKind::Quadratic, 0.02, [0.05, 1.0, -1.0]).unwrap();
@@ -120,12 +164,12 @@ mod tests {
     fn bad_envelope_keys_are_refused_with_their_field() {
         // a name that is neither is refused as the case file is read, naming both
         let mut input = crate::case::file::CaseInput::from_preset("swimmer");
-        input.apply_sets(&["envelope=anguilliform".into()]).unwrap();
+        input.apply_sets(&["envelope=eel".into()]).unwrap();
         let e = crate::case::typed::<super::super::free::Swimmer>(&input)
             .err()
             .expect("refused")
             .to_string();
-        for word in ["--set envelope", "anguilliform", "paper", "quadratic"] {
+        for word in ["--set envelope", "eel", "paper", "quadratic", "carangiform"] {
             assert!(e.contains(word), "{word}: {e}");
         }
         assert_eq!(
