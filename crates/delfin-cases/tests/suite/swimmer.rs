@@ -6,7 +6,7 @@ use crate::common;
 use delfin_cases::numerics::geometry::{fluid_lattice, wall_ghosts, Side};
 use delfin_cases::swimmer::fixed::SwimmerFixed;
 use delfin_cases::swimmer::free::Swimmer;
-use delfin_cases::swimmer::geometry::{FoilLattice, THICKNESS};
+use delfin_cases::swimmer::geometry::{FoilLattice, Section};
 use delfin_cases::swimmer::kinematics::{ThinFoil, Undulation};
 use delfin_core::{
     BodyState, Boundary, Domain, RigidMotion, SchemeKind, SchemeParameters, Simulation, Slip,
@@ -29,7 +29,7 @@ fn two_pressures(rho_above: f64, separated: bool, steps: usize) -> (Simulation<2
         dx,
         support: prm.support(),
         h: prm.h(),
-        thickness: THICKNESS,
+        section: Section::NACA0012,
     };
     let fluid = fluid_lattice(
         lo,
@@ -85,7 +85,10 @@ fn two_pressures(rho_above: f64, separated: bool, steps: usize) -> (Simulation<2
             .map(|s| (-s.point.position[0], s.side))
             .collect();
         let reach = prm.support() * (1.0 + prm.skin);
-        boundary.set_separation(b, Box::new(ThinFoil::new(still, anchors, reach, THICKNESS)));
+        boundary.set_separation(
+            b,
+            Box::new(ThinFoil::new(still, anchors, reach, Section::NACA0012)),
+        );
     }
     let domain = Domain {
         lower: [-1.0, -1.0],

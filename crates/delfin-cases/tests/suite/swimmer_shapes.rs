@@ -126,3 +126,44 @@ fn the_naca_key_sets_the_section_and_refuses_other_names() {
         other => panic!("the free swimmer is {other:?}"),
     }
 }
+
+/// The eel's section (`section = "eel"`) runs with the lattice's boundary particles, its free
+/// body's mass the fluid density times its area; with the body-fitted ones it is refused,
+/// naming the key.
+#[test]
+fn the_eel_section_sets_the_body_and_refuses_fitted_layers() {
+    use delfin_cases::case::file::CaseInput;
+    use delfin_cases::swimmer::geometry::Section;
+    let eel = Swimmer {
+        section: delfin_cases::swimmer::geometry::SectionKind::Eel,
+        ..Default::default()
+    };
+    let s = delfin_cases::Case::setup(&eel).expect("set-up");
+    let b = s
+        .boundary
+        .bodies()
+        .iter()
+        .position(|b| b.name == "foil")
+        .unwrap();
+    match &s.boundary.bodies()[b].motion {
+        delfin_core::RigidMotion::Free { mass, .. } => {
+            assert!((mass - Section::Eel.area(1.0)).abs() < 1e-12, "mass {mass}")
+        }
+        other => panic!("the free swimmer is {other:?}"),
+    }
+    for case in ["foil", "swimmer-fixed", "swimmer"] {
+        let mut input = CaseInput::from_preset(case);
+        input
+            .apply_sets(&["section=eel".to_string(), "boundary=fitted".to_string()])
+            .unwrap();
+        let c = delfin_cases::registry::parse(&input);
+        let e = match c {
+            Err(e) => e.to_string(),
+            Ok(c) => match c.setup() {
+                Err(e) => e.to_string(),
+                Ok(_) => panic!("{case}: the eel with fitted layers accepted"),
+            },
+        };
+        assert!(e.contains("boundary") && e.contains("eel"), "{case}: {e}");
+    }
+}

@@ -2,7 +2,7 @@
 //! layers at depths (k + ½)Δx below each side's surface along its normals, from feet equally
 //! spaced in arc length, with the strips' volumes; the surface's arc-length parametrisation.
 
-use super::geometry::{FoilLattice, SidedPoint, A};
+use super::geometry::{FoilLattice, Section, SidedPoint, A};
 use delfin_core::GhostPoint;
 use std::f64::consts::PI;
 
@@ -37,7 +37,11 @@ impl FoilLattice {
     /// signed arc σ and its depth.
     pub fn fitted_layers(&self) -> Vec<FittedPoint> {
         let dx = self.dx;
-        let curve = Surface::new(self.chord, self.thickness, dx / 32.0);
+        let Section::Naca(t) = self.section else {
+            // built for the NACA family only; `Foil::validate` refuses any other section
+            return Vec::new();
+        };
+        let curve = Surface::new(self.chord, t, dx / 32.0);
         let arc = curve.side_arc();
         let m = (arc / dx).round().max(1.0) as usize;
         let ds = arc / m as f64;
@@ -281,7 +285,7 @@ mod fitted_tests {
             dx,
             support: 4.0 * dx,
             h: 2.0 * dx,
-            thickness: THICKNESS,
+            section: Section::NACA0012,
         }
     }
 

@@ -7,9 +7,9 @@
 
 use super::envelope::{EnvelopeKind, ENVELOPE_C};
 pub use super::fixed_monitor::FixedMonitor;
-use super::geometry::BoundaryKind;
+use super::geometry::{BoundaryKind, SectionKind};
 use super::summary::{self, Kinematics, Series};
-use super::{ftle, geometry, Foil};
+use super::{ftle, Foil};
 use crate::case::checks::{check_positive, check_range};
 use crate::case::error::{CaseError, ParameterError};
 use crate::case::file::CaseInput;
@@ -106,6 +106,9 @@ pub struct SwimmerFixed {
     /// cent of the chord, 04 to 30 (`"0012"`, the default, the paper's).
     #[serde(deserialize_with = "crate::case::names::naca::deserialize")]
     pub naca: String,
+    /// The body's shape: `naca` (the default: the section the `naca` key names) or `eel` (the
+    /// anguilliform width profile of Gazzola et al. 2011; lattice boundary particles only).
+    pub section: SectionKind,
     /// `validate swimmer-fixed`: the lower end of the speed range searched for zero force.
     pub search_low: f64,
     /// `validate swimmer-fixed`: the upper end of the range.
@@ -146,6 +149,7 @@ impl Default for SwimmerFixed {
             fixed_volume: false,
             boundary: BoundaryKind::Lattice,
             naca: "0012".to_string(),
+            section: SectionKind::Naca,
             search_low: 0.1,
             search_high: 0.8,
             search_tolerance: 0.01,
@@ -177,6 +181,7 @@ impl SwimmerFixed {
             fixed_volume: self.fixed_volume,
             boundary: self.boundary,
             naca: self.naca.clone(),
+            section: self.section,
         }
     }
 
@@ -207,7 +212,7 @@ impl SwimmerFixed {
             period: self.period,
             h_max: self.h_max,
             phase_speed: self.lambda / self.period,
-            mass: geometry::area(1.0, self.foil().thickness()),
+            mass: self.foil().section().area(1.0),
             output_interval: self.output_interval,
         }
     }
@@ -298,7 +303,7 @@ impl Case for SwimmerFixed {
             ftle: ftle::Window::new(
                 (self.ftle_start, self.ftle_interval),
                 self.output_interval,
-                (self.foil().wave(), self.foil().thickness()),
+                (self.foil().wave(), self.foil().section()),
                 ([0.0, 0.0], [self.length(), self.width]),
             ),
         })

@@ -9,9 +9,9 @@
 
 use super::envelope::{EnvelopeKind, ENVELOPE_C};
 pub use super::free_monitor::{FreeMonitor, WALL_CLEARANCE};
-use super::geometry::BoundaryKind;
+use super::geometry::{BoundaryKind, SectionKind};
 use super::summary::{self, Kinematics, Series};
-use super::{ftle, geometry, pictures, Foil};
+use super::{ftle, pictures, Foil};
 use crate::case::checks::{check_positive, check_range};
 use crate::case::error::{CaseError, ParameterError};
 use crate::case::file::CaseInput;
@@ -120,6 +120,9 @@ pub struct Swimmer {
     /// cent of the chord, 04 to 30 (`"0012"`, the default, the paper's).
     #[serde(deserialize_with = "crate::case::names::naca::deserialize")]
     pub naca: String,
+    /// The body's shape: `naca` (the default: the section the `naca` key names) or `eel` (the
+    /// anguilliform width profile of Gazzola et al. 2011; lattice boundary particles only).
+    pub section: SectionKind,
     /// Start t0 of the FTLE window (`ftle.rs`).
     pub ftle_start: f64,
     /// Length τ of the FTLE window (0: no FTLE fields and no shift bookkeeping).
@@ -154,6 +157,7 @@ impl Default for Swimmer {
             fixed_volume: false,
             boundary: BoundaryKind::Lattice,
             naca: "0012".to_string(),
+            section: SectionKind::Naca,
             ftle_start: 3.0,
             ftle_interval: 0.0,
         }
@@ -206,6 +210,7 @@ impl Swimmer {
             fixed_volume: self.fixed_volume,
             boundary: self.boundary,
             naca: self.naca.clone(),
+            section: self.section,
         }
     }
 
@@ -223,7 +228,7 @@ impl Swimmer {
             period: self.period,
             h_max: self.h_max,
             phase_speed: self.lambda / self.period,
-            mass: geometry::area(1.0, self.foil().thickness()),
+            mass: self.foil().section().area(1.0),
             output_interval: self.output_interval,
         }
     }
@@ -285,7 +290,7 @@ impl Case for Swimmer {
     fn setup(&self) -> Result<Setup, ParameterError> {
         self.validate()?;
         let motion = RigidMotion::Free {
-            mass: geometry::area(1.0, self.foil().thickness()),
+            mass: self.foil().section().area(1.0),
             // the deforming shape's inertia comes from its mass points (`set_shape`)
             inertia: 0.0,
             dofs: FreeDofs {
@@ -313,14 +318,14 @@ impl Case for Swimmer {
     fn monitor(&self) -> Box<dyn Monitor + Send> {
         Box::new(FreeMonitor {
             wave: self.foil().wave(),
-            thickness: self.foil().thickness(),
+            section: self.foil().section(),
             tank: self.tank(),
             picture_interval: self.picture_interval,
             last: None,
             ftle: ftle::Window::new(
                 (self.ftle_start, self.ftle_interval),
                 self.output_interval,
-                (self.foil().wave(), self.foil().thickness()),
+                (self.foil().wave(), self.foil().section()),
                 self.tank(),
             ),
         })
@@ -335,7 +340,7 @@ impl Case for Swimmer {
             &dir.join("vorticity.png"),
             sim,
             &self.foil().wave(),
-            self.foil().thickness(),
+            self.foil().section(),
             self.tank(),
         )?;
         pictures::animation(dir, &dir.join(ANIMATION)).map(|_| ())

@@ -1,6 +1,7 @@
 //! The free swimmer's monitor: its `series.csv`, its vorticity pictures, its FTLE window and
 //! the halt before the foil reaches a tank wall.
 
+use super::geometry::Section;
 use super::kinematics::Undulation;
 use super::{foil_index, ftle, pictures};
 use crate::case::error::CaseError;
@@ -13,8 +14,8 @@ use std::path::Path;
 /// output, summed step by step).
 pub struct FreeMonitor {
     pub(super) wave: Undulation,
-    /// The foil's thickness as a fraction of its chord.
-    pub(super) thickness: f64,
+    /// The foil's section.
+    pub(super) section: Section,
     pub(super) tank: ([f64; 2], [f64; 2]),
     pub(super) picture_interval: f64,
     /// The time of the previous output (None before the first of this process).
@@ -118,6 +119,6 @@ impl Monitor for FreeMonitor {
         let frames = dir.join("frames");
         std::fs::create_dir_all(&frames).map_err(CaseError::io(&frames))?;
         let path = frames.join(format!("vorticity_{:04}.png", k as u64));
-        pictures::vorticity(&path, sim, &self.wave, self.thickness, self.tank)
+        pictures::vorticity(&path, sim, &self.wave, self.section, self.tank)
     }
 }

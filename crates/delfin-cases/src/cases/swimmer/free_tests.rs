@@ -20,7 +20,7 @@ fn the_run_halts_once_the_foil_nears_a_wall() {
     let sim = at_start(&case);
     let monitor = |tank| FreeMonitor {
         wave: case.foil().wave(),
-        thickness: case.foil().thickness(),
+        section: case.foil().section(),
         tank,
         picture_interval: 0.0,
         last: None,

@@ -21,6 +21,7 @@
 //! (the checkpoint's versioned, checksummed format, written atomically): a run resumed from a
 //! checkpoint inside the window reads it back and writes the same fields to the bit.
 
+use super::geometry::Section;
 use super::kinematics::Undulation;
 use super::pictures;
 use crate::case::checks::check_range;
@@ -78,8 +79,8 @@ pub struct Window {
     start: f64,
     interval: f64,
     wave: Undulation,
-    /// The foil's thickness as a fraction of its chord.
-    thickness: f64,
+    /// The foil's section.
+    section: Section,
     tank: ([f64; 2], [f64; 2]),
     /// The run's time between outputs.
     output_interval: f64,
@@ -91,19 +92,19 @@ pub struct Window {
 
 impl Window {
     /// The window `[start, start + interval]` of a swimmer with body wave `wave` and
-    /// thickness `thickness` (a fraction of the chord) in `tank`, whose run writes an output
+    /// section `section` in `tank`, whose run writes an output
     /// every `output_interval`; `None` when `interval` is 0 (off).
     pub fn new(
         (start, interval): (f64, f64),
         output_interval: f64,
-        (wave, thickness): (Undulation, f64),
+        (wave, section): (Undulation, Section),
         tank: ([f64; 2], [f64; 2]),
     ) -> Option<Window> {
         (interval > 0.0).then_some(Window {
             start,
             interval,
             wave,
-            thickness,
+            section,
             tank,
             output_interval,
             reference: None,
@@ -190,7 +191,7 @@ impl Window {
             volume: volumes(sim),
             smoothing_length: f.smoothing_length.clone(),
             list: neighbours(sim)?,
-            outline: pictures::outline(sim, &self.wave, self.thickness),
+            outline: pictures::outline(sim, &self.wave, self.section),
             window: pictures::window(sim, &self.wave, self.tank),
         })
     }
@@ -288,7 +289,7 @@ impl Window {
             (&f.position, &backward),
             sim.scheme().parameters().dx,
             pictures::window(sim, &self.wave, self.tank),
-            pictures::outline(sim, &self.wave, self.thickness),
+            pictures::outline(sim, &self.wave, self.section),
             period,
         )
     }

@@ -39,6 +39,18 @@ pub enum BoundaryKind {
     Fitted,
 }
 
+/// What the `section` key names (`"naca"`, the default: the NACA four-digit family of the
+/// `naca` key; or `"eel"`): the body's shape.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum SectionKind {
+    /// [`Section::Naca`], its thickness from the `naca` key.
+    #[default]
+    Naca,
+    /// [`Section::Eel`].
+    Eel,
+}
+
 /// Maximum thickness as a fraction of the chord of the default section (NACA 0012).
 pub const THICKNESS: f64 = 0.12;
 
@@ -55,6 +67,87 @@ pub fn naca_thickness(name: &str) -> Option<f64> {
 
 /// NACA 4-digit coefficients of Eq. 1 (open trailing edge).
 pub(super) const A: [f64; 5] = [0.2969, -0.1260, -0.3516, 0.2843, -0.1015];
+
+/// A body's section: its half-thickness along the chord.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Section {
+    /// The symmetric NACA four-digit section of this thickness (a fraction of the chord).
+    Naca(f64),
+    /// The anguilliform width profile of Gazzola et al. 2011 (JCP 230:7093, §5.1; after Kern &
+    /// Koumoutsakos 2006): a circular head of radius `w_h = 0.04 L` to `s_b = w_h`, a parabolic
+    /// taper to `w_t = 0.01 L` at `s_t = 0.95 L`, and a linear tail to 0 at `L`.
+    Eel,
+}
+
+/// The eel's head radius `w_h` (= `s_b`), tail width `w_t` and the taper's end `s_t`, in L.
+const EEL: (f64, f64, f64) = (0.04, 0.01, 0.95);
+
+impl Section {
+    /// The NACA 0012, the paper's.
+    pub const NACA0012: Section = Section::Naca(THICKNESS);
+
+    /// Half-thickness `y_t(ξ)` on a chord `l` (0 outside the chord).
+    pub fn half_thickness(&self, xi: f64, l: f64) -> f64 {
+        match *self {
+            Section::Naca(t) => half_thickness(xi, l, t),
+            Section::Eel => {
+                if !(0.0..=l).contains(&xi) {
+                    return 0.0;
+                }
+                let (wh, wt, st) = (EEL.0 * l, EEL.1 * l, EEL.2 * l);
+                if xi < wh {
+                    (2.0 * wh * xi - xi * xi).max(0.0).sqrt()
+                } else if xi < st {
+                    let r = (xi - wh) / (st - wh);
+                    wh - (wh - wt) * r * r
+                } else {
+                    wt * (l - xi) / (l - st)
+                }
+            }
+        }
+    }
+
+    /// Its slope `dy_t/dξ` (unbounded at the head: ξ is kept ≥ 10⁻⁶ L).
+    pub fn slope(&self, xi: f64, l: f64) -> f64 {
+        match *self {
+            Section::Naca(t) => half_thickness_slope(xi, l, t),
+            Section::Eel => {
+                let xi = xi.clamp(1e-6 * l, l);
+                let (wh, wt, st) = (EEL.0 * l, EEL.1 * l, EEL.2 * l);
+                if xi < wh {
+                    (wh - xi) / (2.0 * wh * xi - xi * xi).sqrt()
+                } else if xi < st {
+                    -2.0 * (wh - wt) * (xi - wh) / ((st - wh) * (st - wh))
+                } else {
+                    -wt / (l - st)
+                }
+            }
+        }
+    }
+
+    /// The largest half-thickness on a chord `l`.
+    pub fn largest_half_thickness(&self, l: f64) -> f64 {
+        match *self {
+            Section::Naca(t) => 0.5 * t * l,
+            Section::Eel => EEL.0 * l,
+        }
+    }
+
+    /// The area `2 ∫ y_t dξ` on a chord `l`.
+    pub fn area(&self, l: f64) -> f64 {
+        match *self {
+            Section::Naca(t) => area(l, t),
+            Section::Eel => {
+                // a quarter disc, the taper and the tail's triangle, each side
+                let (wh, wt, st) = (EEL.0 * l, EEL.1 * l, EEL.2 * l);
+                let half = 0.25 * std::f64::consts::PI * wh * wh
+                    + (st - wh) * (wh - (wh - wt) / 3.0)
+                    + 0.5 * wt * (l - st);
+                2.0 * half
+            }
+        }
+    }
+}
 
 /// Half-thickness `y_t(ξ)` of a symmetric NACA four-digit foil of chord `l` and thickness `t`
 /// (a fraction of the chord; 0 outside the chord).
@@ -110,8 +203,8 @@ pub struct FoilLattice {
     pub support: f64,
     /// Smoothing length of the boundary particles.
     pub h: f64,
-    /// Maximum thickness as a fraction of the chord ([`THICKNESS`] for the NACA 0012).
-    pub thickness: f64,
+    /// The section ([`Section::NACA0012`], the paper's).
+    pub section: Section,
 }
 
 /// One side's boundary particle: its point, and its side (+1 upper, −1 lower) and chord
@@ -132,13 +225,13 @@ impl FoilLattice {
 
     /// True where a lattice point (body frame) lies inside the undeformed foil.
     pub fn inside(&self, x_b: f64, y: f64) -> bool {
-        y.abs() < half_thickness(-x_b, self.chord, self.thickness)
+        y.abs() < self.section.half_thickness(-x_b, self.chord)
     }
 
     /// The lattice points inside the foil with their volumes: the mass points of a free body.
     pub fn mass_points(&self) -> Vec<([f64; 2], f64)> {
         let (n, dx) = (self.per_chord() as i64, self.dx);
-        let rows = (0.5 * self.thickness * self.chord / dx).ceil() as i64 + 1;
+        let rows = (self.section.largest_half_thickness(self.chord) / dx).ceil() as i64 + 1;
         let mut points = Vec::new();
         for m in 0..n {
             let x_b = -(m as f64 + 0.5) * dx;
@@ -156,13 +249,13 @@ impl FoilLattice {
     pub fn boundary_points(&self) -> Vec<SidedPoint> {
         let (n, dx, l) = (self.per_chord() as i64, self.dx, self.chord);
         let reach = (self.support / dx).ceil() as i64 + 1;
-        let rows = (0.5 * self.thickness * l / dx).ceil() as i64 + reach + 1;
+        let rows = (self.section.largest_half_thickness(l) / dx).ceil() as i64 + reach + 1;
         let mut out = Vec::new();
         for side in [1.0, -1.0] {
             for m in 0..n {
                 let xi = (m as f64 + 0.5) * dx;
-                let yt = half_thickness(xi, l, self.thickness);
-                let slope = half_thickness_slope(xi, l, self.thickness);
+                let yt = self.section.half_thickness(xi, l);
+                let slope = self.section.slope(xi, l);
                 let norm = slope.hypot(1.0);
                 // (−y_t', s) in (ξ, y); x_b = −ξ flips the first component
                 let normal = [slope / norm, side / norm];
@@ -208,7 +301,7 @@ impl FoilLattice {
         for k in -n..=n {
             let x = xi + k as f64 * step;
             if (0.0..=l).contains(&x) {
-                d = d.min((x - xi).hypot(side * half_thickness(x, l, self.thickness) - y));
+                d = d.min((x - xi).hypot(side * self.section.half_thickness(x, l) - y));
             }
         }
         d
@@ -286,7 +379,7 @@ mod tests {
                 dx,
                 support: 4.0 * dx,
                 h: 2.0 * dx,
-                thickness: t,
+                section: Section::Naca(t),
             };
             // the lattice area within 5 %, as for the NACA 0012 below
             let m: f64 = f.mass_points().iter().map(|p| p.1).sum();
@@ -302,6 +395,58 @@ mod tests {
     }
 
     #[test]
+    fn the_eel_section_is_continuous_with_its_slope_and_closed_form_area() {
+        let (e, l) = (Section::Eel, 1.0);
+        // continuous where its pieces meet, the head round, the tail closed
+        for x in [0.04, 0.95] {
+            let (a, b) = (
+                e.half_thickness(x - 1e-12, l),
+                e.half_thickness(x + 1e-12, l),
+            );
+            assert!((a - b).abs() < 1e-9, "at {x}: {a} {b}");
+        }
+        assert_eq!(e.half_thickness(0.0, l), 0.0);
+        assert!(e.half_thickness(1.0, l).abs() < 1e-15);
+        assert!((e.half_thickness(0.04, l) - 0.04).abs() < 1e-15);
+        assert_eq!(e.largest_half_thickness(l), 0.04);
+        // the slope is the derivative of the half-thickness inside each piece
+        let h = 1e-6;
+        for x in [0.01, 0.03, 0.2, 0.6, 0.9, 0.97] {
+            let fd = (e.half_thickness(x + h, l) - e.half_thickness(x - h, l)) / (2.0 * h);
+            assert!(
+                (fd - e.slope(x, l)).abs() < 1e-6,
+                "at {x}: {fd} {}",
+                e.slope(x, l)
+            );
+        }
+        // the closed-form area against the midpoint rule
+        let n = 200_000;
+        let quad: f64 = (0..n)
+            .map(|k| 2.0 * e.half_thickness((k as f64 + 0.5) / n as f64, l) / n as f64)
+            .sum();
+        assert!((quad - e.area(l)).abs() < 1e-6, "{quad} {}", e.area(l));
+        // the lattice fills it (a thin body: 5 % at 200 particles per length)
+        let dx = 1.0 / 200.0;
+        let f = FoilLattice {
+            chord: 1.0,
+            dx,
+            support: 4.0 * dx,
+            h: 2.0 * dx,
+            section: e,
+        };
+        let m: f64 = f.mass_points().iter().map(|p| p.1).sum();
+        assert!(
+            (m - e.area(l)).abs() < 0.05 * e.area(l),
+            "{m} {}",
+            e.area(l)
+        );
+        for p in f.boundary_points() {
+            let [x, y] = p.point.position;
+            assert!(e.half_thickness(-x, 1.0) - p.side * y > 0.0, "{p:?}");
+        }
+    }
+
+    #[test]
     fn the_lattice_fills_the_foil_with_its_area_at_every_resolution() {
         for nx in [30, 60, 100, 200, 400] {
             let dx = 1.0 / nx as f64;
@@ -310,7 +455,7 @@ mod tests {
                 dx,
                 support: 4.0 * dx,
                 h: 2.0 * dx,
-                thickness: THICKNESS,
+                section: Section::NACA0012,
             };
             let m: f64 = f.mass_points().iter().map(|p| p.1).sum();
             assert!(

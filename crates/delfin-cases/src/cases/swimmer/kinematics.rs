@@ -11,6 +11,7 @@
 //! `(0, ∂h/∂t)` and acceleration `(0, ∂²h/∂t²)`; normals are carried by the inverse transpose
 //! of its Jacobian, `n ∝ (n_x − ∂h/∂x_b n_y, n_y)`, so they stay normal to the deformed surface.
 
+use super::geometry::Section;
 use delfin_core::boundary::{Deformation, DeformedPoint, Separation};
 use std::f64::consts::PI;
 
@@ -183,21 +184,21 @@ pub struct ThinFoil {
     pub anchors: Vec<(f64, f64)>,
     /// The neighbour lists' radius: the reach of the cheap bound.
     pub reach: f64,
-    /// The foil's thickness as a fraction of its chord.
-    pub thickness: f64,
+    /// The foil's section.
+    pub section: Section,
     /// [`Undulation::steepest_slope`].
     slope: f64,
 }
 
 impl ThinFoil {
     /// The exclusion for `wave`, with the boundary particles' `(ξ, side)`, the lists' radius
-    /// and the foil's thickness (a fraction of the chord).
-    pub fn new(wave: Undulation, anchors: Vec<(f64, f64)>, reach: f64, thickness: f64) -> Self {
+    /// and the foil's section.
+    pub fn new(wave: Undulation, anchors: Vec<(f64, f64)>, reach: f64, section: Section) -> Self {
         ThinFoil {
             wave,
             anchors,
             reach,
-            thickness,
+            section,
             slope: wave.steepest_slope(),
         }
     }
@@ -222,7 +223,7 @@ impl Separation<2> for ThinFoil {
         // than the reach from there that crosses the centre line starts within
         // (2 reaches + the half-thickness)(1 + the steepest slope) of it, vertically
         let (dy, xi) = self.offset(p, t);
-        let band = (2.0 * self.reach + 0.5 * self.thickness * l) * (1.0 + self.slope);
+        let band = (2.0 * self.reach + self.section.largest_half_thickness(l)) * (1.0 + self.slope);
         (dy.abs() < band).then_some([xi, dy])
     }
 
@@ -258,7 +259,7 @@ impl Separation<2> for ThinFoil {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cases::swimmer::geometry::{area, FoilLattice, THICKNESS};
+    use crate::cases::swimmer::geometry::{area, FoilLattice, Section, THICKNESS};
     use delfin_core::boundary::MassProperties;
 
     fn laws() -> Vec<Undulation> {
@@ -369,7 +370,7 @@ mod tests {
             dx: 1.0 / 100.0,
             support: 0.04,
             h: 0.02,
-            thickness: THICKNESS,
+            section: Section::NACA0012,
         };
         let points = f.mass_points();
         let rest = MassProperties::of(&law, &points, 0.0);
@@ -423,7 +424,7 @@ mod tests {
     #[test]
     fn the_thin_foil_separates_its_two_sides_but_not_its_wake() {
         let law = Undulation::paper(1.0, 0.083, 1.04, 1.0, 1.0);
-        let sep = ThinFoil::new(law, vec![(0.9, 1.0), (0.9, -1.0)], 0.05, THICKNESS);
+        let sep = ThinFoil::new(law, vec![(0.9, 1.0), (0.9, -1.0)], 0.05, Section::NACA0012);
         for &t in &[0.0, 1.5] {
             let h = |xi: f64| law.lateral(xi, t).h;
             let above = [-0.95, h(0.95) + 0.01];

@@ -38,7 +38,7 @@ use crate::ParameterError;
 use delfin_core::{BodyState, Boundary, Domain, ParticleSet, RigidMotion, Shape, Slip};
 use delfin_core::{SchemeKind, SchemeParameters};
 use envelope::{envelope, largest_amplitude, EnvelopeKind};
-use geometry::{naca_thickness, BoundaryKind, FoilLattice, THICKNESS};
+use geometry::{naca_thickness, BoundaryKind, FoilLattice, Section, SectionKind, THICKNESS};
 use kinematics::{ThinFoil, Undulation};
 
 /// The body wave and the tank, shared by both set-ups (lengths in L, times in T).
@@ -80,6 +80,8 @@ pub struct Foil {
     pub boundary: BoundaryKind,
     /// The foil's section: a symmetric NACA four-digit name, `00TT` ([`naca_thickness`]).
     pub naca: String,
+    /// The body's shape: the NACA section of `naca`, or the eel's.
+    pub section: SectionKind,
 }
 
 /// What the set-up builds: the scheme parameters, fluid, walls and body, box, and the foil's
@@ -124,6 +126,13 @@ impl Foil {
                 allowed: "a symmetric NACA four-digit section `00TT`, its thickness TT from 04 to 30 per cent of the chord (\"0012\" by default)",
             });
         }
+        if self.section == SectionKind::Eel && self.boundary == BoundaryKind::Fitted {
+            return Err(ParameterError {
+                field: "boundary",
+                value: "fitted".into(),
+                allowed: "lattice where section = \"eel\" (the body-fitted layers are built for the NACA sections)",
+            });
+        }
         if !matches!(self.scheme, SchemeKind::DeltaPlus | SchemeKind::DeltaSph) {
             return Err(ParameterError {
                 field: "scheme",
@@ -150,10 +159,13 @@ impl Foil {
         largest_amplitude(&self.wave().envelope)
     }
 
-    /// The section's thickness as a fraction of the chord (the NACA 0012's if the name has
-    /// not been validated).
-    pub fn thickness(&self) -> f64 {
-        naca_thickness(&self.naca).unwrap_or(THICKNESS)
+    /// The body's section (with the NACA 0012's thickness if the name has not been
+    /// validated).
+    pub fn section(&self) -> Section {
+        match self.section {
+            SectionKind::Naca => Section::Naca(naca_thickness(&self.naca).unwrap_or(THICKNESS)),
+            SectionKind::Eel => Section::Eel,
+        }
     }
 
     /// Lattice spacing.
@@ -187,7 +199,7 @@ impl Foil {
             dx,
             support: prm.support(),
             h: prm.h(),
-            thickness: self.thickness(),
+            section: self.section(),
         };
         let head = self.head();
         let (lo, hi) = ([0.0, 0.0], [self.length, self.width]);
@@ -243,7 +255,7 @@ impl Foil {
             },
         );
         let reach = prm.support() * (1.0 + prm.skin);
-        let thin = ThinFoil::new(wave, anchors, reach, self.thickness());
+        let thin = ThinFoil::new(wave, anchors, reach, self.section());
         boundary.set_separation(b, Box::new(thin));
         boundary.set_closed(b, self.closed);
         let domain = Domain {

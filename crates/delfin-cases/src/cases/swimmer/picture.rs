@@ -3,7 +3,6 @@
 //! it: its fluid white (0), its side's boundary particles red (+1, upper side) or blue (−1,
 //! lower side); the other side's particles are left out (grey); the foil's outline in black.
 
-use super::geometry::half_thickness;
 use super::{Foil, FOIL};
 use crate::case::error::CaseError;
 use delfin_core::RigidMotion;
@@ -30,14 +29,14 @@ pub fn layout(foil: &Foil, dir: &Path) -> Result<Vec<PathBuf>, CaseError> {
         let xi = i as f64 / n as f64;
         outline.push([
             head[0] - xi,
-            head[1] + half_thickness(xi, 1.0, foil.thickness()),
+            head[1] + foil.section().half_thickness(xi, 1.0),
         ]);
     }
     for i in (0..=n).rev() {
         let xi = i as f64 / n as f64;
         outline.push([
             head[0] - xi,
-            head[1] - half_thickness(xi, 1.0, foil.thickness()),
+            head[1] - foil.section().half_thickness(xi, 1.0),
         ]);
     }
     let w = 0.08;

@@ -6,7 +6,7 @@
 //! sequence as one looping animated PNG (`vorticity_animation.png`).
 
 use super::foil_index;
-use super::geometry::half_thickness;
+use super::geometry::Section;
 use super::kinematics::Undulation;
 use crate::case::error::CaseError;
 use crate::numerics::plots::{plot, vorticity_picture};
@@ -15,10 +15,9 @@ use delfin_core::Simulation;
 use delfin_plot::{field_image, Chart, ColourMap, FieldImage, LineStyle, Series};
 use std::path::{Path, PathBuf};
 
-/// The deformed foil's outline (of `thickness`, a fraction of the chord) in the world frame at
-/// the simulation's time: the upper surface
+/// The deformed foil's outline (its `section`) in the world frame at the simulation's time: the upper surface
 /// from the head to the tail and the lower back, through the body wave and the rigid motion.
-pub fn outline(sim: &Simulation<2>, wave: &Undulation, thickness: f64) -> Vec<[f64; 2]> {
+pub fn outline(sim: &Simulation<2>, wave: &Undulation, section: Section) -> Vec<[f64; 2]> {
     let Some(b) = foil_index(sim) else {
         return Vec::new();
     };
@@ -35,7 +34,7 @@ pub fn outline(sim: &Simulation<2>, wave: &Undulation, thickness: f64) -> Vec<[f
     upper
         .chain(lower)
         .map(|(xi, side)| {
-            let reference = [-xi, side * half_thickness(xi, wave.l, thickness)];
+            let reference = [-xi, side * section.half_thickness(xi, wave.l)];
             let p = wave.point(&reference, &[0.0, 0.0], sim.time()).position;
             [
                 s.centre[0] + cos * p[0] - sin * p[1],
@@ -64,12 +63,12 @@ pub fn window(
     )
 }
 
-/// Draws the vorticity around the foil (of `thickness`, a fraction of the chord) into `path`.
+/// Draws the vorticity around the foil (its `section`) into `path`.
 pub fn vorticity(
     path: &Path,
     sim: &Simulation<2>,
     wave: &Undulation,
-    thickness: f64,
+    section: Section,
     tank: ([f64; 2], [f64; 2]),
 ) -> Result<(), CaseError> {
     let title = format!("vorticity, t = {:.2} T", sim.time() / wave.period);
@@ -78,7 +77,7 @@ pub fn vorticity(
         title,
         sim,
         window(sim, wave, tank),
-        vec![outline(sim, wave, thickness)],
+        vec![outline(sim, wave, section)],
         "(1/T)",
     )
 }

@@ -10,7 +10,7 @@
 //! `series.csv`), so that the parts add up to the total.
 
 use super::fixed::SwimmerFixed;
-use super::geometry::BoundaryKind;
+use super::geometry::{BoundaryKind, SectionKind};
 use super::summary;
 use crate::case::checks::{check_range, viscous_term};
 use crate::case::error::{CaseError, ParameterError};
@@ -76,6 +76,9 @@ pub struct RigidFoil {
     /// cent of the chord, 04 to 30 (`"0012"`, the default, the paper's).
     #[serde(deserialize_with = "crate::case::names::naca::deserialize")]
     pub naca: String,
+    /// The body's shape: `naca` (the default: the section the `naca` key names) or `eel` (the
+    /// anguilliform width profile of Gazzola et al. 2011; lattice boundary particles only).
+    pub section: SectionKind,
     /// The viscous term's pair form: `monaghan` (the default) or `morris` (no lattice bias on
     /// a shear, but not invariant under a rigid rotation, which a towed foil at zero incidence
     /// does not make; docs/theory.md §4.2–4.3).
@@ -102,6 +105,7 @@ impl Default for RigidFoil {
             fixed_volume: towed.fixed_volume,
             boundary: towed.boundary,
             naca: towed.naca,
+            section: towed.section,
             viscous_term: ViscousTerm::Monaghan,
         }
     }
@@ -134,6 +138,7 @@ impl RigidFoil {
             fixed_volume: self.fixed_volume,
             boundary: self.boundary,
             naca: self.naca.clone(),
+            section: self.section,
             ftle_interval: 0.0,
             ..SwimmerFixed::default()
         }
@@ -252,7 +257,7 @@ impl Study for RigidFoil {
     fn measure(&self, _finished: &Finished, dir: &Path) -> Result<Figures, CaseError> {
         let mut figures = self.drag(dir)?;
         // the reference is the NACA 0012's: another section is measured, not compared
-        if self.naca == "0012" {
+        if self.naca == "0012" && self.section == SectionKind::Naca {
             for q in QUANTITIES {
                 let error = value(&figures, q) / reference(q) - 1.0;
                 figures.push((format!("{q}_relative_error"), error));
@@ -291,7 +296,7 @@ impl Study for RigidFoil {
                 LineStyle::Solid,
             ));
         }
-        if self.naca == "0012" {
+        if self.naca == "0012" && self.section == SectionKind::Naca {
             let r = reference("cd");
             series.push(Series::new(
                 format!("DNS, Cd = {r}"),
@@ -309,7 +314,7 @@ impl Study for RigidFoil {
             log_y: false,
         };
         plot(&out.join("cd.png"), &chart, &series)?;
-        if self.naca != "0012" {
+        if self.naca != "0012" || self.section != SectionKind::Naca {
             let note = format!(
                 "The reference is the NACA 0012's: the orders of the errors are not computed for the NACA {}.\n",
                 self.naca
