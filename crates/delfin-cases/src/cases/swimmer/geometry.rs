@@ -73,7 +73,7 @@ pub(super) const A: [f64; 5] = [0.2969, -0.1260, -0.3516, 0.2843, -0.1015];
 pub enum Section {
     /// The symmetric NACA four-digit section of this thickness (a fraction of the chord).
     Naca(f64),
-    /// The anguilliform width profile of Gazzola et al. 2011 (JCP 230:7093, §5.1; after Kern &
+    /// The anguilliform width profile of Gazzola et al. 2011 (JCP 230:7093; after Kern &
     /// Koumoutsakos 2006): a circular head of radius `w_h = 0.04 L` to `s_b = w_h`, a parabolic
     /// taper to `w_t = 0.01 L` at `s_t = 0.95 L`, and a linear tail to 0 at `L`.
     Eel,
