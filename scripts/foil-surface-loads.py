@@ -21,29 +21,13 @@ RUN_DIR holds fluid_NNNNN.vtu and foil_NNNNN.vtu (`delfin run foil` with snapsho
 Needs numpy. Reads the VTU files with its own parser (raw appended data, UInt64 headers), so
 it is independent of delfin's writer.
 """
-import re
 import sys
 
 import numpy as np
 
+from vtu import read_vtu
+
 A = [0.2969, -0.1260, -0.3516, 0.2843, -0.1015]
-
-
-def read_vtu(path):
-    data = open(path, "rb").read()
-    start = data.index(b"<AppendedData")
-    base = data.index(b"_", start) + 1
-    head = data[:start].decode()
-    arrays = {}
-    pattern = (r'<DataArray type="(\w+)" Name="(\w+)"(?: NumberOfComponents="(\d+)")?'
-               r' format="appended" offset="(\d+)"')
-    for kind, name, comps, offset in re.findall(pattern, head):
-        offset, comps = int(offset), int(comps or 1)
-        size = int(np.frombuffer(data[base + offset:base + offset + 8], dtype="<u8")[0])
-        dtype = {"Float64": "<f8", "UInt64": "<u8", "Int64": "<i8", "UInt8": "u1"}[kind]
-        a = np.frombuffer(data[base + offset + 8:base + offset + 8 + size], dtype=dtype)
-        arrays[name] = a.reshape(-1, comps) if comps > 1 else a
-    return arrays
 
 
 def half_thickness(s):

@@ -61,14 +61,7 @@ fn the_fitted_boundary_runs_stable_on_the_foil_and_both_swimmers() {
         .velocity
         .iter()
         .all(|u| u[0].is_finite() && u[1].is_finite()));
-    let mut input = delfin_cases::case::file::CaseInput::from_preset("foil");
-    let message = match input.apply_sets(&["boundary=staircase".to_string()]) {
-        Err(e) => e.to_string(),
-        Ok(()) => match delfin_cases::registry::parse(&input) {
-            Err(e) => e.to_string(),
-            Ok(_) => panic!("boundary = staircase accepted"),
-        },
-    };
+    let message = refusal("foil", &["boundary=staircase"]);
     assert!(
         message.contains("boundary") && message.contains("lattice") && message.contains("fitted"),
         "{message}"
@@ -81,30 +74,16 @@ fn the_fitted_boundary_runs_stable_on_the_foil_and_both_swimmers() {
 /// section makes a heavier free body (its mass is the fluid density times its area).
 #[test]
 fn the_naca_key_sets_the_section_and_refuses_other_names() {
-    use delfin_cases::case::file::CaseInput;
     use delfin_cases::swimmer::geometry::{area, naca_thickness};
-    let parse = |case: &str, set: &str| {
-        let mut input = CaseInput::from_preset(case);
-        input
-            .apply_sets(&[set.to_string()])
-            .map_err(|e| e.to_string())?;
-        delfin_cases::registry::parse(&input).map_err(|e| e.to_string())
-    };
     for case in ["foil", "swimmer-fixed", "swimmer"] {
         for bad in ["naca=2412", "naca=0003", "naca=0031", "naca=\"x\""] {
-            let e = match parse(case, bad) {
-                Err(e) => e,
-                Ok(c) => match c.setup() {
-                    Err(e) => e.to_string(),
-                    Ok(_) => panic!("{case}: {bad} accepted"),
-                },
-            };
+            let e = refusal(case, &[bad]);
             assert!(
                 e.contains("naca") && e.contains("00TT"),
                 "{case} {bad}: {e}"
             );
         }
-        let c = parse(case, "naca=12").unwrap_or_else(|e| panic!("{case}: {e}"));
+        let c = parsed(case, &["naca=12"]).unwrap_or_else(|e| panic!("{case}: {e}"));
         assert!(c.resolved().contains("naca = \"0012\""), "{case}");
     }
     assert_eq!(naca_thickness("0018"), Some(0.18));
@@ -112,19 +91,8 @@ fn the_naca_key_sets_the_section_and_refuses_other_names() {
         naca: "0018".into(),
         ..Default::default()
     };
-    let s = delfin_cases::Case::setup(&thick).expect("set-up");
-    let b = s
-        .boundary
-        .bodies()
-        .iter()
-        .position(|b| b.name == "foil")
-        .unwrap();
-    match &s.boundary.bodies()[b].motion {
-        delfin_core::RigidMotion::Free { mass, .. } => {
-            assert!((mass - area(1.0, 0.18)).abs() < 1e-12, "mass {mass}")
-        }
-        other => panic!("the free swimmer is {other:?}"),
-    }
+    let mass = free_mass(&thick);
+    assert!((mass - area(1.0, 0.18)).abs() < 1e-12, "mass {mass}");
 }
 
 /// The eel's section (`section = "eel"`) runs with the lattice's boundary particles, its free
@@ -132,38 +100,50 @@ fn the_naca_key_sets_the_section_and_refuses_other_names() {
 /// naming the key.
 #[test]
 fn the_eel_section_sets_the_body_and_refuses_fitted_layers() {
-    use delfin_cases::case::file::CaseInput;
     use delfin_cases::swimmer::geometry::Section;
     let eel = Swimmer {
         section: delfin_cases::swimmer::geometry::SectionKind::Eel,
         ..Default::default()
     };
-    let s = delfin_cases::Case::setup(&eel).expect("set-up");
+    let mass = free_mass(&eel);
+    assert!((mass - Section::Eel.area(1.0)).abs() < 1e-12, "mass {mass}");
+    for case in ["foil", "swimmer-fixed", "swimmer"] {
+        let e = refusal(case, &["section=eel", "boundary=fitted"]);
+        assert!(e.contains("boundary") && e.contains("eel"), "{case}: {e}");
+    }
+}
+
+/// The free swimmer's body mass as `case` sets it up.
+fn free_mass(case: &Swimmer) -> f64 {
+    let s = delfin_cases::Case::setup(case).expect("set-up");
     let b = s
         .boundary
         .bodies()
         .iter()
         .position(|b| b.name == "foil")
-        .unwrap();
+        .expect("a foil");
     match &s.boundary.bodies()[b].motion {
-        delfin_core::RigidMotion::Free { mass, .. } => {
-            assert!((mass - Section::Eel.area(1.0)).abs() < 1e-12, "mass {mass}")
-        }
+        delfin_core::RigidMotion::Free { mass, .. } => *mass,
         other => panic!("the free swimmer is {other:?}"),
     }
-    for case in ["foil", "swimmer-fixed", "swimmer"] {
-        let mut input = CaseInput::from_preset(case);
-        input
-            .apply_sets(&["section=eel".to_string(), "boundary=fitted".to_string()])
-            .unwrap();
-        let c = delfin_cases::registry::parse(&input);
-        let e = match c {
+}
+
+/// The preset `case` with `sets` applied and read, or the error that refused it.
+fn parsed(case: &str, sets: &[&str]) -> Result<Box<dyn delfin_cases::Case>, String> {
+    let mut input = delfin_cases::case::file::CaseInput::from_preset(case);
+    let sets: Vec<String> = sets.iter().map(|s| s.to_string()).collect();
+    input.apply_sets(&sets).map_err(|e| e.to_string())?;
+    delfin_cases::registry::parse(&input).map_err(|e| e.to_string())
+}
+
+/// The error that refuses the preset `case` with `sets`: where it is read, or where it is set
+/// up (the checks across keys).
+fn refusal(case: &str, sets: &[&str]) -> String {
+    match parsed(case, sets) {
+        Err(e) => e,
+        Ok(c) => match c.setup() {
             Err(e) => e.to_string(),
-            Ok(c) => match c.setup() {
-                Err(e) => e.to_string(),
-                Ok(_) => panic!("{case}: the eel with fitted layers accepted"),
-            },
-        };
-        assert!(e.contains("boundary") && e.contains("eel"), "{case}: {e}");
+            Ok(_) => panic!("{case} with {sets:?} accepted"),
+        },
     }
 }

@@ -329,6 +329,18 @@ impl FoilLattice {
 mod tests {
     use super::*;
 
+    /// A unit chord at `nx` particles per chord, support 4 Δx.
+    fn unit_lattice(nx: usize, section: Section) -> FoilLattice {
+        let dx = 1.0 / nx as f64;
+        FoilLattice {
+            chord: 1.0,
+            dx,
+            support: 4.0 * dx,
+            h: 2.0 * dx,
+            section,
+        }
+    }
+
     #[test]
     fn naca0012_thickness_and_area() {
         // maximum thickness 0.12 L near ξ = 0.3 L
@@ -372,15 +384,7 @@ mod tests {
                 );
                 assert!((a - r * b).abs() < 1e-15, "t {t} ξ {xi}");
             }
-            let nx = 100;
-            let dx = 1.0 / nx as f64;
-            let f = FoilLattice {
-                chord: 1.0,
-                dx,
-                support: 4.0 * dx,
-                h: 2.0 * dx,
-                section: Section::Naca(t),
-            };
+            let f = unit_lattice(100, Section::Naca(t));
             // the lattice area within 5 %, as for the NACA 0012 below
             let m: f64 = f.mass_points().iter().map(|p| p.1).sum();
             assert!((m - area(1.0, t)).abs() < 0.05 * area(1.0, t), "t {t}: {m}");
@@ -426,14 +430,7 @@ mod tests {
             .sum();
         assert!((quad - e.area(l)).abs() < 1e-6, "{quad} {}", e.area(l));
         // the lattice fills it (a thin body: 5 % at 200 particles per length)
-        let dx = 1.0 / 200.0;
-        let f = FoilLattice {
-            chord: 1.0,
-            dx,
-            support: 4.0 * dx,
-            h: 2.0 * dx,
-            section: e,
-        };
+        let f = unit_lattice(200, e);
         let m: f64 = f.mass_points().iter().map(|p| p.1).sum();
         assert!(
             (m - e.area(l)).abs() < 0.05 * e.area(l),
@@ -449,14 +446,7 @@ mod tests {
     #[test]
     fn the_lattice_fills_the_foil_with_its_area_at_every_resolution() {
         for nx in [30, 60, 100, 200, 400] {
-            let dx = 1.0 / nx as f64;
-            let f = FoilLattice {
-                chord: 1.0,
-                dx,
-                support: 4.0 * dx,
-                h: 2.0 * dx,
-                section: Section::NACA0012,
-            };
+            let f = unit_lattice(nx, Section::NACA0012);
             let m: f64 = f.mass_points().iter().map(|p| p.1).sum();
             assert!(
                 (m - area(1.0, THICKNESS)).abs() < 0.05 * area(1.0, THICKNESS),
