@@ -33,6 +33,7 @@ pub mod simulation;
 pub mod smoothing;
 pub mod vector;
 pub mod viscosity;
+pub mod wide;
 
 pub use boundary::{
     Body, BodyState, Boundary, GhostPoint, Loads, RigidMotion, Shape, Slip, WallModel,

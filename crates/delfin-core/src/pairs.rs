@@ -7,6 +7,7 @@ use crate::kernel::Kernel;
 use crate::lanes::F64x2;
 use crate::smoothing::Lengths;
 use crate::vector::Vector;
+use crate::wide::{Wide, MAX_GROUP, MAX_LANES};
 
 /// Geometry of one pair: `r_ij`, `r`, `W_ij` and `W'(r)/r` (so that `∇_i W_ij = f r_ij`).
 #[inline(always)]
@@ -25,16 +26,16 @@ pub(crate) fn pair_geometry<K: Kernel<D>, const D: usize>(
 /// The box's minimum-image constants in lanes, by value so the pair loops keep them in
 /// registers.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Image<const D: usize> {
+pub(crate) struct Image<const D: usize, V = F64x2> {
     periodic: [bool; D],
-    length: [F64x2; D],
-    half: [F64x2; D],
-    minus_half: [F64x2; D],
+    length: [V; D],
+    half: [V; D],
+    minus_half: [V; D],
 }
 
-impl<const D: usize> Image<D> {
+impl<const D: usize, V: Wide> Image<D, V> {
     pub(crate) fn of(domain: &Domain<D>) -> Self {
-        let z = F64x2::splat(0.0);
+        let z = V::splat(0.0);
         let mut image = Image {
             periodic: domain.periodic,
             length: [z; D],
@@ -44,9 +45,9 @@ impl<const D: usize> Image<D> {
         for k in 0..D {
             let l = domain.upper[k] - domain.lower[k];
             let half = 0.5 * l;
-            image.length[k] = F64x2::splat(l);
-            image.half[k] = F64x2::splat(half);
-            image.minus_half[k] = F64x2::splat(-half);
+            image.length[k] = V::splat(l);
+            image.half[k] = V::splat(half);
+            image.minus_half[k] = V::splat(-half);
         }
         image
     }
@@ -82,6 +83,41 @@ pub(crate) fn pair_geometry_x2<K: Kernel<D>, const D: usize, L: Lengths>(
         r2 = r2 + v * v;
     }
     let (w, f) = L::kernel::<K, D>(r2.sqrt(), h);
+    (r_ij, r2, w, f)
+}
+
+/// Geometry of one step of a group of destinations ([`crate::wide::for_each_step`]): lane
+/// `l` is the pair of destination `l / 2` (at `xi`, both lanes of each destination) and
+/// source `idx[l]`, each lane the bits [`pair_geometry_x2`] gives. A lane whose bit is set in
+/// `pad` is padding: its `r_ij` is `far` along axis 0 (beyond the support, so `W = F = 0`).
+/// `h_i` is each destination's own length.
+#[inline(always)]
+#[allow(clippy::type_complexity, clippy::too_many_arguments)]
+pub(crate) fn pair_geometry_wide<K: Kernel<D>, const D: usize, L: Lengths, V: Wide>(
+    image: &Image<D, V>,
+    xi: &[V; D],
+    x: &[Vector<D>],
+    idx: &[usize; MAX_LANES],
+    lengths: &L,
+    h_i: &[f64; MAX_GROUP],
+    pad: u8,
+    far: f64,
+) -> ([V; D], V, V, V) {
+    let mut r_ij = [V::splat(0.0); D];
+    let mut r2 = V::splat(0.0);
+    for k in 0..D {
+        let mut v = xi[k] - V::from_fn(|l| x[idx[l]][k]);
+        if image.periodic[k] {
+            v = v - v.where_greater(image.half[k], image.length[k]);
+            v = v + v.where_less(image.minus_half[k], image.length[k]);
+        }
+        if pad != 0 {
+            v = v.replaced(pad, if k == 0 { far } else { 0.0 });
+        }
+        r_ij[k] = v;
+        r2 = r2 + v * v;
+    }
+    let (w, f) = lengths.kernel_wide::<K, D, V>(r2.sqrt(), h_i, idx);
     (r_ij, r2, w, f)
 }
 

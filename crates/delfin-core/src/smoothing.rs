@@ -14,6 +14,7 @@
 
 use crate::kernel::Kernel;
 use crate::lanes::F64x2;
+use crate::wide::{Wide, MAX_GROUP, MAX_LANES};
 
 /// How a pass reads smoothing lengths (indices are source indices: fluid, then ghosts).
 pub trait Lengths: Copy + Send + Sync {
@@ -40,6 +41,15 @@ pub trait Lengths: Copy + Send + Sync {
 
     /// The kernel value and gradient factor of two pairs at distances `r`.
     fn kernel<K: Kernel<D>, const D: usize>(r: F64x2, h: Self::Pair) -> (F64x2, F64x2);
+
+    /// The kernel value and gradient factor of a group's pairs at distances `r`: lane `l` is
+    /// destination `l / 2` (of length `h_i[l / 2]`) and source `idx[l]`.
+    fn kernel_wide<K: Kernel<D>, const D: usize, V: Wide>(
+        &self,
+        r: V,
+        h_i: &[f64; MAX_GROUP],
+        idx: &[usize; MAX_LANES],
+    ) -> (V, V);
 }
 
 /// Every particle and ghost has the same smoothing length.
@@ -87,6 +97,16 @@ impl Lengths for Uniform {
     #[inline(always)]
     fn kernel<K: Kernel<D>, const D: usize>(r: F64x2, h: f64) -> (F64x2, F64x2) {
         K::value_and_factor_x2(r, h)
+    }
+
+    #[inline(always)]
+    fn kernel_wide<K: Kernel<D>, const D: usize, V: Wide>(
+        &self,
+        r: V,
+        _h_i: &[f64; MAX_GROUP],
+        _idx: &[usize; MAX_LANES],
+    ) -> (V, V) {
+        K::value_and_factor_wide(r, self.h)
     }
 }
 
@@ -141,6 +161,23 @@ impl Lengths for PerParticle<'_> {
         let (wa, fa) = K::value_and_factor(ra, ha);
         let (wb, fb) = K::value_and_factor(rb, hb);
         (F64x2::new(wa, wb), F64x2::new(fa, fb))
+    }
+
+    #[inline(always)]
+    fn kernel_wide<K: Kernel<D>, const D: usize, V: Wide>(
+        &self,
+        r: V,
+        h_i: &[f64; MAX_GROUP],
+        idx: &[usize; MAX_LANES],
+    ) -> (V, V) {
+        let r = r.to_array();
+        let (mut w, mut f) = ([0.0; MAX_LANES], [0.0; MAX_LANES]);
+        for l in 0..2 * V::GROUP {
+            // pair_lanes' (h_i + h_j)·½
+            let h = (h_i[l / 2] + self.h[idx[l]]) * 0.5;
+            (w[l], f[l]) = K::value_and_factor(r[l], h);
+        }
+        (V::from_fn(|l| w[l]), V::from_fn(|l| f[l]))
     }
 }
 

@@ -19,6 +19,7 @@ pub use wendland::WendlandC2;
 
 use crate::lanes::F64x2;
 use crate::vector::Vector;
+use crate::wide::{Wide, MAX_LANES};
 
 /// A radially symmetric smoothing kernel W(r, h) in `D` dimensions.
 pub trait Kernel<const D: usize>: Copy + Default + Send + Sync + 'static {
@@ -51,6 +52,18 @@ pub trait Kernel<const D: usize>: Copy + Default + Send + Sync + 'static {
         let (wa, fa) = Self::value_and_factor(a, h);
         let (wb, fb) = Self::value_and_factor(b, h);
         (F64x2::new(wa, wb), F64x2::new(fa, fb))
+    }
+
+    /// [`value_and_factor`](Self::value_and_factor) for every lane of a vector path, lane for
+    /// lane the same bits. The default evaluates the lanes one by one.
+    #[inline(always)]
+    fn value_and_factor_wide<V: Wide>(r: V, h: f64) -> (V, V) {
+        let r = r.to_array();
+        let (mut w, mut f) = ([0.0; MAX_LANES], [0.0; MAX_LANES]);
+        for l in 0..2 * V::GROUP {
+            (w[l], f[l]) = Self::value_and_factor(r[l], h);
+        }
+        (V::from_fn(|l| w[l]), V::from_fn(|l| f[l]))
     }
 
     /// Kernel value W(r, h).

@@ -3,6 +3,7 @@
 
 use super::{norm_for, Kernel};
 use crate::lanes::F64x2;
+use crate::wide::Wide;
 use std::f64::consts::PI;
 
 /// Quintic spline kernel with support 3h.
@@ -47,5 +48,21 @@ impl<const D: usize> Kernel<D> for QuinticSpline {
         let w = F64x2::splat(s) * (a4 * a - six * b4 * b + fifteen * c4 * c);
         let dw = F64x2::splat(-5.0 * s) * (a4 - six * b4 + fifteen * c4) / F64x2::splat(h);
         (w, dw / r.max(F64x2::splat(f64::MIN_POSITIVE)))
+    }
+
+    #[inline(always)]
+    fn value_and_factor_wide<V: Wide>(r: V, h: f64) -> (V, V) {
+        let zero = V::splat(0.0);
+        let q = r / V::splat(h);
+        let a = (V::splat(3.0) - q).max(zero);
+        let b = (V::splat(2.0) - q).max(zero);
+        let c = (V::splat(1.0) - q).max(zero);
+        let (a2, b2, c2) = (a * a, b * b, c * c);
+        let (a4, b4, c4) = (a2 * a2, b2 * b2, c2 * c2);
+        let s = <Self as Kernel<D>>::sigma(h);
+        let (six, fifteen) = (V::splat(6.0), V::splat(15.0));
+        let w = V::splat(s) * (a4 * a - six * b4 * b + fifteen * c4 * c);
+        let dw = V::splat(-5.0 * s) * (a4 - six * b4 + fifteen * c4) / V::splat(h);
+        (w, dw / r.max(V::splat(f64::MIN_POSITIVE)))
     }
 }

@@ -3,6 +3,7 @@
 
 use super::{norm_for, Kernel};
 use crate::lanes::F64x2;
+use crate::wide::Wide;
 use std::f64::consts::PI;
 
 /// Wendland C2 kernel with support 2h.
@@ -52,6 +53,20 @@ impl<const D: usize> Kernel<D> for WendlandC2 {
         (
             F64x2::splat(s) * t3 * t * (F64x2::splat(2.0) * q + F64x2::splat(1.0)),
             F64x2::splat(c) * t3,
+        )
+    }
+
+    #[inline(always)]
+    fn value_and_factor_wide<V: Wide>(r: V, h: f64) -> (V, V) {
+        let inv_h = 1.0 / h;
+        let q = r * V::splat(inv_h);
+        let t = (V::splat(1.0) - V::splat(0.5) * q).max(V::splat(0.0));
+        let t3 = t * t * t;
+        let s = <Self as Kernel<D>>::sigma(h);
+        let c = -5.0 * s * inv_h * inv_h;
+        (
+            V::splat(s) * t3 * t * (V::splat(2.0) * q + V::splat(1.0)),
+            V::splat(c) * t3,
         )
     }
 }

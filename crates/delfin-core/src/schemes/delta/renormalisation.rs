@@ -9,9 +9,12 @@ use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::lanes::F64x2;
 use crate::neighbours::NeighbourList;
-use crate::pairs::{for_each_neighbour_pair, padding_distance, pair_geometry_x2, Image};
+use crate::pairs::{padding_distance, pair_geometry_wide, Image};
 use crate::smoothing::Lengths;
 use crate::vector::{identity, inverse, mat_vec, smallest_eigenvalue_symmetric, Matrix, Vector};
+use crate::wide::{group_lists, Path, Portable, Steps, Wide, MAX_GROUP};
+#[cfg(target_arch = "x86_64")]
+use crate::wide::{Avx2, Avx512};
 use rayon::prelude::*;
 
 /// Fills `grad_rho` with ⟨∇ρ⟩_i, accumulating the tensor sum and the raw gradient in one pass
@@ -30,28 +33,23 @@ pub fn renormalised_density_gradient<K: Kernel<D>, const D: usize, L: Lengths>(
     grad_rho: &mut [Vector<D>],
     lambda: Option<&mut [f64]>,
 ) {
-    let image = Image::of(domain);
     let a = PassArrays {
         list,
         lengths,
         x,
         volume,
         rho,
+        n: grad_rho.len(),
     };
-    match lambda {
-        None => grad_rho
-            .par_iter_mut()
-            .enumerate()
-            .for_each(|(i, g_i)| *g_i = gradient_of::<K, D, L>(&a, &image, i).0),
-        Some(lambda) => grad_rho
-            .par_iter_mut()
-            .zip(lambda.par_iter_mut())
-            .enumerate()
-            .for_each(|(i, (g_i, l_i))| {
-                let (g, b) = gradient_of::<K, D, L>(&a, &image, i);
-                *g_i = g;
-                *l_i = smallest_eigenvalue_symmetric(&b);
-            }),
+    match Path::active() {
+        #[cfg(target_arch = "x86_64")]
+        Path::Avx512 => by_groups::<Avx512, D, L>(&a, domain, grad_rho, lambda, avx512::<K, D, L>),
+        #[cfg(target_arch = "x86_64")]
+        Path::Avx2 => by_groups::<Avx2, D, L>(&a, domain, grad_rho, lambda, avx2::<K, D, L>),
+        Path::Portable => {
+            by_groups::<Portable, D, L>(&a, domain, grad_rho, lambda, portable::<K, D, L>)
+        }
+        _ => by_groups::<F64x2, D, L>(&a, domain, grad_rho, lambda, baseline::<K, D, L>),
     }
 }
 
@@ -61,28 +59,112 @@ struct PassArrays<'a, const D: usize, L> {
     x: &'a [Vector<D>],
     volume: &'a [f64],
     rho: &'a [f64],
+    /// Destinations.
+    n: usize,
 }
 
-/// ⟨∇ρ⟩_i and `L_i⁻¹` of particle `i`.
-#[inline(always)]
-fn gradient_of<K: Kernel<D>, const D: usize, L: Lengths>(
+/// ⟨∇ρ⟩ and `L⁻¹` of the destinations of one group.
+type GroupResult<const D: usize> = [(Vector<D>, Matrix<D>); MAX_GROUP];
+
+/// A group's evaluation on one vector path (unsafe: it may need a CPU feature).
+type GroupFn<V, const D: usize, L> =
+    unsafe fn(&PassArrays<D, L>, &Image<D, V>, usize) -> GroupResult<D>;
+
+fn by_groups<V: Wide, const D: usize, L: Lengths>(
     a: &PassArrays<D, L>,
-    image: &Image<D>,
-    i: usize,
-) -> (Vector<D>, Matrix<D>) {
+    domain: &Domain<D>,
+    grad_rho: &mut [Vector<D>],
+    lambda: Option<&mut [f64]>,
+    group: GroupFn<V, D, L>,
+) {
+    let image = Image::<D, V>::of(domain);
+    let g = V::GROUP;
+    // SAFETY (both calls): `group` is the path Path::active chose, which this CPU runs
+    match lambda {
+        None => grad_rho.par_chunks_mut(g).enumerate().for_each(|(c, out)| {
+            let r = unsafe { group(a, &image, c * g) };
+            for (o, r) in out.iter_mut().zip(r) {
+                *o = r.0;
+            }
+        }),
+        Some(lambda) => grad_rho
+            .par_chunks_mut(g)
+            .zip(lambda.par_chunks_mut(g))
+            .enumerate()
+            .for_each(|(c, (out, l))| {
+                let r = unsafe { group(a, &image, c * g) };
+                for ((o, l), r) in out.iter_mut().zip(l.iter_mut()).zip(r) {
+                    *o = r.0;
+                    *l = smallest_eigenvalue_symmetric(&r.1);
+                }
+            }),
+    }
+}
+
+unsafe fn baseline<K: Kernel<D>, const D: usize, L: Lengths>(
+    a: &PassArrays<D, L>,
+    image: &Image<D, F64x2>,
+    first: usize,
+) -> GroupResult<D> {
+    gradients_of::<F64x2, K, D, L>(a, image, first)
+}
+
+unsafe fn portable<K: Kernel<D>, const D: usize, L: Lengths>(
+    a: &PassArrays<D, L>,
+    image: &Image<D, Portable>,
+    first: usize,
+) -> GroupResult<D> {
+    gradients_of::<Portable, K, D, L>(a, image, first)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn avx2<K: Kernel<D>, const D: usize, L: Lengths>(
+    a: &PassArrays<D, L>,
+    image: &Image<D, Avx2>,
+    first: usize,
+) -> GroupResult<D> {
+    gradients_of::<Avx2, K, D, L>(a, image, first)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn avx512<K: Kernel<D>, const D: usize, L: Lengths>(
+    a: &PassArrays<D, L>,
+    image: &Image<D, Avx512>,
+    first: usize,
+) -> GroupResult<D> {
+    gradients_of::<Avx512, K, D, L>(a, image, first)
+}
+
+/// ⟨∇ρ⟩_i and `L_i⁻¹` of the destinations `first..first + V::GROUP`.
+#[inline(always)]
+fn gradients_of<V: Wide, K: Kernel<D>, const D: usize, L: Lengths>(
+    a: &PassArrays<D, L>,
+    image: &Image<D, V>,
+    first: usize,
+) -> GroupResult<D> {
     let (x, volume, rho, lengths) = (a.x, a.volume, a.rho, a.lengths);
     let far = padding_distance::<K, D>(lengths.largest());
-    let h_i = lengths.of(i);
-    let xi = &x[i];
-    let rho_i = F64x2::splat(rho[i]);
-    let z = F64x2::splat(0.0);
+    let dest = |d: usize| (first + d).min(a.n - 1);
+    let mut h_i = [0.0; MAX_GROUP];
+    for (d, h) in h_i.iter_mut().enumerate().take(V::GROUP) {
+        *h = lengths.of(dest(d));
+    }
+    let mut xi = [V::splat(0.0); D];
+    for k in 0..D {
+        xi[k] = V::per_destination(|d| x[dest(d)][k]);
+    }
+    let rho_i = V::per_destination(|d| rho[dest(d)]);
+    let z = V::splat(0.0);
     let mut b = [[z; D]; D];
     let mut g = [z; D];
-    for_each_neighbour_pair(a.list.of(i), |ja, jb, pad| {
-        let h = lengths.pair_lanes(h_i, ja, jb);
+    let lists = group_lists::<V>(a.list, first, a.n);
+    for (idx, pad) in Steps::<V>::of(&lists) {
+        let idx = &idx;
         let (r_ij, _r2, _w, f) =
-            pair_geometry_x2::<K, D, L>(image, xi, &x[ja], &x[jb], h, pad.then_some(far));
-        let fv = f * F64x2::new(volume[ja], volume[jb]);
+            pair_geometry_wide::<K, D, L, V>(image, &xi, x, idx, &lengths, &h_i, pad, far);
+        let fv = f * V::from_fn(|l| volume[idx[l]]);
         // (r_j − r_i) ⊗ ∇_i W_ij V_j = −r_ij ⊗ (f r_ij) V_j
         let s = -fv;
         for p in 0..D {
@@ -91,13 +173,19 @@ fn gradient_of<K: Kernel<D>, const D: usize, L: Lengths>(
             }
         }
         // (ρ_j − ρ_i) ∇_i W_ij V_j
-        let t = (F64x2::new(rho[ja], rho[jb]) - rho_i) * fv;
+        let t = (V::from_fn(|l| rho[idx[l]]) - rho_i) * fv;
         for k in 0..D {
             g[k] = g[k] + t * r_ij[k];
         }
-    });
-    let b = b.map(|row| row.map(F64x2::sum));
-    let g = g.map(F64x2::sum);
-    let l = inverse(&b).unwrap_or_else(identity::<D>);
-    (mat_vec(&l, &g), b)
+    }
+    let b = b.map(|row| row.map(V::sums));
+    let g = g.map(V::sums);
+    let mut out = [([0.0; D], [[0.0; D]; D]); MAX_GROUP];
+    for (d, o) in out.iter_mut().enumerate().take(V::GROUP) {
+        let bd: Matrix<D> = std::array::from_fn(|p| std::array::from_fn(|c| b[p][c][d]));
+        let gd: Vector<D> = std::array::from_fn(|k| g[k][d]);
+        let l = inverse(&bd).unwrap_or_else(identity::<D>);
+        *o = (mat_vec(&l, &gd), bd);
+    }
+    out
 }

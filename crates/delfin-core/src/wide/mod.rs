@@ -1,0 +1,341 @@
+//! The pair loops' vector paths: one to four destination particles per register, each with
+//! the two lanes of [`crate::lanes`], so that every path sums in the same order.
+//!
+//! The logical order of a pair loop is fixed by [`crate::lanes`]: a destination's lane 0 sums
+//! its neighbours 0, 2, 4, …, lane 1 its neighbours 1, 3, 5, …, and the two are added at the
+//! end. A wider register holds more destinations, not more lanes of one: AVX2's four f64 lanes
+//! are two destinations, AVX-512's eight are four. Each lane runs the same correctly rounded
+//! IEEE operations in the same order on every path, so every path gives the same bits
+//! (`Path::Portable` is plain scalar code lane by lane, `Path::Sse2` the x86-64 baseline).
+//! A destination with fewer neighbours than the others of its register takes padding lanes,
+//! placed beyond the support, whose every term is an exact zero; a sum that starts at `+0.0`
+//! is left unchanged by adding `±0.0`, so the padding changes no bit.
+//!
+//! The path is chosen once, at start-up, by CPU feature detection ([`Path::detected`]); the
+//! environment variable `DELFIN_LANES` (`avx512`, `avx2`, `sse2` or `portable`) forces one
+//! (refused if the CPU lacks it). No FMA is used on any path: a fused multiply-add rounds once
+//! where the scalar code rounds twice.
+
+use crate::lanes::F64x2;
+use std::ops::{Add, Div, Mul, Neg, Sub};
+use std::sync::OnceLock;
+
+mod portable;
+#[cfg(target_arch = "x86_64")]
+mod x86;
+
+pub use portable::Portable;
+#[cfg(target_arch = "x86_64")]
+pub use x86::{Avx2, Avx512};
+
+#[cfg(test)]
+mod tests;
+
+/// The most lanes of any path (AVX-512: four destinations of two lanes).
+pub const MAX_LANES: usize = 8;
+
+/// The most destinations per register of any path.
+pub const MAX_GROUP: usize = MAX_LANES / 2;
+
+/// Lanes of f64 for `GROUP` destinations, two lanes each (lane `2d + e` is destination `d`'s
+/// lane `e`). Every operation is the correctly rounded IEEE operation lane by lane.
+pub trait Wide:
+    Copy
+    + Send
+    + Sync
+    + Add<Output = Self>
+    + Sub<Output = Self>
+    + Mul<Output = Self>
+    + Div<Output = Self>
+    + Neg<Output = Self>
+{
+    /// Destinations per register.
+    const GROUP: usize;
+    /// The path's name, as `run.json` and `delfin bench` give it.
+    const NAME: &'static str;
+
+    /// Every lane `a`.
+    fn splat(a: f64) -> Self;
+
+    /// Lane `l` is `f(l)`, for `l < 2 GROUP`.
+    fn from_fn(f: impl FnMut(usize) -> f64) -> Self;
+
+    /// The lanes, in the first `2 GROUP` entries (the rest zero).
+    fn to_array(self) -> [f64; MAX_LANES];
+
+    /// Lane-wise square root.
+    fn sqrt(self) -> Self;
+
+    /// Lane-wise `max(self, floor)`, a NaN in `self` giving `floor` (as `f64::max`).
+    fn max(self, floor: Self) -> Self;
+
+    /// `b` in the lanes where `self > a`, else `+0.0`.
+    fn where_greater(self, a: Self, b: Self) -> Self;
+
+    /// `b` in the lanes where `self < a`, else `+0.0`.
+    fn where_less(self, a: Self, b: Self) -> Self;
+
+    /// `b` in the lanes whose bit is set in `mask`, `self` elsewhere.
+    #[inline(always)]
+    fn replaced(self, mask: u8, b: f64) -> Self {
+        let a = self.to_array();
+        Self::from_fn(|l| if mask & (1 << l) != 0 { b } else { a[l] })
+    }
+
+    /// Destination `d`'s lanes both `f(d)`.
+    #[inline(always)]
+    fn per_destination(mut f: impl FnMut(usize) -> f64) -> Self {
+        let mut v = [0.0; MAX_GROUP];
+        for (d, v) in v.iter_mut().enumerate().take(Self::GROUP) {
+            *v = f(d);
+        }
+        Self::from_fn(|l| v[l / 2])
+    }
+
+    /// Each destination's lane 0 plus lane 1 ([`F64x2::sum`]'s order).
+    #[inline(always)]
+    fn sums(self) -> [f64; MAX_GROUP] {
+        let a = self.to_array();
+        let mut s = [0.0; MAX_GROUP];
+        for d in 0..Self::GROUP {
+            s[d] = a[2 * d] + a[2 * d + 1];
+        }
+        s
+    }
+}
+
+impl Wide for F64x2 {
+    const GROUP: usize = 1;
+    #[cfg(all(target_arch = "x86_64", not(feature = "portable-lanes")))]
+    const NAME: &'static str = "sse2";
+    #[cfg(any(not(target_arch = "x86_64"), feature = "portable-lanes"))]
+    const NAME: &'static str = "portable";
+
+    #[inline(always)]
+    fn splat(a: f64) -> Self {
+        F64x2::splat(a)
+    }
+
+    #[inline(always)]
+    fn from_fn(mut f: impl FnMut(usize) -> f64) -> Self {
+        let a = f(0);
+        F64x2::new(a, f(1))
+    }
+
+    #[inline(always)]
+    fn to_array(self) -> [f64; MAX_LANES] {
+        let [a, b] = F64x2::to_array(self);
+        [a, b, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0]
+    }
+
+    #[inline(always)]
+    fn sqrt(self) -> Self {
+        F64x2::sqrt(self)
+    }
+
+    #[inline(always)]
+    fn max(self, floor: Self) -> Self {
+        F64x2::max(self, floor)
+    }
+
+    #[inline(always)]
+    fn where_greater(self, a: Self, b: Self) -> Self {
+        F64x2::where_greater(self, a, b)
+    }
+
+    #[inline(always)]
+    fn where_less(self, a: Self, b: Self) -> Self {
+        F64x2::where_less(self, a, b)
+    }
+
+    #[inline(always)]
+    fn sums(self) -> [f64; MAX_GROUP] {
+        [self.sum(), 0.0, 0.0, 0.0]
+    }
+}
+
+/// A vector path of the pair loops.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Path {
+    /// Plain scalar code, lane by lane (one destination at a time).
+    Portable,
+    /// SSE2, the x86-64 baseline: one destination per 128-bit register.
+    Sse2,
+    /// AVX2 (AVX's 256-bit registers): two destinations per register.
+    Avx2,
+    /// AVX-512F: four destinations per 512-bit register.
+    Avx512,
+}
+
+impl Path {
+    /// Every path, narrowest first.
+    pub const ALL: [Path; 4] = [Path::Portable, Path::Sse2, Path::Avx2, Path::Avx512];
+
+    /// The path's name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Path::Portable => "portable",
+            Path::Sse2 => "sse2",
+            Path::Avx2 => "avx2",
+            Path::Avx512 => "avx512",
+        }
+    }
+
+    /// The path named `name`.
+    pub fn from_name(name: &str) -> Option<Path> {
+        Path::ALL.into_iter().find(|p| p.name() == name)
+    }
+
+    /// Whether this CPU (and this build) can run the path.
+    pub fn available(self) -> bool {
+        match self {
+            Path::Portable => true,
+            #[cfg(all(target_arch = "x86_64", not(feature = "portable-lanes")))]
+            Path::Sse2 => true,
+            #[cfg(all(target_arch = "x86_64", not(feature = "portable-lanes")))]
+            Path::Avx2 => std::arch::is_x86_feature_detected!("avx2"),
+            #[cfg(all(target_arch = "x86_64", not(feature = "portable-lanes")))]
+            Path::Avx512 => std::arch::is_x86_feature_detected!("avx512f"),
+            #[allow(unreachable_patterns)]
+            _ => false,
+        }
+    }
+
+    /// The widest path this CPU runs.
+    pub fn detected() -> Path {
+        Path::ALL
+            .into_iter()
+            .rev()
+            .find(|p| p.available())
+            .unwrap_or(Path::Portable)
+    }
+
+    /// The path the pair loops take: `DELFIN_LANES` if set (an error if unknown or not
+    /// available here), else [`Path::detected`]. Chosen once per process.
+    pub fn active() -> Path {
+        *ACTIVE.get_or_init(|| match Path::from_environment() {
+            Ok(p) => p,
+            Err(e) => {
+                eprintln!("delfin: {e}; using {}", Path::detected().name());
+                Path::detected()
+            }
+        })
+    }
+
+    /// `DELFIN_LANES` read and checked, or the detected path when it is unset.
+    pub fn from_environment() -> Result<Path, String> {
+        match std::env::var("DELFIN_LANES") {
+            Err(_) => Ok(Path::detected()),
+            Ok(name) => {
+                let all = Path::ALL.map(Path::name).join(", ");
+                let p = Path::from_name(name.trim()).ok_or_else(|| {
+                    format!("DELFIN_LANES = {name:?} is not a vector path (allowed: {all})")
+                })?;
+                if p.available() {
+                    Ok(p)
+                } else {
+                    Err(format!(
+                        "DELFIN_LANES = {name:?}: this CPU or build cannot run it (it runs: {})",
+                        Path::ALL
+                            .into_iter()
+                            .filter(|p| p.available())
+                            .map(Path::name)
+                            .collect::<Vec<_>>()
+                            .join(", ")
+                    ))
+                }
+            }
+        }
+    }
+}
+
+static ACTIVE: OnceLock<Path> = OnceLock::new();
+
+/// The steps of a group of up to `V::GROUP` destinations' neighbour lists, two neighbours of
+/// each destination per step, in list order: lane `2d + e` of step `s` is neighbour `2s + e`
+/// of destination `d`. A lane beyond its destination's list (an odd last neighbour, a shorter
+/// list, or a destination missing from a short last group) is padding: its bit is set in the
+/// step's mask and its index is `0`. An iterator rather than a visitor, so that the pair loop's
+/// body is compiled in the vector path's own function (a closure would not be, and could not
+/// inline the path's instructions).
+pub(crate) struct Steps<'a, V> {
+    lists: &'a [&'a [u32]; MAX_GROUP],
+    s: usize,
+    full: usize,
+    steps: usize,
+    idx: [usize; MAX_LANES],
+    _path: std::marker::PhantomData<V>,
+}
+
+impl<'a, V: Wide> Steps<'a, V> {
+    /// The steps of `lists` (the first `V::GROUP` of them).
+    #[inline(always)]
+    pub(crate) fn of(lists: &'a [&'a [u32]; MAX_GROUP]) -> Self {
+        let mut full = usize::MAX;
+        let mut steps = 0;
+        for list in &lists[..V::GROUP] {
+            full = full.min(list.len() / 2);
+            steps = steps.max(list.len().div_ceil(2));
+        }
+        Steps {
+            lists,
+            s: 0,
+            full,
+            steps,
+            idx: [0; MAX_LANES],
+            _path: std::marker::PhantomData,
+        }
+    }
+}
+
+impl<V: Wide> Iterator for Steps<'_, V> {
+    type Item = ([usize; MAX_LANES], u8);
+
+    #[inline(always)]
+    fn next(&mut self) -> Option<Self::Item> {
+        let s = self.s;
+        if s < self.full {
+            for d in 0..V::GROUP {
+                let pair = &self.lists[d][2 * s..2 * s + 2];
+                self.idx[2 * d] = pair[0] as usize;
+                self.idx[2 * d + 1] = pair[1] as usize;
+            }
+            self.s += 1;
+            return Some((self.idx, 0));
+        }
+        if s >= self.steps {
+            return None;
+        }
+        let mut pad = 0u8;
+        for d in 0..V::GROUP {
+            for e in 0..2 {
+                let l = 2 * d + e;
+                match self.lists[d].get(2 * s + e) {
+                    Some(&j) => self.idx[l] = j as usize,
+                    None => {
+                        self.idx[l] = 0;
+                        pad |= 1 << l;
+                    }
+                }
+            }
+        }
+        self.s += 1;
+        Some((self.idx, pad))
+    }
+}
+
+/// The neighbour lists of destinations `first..first + V::GROUP` (empty past `n`).
+#[inline(always)]
+pub(crate) fn group_lists<V: Wide>(
+    list: &crate::neighbours::NeighbourList,
+    first: usize,
+    n: usize,
+) -> [&[u32]; MAX_GROUP] {
+    let mut lists: [&[u32]; MAX_GROUP] = [&[]; MAX_GROUP];
+    for (d, l) in lists.iter_mut().enumerate().take(V::GROUP) {
+        if first + d < n {
+            *l = list.of(first + d);
+        }
+    }
+    lists
+}
