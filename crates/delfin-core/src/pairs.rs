@@ -7,7 +7,7 @@ use crate::kernel::Kernel;
 use crate::lanes::F64x2;
 use crate::smoothing::Lengths;
 use crate::vector::Vector;
-use crate::wide::{Wide, MAX_GROUP, MAX_LANES};
+use crate::wide::{Lanes, Source, Wide, MAX_GROUP};
 
 /// Geometry of one pair: `r_ij`, `r`, `W_ij` and `W'(r)/r` (so that `∇_i W_ij = f r_ij`).
 #[inline(always)]
@@ -88,7 +88,7 @@ pub(crate) fn pair_geometry_x2<K: Kernel<D>, const D: usize, L: Lengths>(
 
 /// Geometry of one step of a group of destinations ([`crate::wide::for_each_step`]): lane
 /// `l` is the pair of destination `l / 2` (at `xi`, both lanes of each destination) and
-/// source `idx[l]`, each lane the bits [`pair_geometry_x2`] gives. A lane whose bit is set in
+/// source `lanes.idx[l]`, each lane the bits [`pair_geometry_x2`] gives. A lane whose bit is set in
 /// `pad` is padding: its `r_ij` is `far` along axis 0 (beyond the support, so `W = F = 0`).
 /// `h_i` is each destination's own length.
 #[inline(always)]
@@ -96,8 +96,8 @@ pub(crate) fn pair_geometry_x2<K: Kernel<D>, const D: usize, L: Lengths>(
 pub(crate) fn pair_geometry_wide<K: Kernel<D>, const D: usize, L: Lengths, V: Wide>(
     image: &Image<D, V>,
     xi: &[V; D],
-    x: &[Vector<D>],
-    idx: &[usize; MAX_LANES],
+    x: &Source<Vector<D>>,
+    lanes: &Lanes<V>,
     lengths: &L,
     h_i: &[f64; MAX_GROUP],
     pad: u8,
@@ -106,7 +106,7 @@ pub(crate) fn pair_geometry_wide<K: Kernel<D>, const D: usize, L: Lengths, V: Wi
     let mut r_ij = [V::splat(0.0); D];
     let mut r2 = V::splat(0.0);
     for k in 0..D {
-        let mut v = xi[k] - V::from_fn(|l| x[idx[l]][k]);
+        let mut v = xi[k] - x.at(lanes, k);
         if image.periodic[k] {
             v = v - v.where_greater(image.half[k], image.length[k]);
             v = v + v.where_less(image.minus_half[k], image.length[k]);
@@ -117,7 +117,7 @@ pub(crate) fn pair_geometry_wide<K: Kernel<D>, const D: usize, L: Lengths, V: Wi
         r_ij[k] = v;
         r2 = r2 + v * v;
     }
-    let (w, f) = lengths.kernel_wide::<K, D, V>(r2.sqrt(), h_i, idx);
+    let (w, f) = lengths.kernel_wide::<K, D, V>(r2.sqrt(), h_i, &lanes.idx);
     (r_ij, r2, w, f)
 }
 

@@ -82,6 +82,18 @@ pub trait Wide:
         Self::from_fn(|l| if mask & (1 << l) != 0 { b } else { a[l] })
     }
 
+    /// Source indices in the form [`gather`](Self::gather) reads.
+    type Index: Copy;
+
+    /// The indices `idx[l] · stride` of every lane.
+    fn index(idx: &[usize; MAX_LANES], stride: usize) -> Self::Index;
+
+    /// Lane `l` is `*base.add(ix[l])`.
+    ///
+    /// # Safety
+    /// Every lane's address must be in bounds of one allocation and aligned for f64.
+    unsafe fn gather(base: *const f64, ix: Self::Index) -> Self;
+
     /// Destination `d`'s lanes both `f(d)`.
     #[inline(always)]
     fn per_destination(mut f: impl FnMut(usize) -> f64) -> Self {
@@ -106,6 +118,18 @@ pub trait Wide:
 
 impl Wide for F64x2 {
     const GROUP: usize = 1;
+    type Index = [usize; 2];
+
+    #[inline(always)]
+    fn index(idx: &[usize; MAX_LANES], stride: usize) -> [usize; 2] {
+        [idx[0] * stride, idx[1] * stride]
+    }
+
+    #[inline(always)]
+    unsafe fn gather(base: *const f64, ix: [usize; 2]) -> Self {
+        unsafe { F64x2::new(*base.add(ix[0]), *base.add(ix[1])) }
+    }
+
     #[cfg(all(target_arch = "x86_64", not(feature = "portable-lanes")))]
     const NAME: &'static str = "sse2";
     #[cfg(any(not(target_arch = "x86_64"), feature = "portable-lanes"))]
@@ -251,14 +275,75 @@ impl Path {
 
 static ACTIVE: OnceLock<Path> = OnceLock::new();
 
+impl Path {
+    /// Destinations per register.
+    pub fn group(self) -> usize {
+        match self {
+            Path::Portable | Path::Sse2 => 1,
+            Path::Avx2 => 2,
+            Path::Avx512 => 4,
+        }
+    }
+}
+
+/// A pair pass evaluated a group of destinations at a time, on any vector path.
+pub(crate) trait GroupPass: Sync {
+    /// What the pass gives per destination.
+    type Out: Copy;
+
+    /// The results of destinations `first..first + V::GROUP` (those past the last destination
+    /// are ignored). Written `#[inline(always)]`, so that it is compiled into each path's
+    /// function with that path's instructions.
+    fn group<V: Wide>(&self, first: usize) -> [Self::Out; MAX_GROUP];
+}
+
+/// Runs `pass` over `chunks`, the pass's outputs split into chunks of [`Path::group`]
+/// destinations of the [`Path::active`] path (chunk `c` holds destinations `c g..`), and hands
+/// each chunk and its results to `write`, in parallel.
+pub(crate) fn by_groups<P, I>(pass: &P, chunks: I, write: impl Fn(I::Item, &[P::Out]) + Sync + Send)
+where
+    P: GroupPass,
+    I: rayon::iter::IndexedParallelIterator,
+{
+    use rayon::iter::ParallelIterator;
+    let path = Path::active();
+    let g = path.group();
+    chunks.enumerate().for_each(|(c, item)| {
+        let first = c * g;
+        // SAFETY: Path::active only gives a path this CPU runs
+        let r = match path {
+            #[cfg(target_arch = "x86_64")]
+            Path::Avx512 => unsafe { on_avx512(pass, first) },
+            #[cfg(target_arch = "x86_64")]
+            Path::Avx2 => unsafe { on_avx2(pass, first) },
+            Path::Portable => pass.group::<Portable>(first),
+            _ => pass.group::<F64x2>(first),
+        };
+        write(item, &r[..g]);
+    });
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn on_avx2<P: GroupPass>(pass: &P, first: usize) -> [P::Out; MAX_GROUP] {
+    pass.group::<Avx2>(first)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn on_avx512<P: GroupPass>(pass: &P, first: usize) -> [P::Out; MAX_GROUP] {
+    pass.group::<Avx512>(first)
+}
+
 /// The steps of a group of up to `V::GROUP` destinations' neighbour lists, two neighbours of
 /// each destination per step, in list order: lane `2d + e` of step `s` is neighbour `2s + e`
 /// of destination `d`. A lane beyond its destination's list (an odd last neighbour, a shorter
 /// list, or a destination missing from a short last group) is padding: its bit is set in the
 /// step's mask and its index is `0`. An iterator rather than a visitor, so that the pair loop's
 /// body is compiled in the vector path's own function (a closure would not be, and could not
-/// inline the path's instructions).
-pub(crate) struct Steps<'a, V> {
+/// inline the path's instructions). Every index is checked once against the number of sources,
+/// so that [`Source`] gathers without a bounds check per lane.
+pub(crate) struct Steps<'a, V, const D: usize> {
     lists: &'a [&'a [u32]; MAX_GROUP],
     s: usize,
     full: usize,
@@ -267,16 +352,34 @@ pub(crate) struct Steps<'a, V> {
     _path: std::marker::PhantomData<V>,
 }
 
-impl<'a, V: Wide> Steps<'a, V> {
-    /// The steps of `lists` (the first `V::GROUP` of them).
+/// One step's source indices, each below the bound its [`Steps`] was checked against.
+#[derive(Clone, Copy)]
+pub(crate) struct Lanes<V: Wide> {
+    /// The indices.
+    pub(crate) idx: [usize; MAX_LANES],
+    /// For arrays of f64.
+    plain: V::Index,
+    /// For arrays of `[f64; D]`.
+    strided: V::Index,
+}
+
+impl<'a, V: Wide, const D: usize> Steps<'a, V, D> {
+    /// The steps of `lists` (the first `V::GROUP` of them), whose every entry must be below
+    /// `sources` (panics otherwise).
     #[inline(always)]
-    pub(crate) fn of(lists: &'a [&'a [u32]; MAX_GROUP]) -> Self {
+    pub(crate) fn of(lists: &'a [&'a [u32]; MAX_GROUP], sources: usize) -> Self {
         let mut full = usize::MAX;
         let mut steps = 0;
+        let mut largest = 0;
         for list in &lists[..V::GROUP] {
             full = full.min(list.len() / 2);
             steps = steps.max(list.len().div_ceil(2));
+            largest = list.iter().fold(largest, |m, &j| m.max(j));
         }
+        assert!(
+            steps == 0 || (largest as usize) < sources,
+            "a neighbour index past the sources"
+        );
         Steps {
             lists,
             s: 0,
@@ -286,10 +389,19 @@ impl<'a, V: Wide> Steps<'a, V> {
             _path: std::marker::PhantomData,
         }
     }
+
+    #[inline(always)]
+    fn lanes(&self) -> Lanes<V> {
+        Lanes {
+            idx: self.idx,
+            plain: V::index(&self.idx, 1),
+            strided: V::index(&self.idx, D),
+        }
+    }
 }
 
-impl<V: Wide> Iterator for Steps<'_, V> {
-    type Item = ([usize; MAX_LANES], u8);
+impl<V: Wide, const D: usize> Iterator for Steps<'_, V, D> {
+    type Item = (Lanes<V>, u8);
 
     #[inline(always)]
     fn next(&mut self) -> Option<Self::Item> {
@@ -301,7 +413,7 @@ impl<V: Wide> Iterator for Steps<'_, V> {
                 self.idx[2 * d + 1] = pair[1] as usize;
             }
             self.s += 1;
-            return Some((self.idx, 0));
+            return Some((self.lanes(), 0));
         }
         if s >= self.steps {
             return None;
@@ -320,7 +432,44 @@ impl<V: Wide> Iterator for Steps<'_, V> {
             }
         }
         self.s += 1;
-        Some((self.idx, pad))
+        Some((self.lanes(), pad))
+    }
+}
+
+/// A source array at least as long as the sources a [`Steps`] was checked against, read
+/// lane by lane at a step's indices.
+#[derive(Clone, Copy)]
+pub(crate) struct Source<'a, T>(&'a [T]);
+
+impl<'a, T> Source<'a, T> {
+    /// `a`, which must hold at least `sources` entries (panics otherwise).
+    #[inline(always)]
+    pub(crate) fn new(a: &'a [T], sources: usize) -> Self {
+        assert!(
+            a.len() >= sources,
+            "a source array shorter than the sources"
+        );
+        Source(a)
+    }
+}
+
+impl Source<'_, f64> {
+    /// Lane `l` is `a[idx[l]]`.
+    #[inline(always)]
+    pub(crate) fn at<V: Wide>(&self, lanes: &Lanes<V>) -> V {
+        // SAFETY: every index is below the sources (Steps::of), which `a` holds (Source::new)
+        unsafe { V::gather(self.0.as_ptr(), lanes.plain) }
+    }
+}
+
+impl<const D: usize> Source<'_, [f64; D]> {
+    /// Lane `l` is `a[idx[l]][k]`, for `k < D`.
+    #[inline(always)]
+    pub(crate) fn at<V: Wide>(&self, lanes: &Lanes<V>, k: usize) -> V {
+        assert!(k < D);
+        // SAFETY: as above; `[f64; D]` has no padding, so entry j's component k is f64 number
+        // j·D + k of the array
+        unsafe { V::gather(self.0.as_ptr().cast::<f64>().add(k), lanes.strided) }
     }
 }
 

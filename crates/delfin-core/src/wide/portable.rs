@@ -17,6 +17,17 @@ impl Portable {
 impl Wide for Portable {
     const GROUP: usize = 1;
     const NAME: &'static str = "portable";
+    type Index = [usize; 2];
+
+    #[inline(always)]
+    fn index(idx: &[usize; MAX_LANES], stride: usize) -> [usize; 2] {
+        [idx[0] * stride, idx[1] * stride]
+    }
+
+    #[inline(always)]
+    unsafe fn gather(base: *const f64, ix: [usize; 2]) -> Self {
+        unsafe { Portable([*base.add(ix[0]), *base.add(ix[1])]) }
+    }
 
     #[inline(always)]
     fn splat(a: f64) -> Self {

@@ -132,7 +132,8 @@ fn check_steps<V: Wide>() {
         }
         let mut seen = vec![Vec::new(); V::GROUP];
         let mut steps = 0;
-        for (idx, pad) in Steps::<V>::of(&group) {
+        for (lanes, pad) in Steps::<V, 2>::of(&group, 41) {
+            let idx = lanes.idx;
             for l in 0..2 * V::GROUP {
                 let (d, e) = (l / 2, l % 2);
                 match group[d].get(2 * steps + e) {
@@ -165,6 +166,31 @@ fn steps_cover_each_list_in_order() {
     {
         check_steps::<Avx2>();
         check_steps::<Avx512>();
+    }
+}
+
+#[test]
+#[should_panic(expected = "a neighbour index past the sources")]
+fn steps_refuse_an_index_past_the_sources() {
+    let list = [3u32, 7, 12];
+    let group: [&[u32]; MAX_GROUP] = [&list, &[], &[], &[]];
+    let _ = Steps::<F64x2, 2>::of(&group, 12);
+}
+
+#[test]
+fn sources_gather_each_lane() {
+    let a: Vec<f64> = (0..20).map(|j| j as f64 * 0.5).collect();
+    let v: Vec<[f64; 2]> = (0..20).map(|j| [j as f64, -(j as f64)]).collect();
+    let list = [4u32, 9, 17];
+    let group: [&[u32]; MAX_GROUP] = [&list, &list, &list, &list];
+    let (sa, sv) = (Source::new(&a, 20), Source::new(&v, 20));
+    for (lanes, _) in Steps::<Portable, 2>::of(&group, 20) {
+        let g = sa.at::<Portable>(&lanes).to_array();
+        let gv = sv.at::<Portable>(&lanes, 1).to_array();
+        for l in 0..2 {
+            assert_eq!(g[l], a[lanes.idx[l]]);
+            assert_eq!(gv[l], v[lanes.idx[l]][1]);
+        }
     }
 }
 

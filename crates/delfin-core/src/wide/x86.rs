@@ -26,6 +26,18 @@ unsafe impl Sync for Avx512 {}
 impl Wide for Avx2 {
     const GROUP: usize = 2;
     const NAME: &'static str = "avx2";
+    type Index = [usize; 4];
+
+    #[inline(always)]
+    fn index(idx: &[usize; MAX_LANES], stride: usize) -> [usize; 4] {
+        std::array::from_fn(|l| idx[l] * stride)
+    }
+
+    #[inline(always)]
+    unsafe fn gather(base: *const f64, ix: [usize; 4]) -> Self {
+        // scalar loads and inserts: faster here than vgatherqpd (measured, docs/performance.md)
+        unsafe { Self::from_fn(|l| *base.add(ix[l])) }
+    }
 
     #[inline(always)]
     fn splat(a: f64) -> Self {
@@ -110,6 +122,18 @@ impl Neg for Avx2 {
 impl Wide for Avx512 {
     const GROUP: usize = 4;
     const NAME: &'static str = "avx512";
+    type Index = [usize; 8];
+
+    #[inline(always)]
+    fn index(idx: &[usize; MAX_LANES], stride: usize) -> [usize; 8] {
+        std::array::from_fn(|l| idx[l] * stride)
+    }
+
+    #[inline(always)]
+    unsafe fn gather(base: *const f64, ix: [usize; 8]) -> Self {
+        // scalar loads and inserts: faster here than vgatherqpd (measured, docs/performance.md)
+        unsafe { Self::from_fn(|l| *base.add(ix[l])) }
+    }
 
     #[inline(always)]
     fn splat(a: f64) -> Self {

@@ -25,13 +25,14 @@
 
 use crate::domain::Domain;
 use crate::kernel::Kernel;
-use crate::lanes::F64x2;
 use crate::neighbours::NeighbourList;
-use crate::pairs::{for_each_neighbour_pair, padding_distance, pair_geometry_x2, Image};
+use crate::pairs::{padding_distance, pair_geometry_wide, Image};
 use crate::smoothing::Lengths;
 use crate::vector::Vector;
 use crate::viscosity::{correction_at, Correction, Viscosity};
+use crate::wide::{by_groups, group_lists, GroupPass, Path, Source, Steps, Wide, MAX_GROUP};
 use rayon::prelude::*;
+use std::marker::PhantomData;
 
 /// Inputs of the rates pass.
 pub struct RateInputs<'a, const D: usize, L> {
@@ -135,155 +136,251 @@ fn rates_with<
         diffusive_du,
         diffusive_drho,
     } = out;
-    let image = Image::of(inp.domain);
+    let pass = RatesPass::<K, D, DIFFUSE, SHIFT, FORM, L> {
+        inp,
+        shift,
+        n: du.len(),
+        _kernel: PhantomData,
+    };
+    let g = Path::active().group();
+    let chunks = du.par_chunks_mut(g).zip(drho.par_chunks_mut(g)).zip(
+        diffusive_du
+            .par_chunks_mut(g)
+            .zip(diffusive_drho.par_chunks_mut(g)),
+    );
+    by_groups(&pass, chunks, |((du, drho), (ddu, ddrho)), r| {
+        for (d, r) in r.iter().enumerate().take(du.len()) {
+            du[d] = r.du;
+            drho[d] = r.drho;
+            if DIFFUSE {
+                ddu[d] = r.diffusive_du;
+                ddrho[d] = r.diffusive_drho;
+            }
+        }
+    });
+}
+
+/// The rates pass over `n` destinations.
+struct RatesPass<
+    'a,
+    'b,
+    K,
+    const D: usize,
+    const DIFFUSE: bool,
+    const SHIFT: bool,
+    const FORM: u8,
+    L,
+> {
+    inp: &'a RateInputs<'b, D, L>,
+    shift: &'a [Vector<D>],
+    n: usize,
+    _kernel: PhantomData<K>,
+}
+
+/// One destination's rates.
+#[derive(Clone, Copy)]
+struct Rates<const D: usize> {
+    du: Vector<D>,
+    drho: f64,
+    diffusive_du: Vector<D>,
+    diffusive_drho: f64,
+}
+
+impl<K: Kernel<D>, const D: usize, const DIFFUSE: bool, const SHIFT: bool, const FORM: u8, L>
+    GroupPass for RatesPass<'_, '_, K, D, DIFFUSE, SHIFT, FORM, L>
+where
+    L: Lengths,
+{
+    type Out = Rates<D>;
+
+    #[inline(always)]
+    fn group<V: Wide>(&self, first: usize) -> [Rates<D>; MAX_GROUP] {
+        rates_of::<V, K, D, DIFFUSE, SHIFT, FORM, L>(self, &Image::of(self.inp.domain), first)
+    }
+}
+
+/// The rates of destinations `first..first + V::GROUP`.
+#[inline(always)]
+fn rates_of<
+    V: Wide,
+    K: Kernel<D>,
+    const D: usize,
+    const DIFFUSE: bool,
+    const SHIFT: bool,
+    const FORM: u8,
+    L: Lengths,
+>(
+    pass: &RatesPass<K, D, DIFFUSE, SHIFT, FORM, L>,
+    image: &Image<D, V>,
+    first: usize,
+) -> [Rates<D>; MAX_GROUP] {
+    let (inp, shift, n) = (pass.inp, pass.shift, pass.n);
     let lengths = inp.lengths;
     let far = padding_distance::<K, D>(lengths.largest());
-    du.par_iter_mut()
-        .zip(drho.par_iter_mut())
-        .zip(
-            diffusive_du
-                .par_iter_mut()
-                .zip(diffusive_drho.par_iter_mut()),
-        )
-        .enumerate()
-        .for_each(|(i, ((du_i, drho_i), (ddu_i, ddrho_i)))| {
-            let xi = &inp.x[i];
-            let h_i = lengths.of(i);
-            let rho_i = F64x2::splat(inp.rho[i]);
-            let p_i = inp.p[i];
-            let mut ui = [F64x2::splat(0.0); D];
-            let mut gi = [F64x2::splat(0.0); D];
-            let mut si = [F64x2::splat(0.0); D];
+    let dest = |d: usize| (first + d).min(n - 1);
+    let mut h_i = [0.0; MAX_GROUP];
+    for (d, h) in h_i.iter_mut().enumerate().take(V::GROUP) {
+        *h = lengths.of(dest(d));
+    }
+    let z = V::splat(0.0);
+    let rho_i = V::per_destination(|d| inp.rho[dest(d)]);
+    let mut xi = [z; D];
+    let mut ui = [z; D];
+    let mut gi = [z; D];
+    let mut si = [z; D];
+    for k in 0..D {
+        xi[k] = V::per_destination(|d| inp.x[dest(d)][k]);
+        ui[k] = V::per_destination(|d| inp.u[dest(d)][k]);
+        gi[k] = V::per_destination(|d| inp.grad_rho[dest(d)][k]);
+        if SHIFT {
+            si[k] = V::per_destination(|d| shift[dest(d)][k]);
+        }
+    }
+    let inv_rho_i = V::per_destination(|d| 1.0 / inp.rho[dest(d)]);
+    // TIC sign of p_i, hoisted out of the pair loop
+    // (off in the free-surface region, λ_i ≤ INTERIOR_LAMBDA, where there is one)
+    let p_i_term = V::per_destination(|d| {
+        let i = dest(d);
+        let p_i = inp.p[i];
+        let surface = inp
+            .lambda
+            .is_some_and(|l| l[i] <= super::surface::INTERIOR_LAMBDA);
+        let tic = inp.tic && !surface;
+        if tic && p_i < 0.0 {
+            -p_i
+        } else {
+            p_i
+        }
+    });
+    let mut divergence = z;
+    let mut pressure = [z; D];
+    let mut diffusion = z;
+    let mut viscous = [z; D];
+    let mut transport = [z; D];
+    let lists = group_lists::<V>(inp.list, first, n);
+    let sources = inp.x.len();
+    let (xs, us, rhos, ps, vols) = (
+        Source::new(inp.x, sources),
+        Source::new(inp.u, sources),
+        Source::new(inp.rho, sources),
+        Source::new(inp.p, sources),
+        Source::new(inp.volume, sources),
+    );
+    let shifts = SHIFT.then(|| Source::new(shift, sources));
+    let grads = (DIFFUSE && inp.rdgc).then(|| Source::new(inp.grad_rho, sources));
+    for (lanes, pad) in Steps::<V, D>::of(&lists, sources) {
+        let idx = &lanes;
+        let (r_ij, r2, _w, f) =
+            pair_geometry_wide::<K, D, L, V>(image, &xi, &xs, idx, &lengths, &h_i, pad, far);
+        let fv = f * vols.at(idx);
+        // u_ji and u_ji·r_ij
+        let mut u_ji = [z; D];
+        let mut u_dot_r = z;
+        for k in 0..D {
+            u_ji[k] = us.at(idx, k) - ui[k];
+            u_dot_r = u_dot_r + u_ji[k] * r_ij[k];
+        }
+        divergence = divergence + fv * u_dot_r;
+        if SHIFT {
+            // continuity: [−2δu_i + (1 − ρ_j/ρ_i) δu_j]·r_ij beside u_ji·r_ij;
+            // momentum: u_i (2δu_i − δu_j)·r_ij + u_j (δu_j·r_ij)
+            let rho_ratio = rhos.at(idx) * inv_rho_i;
+            let (mut si_r, mut sj_r) = (z, z);
+            let mut uj = [z; D];
             for k in 0..D {
-                ui[k] = F64x2::splat(inp.u[i][k]);
-                gi[k] = F64x2::splat(inp.grad_rho[i][k]);
-                if SHIFT {
-                    si[k] = F64x2::splat(shift[i][k]);
-                }
+                let sj = shifts.as_ref().expect("shifts").at(idx, k);
+                si_r = si_r + si[k] * r_ij[k];
+                sj_r = sj_r + sj * r_ij[k];
+                uj[k] = us.at(idx, k);
             }
-            let inv_rho_i = F64x2::splat(1.0 / inp.rho[i]);
-            // TIC sign of p_i, hoisted out of the pair loop
-            // (off in the free-surface region, λ_i ≤ INTERIOR_LAMBDA, where there is one)
-            let surface = inp
-                .lambda
-                .is_some_and(|l| l[i] <= super::surface::INTERIOR_LAMBDA);
-            let tic = inp.tic && !surface;
-            let p_i_term = F64x2::splat(if tic && p_i < 0.0 { -p_i } else { p_i });
-            let z = F64x2::splat(0.0);
-            let mut divergence = z;
-            let mut pressure = [z; D];
-            let mut diffusion = z;
-            let mut viscous = [z; D];
-            let mut transport = [z; D];
-            for_each_neighbour_pair(inp.list.of(i), |a, b, pad| {
-                let (r_ij, r2, _w, f) = pair_geometry_x2::<K, D, L>(
-                    &image,
-                    xi,
-                    &inp.x[a],
-                    &inp.x[b],
-                    lengths.pair_lanes(h_i, a, b),
-                    pad.then_some(far),
-                );
-                let fv = f * F64x2::new(inp.volume[a], inp.volume[b]);
-                // u_ji and u_ji·r_ij
-                let mut u_ji = [z; D];
-                let mut u_dot_r = z;
-                for k in 0..D {
-                    u_ji[k] = F64x2::new(inp.u[a][k], inp.u[b][k]) - ui[k];
-                    u_dot_r = u_dot_r + u_ji[k] * r_ij[k];
-                }
-                divergence = divergence + fv * u_dot_r;
-                if SHIFT {
-                    // continuity: [−2δu_i + (1 − ρ_j/ρ_i) δu_j]·r_ij beside u_ji·r_ij;
-                    // momentum: u_i (2δu_i − δu_j)·r_ij + u_j (δu_j·r_ij)
-                    let rho_ratio = F64x2::new(inp.rho[a], inp.rho[b]) * inv_rho_i;
-                    let (mut si_r, mut sj_r) = (z, z);
-                    let mut uj = [z; D];
-                    for k in 0..D {
-                        let sj = F64x2::new(shift[a][k], shift[b][k]);
-                        si_r = si_r + si[k] * r_ij[k];
-                        sj_r = sj_r + sj * r_ij[k];
-                        uj[k] = F64x2::new(inp.u[a][k], inp.u[b][k]);
-                    }
-                    let extra = (F64x2::splat(1.0) - rho_ratio) * sj_r - F64x2::splat(2.0) * si_r;
-                    divergence = divergence + fv * extra;
-                    let own = F64x2::splat(2.0) * si_r - sj_r;
-                    for k in 0..D {
-                        transport[k] = transport[k] + fv * (ui[k] * own + uj[k] * sj_r);
-                    }
-                }
-                let pf = (F64x2::new(inp.p[a], inp.p[b]) + p_i_term) * fv;
-                for k in 0..D {
-                    pressure[k] = pressure[k] + pf * r_ij[k];
-                }
-                if DIFFUSE {
-                    let rho_j = F64x2::new(inp.rho[a], inp.rho[b]);
-                    let mut psi = F64x2::splat(2.0) * (rho_j - rho_i);
-                    if inp.rdgc {
-                        // −(⟨∇ρ⟩_i + ⟨∇ρ⟩_j)·r_ji = +(…)·r_ij
-                        let mut s = z;
-                        for k in 0..D {
-                            let gj = F64x2::new(inp.grad_rho[a][k], inp.grad_rho[b][k]);
-                            s = s + (gi[k] + gj) * r_ij[k];
-                        }
-                        psi = psi + s;
-                    }
-                    // (r_ji·∇_i W_ij)/r² = −f
-                    diffusion = diffusion - psi * fv;
-                    if FORM == MORRIS {
-                        // u_ij (r_ij·∇_i W_ij)/r² V_j = −u_ji f V_j
-                        for k in 0..D {
-                            viscous[k] = viscous[k] - fv * u_ji[k];
-                        }
-                    } else if FORM == CORRECTED {
-                        // φ_ij π_ij ∇_i W_ij V_j, φ_ij = (C_i(e_ij) + C_j(e_ij))/2 (C_i for a
-                        // ghost j); the padding lane's φ is finite and its fv zero
-                        let r = r_ij.map(F64x2::to_array);
-                        let r2s = r2.to_array();
-                        let mut phi = [0.0; 2];
-                        for (lane, j) in [a, b].into_iter().enumerate() {
-                            let mut s = [0.0; D];
-                            for k in 0..D {
-                                s[k] = r[k][lane];
-                            }
-                            phi[lane] = pair_factor(inp.viscous_correction, i, j, &s, r2s[lane]);
-                        }
-                        let pv = -u_dot_r / r2 * fv * F64x2::new(phi[0], phi[1]);
-                        for k in 0..D {
-                            viscous[k] = viscous[k] + pv * r_ij[k];
-                        }
-                    } else {
-                        // π_ij ∇_i W_ij V_j with π_ij = u_ji·r_ji/r² = −u_ji·r_ij/r²
-                        let pv = -u_dot_r / r2 * fv;
-                        for k in 0..D {
-                            viscous[k] = viscous[k] + pv * r_ij[k];
-                        }
-                    }
-                }
-            });
-            let rho_i = inp.rho[i];
-            let divergence = divergence.sum();
-            let diffusion = diffusion.sum();
-            let pressure = pressure.map(F64x2::sum);
-            let viscous = viscous.map(F64x2::sum);
-            *drho_i = -rho_i * divergence;
-            let inv_rho = 1.0 / rho_i;
+            let extra = (V::splat(1.0) - rho_ratio) * sj_r - V::splat(2.0) * si_r;
+            divergence = divergence + fv * extra;
+            let own = V::splat(2.0) * si_r - sj_r;
             for k in 0..D {
-                du_i[k] = -inv_rho * pressure[k] + inp.body_force[k];
+                transport[k] = transport[k] + fv * (ui[k] * own + uj[k] * sj_r);
             }
-            if SHIFT {
+        }
+        let pf = (ps.at(idx) + p_i_term) * fv;
+        for k in 0..D {
+            pressure[k] = pressure[k] + pf * r_ij[k];
+        }
+        if DIFFUSE {
+            let rho_j = rhos.at(idx);
+            let mut psi = V::splat(2.0) * (rho_j - rho_i);
+            if inp.rdgc {
+                // −(⟨∇ρ⟩_i + ⟨∇ρ⟩_j)·r_ji = +(…)·r_ij
+                let mut s = z;
                 for k in 0..D {
-                    du_i[k] += transport[k].sum();
+                    let gj = grads.as_ref().expect("gradients").at(idx, k);
+                    s = s + (gi[k] + gj) * r_ij[k];
+                }
+                psi = psi + s;
+            }
+            // (r_ji·∇_i W_ij)/r² = −f
+            diffusion = diffusion - psi * fv;
+            if FORM == MORRIS {
+                // u_ij (r_ij·∇_i W_ij)/r² V_j = −u_ji f V_j
+                for k in 0..D {
+                    viscous[k] = viscous[k] - fv * u_ji[k];
+                }
+            } else if FORM == CORRECTED {
+                // φ_ij π_ij ∇_i W_ij V_j, φ_ij = (C_i(e_ij) + C_j(e_ij))/2 (C_i for a
+                // ghost j); a padding lane's φ is finite and its fv zero
+                let r = r_ij.map(V::to_array);
+                let r2s = r2.to_array();
+                let phi = V::from_fn(|l| {
+                    let mut s = [0.0; D];
+                    for k in 0..D {
+                        s[k] = r[k][l];
+                    }
+                    pair_factor(inp.viscous_correction, dest(l / 2), idx.idx[l], &s, r2s[l])
+                });
+                let pv = -u_dot_r / r2 * fv * phi;
+                for k in 0..D {
+                    viscous[k] = viscous[k] + pv * r_ij[k];
+                }
+            } else {
+                // π_ij ∇_i W_ij V_j with π_ij = u_ji·r_ji/r² = −u_ji·r_ij/r²
+                let pv = -u_dot_r / r2 * fv;
+                for k in 0..D {
+                    viscous[k] = viscous[k] + pv * r_ij[k];
                 }
             }
-            if DIFFUSE {
-                *ddrho_i = inp.delta * h_i * inp.c0 * diffusion;
-                let c = inp.viscosity.coefficient(h_i) * inv_rho;
-                for k in 0..D {
-                    ddu_i[k] = c * viscous[k];
-                }
+        }
+    }
+    let divergence = divergence.sums();
+    let diffusion = diffusion.sums();
+    let pressure = pressure.map(V::sums);
+    let viscous = viscous.map(V::sums);
+    let transport = transport.map(V::sums);
+    let mut out = [Rates {
+        du: [0.0; D],
+        drho: 0.0,
+        diffusive_du: [0.0; D],
+        diffusive_drho: 0.0,
+    }; MAX_GROUP];
+    for (d, o) in out.iter_mut().enumerate().take(V::GROUP) {
+        let rho_i = inp.rho[dest(d)];
+        o.drho = -rho_i * divergence[d];
+        let inv_rho = 1.0 / rho_i;
+        for k in 0..D {
+            o.du[k] = -inv_rho * pressure[k][d] + inp.body_force[k];
+        }
+        if SHIFT {
+            for k in 0..D {
+                o.du[k] += transport[k][d];
             }
-        });
+        }
+        if DIFFUSE {
+            let h_i = h_i[d];
+            o.diffusive_drho = inp.delta * h_i * inp.c0 * diffusion[d];
+            let c = inp.viscosity.coefficient(h_i) * inv_rho;
+            for k in 0..D {
+                o.diffusive_du[k] = c * viscous[k][d];
+            }
+        }
+    }
+    out
 }
 
 /// The corrected form's pair factor of destination `i` and source `j` at separation `r_ij`

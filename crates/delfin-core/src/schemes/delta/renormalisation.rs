@@ -7,15 +7,13 @@
 
 use crate::domain::Domain;
 use crate::kernel::Kernel;
-use crate::lanes::F64x2;
 use crate::neighbours::NeighbourList;
 use crate::pairs::{padding_distance, pair_geometry_wide, Image};
 use crate::smoothing::Lengths;
 use crate::vector::{identity, inverse, mat_vec, smallest_eigenvalue_symmetric, Matrix, Vector};
-use crate::wide::{group_lists, Path, Portable, Steps, Wide, MAX_GROUP};
-#[cfg(target_arch = "x86_64")]
-use crate::wide::{Avx2, Avx512};
+use crate::wide::{by_groups, group_lists, GroupPass, Path, Source, Steps, Wide, MAX_GROUP};
 use rayon::prelude::*;
+use std::marker::PhantomData;
 
 /// Fills `grad_rho` with ⟨∇ρ⟩_i, accumulating the tensor sum and the raw gradient in one pass
 /// over the pairs (both share the pair's geometry; `L_i` is only ever needed by particle `i`
@@ -34,26 +32,37 @@ pub fn renormalised_density_gradient<K: Kernel<D>, const D: usize, L: Lengths>(
     lambda: Option<&mut [f64]>,
 ) {
     let a = PassArrays {
+        domain,
         list,
         lengths,
         x,
         volume,
         rho,
         n: grad_rho.len(),
+        _kernel: PhantomData::<K>,
     };
-    match Path::active() {
-        #[cfg(target_arch = "x86_64")]
-        Path::Avx512 => by_groups::<Avx512, D, L>(&a, domain, grad_rho, lambda, avx512::<K, D, L>),
-        #[cfg(target_arch = "x86_64")]
-        Path::Avx2 => by_groups::<Avx2, D, L>(&a, domain, grad_rho, lambda, avx2::<K, D, L>),
-        Path::Portable => {
-            by_groups::<Portable, D, L>(&a, domain, grad_rho, lambda, portable::<K, D, L>)
-        }
-        _ => by_groups::<F64x2, D, L>(&a, domain, grad_rho, lambda, baseline::<K, D, L>),
+    let g = Path::active().group();
+    match lambda {
+        None => by_groups(&a, grad_rho.par_chunks_mut(g), |out, r| {
+            for (o, r) in out.iter_mut().zip(r) {
+                *o = r.0;
+            }
+        }),
+        Some(lambda) => by_groups(
+            &a,
+            grad_rho.par_chunks_mut(g).zip(lambda.par_chunks_mut(g)),
+            |(out, l), r| {
+                for ((o, l), r) in out.iter_mut().zip(l.iter_mut()).zip(r) {
+                    *o = r.0;
+                    *l = smallest_eigenvalue_symmetric(&r.1);
+                }
+            },
+        ),
     }
 }
 
-struct PassArrays<'a, const D: usize, L> {
+struct PassArrays<'a, K, const D: usize, L> {
+    domain: &'a Domain<D>,
     list: &'a NeighbourList,
     lengths: L,
     x: &'a [Vector<D>],
@@ -61,89 +70,25 @@ struct PassArrays<'a, const D: usize, L> {
     rho: &'a [f64],
     /// Destinations.
     n: usize,
+    _kernel: PhantomData<K>,
 }
 
-/// ⟨∇ρ⟩ and `L⁻¹` of the destinations of one group.
-type GroupResult<const D: usize> = [(Vector<D>, Matrix<D>); MAX_GROUP];
+impl<K: Kernel<D>, const D: usize, L: Lengths> GroupPass for PassArrays<'_, K, D, L> {
+    type Out = (Vector<D>, Matrix<D>);
 
-/// A group's evaluation on one vector path (unsafe: it may need a CPU feature).
-type GroupFn<V, const D: usize, L> =
-    unsafe fn(&PassArrays<D, L>, &Image<D, V>, usize) -> GroupResult<D>;
-
-fn by_groups<V: Wide, const D: usize, L: Lengths>(
-    a: &PassArrays<D, L>,
-    domain: &Domain<D>,
-    grad_rho: &mut [Vector<D>],
-    lambda: Option<&mut [f64]>,
-    group: GroupFn<V, D, L>,
-) {
-    let image = Image::<D, V>::of(domain);
-    let g = V::GROUP;
-    // SAFETY (both calls): `group` is the path Path::active chose, which this CPU runs
-    match lambda {
-        None => grad_rho.par_chunks_mut(g).enumerate().for_each(|(c, out)| {
-            let r = unsafe { group(a, &image, c * g) };
-            for (o, r) in out.iter_mut().zip(r) {
-                *o = r.0;
-            }
-        }),
-        Some(lambda) => grad_rho
-            .par_chunks_mut(g)
-            .zip(lambda.par_chunks_mut(g))
-            .enumerate()
-            .for_each(|(c, (out, l))| {
-                let r = unsafe { group(a, &image, c * g) };
-                for ((o, l), r) in out.iter_mut().zip(l.iter_mut()).zip(r) {
-                    *o = r.0;
-                    *l = smallest_eigenvalue_symmetric(&r.1);
-                }
-            }),
+    #[inline(always)]
+    fn group<V: Wide>(&self, first: usize) -> [Self::Out; MAX_GROUP] {
+        gradients_of::<V, K, D, L>(self, &Image::of(self.domain), first)
     }
-}
-
-unsafe fn baseline<K: Kernel<D>, const D: usize, L: Lengths>(
-    a: &PassArrays<D, L>,
-    image: &Image<D, F64x2>,
-    first: usize,
-) -> GroupResult<D> {
-    gradients_of::<F64x2, K, D, L>(a, image, first)
-}
-
-unsafe fn portable<K: Kernel<D>, const D: usize, L: Lengths>(
-    a: &PassArrays<D, L>,
-    image: &Image<D, Portable>,
-    first: usize,
-) -> GroupResult<D> {
-    gradients_of::<Portable, K, D, L>(a, image, first)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn avx2<K: Kernel<D>, const D: usize, L: Lengths>(
-    a: &PassArrays<D, L>,
-    image: &Image<D, Avx2>,
-    first: usize,
-) -> GroupResult<D> {
-    gradients_of::<Avx2, K, D, L>(a, image, first)
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-unsafe fn avx512<K: Kernel<D>, const D: usize, L: Lengths>(
-    a: &PassArrays<D, L>,
-    image: &Image<D, Avx512>,
-    first: usize,
-) -> GroupResult<D> {
-    gradients_of::<Avx512, K, D, L>(a, image, first)
 }
 
 /// ⟨∇ρ⟩_i and `L_i⁻¹` of the destinations `first..first + V::GROUP`.
 #[inline(always)]
 fn gradients_of<V: Wide, K: Kernel<D>, const D: usize, L: Lengths>(
-    a: &PassArrays<D, L>,
+    a: &PassArrays<K, D, L>,
     image: &Image<D, V>,
     first: usize,
-) -> GroupResult<D> {
+) -> [(Vector<D>, Matrix<D>); MAX_GROUP] {
     let (x, volume, rho, lengths) = (a.x, a.volume, a.rho, a.lengths);
     let far = padding_distance::<K, D>(lengths.largest());
     let dest = |d: usize| (first + d).min(a.n - 1);
@@ -160,11 +105,17 @@ fn gradients_of<V: Wide, K: Kernel<D>, const D: usize, L: Lengths>(
     let mut b = [[z; D]; D];
     let mut g = [z; D];
     let lists = group_lists::<V>(a.list, first, a.n);
-    for (idx, pad) in Steps::<V>::of(&lists) {
-        let idx = &idx;
+    let sources = x.len();
+    let (xs, vols, rhos) = (
+        Source::new(x, sources),
+        Source::new(volume, sources),
+        Source::new(rho, sources),
+    );
+    for (lanes, pad) in Steps::<V, D>::of(&lists, sources) {
+        let idx = &lanes;
         let (r_ij, _r2, _w, f) =
-            pair_geometry_wide::<K, D, L, V>(image, &xi, x, idx, &lengths, &h_i, pad, far);
-        let fv = f * V::from_fn(|l| volume[idx[l]]);
+            pair_geometry_wide::<K, D, L, V>(image, &xi, &xs, idx, &lengths, &h_i, pad, far);
+        let fv = f * vols.at(idx);
         // (r_j − r_i) ⊗ ∇_i W_ij V_j = −r_ij ⊗ (f r_ij) V_j
         let s = -fv;
         for p in 0..D {
@@ -173,7 +124,7 @@ fn gradients_of<V: Wide, K: Kernel<D>, const D: usize, L: Lengths>(
             }
         }
         // (ρ_j − ρ_i) ∇_i W_ij V_j
-        let t = (V::from_fn(|l| rho[idx[l]]) - rho_i) * fv;
+        let t = (rhos.at(idx) - rho_i) * fv;
         for k in 0..D {
             g[k] = g[k] + t * r_ij[k];
         }

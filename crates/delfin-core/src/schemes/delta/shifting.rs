@@ -9,12 +9,13 @@
 
 use crate::domain::Domain;
 use crate::kernel::Kernel;
-use crate::lanes::F64x2;
 use crate::neighbours::NeighbourList;
-use crate::pairs::{for_each_neighbour_pair, padding_distance, pair_geometry_x2, Image};
+use crate::pairs::{padding_distance, pair_geometry_wide, Image};
 use crate::smoothing::Lengths;
 use crate::vector::{smallest_eigenvalue_symmetric, Matrix, Vector};
+use crate::wide::{by_groups, group_lists, GroupPass, Path, Source, Steps, Wide, MAX_GROUP};
 use rayon::prelude::*;
+use std::marker::PhantomData;
 
 /// Inputs of the shifting pass.
 pub struct ShiftInputs<'a, const D: usize, L> {
@@ -47,9 +48,16 @@ pub fn shifts<K: Kernel<D>, const D: usize, L: Lengths>(
     inp: &ShiftInputs<D, L>,
     shift: &mut [Vector<D>],
 ) {
-    let image = Image::of(inp.domain);
-    shift.par_iter_mut().enumerate().for_each(|(i, s_i)| {
-        *s_i = shift_of::<K, D, false, L>(inp, &image, i).0;
+    let pass = ShiftPass::<K, D, false, L> {
+        inp,
+        n: shift.len(),
+        _kernel: PhantomData,
+    };
+    let g = Path::active().group();
+    by_groups(&pass, shift.par_chunks_mut(g), |out, r| {
+        for (o, r) in out.iter_mut().zip(r) {
+            *o = r.0;
+        }
     });
 }
 
@@ -60,72 +68,120 @@ pub fn shifts_and_lambda<K: Kernel<D>, const D: usize, L: Lengths>(
     shift: &mut [Vector<D>],
     lambda: &mut [f64],
 ) {
-    let image = Image::of(inp.domain);
-    shift
-        .par_iter_mut()
-        .zip(lambda.par_iter_mut())
-        .enumerate()
-        .for_each(|(i, (s_i, l_i))| {
-            let (s, m) = shift_of::<K, D, true, L>(inp, &image, i);
-            *s_i = s;
-            *l_i = smallest_eigenvalue_symmetric(&m);
-        });
+    let pass = ShiftPass::<K, D, true, L> {
+        inp,
+        n: shift.len(),
+        _kernel: PhantomData,
+    };
+    let g = Path::active().group();
+    by_groups(
+        &pass,
+        shift.par_chunks_mut(g).zip(lambda.par_chunks_mut(g)),
+        |(out, l), r| {
+            for ((o, l), r) in out.iter_mut().zip(l.iter_mut()).zip(r) {
+                *o = r.0;
+                *l = smallest_eigenvalue_symmetric(&r.1);
+            }
+        },
+    );
 }
 
-/// The shift of particle `i` and, when `TENSOR`, its tensor `L_i⁻¹` (zero otherwise).
+/// The shifting pass over `n` destinations; with `TENSOR`, also `L_i⁻¹`.
+struct ShiftPass<'a, 'b, K, const D: usize, const TENSOR: bool, L> {
+    inp: &'a ShiftInputs<'b, D, L>,
+    n: usize,
+    _kernel: PhantomData<K>,
+}
+
+impl<K: Kernel<D>, const D: usize, const TENSOR: bool, L: Lengths> GroupPass
+    for ShiftPass<'_, '_, K, D, TENSOR, L>
+{
+    type Out = (Vector<D>, Matrix<D>);
+
+    #[inline(always)]
+    fn group<V: Wide>(&self, first: usize) -> [Self::Out; MAX_GROUP] {
+        shifts_of::<V, K, D, TENSOR, L>(self.inp, &Image::of(self.inp.domain), first, self.n)
+    }
+}
+
+/// The shifts of destinations `first..first + V::GROUP` (of `n`) and, when `TENSOR`, their
+/// tensors `L_i⁻¹` (zero otherwise).
 #[inline(always)]
-fn shift_of<K: Kernel<D>, const D: usize, const TENSOR: bool, L: Lengths>(
+fn shifts_of<V: Wide, K: Kernel<D>, const D: usize, const TENSOR: bool, L: Lengths>(
     inp: &ShiftInputs<D, L>,
-    image: &Image<D>,
-    i: usize,
-) -> (Vector<D>, Matrix<D>) {
+    image: &Image<D, V>,
+    first: usize,
+    n: usize,
+) -> [(Vector<D>, Matrix<D>); MAX_GROUP] {
     let lengths = inp.lengths;
     let far = padding_distance::<K, D>(lengths.largest());
-    let h_i = lengths.of(i);
-    // CFL·Ma·(2h)²·φ and 1/W(Δx) at the particle's own h and Δx
-    let cfl_ma = inp.dt_u_max / h_i;
-    let prefactor = cfl_ma * (2.0 * h_i) * (2.0 * h_i) * inp.factor;
-    let inverse_w_dx = 1.0 / K::value(lengths.spacing(i), h_i);
-    let (inverse_w_dx, r) = (F64x2::splat(inverse_w_dx), F64x2::splat(inp.r));
-    let xi = &inp.x[i];
-    let rho_i = F64x2::splat(inp.rho[i]);
-    let z = F64x2::splat(0.0);
+    let dest = |d: usize| (first + d).min(n - 1);
+    let mut h_i = [0.0; MAX_GROUP];
+    for (d, h) in h_i.iter_mut().enumerate().take(V::GROUP) {
+        *h = lengths.of(dest(d));
+    }
+    // 1/W(Δx) at each particle's own h and Δx
+    let inverse_w_dx = V::per_destination(|d| 1.0 / K::value(lengths.spacing(dest(d)), h_i[d]));
+    let r = V::splat(inp.r);
+    let mut xi = [V::splat(0.0); D];
+    for k in 0..D {
+        xi[k] = V::per_destination(|d| inp.x[dest(d)][k]);
+    }
+    let rho_i = V::per_destination(|d| inp.rho[dest(d)]);
+    let z = V::splat(0.0);
     let mut s = [z; D];
     let mut m = [[z; D]; D];
-    for_each_neighbour_pair(inp.list.of(i), |a, b, pad| {
-        let h = lengths.pair_lanes(h_i, a, b);
+    let lists = group_lists::<V>(inp.list, first, n);
+    let sources = inp.x.len();
+    let (xs, masses, rhos) = (
+        Source::new(inp.x, sources),
+        Source::new(inp.mass, sources),
+        Source::new(inp.rho, sources),
+    );
+    let vols = TENSOR.then(|| Source::new(inp.volume, sources));
+    for (lanes, pad) in Steps::<V, D>::of(&lists, sources) {
+        let idx = &lanes;
         let (r_ij, _r2, w, f) =
-            pair_geometry_x2::<K, D, L>(image, xi, &inp.x[a], &inp.x[b], h, pad.then_some(far));
+            pair_geometry_wide::<K, D, L, V>(image, &xi, &xs, idx, &lengths, &h_i, pad, far);
         let ratio = w * inverse_w_dx;
         // n = 4 (the default) as two squarings, the same operations as integer_power
         let power = if inp.n == 4 {
             let r2 = ratio * ratio;
             r2 * r2
         } else {
-            let [p0, p1] = ratio.to_array();
-            F64x2::new(integer_power(p0, inp.n), integer_power(p1, inp.n))
+            let p = ratio.to_array();
+            V::from_fn(|l| integer_power(p[l], inp.n))
         };
-        let mass = F64x2::new(inp.mass[a], inp.mass[b]);
-        let rho_sum = rho_i + F64x2::new(inp.rho[a], inp.rho[b]);
-        let weight = (F64x2::splat(1.0) + r * power) * f * mass / rho_sum;
+        let mass = masses.at(idx);
+        let rho_sum = rho_i + rhos.at(idx);
+        let weight = (V::splat(1.0) + r * power) * f * mass / rho_sum;
         for k in 0..D {
             s[k] = s[k] + weight * r_ij[k];
         }
         if TENSOR {
             // (r_j − r_i) ⊗ ∇_i W_ij V_j = −r_ij ⊗ (f r_ij) V_j
-            let fv = -(f * F64x2::new(inp.volume[a], inp.volume[b]));
+            let fv = -(f * vols.as_ref().expect("volumes").at(idx));
             for p in 0..D {
                 for q in 0..D {
                     m[p][q] = m[p][q] + fv * r_ij[p] * r_ij[q];
                 }
             }
         }
-    });
-    let mut out = [0.0; D];
-    for k in 0..D {
-        out[k] = -prefactor * s[k].sum();
     }
-    (out, m.map(|row| row.map(F64x2::sum)))
+    let s = s.map(V::sums);
+    let m = m.map(|row| row.map(V::sums));
+    let mut out = [([0.0; D], [[0.0; D]; D]); MAX_GROUP];
+    for (d, o) in out.iter_mut().enumerate().take(V::GROUP) {
+        // CFL·Ma·(2h)²·φ at the particle's own h
+        let h = h_i[d];
+        let cfl_ma = inp.dt_u_max / h;
+        let prefactor = cfl_ma * (2.0 * h) * (2.0 * h) * inp.factor;
+        *o = (
+            std::array::from_fn(|k| -prefactor * s[k][d]),
+            std::array::from_fn(|p| std::array::from_fn(|q| m[p][q][d])),
+        );
+    }
+    out
 }
 
 /// `x^n` by repeated squaring, inlined in the pair loop. The same sequence of multiplications as
