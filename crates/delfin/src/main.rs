@@ -72,6 +72,12 @@ fn main() -> ExitCode {
         }
     };
     let quiet = cli.quiet;
+    // the pair loops' vector path: DELFIN_LANES, checked before anything runs
+    if let Err(e) = delfin_core::wide::Path::from_environment() {
+        let failure = Failure::input(e);
+        eprintln!("error: {}", failure.message());
+        return failure.exit_code();
+    }
     match dispatch(cli.command_or_default(), quiet) {
         Ok(()) => ExitCode::SUCCESS,
         Err(failure) => {

@@ -36,6 +36,7 @@ pub(super) fn start(
         "bodies": names,
         "files": files,
         "threads": threads,
+        "vector_path": delfin_core::wide::Path::active().name(),
         "tf": tf,
         "output_interval": output_interval,
         "case_parameters": case.parameters_json(),

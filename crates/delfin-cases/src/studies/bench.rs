@@ -266,6 +266,10 @@ pub fn run_bench(config: &BenchConfig, quiet: bool) -> Result<Vec<BenchResult>, 
 /// The first table's header (with the ghosts and rebuild columns where cases are measured).
 fn print_header(with_cases: bool) {
     let lead = if with_cases { "case" } else { "scheme" };
+    println!(
+        "vector path: {} (the δ family's pair passes; the others take the two-lane baseline)",
+        delfin_core::wide::Path::active().name()
+    );
     print!(
         "{lead:>14} {:>5} {:>9} {:>3} {:>7} {:>14} {:>9} {:>9} {:>7} {:>7}",
         "nx",
@@ -380,6 +384,7 @@ fn json_record(results: &[BenchResult]) -> serde_json::Value {
         "program": "delfin", "version": env!("CARGO_PKG_VERSION"),
         "case": if cases.len() == 1 { json!(cases[0]) } else { json!(cases) },
         "cpus": std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1),
+        "vector_path": delfin_core::wide::Path::active().name(),
         "results": rows,
     })
 }

@@ -7,6 +7,7 @@ mod common;
 mod cli_bench;
 mod cli_cases;
 mod cli_compare;
+mod cli_lanes;
 mod cli_misc;
 mod cli_resume_extend;
 mod cli_resume_safety;
