@@ -76,6 +76,15 @@ mod sse2 {
             unsafe { F64x2(_mm_div_pd(self.0, o.0)) }
         }
 
+        /// `([a[0], b[0]], [a[1], b[1]])`: the components of two 2D vectors, one load each.
+        #[inline(always)]
+        pub fn transposed(a: &[f64; 2], b: &[f64; 2]) -> (Self, Self) {
+            unsafe {
+                let (a, b) = (_mm_loadu_pd(a.as_ptr()), _mm_loadu_pd(b.as_ptr()));
+                (F64x2(_mm_unpacklo_pd(a, b)), F64x2(_mm_unpackhi_pd(a, b)))
+            }
+        }
+
         #[inline(always)]
         pub(super) fn add(self, o: Self) -> Self {
             unsafe { F64x2(_mm_add_pd(self.0, o.0)) }
@@ -164,6 +173,12 @@ mod portable {
         #[inline(always)]
         pub(super) fn quotient(self, o: Self) -> Self {
             self.map2(o, |a, b| a / b)
+        }
+
+        /// `([a[0], b[0]], [a[1], b[1]])`: the components of two 2D vectors.
+        #[inline(always)]
+        pub fn transposed(a: &[f64; 2], b: &[f64; 2]) -> (Self, Self) {
+            (F64x2([a[0], b[0]]), F64x2([a[1], b[1]]))
         }
 
         #[inline(always)]

@@ -15,6 +15,8 @@ use rayon::prelude::*;
 
 mod error;
 mod rows;
+#[cfg(target_arch = "x86_64")]
+mod scan_avx512;
 mod verlet;
 pub use rows::Row;
 pub use verlet::Rebuild;
@@ -304,6 +306,7 @@ impl NeighbourList {
             }
             let stride = self.stride;
             let period = Period::of(domain);
+            let wide_scan = D == 2 && avx512_scan();
             let max_count = self.index[..n * stride]
                 .par_chunks_mut(stride)
                 .zip(self.count.par_iter_mut())
@@ -313,7 +316,11 @@ impl NeighbourList {
                     let me = if same_set { i as u32 } else { u32::MAX };
                     let mut c = 0usize;
                     grid.for_each_candidate_run(&xi, |run| {
-                        c = scan(run, xi, sources, period, r2, me, slots, c);
+                        c = if wide_scan {
+                            scan_2d(run, &xi, sources, &period, r2, me, slots, c)
+                        } else {
+                            scan(run, xi, sources, period, r2, me, slots, c)
+                        };
                     });
                     *count = c.min(stride) as u32;
                     c
@@ -391,6 +398,50 @@ fn scan<const D: usize>(
         c += inside as usize;
     }
     c
+}
+
+/// Whether the list build scans candidates with AVX-512 (the AVX-512 vector path, with VL).
+fn avx512_scan() -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        crate::wide::Path::active() == crate::wide::Path::Avx512
+            && std::arch::is_x86_feature_detected!("avx512vl")
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    false
+}
+
+/// [`scan`] in 2D on AVX-512 (only called where [`avx512_scan`] found it, with `D = 2`).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn scan_2d<const D: usize>(
+    run: &[u32],
+    xi: &Vector<D>,
+    sources: &[Vector<D>],
+    period: &Period<D>,
+    r2: f64,
+    me: u32,
+    slots: &mut [u32],
+    c: usize,
+) -> usize {
+    #[cfg(target_arch = "x86_64")]
+    {
+        assert_eq!(D, 2);
+        // SAFETY: with D = 2, `[f64; D]` is `[f64; 2]`
+        let sources2 = unsafe {
+            std::slice::from_raw_parts(sources.as_ptr().cast::<[f64; 2]>(), sources.len())
+        };
+        let period2 = Period {
+            periodic: [period.periodic[0], period.periodic[1]],
+            length: [period.length[0], period.length[1]],
+        };
+        // SAFETY: avx512_scan found AVX-512F and VL
+        unsafe { scan_avx512::scan(run, [xi[0], xi[1]], sources2, period2, r2, me, slots, c) }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    {
+        scan(run, *xi, sources, *period, r2, me, slots, c)
+    }
 }
 
 /// A neighbour search over one particle set, with a Verlet skin to reuse lists.

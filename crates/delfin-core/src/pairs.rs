@@ -5,6 +5,7 @@
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::lanes::F64x2;
+use crate::neighbours::NeighbourList;
 use crate::smoothing::Lengths;
 use crate::vector::Vector;
 use crate::wide::{Lanes, Source, Wide, MAX_GROUP};
@@ -105,8 +106,9 @@ pub(crate) fn pair_geometry_wide<K: Kernel<D>, const D: usize, L: Lengths, V: Wi
 ) -> ([V; D], V, V, V) {
     let mut r_ij = [V::splat(0.0); D];
     let mut r2 = V::splat(0.0);
+    let xj = x.all(lanes);
     for k in 0..D {
-        let mut v = xi[k] - x.at(lanes, k);
+        let mut v = xi[k] - xj[k];
         if image.periodic[k] {
             v = v - v.where_greater(image.half[k], image.length[k]);
             v = v + v.where_less(image.minus_half[k], image.length[k]);
@@ -139,4 +141,20 @@ pub(crate) fn for_each_neighbour_pair(list: &[u32], mut visit: impl FnMut(usize,
     if let [a] = chunks.remainder() {
         visit(*a as usize, *a as usize, true);
     }
+}
+
+/// The neighbour lists of destinations `first..first + V::GROUP` (empty past `n`).
+#[inline(always)]
+pub(crate) fn group_lists<V: Wide>(
+    list: &NeighbourList,
+    first: usize,
+    n: usize,
+) -> [&[u32]; MAX_GROUP] {
+    let mut lists: [&[u32]; MAX_GROUP] = [&[]; MAX_GROUP];
+    for (d, l) in lists.iter_mut().enumerate().take(V::GROUP) {
+        if first + d < n {
+            *l = list.of(first + d);
+        }
+    }
+    lists
 }

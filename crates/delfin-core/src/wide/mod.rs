@@ -94,6 +94,16 @@ pub trait Wide:
     /// Every lane's address must be in bounds of one allocation and aligned for f64.
     unsafe fn gather(base: *const f64, ix: Self::Index) -> Self;
 
+    /// Lanes `l` of the two results are `*base.add(ix[l])` and `*base.add(ix[l] + 1)`: both
+    /// components of a 2D vector, one load per lane where the path can.
+    ///
+    /// # Safety
+    /// As [`gather`](Self::gather), for both addresses of every lane.
+    #[inline(always)]
+    unsafe fn gather2(base: *const f64, ix: Self::Index) -> (Self, Self) {
+        unsafe { (Self::gather(base, ix), Self::gather(base.add(1), ix)) }
+    }
+
     /// Destination `d`'s lanes both `f(d)`.
     #[inline(always)]
     fn per_destination(mut f: impl FnMut(usize) -> f64) -> Self {
@@ -128,6 +138,16 @@ impl Wide for F64x2 {
     #[inline(always)]
     unsafe fn gather(base: *const f64, ix: [usize; 2]) -> Self {
         unsafe { F64x2::new(*base.add(ix[0]), *base.add(ix[1])) }
+    }
+
+    #[inline(always)]
+    unsafe fn gather2(base: *const f64, ix: [usize; 2]) -> (Self, Self) {
+        unsafe {
+            F64x2::transposed(
+                &*base.add(ix[0]).cast::<[f64; 2]>(),
+                &*base.add(ix[1]).cast::<[f64; 2]>(),
+            )
+        }
     }
 
     #[cfg(all(target_arch = "x86_64", not(feature = "portable-lanes")))]
@@ -370,16 +390,15 @@ impl<'a, V: Wide, const D: usize> Steps<'a, V, D> {
     pub(crate) fn of(lists: &'a [&'a [u32]; MAX_GROUP], sources: usize) -> Self {
         let mut full = usize::MAX;
         let mut steps = 0;
-        let mut largest = 0;
+        // branch-free, so that the compiler vectorises the check
+        let bound = u32::try_from(sources).unwrap_or(u32::MAX);
+        let mut past = false;
         for list in &lists[..V::GROUP] {
             full = full.min(list.len() / 2);
             steps = steps.max(list.len().div_ceil(2));
-            largest = list.iter().fold(largest, |m, &j| m.max(j));
+            past = list.iter().fold(past, |p, &j| p | (j >= bound));
         }
-        assert!(
-            steps == 0 || (largest as usize) < sources,
-            "a neighbour index past the sources"
-        );
+        assert!(!past, "a neighbour index past the sources");
         Steps {
             lists,
             s: 0,
@@ -463,6 +482,18 @@ impl Source<'_, f64> {
 }
 
 impl<const D: usize> Source<'_, [f64; D]> {
+    /// Every component: lane `l` of entry `k` is `a[idx[l]][k]`.
+    #[inline(always)]
+    pub(crate) fn all<V: Wide>(&self, lanes: &Lanes<V>) -> [V; D] {
+        if D == 2 {
+            // SAFETY: as `at`, for components 0 and 1 of each entry
+            let (a, b) = unsafe { V::gather2(self.0.as_ptr().cast::<f64>(), lanes.strided) };
+            std::array::from_fn(|k| if k == 0 { a } else { b })
+        } else {
+            std::array::from_fn(|k| self.at(lanes, k))
+        }
+    }
+
     /// Lane `l` is `a[idx[l]][k]`, for `k < D`.
     #[inline(always)]
     pub(crate) fn at<V: Wide>(&self, lanes: &Lanes<V>, k: usize) -> V {
@@ -471,20 +502,4 @@ impl<const D: usize> Source<'_, [f64; D]> {
         // j·D + k of the array
         unsafe { V::gather(self.0.as_ptr().cast::<f64>().add(k), lanes.strided) }
     }
-}
-
-/// The neighbour lists of destinations `first..first + V::GROUP` (empty past `n`).
-#[inline(always)]
-pub(crate) fn group_lists<V: Wide>(
-    list: &crate::neighbours::NeighbourList,
-    first: usize,
-    n: usize,
-) -> [&[u32]; MAX_GROUP] {
-    let mut lists: [&[u32]; MAX_GROUP] = [&[]; MAX_GROUP];
-    for (d, l) in lists.iter_mut().enumerate().take(V::GROUP) {
-        if first + d < n {
-            *l = list.of(first + d);
-        }
-    }
-    lists
 }

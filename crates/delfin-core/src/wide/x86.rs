@@ -40,6 +40,20 @@ impl Wide for Avx2 {
     }
 
     #[inline(always)]
+    unsafe fn gather2(base: *const f64, ix: [usize; 4]) -> (Self, Self) {
+        // one 16-byte load per lane: [v0 v2] and [v1 v3], then the x and the y halves
+        unsafe {
+            let v = |l: usize| _mm_loadu_pd(base.add(ix[l]));
+            let even = _mm256_set_m128d(v(2), v(0));
+            let odd = _mm256_set_m128d(v(3), v(1));
+            (
+                Avx2(_mm256_unpacklo_pd(even, odd)),
+                Avx2(_mm256_unpackhi_pd(even, odd)),
+            )
+        }
+    }
+
+    #[inline(always)]
     fn splat(a: f64) -> Self {
         unsafe { Avx2(_mm256_set1_pd(a)) }
     }
@@ -133,6 +147,25 @@ impl Wide for Avx512 {
     unsafe fn gather(base: *const f64, ix: [usize; 8]) -> Self {
         // scalar loads and inserts: faster here than vgatherqpd (measured, docs/performance.md)
         unsafe { Self::from_fn(|l| *base.add(ix[l])) }
+    }
+
+    #[inline(always)]
+    unsafe fn gather2(base: *const f64, ix: [usize; 8]) -> (Self, Self) {
+        // one 16-byte load per lane: [v0 v2 v4 v6] and [v1 v3 v5 v7], then the halves
+        unsafe {
+            let v = |l: usize| _mm_loadu_pd(base.add(ix[l]));
+            let quad = |a: usize, b: usize, c: usize, d: usize| {
+                let lo = _mm256_set_m128d(v(b), v(a));
+                let hi = _mm256_set_m128d(v(d), v(c));
+                _mm512_insertf64x4::<1>(_mm512_castpd256_pd512(lo), hi)
+            };
+            let even = quad(0, 2, 4, 6);
+            let odd = quad(1, 3, 5, 7);
+            (
+                Avx512(_mm512_unpacklo_pd(even, odd)),
+                Avx512(_mm512_unpackhi_pd(even, odd)),
+            )
+        }
     }
 
     #[inline(always)]

@@ -26,11 +26,11 @@
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
-use crate::pairs::{padding_distance, pair_geometry_wide, Image};
+use crate::pairs::{group_lists, padding_distance, pair_geometry_wide, Image};
 use crate::smoothing::Lengths;
 use crate::vector::Vector;
 use crate::viscosity::{correction_at, Correction, Viscosity};
-use crate::wide::{by_groups, group_lists, GroupPass, Path, Source, Steps, Wide, MAX_GROUP};
+use crate::wide::{by_groups, GroupPass, Path, Source, Steps, Wide, MAX_GROUP};
 use rayon::prelude::*;
 use std::marker::PhantomData;
 
@@ -276,8 +276,9 @@ fn rates_of<
         // u_ji and u_ji·r_ij
         let mut u_ji = [z; D];
         let mut u_dot_r = z;
+        let uj = us.all(idx);
         for k in 0..D {
-            u_ji[k] = us.at(idx, k) - ui[k];
+            u_ji[k] = uj[k] - ui[k];
             u_dot_r = u_dot_r + u_ji[k] * r_ij[k];
         }
         divergence = divergence + fv * u_dot_r;
@@ -286,12 +287,10 @@ fn rates_of<
             // momentum: u_i (2δu_i − δu_j)·r_ij + u_j (δu_j·r_ij)
             let rho_ratio = rhos.at(idx) * inv_rho_i;
             let (mut si_r, mut sj_r) = (z, z);
-            let mut uj = [z; D];
+            let sj = shifts.as_ref().expect("shifts").all(idx);
             for k in 0..D {
-                let sj = shifts.as_ref().expect("shifts").at(idx, k);
                 si_r = si_r + si[k] * r_ij[k];
-                sj_r = sj_r + sj * r_ij[k];
-                uj[k] = us.at(idx, k);
+                sj_r = sj_r + sj[k] * r_ij[k];
             }
             let extra = (V::splat(1.0) - rho_ratio) * sj_r - V::splat(2.0) * si_r;
             divergence = divergence + fv * extra;
@@ -310,8 +309,9 @@ fn rates_of<
             if inp.rdgc {
                 // −(⟨∇ρ⟩_i + ⟨∇ρ⟩_j)·r_ji = +(…)·r_ij
                 let mut s = z;
+                let gj = grads.as_ref().expect("gradients").all(idx);
                 for k in 0..D {
-                    let gj = grads.as_ref().expect("gradients").at(idx, k);
+                    let gj = gj[k];
                     s = s + (gi[k] + gj) * r_ij[k];
                 }
                 psi = psi + s;

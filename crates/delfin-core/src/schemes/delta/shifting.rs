@@ -10,10 +10,10 @@
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
-use crate::pairs::{padding_distance, pair_geometry_wide, Image};
+use crate::pairs::{group_lists, padding_distance, pair_geometry_wide, Image};
 use crate::smoothing::Lengths;
 use crate::vector::{smallest_eigenvalue_symmetric, Matrix, Vector};
-use crate::wide::{by_groups, group_lists, GroupPass, Path, Source, Steps, Wide, MAX_GROUP};
+use crate::wide::{by_groups, GroupPass, Path, Source, Steps, Wide, MAX_GROUP};
 use rayon::prelude::*;
 use std::marker::PhantomData;
 
