@@ -42,6 +42,10 @@ pub trait Lengths: Copy + Send + Sync {
     /// The kernel value and gradient factor of two pairs at distances `r`.
     fn kernel<K: Kernel<D>, const D: usize>(r: F64x2, h: Self::Pair) -> (F64x2, F64x2);
 
+    /// The pairs' `h_ij` of a group: lane `l` is destination `l / 2` (of length `h_i[l / 2]`)
+    /// and source `idx[l]`.
+    fn pair_wide<V: Wide>(&self, h_i: &[f64; MAX_GROUP], idx: &[usize; MAX_LANES]) -> V;
+
     /// The kernel value and gradient factor of a group's pairs at distances `r`: lane `l` is
     /// destination `l / 2` (of length `h_i[l / 2]`) and source `idx[l]`.
     fn kernel_wide<K: Kernel<D>, const D: usize, V: Wide>(
@@ -97,6 +101,11 @@ impl Lengths for Uniform {
     #[inline(always)]
     fn kernel<K: Kernel<D>, const D: usize>(r: F64x2, h: f64) -> (F64x2, F64x2) {
         K::value_and_factor_x2(r, h)
+    }
+
+    #[inline(always)]
+    fn pair_wide<V: Wide>(&self, _h_i: &[f64; MAX_GROUP], _idx: &[usize; MAX_LANES]) -> V {
+        V::splat(self.h)
     }
 
     #[inline(always)]
@@ -161,6 +170,12 @@ impl Lengths for PerParticle<'_> {
         let (wa, fa) = K::value_and_factor(ra, ha);
         let (wb, fb) = K::value_and_factor(rb, hb);
         (F64x2::new(wa, wb), F64x2::new(fa, fb))
+    }
+
+    #[inline(always)]
+    fn pair_wide<V: Wide>(&self, h_i: &[f64; MAX_GROUP], idx: &[usize; MAX_LANES]) -> V {
+        // pair_lanes' (h_i + h_j)·½
+        V::from_fn(|l| (h_i[l / 2] + self.h[idx[l]]) * 0.5)
     }
 
     #[inline(always)]

@@ -8,12 +8,15 @@ use crate::context::Evaluation;
 use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::kernel::Kernel;
-use crate::lanes::F64x2;
-use crate::pairs::{for_each_neighbour_pair, padding_distance, pair_geometry_x2, Image};
+use crate::neighbours::NeighbourList;
+use crate::pairs::{group_lists, padding_distance, pair_geometry_wide, Image};
 use crate::particles::ParticleSet;
 use crate::schemes::SchemeError;
 use crate::smoothing::{Lengths, LengthsRef};
+use crate::vector::Vector;
+use crate::wide::{by_groups, GroupPass, Path, Source, Steps, Wide, MAX_GROUP};
 use rayon::prelude::*;
+use std::marker::PhantomData;
 
 impl<K: Kernel<D>, const D: usize> Tvf<K, D>
 where
@@ -32,41 +35,28 @@ where
         let src = context.view(fluid);
         let (x, p) = (src.x, src.p);
         let edac = self.law == PressureLaw::Edac;
-        let image = Image::of(domain);
-        let far = padding_distance::<K, D>(lengths.largest());
-        let (support, one) = (F64x2::splat(K::SUPPORT), F64x2::splat(1.0));
-        self.sigma
-            .par_iter_mut()
-            .zip(self.pressure_mean.par_iter_mut())
-            .enumerate()
-            .for_each(|(i, (s_i, pm_i))| {
-                let h_i = lengths.of(i);
-                let w0 = K::value(0.0, h_i);
-                // the self terms ride in lane 0
-                let mut s = F64x2::new(w0, 0.0);
-                let mut psum = F64x2::new(p[i], 0.0);
-                let mut count = F64x2::new(1.0, 0.0);
-                for_each_neighbour_pair(list.of(i), |a, b, pad| {
-                    let h = lengths.pair_lanes(h_i, a, b);
-                    let (_r_ij, r2, w, _f) = pair_geometry_x2::<K, D, L>(
-                        &image,
-                        &x[i],
-                        &x[a],
-                        &x[b],
-                        h,
-                        pad.then_some(far),
-                    );
-                    s = s + w;
-                    if edac {
-                        let reach = support * L::lanes(h);
-                        let support2 = reach * reach;
-                        psum = psum + r2.where_less(support2, F64x2::new(p[a], p[b]));
-                        count = count + r2.where_less(support2, one);
-                    }
-                });
-                *s_i = s.sum();
-                *pm_i = psum.sum() / count.sum();
-            });
+        let pass = DensityPass::<K, D, L> {
+            domain,
+            list,
+            lengths,
+            x,
+            p,
+            edac,
+            n: self.sigma.len(),
+            _kernel: PhantomData,
+        };
+        let g = Path::active().group();
+        by_groups(
+            &pass,
+            self.sigma
+                .par_chunks_mut(g)
+                .zip(self.pressure_mean.par_chunks_mut(g)),
+            |(s, pm), r| {
+                for ((s, pm), r) in s.iter_mut().zip(pm.iter_mut()).zip(r) {
+                    (*s, *pm) = *r;
+                }
+            },
+        );
         context.count_pass("density", start);
         let (sigma, eos) = (&self.sigma, self.eos);
         fluid
@@ -155,119 +145,270 @@ where
         } else {
             (&self.sigma[..], &self.uhat[..], &fluid.velocity[..])
         };
-        let pmean = &self.pressure_mean;
-        let image = Image::of(domain);
-        let far = padding_distance::<K, D>(lengths.largest());
-        let z = F64x2::splat(0.0);
-        let (one, two, half) = (F64x2::splat(1.0), F64x2::splat(2.0), F64x2::splat(0.5));
-        let (nu2, c2, pb) = (F64x2::splat(nu), F64x2::splat(c2), F64x2::splat(pb));
-        let hundredth = F64x2::splat(0.01);
-        self.au
-            .par_iter_mut()
-            .zip(self.auhat.par_iter_mut())
-            .zip(self.ap.par_iter_mut())
-            .enumerate()
-            .for_each(|(i, ((au_i, auhat_i), ap_i))| {
-                let (xi, ui) = (&x[i], &u[i]);
-                let h_i = lengths.of(i);
-                // ν_e = α_e h c0 / 8 at the particle's own h
-                let nu_edac = edac_alpha * h_i * c0 / 8.0;
-                let two_nu_edac = F64x2::splat(2.0 * nu_edac);
-                let inv_m = 1.0 / m[i];
-                let vi2 = F64x2::splat(1.0 / (sigma[i] * sigma[i]));
-                let p_ref = F64x2::splat(if edac { pmean[i] } else { 0.0 });
-                let mut a_i = [[z; D]; D];
-                for a in 0..D {
-                    for b in 0..D {
-                        a_i[a][b] = F64x2::splat(rho[i] * ui[a] * (uhat[i][b] - ui[b]));
-                    }
+        let pass = RatesPass::<K, D, WALLS, L> {
+            domain,
+            list,
+            lengths,
+            x,
+            u,
+            rho,
+            p,
+            m,
+            sigma,
+            uhat,
+            u_wall,
+            pmean: &self.pressure_mean,
+            edac,
+            fluid: n,
+            nu,
+            c2,
+            pb,
+            edac_alpha,
+            c0,
+            g,
+            n: self.au.len(),
+            _kernel: PhantomData,
+        };
+        let gs = Path::active().group();
+        by_groups(
+            &pass,
+            self.au
+                .par_chunks_mut(gs)
+                .zip(self.auhat.par_chunks_mut(gs))
+                .zip(self.ap.par_chunks_mut(gs)),
+            |((au, auhat), ap), r| {
+                for (((au, auhat), ap), r) in au.iter_mut().zip(auhat).zip(ap).zip(r) {
+                    (*au, *auhat, *ap) = *r;
                 }
-                let mut u_i = [z; D];
-                for k in 0..D {
-                    u_i[k] = F64x2::splat(ui[k]);
-                }
-                let (rho_i, p_i) = (F64x2::splat(rho[i]), F64x2::splat(p[i]));
-                let inv_m2 = F64x2::splat(inv_m);
-                let eta_i = nu2 * rho_i;
-                let mut acc = [z; D];
-                let mut acc_hat = [z; D];
-                let mut dp = z;
-                for_each_neighbour_pair(list.of(i), |ja, jb, pad| {
-                    let h = lengths.pair_lanes(h_i, ja, jb);
-                    let (r_ij, r2, _w, f) = pair_geometry_x2::<K, D, L>(
-                        &image,
-                        xi,
-                        &x[ja],
-                        &x[jb],
-                        h,
-                        pad.then_some(far),
-                    );
-                    let h = L::lanes(h);
-                    let eta2 = hundredth * h * h;
-                    let lanes = |v: &[f64]| F64x2::new(v[ja], v[jb]);
-                    let (rho_j, p_j, s_j) = (lanes(rho), lanes(p), lanes(sigma));
-                    let v2 = vi2 + one / (s_j * s_j);
-                    let p_tilde = (rho_j * (p_i - p_ref) + rho_i * (p_j - p_ref)) / (rho_i + rho_j);
-                    let mut u_ij = [z; D];
-                    let mut u_j = [z; D];
-                    let mut uhat_j = [z; D];
-                    for k in 0..D {
-                        u_j[k] = F64x2::new(u[ja][k], u[jb][k]);
-                        uhat_j[k] = F64x2::new(uhat[ja][k], uhat[jb][k]);
-                        u_ij[k] = u_i[k] - u_j[k];
-                    }
-                    let eta_j = nu2 * rho_j;
-                    let eta_sum = eta_i + eta_j;
-                    // 2 η_i η_j/(η_i + η_j), zero where both vanish
-                    let eta_ij = eta_sum.where_greater(z, two * eta_i * eta_j / eta_sum);
-                    let x_dot_grad = f * r2;
-                    let visc = v2 * eta_ij * x_dot_grad / (r2 + eta2);
-                    let pres = -p_tilde * v2 * f;
-                    let back = -pb * v2 * f;
-                    // artificial stress ½(A_i + A_j)·∇W, A_j = ρ_j u_j ⊗ (ũ_j − u_j), over
-                    // the fluid only
-                    let stress = if WALLS {
-                        let keep = |j: usize| if j < n { 1.0 } else { 0.0 };
-                        v2 * F64x2::new(keep(ja), keep(jb))
-                    } else {
-                        v2
-                    };
-                    for a in 0..D {
-                        let mut s = z;
-                        for b in 0..D {
-                            let a_j = rho_j * u_j[a] * (uhat_j[b] - u_j[b]);
-                            s = s + half * (a_i[a][b] + a_j) * f * r_ij[b];
-                        }
-                        acc[a] = acc[a] + (pres * r_ij[a] + visc * u_ij[a] + stress * s);
-                        acc_hat[a] = acc_hat[a] + back * r_ij[a];
-                    }
-                    if edac {
-                        // the walls enter with their own velocity (PySPH's EDACEquation)
-                        let mut u_dot = z;
-                        for k in 0..D {
-                            let d = if WALLS {
-                                u_i[k] - F64x2::new(u_wall[ja][k], u_wall[jb][k])
-                            } else {
-                                u_ij[k]
-                            };
-                            u_dot = u_dot + d * r_ij[k];
-                        }
-                        let eta_e = two_nu_edac * rho_i * rho_j / (rho_i + rho_j);
-                        dp = dp
-                            + (rho_i / rho_j * c2 * lanes(m) * f * u_dot
-                                + inv_m2 * v2 * eta_e * x_dot_grad / (r2 + eta2) * (p_i - p_j));
-                    }
-                });
-                for k in 0..D {
-                    au_i[k] = inv_m * acc[k].sum() + g[k];
-                    auhat_i[k] = inv_m * acc_hat[k].sum();
-                }
-                *ap_i = dp.sum();
-            });
+            },
+        );
         context.count_pass("rates", start);
         if walls {
             self.ghost_loads(fluid, boundary, domain, context, lengths);
         }
         Ok(())
     }
+}
+
+/// The summation density (and EDAC's neighbourhood mean pressure) over `n` destinations.
+struct DensityPass<'a, K, const D: usize, L> {
+    domain: &'a Domain<D>,
+    list: &'a NeighbourList,
+    lengths: L,
+    x: &'a [Vector<D>],
+    p: &'a [f64],
+    edac: bool,
+    n: usize,
+    _kernel: PhantomData<K>,
+}
+
+impl<K: Kernel<D>, const D: usize, L: Lengths> GroupPass for DensityPass<'_, K, D, L> {
+    type Out = (f64, f64);
+
+    #[inline(always)]
+    fn group<V: Wide>(&self, first: usize) -> [(f64, f64); MAX_GROUP] {
+        let image = Image::<D, V>::of(self.domain);
+        let (lengths, x, p, n) = (self.lengths, self.x, self.p, self.n);
+        let far = padding_distance::<K, D>(lengths.largest());
+        let (support, one) = (V::splat(K::SUPPORT), V::splat(1.0));
+        let dest = |d: usize| (first + d).min(n - 1);
+        let mut h_i = [0.0; MAX_GROUP];
+        for (d, h) in h_i.iter_mut().enumerate().take(V::GROUP) {
+            *h = lengths.of(dest(d));
+        }
+        let mut xi = [V::splat(0.0); D];
+        for k in 0..D {
+            xi[k] = V::per_destination(|d| x[dest(d)][k]);
+        }
+        // the self terms ride in each destination's lane 0
+        let own = |v: &dyn Fn(usize) -> f64| V::from_fn(|l| if l % 2 == 0 { v(l / 2) } else { 0.0 });
+        let mut s = own(&|d| K::value(0.0, h_i[d]));
+        let mut psum = own(&|d| p[dest(d)]);
+        let mut count = own(&|_| 1.0);
+        let lists = group_lists::<V>(self.list, first, n);
+        let sources = x.len();
+        let (xs, ps) = (Source::new(x, sources), Source::new(p, sources));
+        for (lanes, pad) in Steps::<V, D>::of(&lists, sources) {
+            let (_r_ij, r2, w, _f) = pair_geometry_wide::<K, D, L, V>(
+                &image, &xi, &xs, &lanes, &lengths, &h_i, pad, far,
+            );
+            s = s + w;
+            if self.edac {
+                let reach = support * lengths.pair_wide::<V>(&h_i, &lanes.idx);
+                let support2 = reach * reach;
+                psum = psum + r2.where_less(support2, ps.at(&lanes));
+                count = count + r2.where_less(support2, one);
+            }
+        }
+        let (s, psum, count) = (s.sums(), psum.sums(), count.sums());
+        std::array::from_fn(|d| (s[d], psum[d] / count[d]))
+    }
+}
+
+/// TVF's (and EDAC's) momentum, transport acceleration and pressure rate over `n`
+/// destinations.
+struct RatesPass<'a, K, const D: usize, const WALLS: bool, L> {
+    domain: &'a Domain<D>,
+    list: &'a NeighbourList,
+    lengths: L,
+    x: &'a [Vector<D>],
+    u: &'a [Vector<D>],
+    rho: &'a [f64],
+    p: &'a [f64],
+    m: &'a [f64],
+    sigma: &'a [f64],
+    uhat: &'a [Vector<D>],
+    u_wall: &'a [Vector<D>],
+    pmean: &'a [f64],
+    edac: bool,
+    /// Fluid particles (the sources past them are ghosts).
+    fluid: usize,
+    nu: f64,
+    c2: f64,
+    pb: f64,
+    edac_alpha: f64,
+    c0: f64,
+    g: [f64; D],
+    n: usize,
+    _kernel: PhantomData<K>,
+}
+
+impl<K: Kernel<D>, const D: usize, const WALLS: bool, L: Lengths> GroupPass
+    for RatesPass<'_, K, D, WALLS, L>
+{
+    type Out = (Vector<D>, Vector<D>, f64);
+
+    #[inline(always)]
+    fn group<V: Wide>(&self, first: usize) -> [Self::Out; MAX_GROUP] {
+        tvf_rates_of::<V, K, D, WALLS, L>(self, first)
+    }
+}
+
+/// The TVF rates of destinations `first..first + V::GROUP`.
+#[inline(always)]
+fn tvf_rates_of<V: Wide, K: Kernel<D>, const D: usize, const WALLS: bool, L: Lengths>(
+    ps: &RatesPass<K, D, WALLS, L>,
+    first: usize,
+) -> [(Vector<D>, Vector<D>, f64); MAX_GROUP] {
+    let (x, u, rho, p, m) = (ps.x, ps.u, ps.rho, ps.p, ps.m);
+    let (sigma, uhat, u_wall, pmean) = (ps.sigma, ps.uhat, ps.u_wall, ps.pmean);
+    let (lengths, n, edac) = (ps.lengths, ps.n, ps.edac);
+    let image = Image::<D, V>::of(ps.domain);
+    let far = padding_distance::<K, D>(lengths.largest());
+    let z = V::splat(0.0);
+    let (one, two, half) = (V::splat(1.0), V::splat(2.0), V::splat(0.5));
+    let (nu2, c2, pb) = (V::splat(ps.nu), V::splat(ps.c2), V::splat(ps.pb));
+    let hundredth = V::splat(0.01);
+    let dest = |d: usize| (first + d).min(n - 1);
+    let mut h_i = [0.0; MAX_GROUP];
+    for (d, h) in h_i.iter_mut().enumerate().take(V::GROUP) {
+        *h = lengths.of(dest(d));
+    }
+    // ν_e = α_e h c0 / 8 at the particle's own h
+    let two_nu_edac = V::per_destination(|d| 2.0 * (ps.edac_alpha * h_i[d] * ps.c0 / 8.0));
+    let inv_m = |d: usize| 1.0 / m[dest(d)];
+    let vi2 = V::per_destination(|d| 1.0 / (sigma[dest(d)] * sigma[dest(d)]));
+    let p_ref = V::per_destination(|d| if edac { pmean[dest(d)] } else { 0.0 });
+    let mut a_i = [[z; D]; D];
+    for a in 0..D {
+        for b in 0..D {
+            a_i[a][b] = V::per_destination(|d| {
+                let i = dest(d);
+                rho[i] * u[i][a] * (uhat[i][b] - u[i][b])
+            });
+        }
+    }
+    let mut xi = [z; D];
+    let mut u_i = [z; D];
+    for k in 0..D {
+        xi[k] = V::per_destination(|d| x[dest(d)][k]);
+        u_i[k] = V::per_destination(|d| u[dest(d)][k]);
+    }
+    let rho_i = V::per_destination(|d| rho[dest(d)]);
+    let p_i = V::per_destination(|d| p[dest(d)]);
+    let inv_m2 = V::per_destination(inv_m);
+    let eta_i = nu2 * rho_i;
+    let mut acc = [z; D];
+    let mut acc_hat = [z; D];
+    let mut dp = z;
+    let lists = group_lists::<V>(ps.list, first, n);
+    let sources = x.len();
+    let (xs, us, uhats, rhos, pss, sigmas) = (
+        Source::new(x, sources),
+        Source::new(u, sources),
+        Source::new(uhat, sources),
+        Source::new(rho, sources),
+        Source::new(p, sources),
+        Source::new(sigma, sources),
+    );
+    let walls = (WALLS && edac).then(|| Source::new(u_wall, sources));
+    let masses = edac.then(|| Source::new(m, sources));
+    for (lanes, pad) in Steps::<V, D>::of(&lists, sources) {
+        let (r_ij, r2, _w, f) = pair_geometry_wide::<K, D, L, V>(
+            &image, &xi, &xs, &lanes, &lengths, &h_i, pad, far,
+        );
+        let h = lengths.pair_wide::<V>(&h_i, &lanes.idx);
+        let eta2 = hundredth * h * h;
+        let (rho_j, p_j, s_j) = (rhos.at(&lanes), pss.at(&lanes), sigmas.at(&lanes));
+        let v2 = vi2 + one / (s_j * s_j);
+        let p_tilde = (rho_j * (p_i - p_ref) + rho_i * (p_j - p_ref)) / (rho_i + rho_j);
+        let u_j = us.all(&lanes);
+        let uhat_j = uhats.all(&lanes);
+        let mut u_ij = [z; D];
+        for k in 0..D {
+            u_ij[k] = u_i[k] - u_j[k];
+        }
+        let eta_j = nu2 * rho_j;
+        let eta_sum = eta_i + eta_j;
+        // 2 η_i η_j/(η_i + η_j), zero where both vanish
+        let eta_ij = eta_sum.where_greater(z, two * eta_i * eta_j / eta_sum);
+        let x_dot_grad = f * r2;
+        let visc = v2 * eta_ij * x_dot_grad / (r2 + eta2);
+        let pres = -p_tilde * v2 * f;
+        let back = -pb * v2 * f;
+        // artificial stress ½(A_i + A_j)·∇W, A_j = ρ_j u_j ⊗ (ũ_j − u_j), over the fluid only
+        let stress = if WALLS {
+            let fluid = ps.fluid;
+            v2 * V::from_fn(|l| if lanes.idx[l] < fluid { 1.0 } else { 0.0 })
+        } else {
+            v2
+        };
+        for a in 0..D {
+            let mut s = z;
+            for b in 0..D {
+                let a_j = rho_j * u_j[a] * (uhat_j[b] - u_j[b]);
+                s = s + half * (a_i[a][b] + a_j) * f * r_ij[b];
+            }
+            acc[a] = acc[a] + (pres * r_ij[a] + visc * u_ij[a] + stress * s);
+            acc_hat[a] = acc_hat[a] + back * r_ij[a];
+        }
+        if edac {
+            // the walls enter with their own velocity (PySPH's EDACEquation)
+            let mut u_dot = z;
+            let uw = walls.as_ref().map(|w| w.all(&lanes));
+            for k in 0..D {
+                let d = match &uw {
+                    Some(uw) => u_i[k] - uw[k],
+                    None => u_ij[k],
+                };
+                u_dot = u_dot + d * r_ij[k];
+            }
+            let eta_e = two_nu_edac * rho_i * rho_j / (rho_i + rho_j);
+            let m_j = masses.as_ref().expect("masses").at(&lanes);
+            dp = dp
+                + (rho_i / rho_j * c2 * m_j * f * u_dot
+                    + inv_m2 * v2 * eta_e * x_dot_grad / (r2 + eta2) * (p_i - p_j));
+        }
+    }
+    let acc = acc.map(V::sums);
+    let acc_hat = acc_hat.map(V::sums);
+    let dp = dp.sums();
+    std::array::from_fn(|d| {
+        let inv_m = inv_m(d);
+        (
+            std::array::from_fn(|k| inv_m * acc[k][d] + ps.g[k]),
+            std::array::from_fn(|k| inv_m * acc_hat[k][d]),
+            dp[d],
+        )
+    })
 }
