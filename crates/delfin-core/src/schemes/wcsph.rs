@@ -23,13 +23,12 @@ use crate::eos::EquationOfState;
 use crate::footprint::bytes;
 use crate::integrator::{StageRates, StageTarget, Stages};
 use crate::kernel::Kernel;
-use crate::lanes::F64x2;
-use crate::pairs::{
-    for_each_neighbour_pair, padding_distance, pair_geometry, pair_geometry_x2, Image,
-};
+use crate::neighbours::NeighbourList;
+use crate::pairs::{group_lists, padding_distance, pair_geometry, pair_geometry_wide, Image};
 use crate::particles::{gather, ParticleSet};
 use crate::smoothing::{Lengths, LengthsRef};
 use crate::vector::{dot, Vector};
+use crate::wide::{by_groups, GroupPass, Path, Source, Steps, Wide, MAX_GROUP};
 use rayon::prelude::*;
 use std::marker::PhantomData;
 
@@ -146,73 +145,35 @@ where
         let list = context.list();
         let src = context.view(fluid);
         let (x, u, rho, p, m) = (src.x, src.u, src.rho, src.p, src.mass);
-        let image = Image::of(domain);
-        let far = padding_distance::<K, D>(lengths.largest());
-        self.ax
-            .par_iter_mut()
-            .zip(self.au.par_iter_mut())
-            .zip(self.arho.par_iter_mut())
-            .enumerate()
-            .for_each(|(i, ((ax_i, au_i), arho_i))| {
-                let (xi, ui, rho_i, p_i) = (&x[i], &u[i], rho[i], p[i]);
-                let h_i = lengths.of(i);
-                let pi_rho2 = F64x2::splat(p_i / (rho_i * rho_i));
-                let rho_i = F64x2::splat(rho_i);
-                let z = F64x2::splat(0.0);
-                // the body force rides in lane 0, the sum of the pair terms in both
-                let mut acc = [z; D];
-                for k in 0..D {
-                    acc[k] = F64x2::new(g[k], 0.0);
+        let pass = RatesPass::<K, D, WALLS, L> {
+            domain,
+            list,
+            lengths,
+            x,
+            u,
+            rho,
+            p,
+            m,
+            fluid: n,
+            nu,
+            eps,
+            g,
+            n: self.ax.len(),
+            _kernel: PhantomData,
+        };
+        let gs = Path::active().group();
+        by_groups(
+            &pass,
+            self.ax
+                .par_chunks_mut(gs)
+                .zip(self.au.par_chunks_mut(gs))
+                .zip(self.arho.par_chunks_mut(gs)),
+            |((ax, au), arho), r| {
+                for (((ax, au), arho), r) in ax.iter_mut().zip(au).zip(arho).zip(r) {
+                    (*ax, *au, *arho) = *r;
                 }
-                let mut drho = z;
-                let mut xsph = [z; D];
-                let (four_nu, hundredth, minus_eps) = (
-                    F64x2::splat(4.0 * nu),
-                    F64x2::splat(0.01),
-                    F64x2::splat(-eps),
-                );
-                for_each_neighbour_pair(list.of(i), |a, b, pad| {
-                    let h = lengths.pair_lanes(h_i, a, b);
-                    let (r_ij, r2, w, f) = pair_geometry_x2::<K, D, L>(
-                        &image,
-                        xi,
-                        &x[a],
-                        &x[b],
-                        h,
-                        pad.then_some(far),
-                    );
-                    let h = L::lanes(h);
-                    let eta2 = hundredth * h * h;
-                    let mut u_ij = [z; D];
-                    let mut u_dot_r = z;
-                    for k in 0..D {
-                        u_ij[k] = F64x2::splat(ui[k]) - F64x2::new(u[a][k], u[b][k]);
-                        u_dot_r = u_dot_r + u_ij[k] * r_ij[k];
-                    }
-                    let mj = F64x2::new(m[a], m[b]);
-                    let rho_j = F64x2::new(rho[a], rho[b]);
-                    // ∇_i W_ij = f r_ij
-                    drho = drho + mj * f * u_dot_r;
-                    let pj_rho2 = F64x2::new(p[a], p[b]) / (rho_j * rho_j);
-                    let pressure = -mj * (pi_rho2 + pj_rho2) * f;
-                    let viscous = mj * four_nu * f * r2 / ((rho_i + rho_j) * (r2 + eta2));
-                    let mut xs = minus_eps * mj * w / (F64x2::splat(0.5) * (rho_i + rho_j));
-                    if WALLS {
-                        // XSPH over the fluid only
-                        let keep = |j: usize| if j < n { 1.0 } else { 0.0 };
-                        xs = xs * F64x2::new(keep(a), keep(b));
-                    }
-                    for k in 0..D {
-                        acc[k] = acc[k] + (pressure * r_ij[k] + viscous * u_ij[k]);
-                        xsph[k] = xsph[k] + xs * u_ij[k];
-                    }
-                });
-                *arho_i = drho.sum();
-                for k in 0..D {
-                    au_i[k] = acc[k].sum();
-                    ax_i[k] = ui[k] + xsph[k].sum();
-                }
-            });
+            },
+        );
         context.count_pass("rates", start);
         if has_walls {
             self.wall_rates(boundary, domain, context, lengths);
@@ -419,3 +380,120 @@ where
 
 #[cfg(test)]
 pub(crate) mod tests;
+
+/// WCSPH's rates over `n` destinations: dx/dt with XSPH, du/dt and dρ/dt.
+struct RatesPass<'a, K, const D: usize, const WALLS: bool, L> {
+    domain: &'a Domain<D>,
+    list: &'a NeighbourList,
+    lengths: L,
+    x: &'a [Vector<D>],
+    u: &'a [Vector<D>],
+    rho: &'a [f64],
+    p: &'a [f64],
+    m: &'a [f64],
+    /// Fluid particles (the sources past them are ghosts).
+    fluid: usize,
+    nu: f64,
+    eps: f64,
+    g: [f64; D],
+    n: usize,
+    _kernel: PhantomData<K>,
+}
+
+impl<K: Kernel<D>, const D: usize, const WALLS: bool, L: Lengths> GroupPass
+    for RatesPass<'_, K, D, WALLS, L>
+{
+    type Out = (Vector<D>, Vector<D>, f64);
+
+    #[inline(always)]
+    fn group<V: Wide>(&self, first: usize) -> [Self::Out; MAX_GROUP] {
+        wcsph_rates_of::<V, K, D, WALLS, L>(self, first)
+    }
+}
+
+/// The WCSPH rates of destinations `first..first + V::GROUP`.
+#[inline(always)]
+fn wcsph_rates_of<V: Wide, K: Kernel<D>, const D: usize, const WALLS: bool, L: Lengths>(
+    ps: &RatesPass<K, D, WALLS, L>,
+    first: usize,
+) -> [(Vector<D>, Vector<D>, f64); MAX_GROUP] {
+    let (x, u, rho, p, m) = (ps.x, ps.u, ps.rho, ps.p, ps.m);
+    let (lengths, n) = (ps.lengths, ps.n);
+    let image = Image::<D, V>::of(ps.domain);
+    let far = padding_distance::<K, D>(lengths.largest());
+    let z = V::splat(0.0);
+    let dest = |d: usize| (first + d).min(n - 1);
+    let mut h_i = [0.0; MAX_GROUP];
+    for (d, h) in h_i.iter_mut().enumerate().take(V::GROUP) {
+        *h = lengths.of(dest(d));
+    }
+    let pi_rho2 = V::per_destination(|d| {
+        let i = dest(d);
+        p[i] / (rho[i] * rho[i])
+    });
+    let rho_i = V::per_destination(|d| rho[dest(d)]);
+    let mut xi = [z; D];
+    let mut ui = [z; D];
+    // the body force rides in each destination's lane 0, the sum of the pair terms in both
+    let mut acc = [z; D];
+    for k in 0..D {
+        xi[k] = V::per_destination(|d| x[dest(d)][k]);
+        ui[k] = V::per_destination(|d| u[dest(d)][k]);
+        let gk = ps.g[k];
+        acc[k] = V::from_fn(|l| if l % 2 == 0 { gk } else { 0.0 });
+    }
+    let mut drho = z;
+    let mut xsph = [z; D];
+    let (four_nu, hundredth, minus_eps) =
+        (V::splat(4.0 * ps.nu), V::splat(0.01), V::splat(-ps.eps));
+    let lists = group_lists::<V>(ps.list, first, n);
+    let sources = x.len();
+    let (xs, us, rhos, pss, ms) = (
+        Source::new(x, sources),
+        Source::new(u, sources),
+        Source::new(rho, sources),
+        Source::new(p, sources),
+        Source::new(m, sources),
+    );
+    for (lanes, pad) in Steps::<V, D>::of(&lists, sources) {
+        let (r_ij, r2, w, f) =
+            pair_geometry_wide::<K, D, L, V>(&image, &xi, &xs, &lanes, &lengths, &h_i, pad, far);
+        let h = lengths.pair_wide::<V>(&h_i, &lanes.idx);
+        let eta2 = hundredth * h * h;
+        let uj = us.all(&lanes);
+        let mut u_ij = [z; D];
+        let mut u_dot_r = z;
+        for k in 0..D {
+            u_ij[k] = ui[k] - uj[k];
+            u_dot_r = u_dot_r + u_ij[k] * r_ij[k];
+        }
+        let mj = ms.at(&lanes);
+        let rho_j = rhos.at(&lanes);
+        // ∇_i W_ij = f r_ij
+        drho = drho + mj * f * u_dot_r;
+        let pj_rho2 = pss.at(&lanes) / (rho_j * rho_j);
+        let pressure = -mj * (pi_rho2 + pj_rho2) * f;
+        let viscous = mj * four_nu * f * r2 / ((rho_i + rho_j) * (r2 + eta2));
+        let mut xs = minus_eps * mj * w / (V::splat(0.5) * (rho_i + rho_j));
+        if WALLS {
+            // XSPH over the fluid only
+            let fluid = ps.fluid;
+            xs = xs * V::from_fn(|l| if lanes.idx[l] < fluid { 1.0 } else { 0.0 });
+        }
+        for k in 0..D {
+            acc[k] = acc[k] + (pressure * r_ij[k] + viscous * u_ij[k]);
+            xsph[k] = xsph[k] + xs * u_ij[k];
+        }
+    }
+    let drho = drho.sums();
+    let acc = acc.map(V::sums);
+    let xsph = xsph.map(V::sums);
+    std::array::from_fn(|d| {
+        let i = dest(d);
+        (
+            std::array::from_fn(|k| u[i][k] + xsph[k][d]),
+            std::array::from_fn(|k| acc[k][d]),
+            drho[d],
+        )
+    })
+}

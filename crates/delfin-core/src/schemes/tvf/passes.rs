@@ -221,7 +221,8 @@ impl<K: Kernel<D>, const D: usize, L: Lengths> GroupPass for DensityPass<'_, K, 
             xi[k] = V::per_destination(|d| x[dest(d)][k]);
         }
         // the self terms ride in each destination's lane 0
-        let own = |v: &dyn Fn(usize) -> f64| V::from_fn(|l| if l % 2 == 0 { v(l / 2) } else { 0.0 });
+        let own =
+            |v: &dyn Fn(usize) -> f64| V::from_fn(|l| if l % 2 == 0 { v(l / 2) } else { 0.0 });
         let mut s = own(&|d| K::value(0.0, h_i[d]));
         let mut psum = own(&|d| p[dest(d)]);
         let mut count = own(&|_| 1.0);
@@ -344,9 +345,8 @@ fn tvf_rates_of<V: Wide, K: Kernel<D>, const D: usize, const WALLS: bool, L: Len
     let walls = (WALLS && edac).then(|| Source::new(u_wall, sources));
     let masses = edac.then(|| Source::new(m, sources));
     for (lanes, pad) in Steps::<V, D>::of(&lists, sources) {
-        let (r_ij, r2, _w, f) = pair_geometry_wide::<K, D, L, V>(
-            &image, &xi, &xs, &lanes, &lengths, &h_i, pad, far,
-        );
+        let (r_ij, r2, _w, f) =
+            pair_geometry_wide::<K, D, L, V>(&image, &xi, &xs, &lanes, &lengths, &h_i, pad, far);
         let h = lengths.pair_wide::<V>(&h_i, &lanes.idx);
         let eta2 = hundredth * h * h;
         let (rho_j, p_j, s_j) = (rhos.at(&lanes), pss.at(&lanes), sigmas.at(&lanes));
