@@ -16,7 +16,11 @@ use rayon::prelude::*;
 mod error;
 mod rows;
 #[cfg(target_arch = "x86_64")]
+mod scan_avx2;
+#[cfg(target_arch = "x86_64")]
 mod scan_avx512;
+#[cfg(all(test, target_arch = "x86_64"))]
+mod scan_tests;
 mod verlet;
 pub use rows::Row;
 pub use verlet::Rebuild;
@@ -306,7 +310,7 @@ impl NeighbourList {
             }
             let stride = self.stride;
             let period = Period::of(domain);
-            let wide_scan = D == 2 && avx512_scan();
+            let wide_scan = if D == 2 { wide_scan() } else { WideScan::None };
             let max_count = self.index[..n * stride]
                 .par_chunks_mut(stride)
                 .zip(self.count.par_iter_mut())
@@ -316,10 +320,9 @@ impl NeighbourList {
                     let me = if same_set { i as u32 } else { u32::MAX };
                     let mut c = 0usize;
                     grid.for_each_candidate_run(&xi, |run| {
-                        c = if wide_scan {
-                            scan_2d(run, &xi, sources, &period, r2, me, slots, c)
-                        } else {
-                            scan(run, xi, sources, period, r2, me, slots, c)
+                        c = match wide_scan {
+                            WideScan::None => scan(run, xi, sources, period, r2, me, slots, c),
+                            w => scan_2d(w, run, &xi, sources, &period, r2, me, slots, c),
                         };
                     });
                     *count = c.min(stride) as u32;
@@ -400,21 +403,37 @@ fn scan<const D: usize>(
     c
 }
 
-/// Whether the list build scans candidates with AVX-512 (the AVX-512 vector path, with VL).
-fn avx512_scan() -> bool {
-    #[cfg(target_arch = "x86_64")]
-    {
-        crate::wide::Path::active() == crate::wide::Path::Avx512
-            && std::arch::is_x86_feature_detected!("avx512vl")
-    }
-    #[cfg(not(target_arch = "x86_64"))]
-    false
+/// How the list build scans candidates in 2D: on the AVX-512 path (with VL) or the AVX2 path
+/// eight at a time, else one by one; every way gives the same lists.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum WideScan {
+    None,
+    Avx2,
+    Avx512,
 }
 
-/// [`scan`] in 2D on AVX-512 (only called where [`avx512_scan`] found it, with `D = 2`).
+fn wide_scan() -> WideScan {
+    #[cfg(target_arch = "x86_64")]
+    {
+        use crate::wide::Path;
+        match Path::active() {
+            Path::Avx512 if std::arch::is_x86_feature_detected!("avx512vl") => WideScan::Avx512,
+            Path::Avx512 | Path::Avx2 if std::arch::is_x86_feature_detected!("avx2") => {
+                WideScan::Avx2
+            }
+            _ => WideScan::None,
+        }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    WideScan::None
+}
+
+/// [`scan`] in 2D, eight candidates at a time (only called with `D = 2`, and a `how` that
+/// [`wide_scan`] found).
 #[allow(clippy::too_many_arguments)]
 #[inline(always)]
 fn scan_2d<const D: usize>(
+    how: WideScan,
     run: &[u32],
     xi: &Vector<D>,
     sources: &[Vector<D>],
@@ -435,11 +454,18 @@ fn scan_2d<const D: usize>(
             periodic: [period.periodic[0], period.periodic[1]],
             length: [period.length[0], period.length[1]],
         };
-        // SAFETY: avx512_scan found AVX-512F and VL
-        unsafe { scan_avx512::scan(run, [xi[0], xi[1]], sources2, period2, r2, me, slots, c) }
+        let xi2 = [xi[0], xi[1]];
+        // SAFETY: wide_scan found the features each needs
+        match how {
+            WideScan::Avx512 => unsafe {
+                scan_avx512::scan(run, xi2, sources2, period2, r2, me, slots, c)
+            },
+            _ => unsafe { scan_avx2::scan(run, xi2, sources2, period2, r2, me, slots, c) },
+        }
     }
     #[cfg(not(target_arch = "x86_64"))]
     {
+        let _ = how;
         scan(run, *xi, sources, *period, r2, me, slots, c)
     }
 }

@@ -83,16 +83,6 @@ pub(super) unsafe fn scan(
 
 #[cfg(test)]
 mod tests {
-    use super::super::{scan as scalar, Period};
-
-    /// Pseudo-random numbers in [0, 1), reproducible.
-    fn uniform(seed: &mut u64) -> f64 {
-        *seed = seed
-            .wrapping_mul(6364136223846793005)
-            .wrapping_add(1442695040888963407);
-        (*seed >> 11) as f64 / (1u64 << 53) as f64
-    }
-
     #[test]
     fn the_avx512_scan_gives_the_scalar_lists() {
         if !(std::arch::is_x86_feature_detected!("avx512f")
@@ -100,36 +90,9 @@ mod tests {
         {
             return;
         }
-        let mut seed = 7;
-        let sources: Vec<[f64; 2]> = (0..400)
-            .map(|_| [uniform(&mut seed), uniform(&mut seed)])
-            .collect();
-        for (periodic, trial) in [([true, true], 0), ([false, true], 1), ([false, false], 2)]
-            .into_iter()
-            .flat_map(|(p, t)| (0..40).map(move |k| (p, t * 100 + k)))
-        {
-            let period = Period {
-                periodic,
-                length: [1.0, 1.0],
-            };
-            // runs of every length up to 50, the destination among them
-            let n = 1 + trial % 50;
-            let run: Vec<u32> = (0..n)
-                .map(|_| (uniform(&mut seed) * 400.0) as u32)
-                .collect();
-            let me = run[n / 2];
-            let xi = sources[me as usize];
-            let r2 = (0.05 + 0.5 * uniform(&mut seed)).powi(2);
-            for room in [4usize, 9, 64] {
-                let (mut a, mut b) = (vec![u32::MAX; room], vec![u32::MAX; room]);
-                let start = room.min(3) - 1;
-                let ca = scalar(&run, xi, &sources, period, r2, me, &mut a, start);
-                // SAFETY: AVX-512F and VL are present (checked above)
-                let cb = unsafe { super::scan(&run, xi, &sources, period, r2, me, &mut b, start) };
-                assert_eq!(ca, cb, "counts, trial {trial}, room {room}");
-                let kept = ca.min(room - 1);
-                assert_eq!(a[..kept], b[..kept], "lists, trial {trial}, room {room}");
-            }
-        }
+        super::super::scan_tests::compare(|run, xi, sources, period, r2, me, slots, c| {
+            // SAFETY: AVX-512F and VL are present (checked above)
+            unsafe { super::scan(run, xi, sources, period, r2, me, slots, c) }
+        });
     }
 }
