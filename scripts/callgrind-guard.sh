@@ -3,6 +3,8 @@
 # and a small free swimmer (the body path) under `valgrind --tool=callgrind`, single-threaded, and compares the total instructions with
 # the values recorded in docs/callgrind-baseline.txt. Fails if any grew by more than the
 # tolerance (default 3 %). Instruction counts are repeatable for the same binary and inputs.
+# Each case runs on the SSE2 and the AVX2 vector paths (DELFIN_LANES; valgrind does not run
+# AVX-512), so that the counts do not depend on the machine's widest path.
 #
 # Usage: scripts/callgrind-guard.sh [--record] [--tolerance PERCENT]
 set -euo pipefail
@@ -24,6 +26,12 @@ cases=("delta-plus --nx 20 --tf 0.2" "edac --nx 20 --tf 0.1" "wcsph --nx 20 --tf
        "swimmer nx=30 length=3 start=2 width=1 cycles=0.05")
 status=0
 [ $record = 1 ] && echo "# scheme and options, total instructions (callgrind, 1 thread); scripts/callgrind-guard.sh --record" > "$baseline.new"
+for lanes in sse2 avx2; do
+if ! DELFIN_LANES=$lanes valgrind -q target/release/delfin --quiet schemes > /dev/null 2>&1; then
+  echo "the $lanes path does not run here under valgrind: skipped" >&2
+  continue
+fi
+export DELFIN_LANES=$lanes
 for c in "${cases[@]}"; do
   set -- $c
   scheme=$1; shift
@@ -38,7 +46,7 @@ for c in "${cases[@]}"; do
       --scheme "$scheme" "$@" --perturb 0.2 --threads 1 --no-snapshots --out "$work/run-$scheme" > /dev/null 2> "$work/vg.log"
   fi
   total=$(grep -E "^(summary|totals):" "$work/cg.out" | head -1 | awk '{print $2}')
-  key="$scheme $*"
+  key="$scheme $* [$lanes]"
   if [ $record = 1 ]; then
     echo "$key,$total" >> "$baseline.new"
     echo "$key: $total instructions (recorded)"
@@ -50,6 +58,7 @@ for c in "${cases[@]}"; do
     echo "$key: $total instructions, baseline $ref ($change %) $verdict"
     [ "$verdict" = ok ] || status=1
   fi
+done
 done
 [ $record = 1 ] && mv "$baseline.new" "$baseline"
 exit $status

@@ -11,7 +11,8 @@ fn uniform(seed: &mut u64) -> f64 {
 }
 
 /// A scan with the scalar one's signature, in 2D.
-pub(super) type Scan2 = fn(&[u32], [f64; 2], &[[f64; 2]], Period<2>, f64, u32, &mut [u32], usize) -> usize;
+pub(super) type Scan2 =
+    fn(&[u32], [f64; 2], &[[f64; 2]], Period<2>, f64, u32, &mut [u32], usize) -> usize;
 
 /// Runs `scan` and the scalar scan on runs of every length up to 50 (the destination among the
 /// candidates, repeats allowed), periodic or not, with lists of 4, 9 and 64 slots: the counts
