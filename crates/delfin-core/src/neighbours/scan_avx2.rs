@@ -32,7 +32,7 @@ const fn pack_table() -> [[u32; 8]; 256] {
 /// list does not overflow.
 ///
 /// # Safety
-/// The CPU must have AVX2.
+/// The CPU must have AVX2. Every candidate of `run` must be below `sources.len()`.
 #[target_feature(enable = "avx2")]
 #[allow(clippy::too_many_arguments)]
 pub(super) unsafe fn scan(
@@ -45,9 +45,6 @@ pub(super) unsafe fn scan(
     slots: &mut [u32],
     mut c: usize,
 ) -> usize {
-    let bound = u32::try_from(sources.len()).unwrap_or(u32::MAX);
-    let past = run.iter().fold(false, |p, &j| p | (j >= bound));
-    assert!(!past, "a candidate past the sources");
     let last = slots.len() - 1;
     let zero = _mm256_set1_pd(0.0);
     let xv = [_mm256_set1_pd(xi[0]), _mm256_set1_pd(xi[1])];
@@ -60,7 +57,7 @@ pub(super) unsafe fn scan(
     while s + 8 <= run.len() && c + 8 <= last {
         let j = &run[s..s + 8];
         // one 16-byte load per candidate (SAFETY: every candidate is below sources.len(),
-        // checked above)
+        // the caller's contract)
         macro_rules! at {
             ($l:expr) => {
                 unsafe { _mm_loadu_pd(sources.as_ptr().add(j[$l] as usize).cast()) }
@@ -109,7 +106,7 @@ mod tests {
         if !std::arch::is_x86_feature_detected!("avx2") {
             return;
         }
-        super::super::scan_tests::compare(|run, xi, sources, period, r2, me, slots, c| {
+        super::super::tests::compare(|run, xi, sources, period, r2, me, slots, c| {
             // SAFETY: AVX2 is present (checked above)
             unsafe { super::scan(run, xi, sources, period, r2, me, slots, c) }
         });

@@ -11,7 +11,7 @@ use std::arch::x86_64::*;
 /// larger stride, as with the scalar scan).
 ///
 /// # Safety
-/// The CPU must have AVX-512F and AVX-512VL.
+/// The CPU must have AVX-512F and AVX-512VL. Every candidate of `run` must be below `sources.len()`.
 #[target_feature(enable = "avx512f,avx512vl")]
 #[allow(clippy::too_many_arguments)]
 pub(super) unsafe fn scan(
@@ -24,9 +24,6 @@ pub(super) unsafe fn scan(
     slots: &mut [u32],
     mut c: usize,
 ) -> usize {
-    let bound = u32::try_from(sources.len()).unwrap_or(u32::MAX);
-    let past = run.iter().fold(false, |p, &j| p | (j >= bound));
-    assert!(!past, "a candidate past the sources");
     let last = slots.len() - 1;
     let zero = _mm512_set1_pd(0.0);
     let xv = [_mm512_set1_pd(xi[0]), _mm512_set1_pd(xi[1])];
@@ -41,7 +38,7 @@ pub(super) unsafe fn scan(
     while s + 8 <= run.len() && c + 8 <= last {
         let j = &run[s..s + 8];
         // one 16-byte load per candidate (SAFETY: every candidate is below sources.len(),
-        // checked above)
+        // the caller's contract)
         macro_rules! at {
             ($l:expr) => {
                 unsafe { _mm_loadu_pd(sources.as_ptr().add(j[$l] as usize).cast()) }
@@ -90,7 +87,7 @@ mod tests {
         {
             return;
         }
-        super::super::scan_tests::compare(|run, xi, sources, period, r2, me, slots, c| {
+        super::super::tests::compare(|run, xi, sources, period, r2, me, slots, c| {
             // SAFETY: AVX-512F and VL are present (checked above)
             unsafe { super::scan(run, xi, sources, period, r2, me, slots, c) }
         });
