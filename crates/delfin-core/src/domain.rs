@@ -59,7 +59,7 @@ impl<const D: usize> Domain<D> {
             if self.periodic[k] {
                 let l = self.upper[k] - self.lower[k];
                 let mut v = x[k] - self.lower[k];
-                v -= l * (v / l).floor();
+                v -= l * floor(v / l);
                 // floor can leave v == l for tiny negative inputs
                 if v >= l {
                     v -= l;
@@ -85,5 +85,70 @@ mod tests {
         let mut y = [-1e-18, 0.0];
         d.wrap(&mut y);
         assert!(y[0] >= 0.0 && y[0] < 1.0);
+    }
+}
+
+/// `x.floor()`, bit for bit (signed zeros, infinities and NaN included), without the C
+/// library's call that generic x86-64 makes for it: truncation by the integer conversion,
+/// one down where that rounded up.
+#[inline(always)]
+fn floor(x: f64) -> f64 {
+    // below 2^52 in magnitude, where a value can have a fraction at all
+    if x.abs() < 4_503_599_627_370_496.0 {
+        let t = x as i64 as f64;
+        let f = if t > x { t - 1.0 } else { t };
+        // floor keeps the sign of a zero (−0.0 and −0.3 → −0.0 and −1.0, +0.3 → +0.0)
+        if f == 0.0 {
+            f.copysign(x)
+        } else {
+            f
+        }
+    } else {
+        // integers already, or infinite, or NaN
+        x.floor()
+    }
+}
+
+#[cfg(test)]
+mod floor_tests {
+    #[test]
+    fn floor_gives_the_bits_of_f64_floor() {
+        let mut values = vec![
+            0.0,
+            -0.0,
+            0.3,
+            -0.3,
+            1.0,
+            -1.0,
+            -1.5,
+            2.5,
+            1e-300,
+            -1e-300,
+            f64::MIN_POSITIVE,
+            4_503_599_627_370_495.5,
+            -4_503_599_627_370_495.5,
+            4_503_599_627_370_496.0,
+            1e300,
+            -1e300,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        let mut seed = 1u64;
+        for _ in 0..10_000 {
+            seed = seed
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            let u = (seed >> 11) as f64 / (1u64 << 53) as f64;
+            values.push((u - 0.5) * 64.0);
+            values.push(f64::from_bits(seed));
+        }
+        for x in values {
+            let (a, b) = (super::floor(x), x.floor());
+            assert!(
+                a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan()),
+                "floor({x:e}): {a:e} against {b:e}"
+            );
+        }
     }
 }

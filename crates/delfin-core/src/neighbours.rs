@@ -148,7 +148,9 @@ impl<const D: usize> CellGrid<D> {
     fn cell_coords(&self, x: &Vector<D>) -> [usize; D] {
         let mut c = [0usize; D];
         for k in 0..D {
-            let v = ((x[k] - self.origin[k]) / self.cell_size[k]).floor();
+            // the cast truncates, which is floor for v ≥ 0; below 0 (and NaN) max gives 0, so
+            // no floor (a libm call on generic x86-64) is needed for the same cell
+            let v = (x[k] - self.origin[k]) / self.cell_size[k];
             c[k] = (v.max(0.0) as usize).min(self.cells[k] - 1);
         }
         c
