@@ -158,3 +158,41 @@ pub(crate) fn group_lists<V: Wide>(
     }
     lists
 }
+
+/// The destinations `first..first + V::GROUP` of a pass over `n`: each one's index (past `n`
+/// the last destination again, whose results are dropped), its own `h_i` and its position in
+/// lanes (both lanes of each destination).
+pub(crate) struct Group<V, const D: usize> {
+    first: usize,
+    last: usize,
+    /// Each destination's `h_i`.
+    pub(crate) h_i: [f64; MAX_GROUP],
+    /// Each destination's position.
+    pub(crate) xi: [V; D],
+}
+
+impl<V: Wide, const D: usize> Group<V, D> {
+    /// The group from `first` of a pass over `n ≥ 1` destinations at `x`.
+    #[inline(always)]
+    pub(crate) fn of<L: Lengths>(first: usize, n: usize, lengths: &L, x: &[Vector<D>]) -> Self {
+        let last = n - 1;
+        let dest = |d: usize| (first + d).min(last);
+        let mut h_i = [0.0; MAX_GROUP];
+        for (d, h) in h_i.iter_mut().enumerate().take(V::GROUP) {
+            *h = lengths.of(dest(d));
+        }
+        let xi = std::array::from_fn(|k| V::per_destination(|d| x[dest(d)][k]));
+        Group {
+            first,
+            last,
+            h_i,
+            xi,
+        }
+    }
+
+    /// Destination `d`'s particle.
+    #[inline(always)]
+    pub(crate) fn dest(&self, d: usize) -> usize {
+        (self.first + d).min(self.last)
+    }
+}

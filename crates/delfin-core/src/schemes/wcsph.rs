@@ -24,7 +24,9 @@ use crate::footprint::bytes;
 use crate::integrator::{StageRates, StageTarget, Stages};
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
-use crate::pairs::{group_lists, padding_distance, pair_geometry, pair_geometry_wide, Image};
+use crate::pairs::{
+    group_lists, padding_distance, pair_geometry, pair_geometry_wide, Group, Image,
+};
 use crate::particles::{gather, ParticleSet};
 use crate::smoothing::{Lengths, LengthsRef};
 use crate::vector::{dot, Vector};
@@ -422,22 +424,18 @@ fn wcsph_rates_of<V: Wide, K: Kernel<D>, const D: usize, const WALLS: bool, L: L
     let image = Image::<D, V>::of(ps.domain);
     let far = padding_distance::<K, D>(lengths.largest());
     let z = V::splat(0.0);
-    let dest = |d: usize| (first + d).min(n - 1);
-    let mut h_i = [0.0; MAX_GROUP];
-    for (d, h) in h_i.iter_mut().enumerate().take(V::GROUP) {
-        *h = lengths.of(dest(d));
-    }
+    let group = Group::<V, D>::of(first, n, &lengths, x);
+    let dest = |d: usize| group.dest(d);
+    let (h_i, xi) = (group.h_i, group.xi);
     let pi_rho2 = V::per_destination(|d| {
         let i = dest(d);
         p[i] / (rho[i] * rho[i])
     });
     let rho_i = V::per_destination(|d| rho[dest(d)]);
-    let mut xi = [z; D];
     let mut ui = [z; D];
     // the body force rides in each destination's lane 0, the sum of the pair terms in both
     let mut acc = [z; D];
     for k in 0..D {
-        xi[k] = V::per_destination(|d| x[dest(d)][k]);
         ui[k] = V::per_destination(|d| u[dest(d)][k]);
         let gk = ps.g[k];
         acc[k] = V::from_fn(|l| if l % 2 == 0 { gk } else { 0.0 });

@@ -26,7 +26,7 @@
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
-use crate::pairs::{group_lists, padding_distance, pair_geometry_wide, Image};
+use crate::pairs::{group_lists, padding_distance, pair_geometry_wide, Group, Image};
 use crate::smoothing::Lengths;
 use crate::vector::Vector;
 use crate::viscosity::{correction_at, Correction, Viscosity};
@@ -217,19 +217,15 @@ fn rates_of<
     let (inp, shift, n) = (pass.inp, pass.shift, pass.n);
     let lengths = inp.lengths;
     let far = padding_distance::<K, D>(lengths.largest());
-    let dest = |d: usize| (first + d).min(n - 1);
-    let mut h_i = [0.0; MAX_GROUP];
-    for (d, h) in h_i.iter_mut().enumerate().take(V::GROUP) {
-        *h = lengths.of(dest(d));
-    }
+    let group = Group::<V, D>::of(first, n, &lengths, inp.x);
+    let dest = |d: usize| group.dest(d);
+    let (h_i, xi) = (group.h_i, group.xi);
     let z = V::splat(0.0);
     let rho_i = V::per_destination(|d| inp.rho[dest(d)]);
-    let mut xi = [z; D];
     let mut ui = [z; D];
     let mut gi = [z; D];
     let mut si = [z; D];
     for k in 0..D {
-        xi[k] = V::per_destination(|d| inp.x[dest(d)][k]);
         ui[k] = V::per_destination(|d| inp.u[dest(d)][k]);
         gi[k] = V::per_destination(|d| inp.grad_rho[dest(d)][k]);
         if SHIFT {

@@ -8,7 +8,7 @@
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
-use crate::pairs::{group_lists, padding_distance, pair_geometry_wide, Image};
+use crate::pairs::{group_lists, padding_distance, pair_geometry_wide, Group, Image};
 use crate::smoothing::Lengths;
 use crate::vector::{identity, inverse, mat_vec, smallest_eigenvalue_symmetric, Matrix, Vector};
 use crate::wide::{by_groups, GroupPass, Path, Source, Steps, Wide, MAX_GROUP};
@@ -91,15 +91,9 @@ fn gradients_of<V: Wide, K: Kernel<D>, const D: usize, L: Lengths>(
 ) -> [(Vector<D>, Matrix<D>); MAX_GROUP] {
     let (x, volume, rho, lengths) = (a.x, a.volume, a.rho, a.lengths);
     let far = padding_distance::<K, D>(lengths.largest());
-    let dest = |d: usize| (first + d).min(a.n - 1);
-    let mut h_i = [0.0; MAX_GROUP];
-    for (d, h) in h_i.iter_mut().enumerate().take(V::GROUP) {
-        *h = lengths.of(dest(d));
-    }
-    let mut xi = [V::splat(0.0); D];
-    for k in 0..D {
-        xi[k] = V::per_destination(|d| x[dest(d)][k]);
-    }
+    let group = Group::<V, D>::of(first, a.n, &lengths, x);
+    let dest = |d: usize| group.dest(d);
+    let (h_i, xi) = (group.h_i, group.xi);
     let rho_i = V::per_destination(|d| rho[dest(d)]);
     let z = V::splat(0.0);
     let mut b = [[z; D]; D];

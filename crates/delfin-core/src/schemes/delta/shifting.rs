@@ -10,7 +10,7 @@
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
-use crate::pairs::{group_lists, padding_distance, pair_geometry_wide, Image};
+use crate::pairs::{group_lists, padding_distance, pair_geometry_wide, Group, Image};
 use crate::smoothing::Lengths;
 use crate::vector::{smallest_eigenvalue_symmetric, Matrix, Vector};
 use crate::wide::{by_groups, GroupPass, Path, Source, Steps, Wide, MAX_GROUP};
@@ -115,18 +115,12 @@ fn shifts_of<V: Wide, K: Kernel<D>, const D: usize, const TENSOR: bool, L: Lengt
 ) -> [(Vector<D>, Matrix<D>); MAX_GROUP] {
     let lengths = inp.lengths;
     let far = padding_distance::<K, D>(lengths.largest());
-    let dest = |d: usize| (first + d).min(n - 1);
-    let mut h_i = [0.0; MAX_GROUP];
-    for (d, h) in h_i.iter_mut().enumerate().take(V::GROUP) {
-        *h = lengths.of(dest(d));
-    }
+    let group = Group::<V, D>::of(first, n, &lengths, inp.x);
+    let dest = |d: usize| group.dest(d);
+    let (h_i, xi) = (group.h_i, group.xi);
     // 1/W(Δx) at each particle's own h and Δx
     let inverse_w_dx = V::per_destination(|d| 1.0 / K::value(lengths.spacing(dest(d)), h_i[d]));
     let r = V::splat(inp.r);
-    let mut xi = [V::splat(0.0); D];
-    for k in 0..D {
-        xi[k] = V::per_destination(|d| inp.x[dest(d)][k]);
-    }
     let rho_i = V::per_destination(|d| inp.rho[dest(d)]);
     let z = V::splat(0.0);
     let mut s = [z; D];

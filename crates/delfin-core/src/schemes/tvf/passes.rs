@@ -9,7 +9,7 @@ use crate::dimension::{Dim, Rotations};
 use crate::domain::Domain;
 use crate::kernel::Kernel;
 use crate::neighbours::NeighbourList;
-use crate::pairs::{group_lists, padding_distance, pair_geometry_wide, Image};
+use crate::pairs::{group_lists, padding_distance, pair_geometry_wide, Group, Image};
 use crate::particles::ParticleSet;
 use crate::schemes::SchemeError;
 use crate::smoothing::{Lengths, LengthsRef};
@@ -211,15 +211,9 @@ impl<K: Kernel<D>, const D: usize, L: Lengths> GroupPass for DensityPass<'_, K, 
         let (lengths, x, p, n) = (self.lengths, self.x, self.p, self.n);
         let far = padding_distance::<K, D>(lengths.largest());
         let (support, one) = (V::splat(K::SUPPORT), V::splat(1.0));
-        let dest = |d: usize| (first + d).min(n - 1);
-        let mut h_i = [0.0; MAX_GROUP];
-        for (d, h) in h_i.iter_mut().enumerate().take(V::GROUP) {
-            *h = lengths.of(dest(d));
-        }
-        let mut xi = [V::splat(0.0); D];
-        for k in 0..D {
-            xi[k] = V::per_destination(|d| x[dest(d)][k]);
-        }
+        let group = Group::<V, D>::of(first, n, &lengths, x);
+        let dest = |d: usize| group.dest(d);
+        let (h_i, xi) = (group.h_i, group.xi);
         // the self terms ride in each destination's lane 0
         let own =
             |v: &dyn Fn(usize) -> f64| V::from_fn(|l| if l % 2 == 0 { v(l / 2) } else { 0.0 });
@@ -300,11 +294,9 @@ fn tvf_rates_of<V: Wide, K: Kernel<D>, const D: usize, const WALLS: bool, L: Len
     let (one, two, half) = (V::splat(1.0), V::splat(2.0), V::splat(0.5));
     let (nu2, c2, pb) = (V::splat(ps.nu), V::splat(ps.c2), V::splat(ps.pb));
     let hundredth = V::splat(0.01);
-    let dest = |d: usize| (first + d).min(n - 1);
-    let mut h_i = [0.0; MAX_GROUP];
-    for (d, h) in h_i.iter_mut().enumerate().take(V::GROUP) {
-        *h = lengths.of(dest(d));
-    }
+    let group = Group::<V, D>::of(first, n, &lengths, x);
+    let dest = |d: usize| group.dest(d);
+    let (h_i, xi) = (group.h_i, group.xi);
     // ν_e = α_e h c0 / 8 at the particle's own h
     let two_nu_edac = V::per_destination(|d| 2.0 * (ps.edac_alpha * h_i[d] * ps.c0 / 8.0));
     let inv_m = |d: usize| 1.0 / m[dest(d)];
@@ -319,10 +311,8 @@ fn tvf_rates_of<V: Wide, K: Kernel<D>, const D: usize, const WALLS: bool, L: Len
             });
         }
     }
-    let mut xi = [z; D];
     let mut u_i = [z; D];
     for k in 0..D {
-        xi[k] = V::per_destination(|d| x[dest(d)][k]);
         u_i[k] = V::per_destination(|d| u[dest(d)][k]);
     }
     let rho_i = V::per_destination(|d| rho[dest(d)]);
