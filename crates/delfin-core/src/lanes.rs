@@ -258,9 +258,29 @@ impl Neg for F64x2 {
     }
 }
 
+/// Ordinary values, signed zeros, subnormals, infinities and NaN: the operands on which the
+/// lanes' tests (here and in `wide`) compare every operation with the scalar one.
+#[cfg(test)]
+pub(crate) const SPECIAL_VALUES: [f64; 13] = [
+    0.3,
+    -1.7,
+    2.5e-300,
+    -1e300,
+    -0.0,
+    0.0,
+    7.25,
+    f64::MIN_POSITIVE,
+    f64::MIN_POSITIVE / 4.0,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    f64::NAN,
+    1.0 / 3.0,
+];
+
 #[cfg(test)]
 mod tests {
     use super::F64x2;
+    use super::SPECIAL_VALUES;
 
     #[test]
     fn lanes_match_scalar_bits() {
@@ -316,21 +336,7 @@ mod tests {
     #[test]
     fn the_sse2_and_portable_lanes_give_the_same_bits() {
         use super::{portable::F64x2 as P, sse2::F64x2 as S};
-        let xs = [
-            0.3,
-            -1.7,
-            2.5e-300,
-            -1e300,
-            -0.0,
-            0.0,
-            7.25,
-            f64::MIN_POSITIVE,
-            f64::MIN_POSITIVE / 4.0,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::NAN,
-            1.0 / 3.0,
-        ];
+        let xs = SPECIAL_VALUES;
         let same = |s: S, p: P, what: &str, a: f64, b: f64| {
             let (s, p) = (s.to_array(), p.to_array());
             for k in 0..2 {

@@ -1,10 +1,10 @@
 //! Pair geometry shared by every pass over the neighbours (the schemes' and the walls'):
 //! the separation `r_ij` under the box's minimum image, the kernel value `W_ij` and the
-//! gradient factor `F` with `∇_i W_ij = F r_ij`, one pair at a time or two in lanes.
+//! gradient factor `F` with `∇_i W_ij = F r_ij`, one pair at a time or a group's step in lanes
+//! ([`crate::wide`]).
 
 use crate::domain::Domain;
 use crate::kernel::Kernel;
-use crate::lanes::F64x2;
 use crate::neighbours::NeighbourList;
 use crate::smoothing::Lengths;
 use crate::vector::Vector;
@@ -27,7 +27,7 @@ pub(crate) fn pair_geometry<K: Kernel<D>, const D: usize>(
 /// The box's minimum-image constants in lanes, by value so the pair loops keep them in
 /// registers.
 #[derive(Debug, Clone, Copy)]
-pub(crate) struct Image<const D: usize, V = F64x2> {
+pub(crate) struct Image<const D: usize, V> {
     periodic: [bool; D],
     length: [V; D],
     half: [V; D],
@@ -54,42 +54,9 @@ impl<const D: usize, V: Wide> Image<D, V> {
     }
 }
 
-/// Geometry of two pairs `(i, a)` and `(i, b)` in lanes: `r_ij` per axis, `r²`, `W` and `F`
-/// with the pairs' smoothing lengths `h` ([`Lengths::pair_lanes`]), each lane the bits
-/// [`pair_geometry`] gives. With `pad`, lane 1 is padding: its `r_ij` is set to `far` along
-/// axis 0 (beyond the support, so `W = F = 0`) and every term of that lane is an exact zero.
-#[inline(always)]
-#[allow(clippy::type_complexity)]
-pub(crate) fn pair_geometry_x2<K: Kernel<D>, const D: usize, L: Lengths>(
-    image: &Image<D>,
-    xi: &Vector<D>,
-    xa: &Vector<D>,
-    xb: &Vector<D>,
-    h: L::Pair,
-    pad: Option<f64>,
-) -> ([F64x2; D], F64x2, F64x2, F64x2) {
-    let mut r_ij = [F64x2::splat(0.0); D];
-    let mut r2 = F64x2::splat(0.0);
-    for k in 0..D {
-        let mut v = F64x2::splat(xi[k]) - F64x2::new(xa[k], xb[k]);
-        if image.periodic[k] {
-            // Domain::displacement's two selects, lane by lane
-            v = v - v.where_greater(image.half[k], image.length[k]);
-            v = v + v.where_less(image.minus_half[k], image.length[k]);
-        }
-        if let Some(far) = pad {
-            v = F64x2::new(v.to_array()[0], if k == 0 { far } else { 0.0 });
-        }
-        r_ij[k] = v;
-        r2 = r2 + v * v;
-    }
-    let (w, f) = L::kernel::<K, D>(r2.sqrt(), h);
-    (r_ij, r2, w, f)
-}
-
 /// Geometry of one step of a group of destinations ([`crate::wide::for_each_step`]): lane
 /// `l` is the pair of destination `l / 2` (at `xi`, both lanes of each destination) and
-/// source `lanes.idx[l]`, each lane the bits [`pair_geometry_x2`] gives. A lane whose bit is set in
+/// source `lanes.idx[l]`, each lane the bits [`pair_geometry`] gives. A lane whose bit is set in
 /// `pad` is padding: its `r_ij` is `far` along axis 0 (beyond the support, so `W = F = 0`).
 /// `h_i` is each destination's own length.
 #[inline(always)]
@@ -128,19 +95,6 @@ pub(crate) fn pair_geometry_wide<K: Kernel<D>, const D: usize, L: Lengths, V: Wi
 #[inline(always)]
 pub(crate) fn padding_distance<K: Kernel<D>, const D: usize>(largest: f64) -> f64 {
     2.0 * K::SUPPORT * largest
-}
-
-/// Calls `visit(a, b, pad)` for the neighbours of one particle two at a time, in list order;
-/// an odd last neighbour comes as `(a, a, true)` (lane 1 is padding).
-#[inline(always)]
-pub(crate) fn for_each_neighbour_pair(list: &[u32], mut visit: impl FnMut(usize, usize, bool)) {
-    let mut chunks = list.chunks_exact(2);
-    for c in &mut chunks {
-        visit(c[0] as usize, c[1] as usize, false);
-    }
-    if let [a] = chunks.remainder() {
-        visit(*a as usize, *a as usize, true);
-    }
 }
 
 /// The neighbour lists of destinations `first..first + V::GROUP` (empty past `n`).

@@ -6,21 +6,17 @@
 //! every particle and ghost has the same h, which keeps the kernel's loop invariants out of the
 //! pair loop, and [`PerParticle`] otherwise. With equal lengths both give the same bits:
 //! `(h + h)/2 = h` exactly, and a lane of the kernel is the scalar kernel operation for
-//! operation ([`crate::kernel::Kernel::value_and_factor_x2`]).
+//! operation ([`crate::kernel::Kernel::value_and_factor_wide`]).
 //!
 //! What is per particle rather than per pair: the prefactors outside a neighbour sum (the
 //! δ-term's `δ h_i c0`, the artificial viscosity `α h_i c0`, the shifting's `(2h_i)²`) take the
 //! destination's `h_i`, and the lattice spacing is `Δx_i = h_i / (h/Δx)`.
 
 use crate::kernel::Kernel;
-use crate::lanes::F64x2;
 use crate::wide::{Wide, MAX_GROUP, MAX_LANES};
 
 /// How a pass reads smoothing lengths (indices are source indices: fluid, then ghosts).
 pub trait Lengths: Copy + Send + Sync {
-    /// A pair's `h_ij` in two lanes.
-    type Pair: Copy;
-
     /// `h_i`.
     fn of(&self, i: usize) -> f64;
 
@@ -32,15 +28,6 @@ pub trait Lengths: Copy + Send + Sync {
 
     /// `h_ij` of one pair.
     fn pair(&self, i: usize, j: usize) -> f64;
-
-    /// `h_ij` of the pairs `(i, a)` and `(i, b)`, where `h_i` is `i`'s length.
-    fn pair_lanes(&self, h_i: f64, a: usize, b: usize) -> Self::Pair;
-
-    /// The pair's `h_ij` in both lanes.
-    fn lanes(h: Self::Pair) -> F64x2;
-
-    /// The kernel value and gradient factor of two pairs at distances `r`.
-    fn kernel<K: Kernel<D>, const D: usize>(r: F64x2, h: Self::Pair) -> (F64x2, F64x2);
 
     /// The pairs' `h_ij` of a group: lane `l` is destination `l / 2` (of length `h_i[l / 2]`)
     /// and source `idx[l]`.
@@ -66,8 +53,6 @@ pub struct Uniform {
 }
 
 impl Lengths for Uniform {
-    type Pair = f64;
-
     #[inline(always)]
     fn of(&self, _i: usize) -> f64 {
         self.h
@@ -86,21 +71,6 @@ impl Lengths for Uniform {
     #[inline(always)]
     fn pair(&self, _i: usize, _j: usize) -> f64 {
         self.h
-    }
-
-    #[inline(always)]
-    fn pair_lanes(&self, _h_i: f64, _a: usize, _b: usize) -> f64 {
-        self.h
-    }
-
-    #[inline(always)]
-    fn lanes(h: f64) -> F64x2 {
-        F64x2::splat(h)
-    }
-
-    #[inline(always)]
-    fn kernel<K: Kernel<D>, const D: usize>(r: F64x2, h: f64) -> (F64x2, F64x2) {
-        K::value_and_factor_x2(r, h)
     }
 
     #[inline(always)]
@@ -131,8 +101,6 @@ pub struct PerParticle<'a> {
 }
 
 impl Lengths for PerParticle<'_> {
-    type Pair = F64x2;
-
     #[inline(always)]
     fn of(&self, i: usize) -> f64 {
         self.h[i]
@@ -154,27 +122,8 @@ impl Lengths for PerParticle<'_> {
     }
 
     #[inline(always)]
-    fn pair_lanes(&self, h_i: f64, a: usize, b: usize) -> F64x2 {
-        (F64x2::splat(h_i) + F64x2::new(self.h[a], self.h[b])) * F64x2::splat(0.5)
-    }
-
-    #[inline(always)]
-    fn lanes(h: F64x2) -> F64x2 {
-        h
-    }
-
-    #[inline(always)]
-    fn kernel<K: Kernel<D>, const D: usize>(r: F64x2, h: F64x2) -> (F64x2, F64x2) {
-        let [ra, rb] = r.to_array();
-        let [ha, hb] = h.to_array();
-        let (wa, fa) = K::value_and_factor(ra, ha);
-        let (wb, fb) = K::value_and_factor(rb, hb);
-        (F64x2::new(wa, wb), F64x2::new(fa, fb))
-    }
-
-    #[inline(always)]
     fn pair_wide<V: Wide>(&self, h_i: &[f64; MAX_GROUP], idx: &[usize; MAX_LANES]) -> V {
-        // pair_lanes' (h_i + h_j)·½
+        // (h_i + h_j)·½, as `pair`
         V::from_fn(|l| (h_i[l / 2] + self.h[idx[l]]) * 0.5)
     }
 
@@ -188,7 +137,7 @@ impl Lengths for PerParticle<'_> {
         let r = r.to_array();
         let (mut w, mut f) = ([0.0; MAX_LANES], [0.0; MAX_LANES]);
         for l in 0..2 * V::GROUP {
-            // pair_lanes' (h_i + h_j)·½
+            // (h_i + h_j)·½, as `pair`
             let h = (h_i[l / 2] + self.h[idx[l]]) * 0.5;
             (w[l], f[l]) = K::value_and_factor(r[l], h);
         }

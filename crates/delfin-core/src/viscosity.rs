@@ -30,12 +30,13 @@
 
 use crate::domain::Domain;
 use crate::kernel::Kernel;
-use crate::lanes::F64x2;
 use crate::neighbours::NeighbourList;
-use crate::pairs::{for_each_neighbour_pair, padding_distance, pair_geometry_x2, Image};
+use crate::pairs::{group_lists, padding_distance, pair_geometry_wide, Group, Image};
 use crate::smoothing::Lengths;
 use crate::vector::Vector;
+use crate::wide::{by_groups, GroupPass, Path, Source, Steps, Wide, MAX_GROUP};
 use rayon::prelude::*;
+use std::marker::PhantomData;
 use std::sync::OnceLock;
 
 /// Which pair form the physical viscous term takes.
@@ -325,39 +326,79 @@ pub fn fourth_moment_corrections<K: Kernel<D>, const D: usize, L: Lengths>(
     volume: &[f64],
     out: &mut [Correction],
 ) {
-    let image = Image::of(domain);
-    let far = padding_distance::<K, D>(lengths.largest());
-    let n = quartic_exponents(D).len();
-    out.par_iter_mut().enumerate().for_each(|(i, c_i)| {
-        let xi = &x[i];
-        let h_i = lengths.of(i);
-        let z = F64x2::splat(0.0);
-        let one = F64x2::splat(1.0);
+    let pass = MomentPass::<K, D, L> {
+        domain,
+        list,
+        lengths,
+        x,
+        volume,
+        n: out.len(),
+        _kernel: PhantomData,
+    };
+    let g = Path::active().group();
+    by_groups(&pass, out.par_chunks_mut(g), |out, r| {
+        for (o, r) in out.iter_mut().zip(r) {
+            *o = *r;
+        }
+    });
+}
+
+/// The fourth-moment corrections over `n` destinations.
+struct MomentPass<'a, K, const D: usize, L> {
+    domain: &'a Domain<D>,
+    list: &'a NeighbourList,
+    lengths: L,
+    x: &'a [Vector<D>],
+    volume: &'a [f64],
+    n: usize,
+    _kernel: PhantomData<K>,
+}
+
+impl<K: Kernel<D>, const D: usize, L: Lengths> GroupPass for MomentPass<'_, K, D, L> {
+    type Out = Correction;
+
+    #[inline(always)]
+    fn group<V: Wide>(&self, first: usize) -> [Correction; MAX_GROUP] {
+        let (lengths, x, n) = (self.lengths, self.x, self.n);
+        let image = Image::<D, V>::of(self.domain);
+        let far = padding_distance::<K, D>(lengths.largest());
+        let terms = quartic_exponents(D).len();
+        let group = Group::<V, D>::of(first, n, &lengths, x);
+        let (z, one) = (V::splat(0.0), V::splat(1.0));
         let mut a = [[z; MAX_QUARTICS]; MAX_QUARTICS];
-        for_each_neighbour_pair(list.of(i), |ja, jb, pad| {
-            let h = lengths.pair_lanes(h_i, ja, jb);
-            let (r_ij, r2, _w, f) =
-                pair_geometry_x2::<K, D, L>(&image, xi, &x[ja], &x[jb], h, pad.then_some(far));
+        let lists = group_lists::<V>(self.list, first, n);
+        let sources = x.len();
+        let (xs, vols) = (Source::new(x, sources), Source::new(self.volume, sources));
+        for (lanes, pad) in Steps::<V, D>::of(&lists, sources) {
+            let (r_ij, r2, _w, f) = pair_geometry_wide::<K, D, L, V>(
+                &image, &group.xi, &xs, &lanes, &lengths, &group.h_i, pad, far,
+            );
             // w e^α e^β = −V F r2 r^α r^β / r2⁴
-            let q = -(f * F64x2::new(volume[ja], volume[jb])) / (r2 * r2 * r2);
-            let m = quartics::<F64x2, D>(&r_ij, one);
-            for p in 0..n {
+            let q = -(f * vols.at(&lanes)) / (r2 * r2 * r2);
+            let m = quartics::<V, D>(&r_ij, one);
+            for p in 0..terms {
                 let qm = q * m[p];
-                for c in p..n {
+                for c in p..terms {
                     a[p][c] = a[p][c] + qm * m[c];
                 }
             }
-        });
-        let mut sums = [[0.0; MAX_QUARTICS]; MAX_QUARTICS];
-        for p in 0..n {
-            for c in p..n {
-                let v = a[p][c].sum();
-                sums[p][c] = v;
-                sums[c][p] = v;
+        }
+        let mut sums = [[[0.0; MAX_QUARTICS]; MAX_QUARTICS]; MAX_GROUP];
+        for p in 0..terms {
+            for c in p..terms {
+                let v = a[p][c].sums();
+                for (d, s) in sums.iter_mut().enumerate() {
+                    s[p][c] = v[d];
+                    s[c][p] = v[d];
+                }
             }
         }
-        *c_i = solve_correction(sums, D).unwrap_or_else(|| isotropic_correction(D));
-    });
+        // the slots past the path's group are never read
+        std::array::from_fn(|d| match d < V::GROUP {
+            true => solve_correction(sums[d], D).unwrap_or_else(|| isotropic_correction(D)),
+            false => isotropic_correction(D),
+        })
+    }
 }
 
 #[cfg(test)]

@@ -267,7 +267,7 @@ pub fn run_bench(config: &BenchConfig, quiet: bool) -> Result<Vec<BenchResult>, 
 fn print_header(with_cases: bool) {
     let lead = if with_cases { "case" } else { "scheme" };
     println!(
-        "vector path: {} (the δ family's pair passes; the others take the two-lane baseline)",
+        "vector path: {} (every scheme's fluid pair passes and the 2D list build; the wall passes are scalar)",
         delfin_core::wide::Path::active().name()
     );
     print!(

@@ -17,7 +17,6 @@ pub use cubic::CubicSpline;
 pub use quintic::QuinticSpline;
 pub use wendland::WendlandC2;
 
-use crate::lanes::F64x2;
 use crate::vector::Vector;
 use crate::wide::{Wide, MAX_LANES};
 
@@ -42,16 +41,6 @@ pub trait Kernel<const D: usize>: Copy + Default + Send + Sync + 'static {
     fn value_and_factor(r: f64, h: f64) -> (f64, f64) {
         let (w, dw) = Self::value_and_derivative(r, h);
         (w, dw / r.max(f64::MIN_POSITIVE))
-    }
-
-    /// [`value_and_factor`](Self::value_and_factor) for two radii at once, lane for lane the
-    /// same bits. The default evaluates the lanes one by one.
-    #[inline(always)]
-    fn value_and_factor_x2(r: F64x2, h: f64) -> (F64x2, F64x2) {
-        let [a, b] = r.to_array();
-        let (wa, fa) = Self::value_and_factor(a, h);
-        let (wb, fb) = Self::value_and_factor(b, h);
-        (F64x2::new(wa, wb), F64x2::new(fa, fb))
     }
 
     /// [`value_and_factor`](Self::value_and_factor) for every lane of a vector path, lane for

@@ -2,7 +2,6 @@
 //! W(q) = σ[(3−q)⁵₊ − 6(2−q)⁵₊ + 15(1−q)⁵₊]; σ = 7/(478π h²) in 2D, 1/(120π h³) in 3D.
 
 use super::{norm_for, Kernel};
-use crate::lanes::F64x2;
 use crate::wide::Wide;
 use std::f64::consts::PI;
 
@@ -31,23 +30,6 @@ impl<const D: usize> Kernel<D> for QuinticSpline {
         let w = s * (a4 * a - 6.0 * b4 * b + 15.0 * c4 * c);
         let dw = -5.0 * s * (a4 - 6.0 * b4 + 15.0 * c4) / h;
         (w, dw)
-    }
-
-    #[inline(always)]
-    fn value_and_factor_x2(r: F64x2, h: f64) -> (F64x2, F64x2) {
-        // value_and_derivative and the default factor dW/dr / max(r, MIN_POSITIVE), in lanes
-        let zero = F64x2::splat(0.0);
-        let q = r / F64x2::splat(h);
-        let a = (F64x2::splat(3.0) - q).max(zero);
-        let b = (F64x2::splat(2.0) - q).max(zero);
-        let c = (F64x2::splat(1.0) - q).max(zero);
-        let (a2, b2, c2) = (a * a, b * b, c * c);
-        let (a4, b4, c4) = (a2 * a2, b2 * b2, c2 * c2);
-        let s = <Self as Kernel<D>>::sigma(h);
-        let (six, fifteen) = (F64x2::splat(6.0), F64x2::splat(15.0));
-        let w = F64x2::splat(s) * (a4 * a - six * b4 * b + fifteen * c4 * c);
-        let dw = F64x2::splat(-5.0 * s) * (a4 - six * b4 + fifteen * c4) / F64x2::splat(h);
-        (w, dw / r.max(F64x2::splat(f64::MIN_POSITIVE)))
     }
 
     #[inline(always)]

@@ -1,4 +1,5 @@
 use super::*;
+use crate::wide::Wide;
 
 /// ∫W dV by the midpoint rule on a fine lattice covering the support.
 fn integral<K: Kernel<D>, const D: usize>(h: f64, n: usize) -> f64 {
@@ -166,17 +167,18 @@ fn check_factor_lanes<K: Kernel<D>, const D: usize>() {
     for h in [0.013, 1.0, 2.7] {
         for k in 0..400 {
             let (a, b) = (k as f64 * 0.006 * h, (400 - k) as f64 * 0.0061 * h);
-            let (w, f) = K::value_and_factor_x2(crate::lanes::F64x2::new(a, b), h);
+            let r = <crate::lanes::F64x2 as Wide>::from_fn(|l| if l == 0 { a } else { b });
+            let (w, f) = K::value_and_factor_wide(r, h);
             for (lane, r) in [(0, a), (1, b)] {
                 let (ws, fs) = K::value_and_factor(r, h);
                 assert_eq!(
-                    w.to_array()[lane].to_bits(),
+                    Wide::to_array(w)[lane].to_bits(),
                     ws.to_bits(),
                     "{} W at {r}",
                     K::NAME
                 );
                 assert_eq!(
-                    f.to_array()[lane].to_bits(),
+                    Wide::to_array(f)[lane].to_bits(),
                     fs.to_bits(),
                     "{} F at {r}",
                     K::NAME

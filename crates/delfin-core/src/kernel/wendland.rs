@@ -2,7 +2,6 @@
 //! W(q) = σ (1 − q/2)⁴ (2q + 1) on q = r/h ∈ [0, 2]; σ = 7/(4π h²) in 2D, 21/(16π h³) in 3D.
 
 use super::{norm_for, Kernel};
-use crate::lanes::F64x2;
 use crate::wide::Wide;
 use std::f64::consts::PI;
 
@@ -40,20 +39,6 @@ impl<const D: usize> Kernel<D> for WendlandC2 {
         let s = <Self as Kernel<D>>::sigma(h);
         let c = -5.0 * s * inv_h * inv_h;
         (s * t3 * t * (2.0 * q + 1.0), c * t3)
-    }
-
-    #[inline(always)]
-    fn value_and_factor_x2(r: F64x2, h: f64) -> (F64x2, F64x2) {
-        let inv_h = 1.0 / h;
-        let q = r * F64x2::splat(inv_h);
-        let t = (F64x2::splat(1.0) - F64x2::splat(0.5) * q).max(F64x2::splat(0.0));
-        let t3 = t * t * t;
-        let s = <Self as Kernel<D>>::sigma(h);
-        let c = -5.0 * s * inv_h * inv_h;
-        (
-            F64x2::splat(s) * t3 * t * (F64x2::splat(2.0) * q + F64x2::splat(1.0)),
-            F64x2::splat(c) * t3,
-        )
     }
 
     #[inline(always)]

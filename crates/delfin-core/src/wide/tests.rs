@@ -2,21 +2,7 @@
 
 use super::*;
 
-const VALUES: [f64; 13] = [
-    0.3,
-    -1.7,
-    2.5e-300,
-    -1e300,
-    -0.0,
-    0.0,
-    7.25,
-    f64::MIN_POSITIVE,
-    f64::MIN_POSITIVE / 4.0,
-    f64::INFINITY,
-    f64::NEG_INFINITY,
-    f64::NAN,
-    1.0 / 3.0,
-];
+use crate::lanes::SPECIAL_VALUES as VALUES;
 
 fn same_bits(a: f64, b: f64) -> bool {
     a.to_bits() == b.to_bits() || (a.is_nan() && b.is_nan())
